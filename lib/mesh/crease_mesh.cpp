@@ -128,7 +128,11 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   std::vector<char> toggles(pat.lines.size());
   for (size_t l = 0; l < pat.lines.size(); ++l)
     toggles[l] = !has_boundary || pat.lines[l].kind == LineKind::Boundary;
-  SheetPieces pieces = sheet_pieces(cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, toggles), toggles, has_boundary);
+  // Lines meeting at a drawn hub reach as far as dangling ends do; the
+  // arrangement's own crossings (below) only by the merge tolerance.
+  SheetPieces pieces = sheet_pieces(
+      cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm, toggles),
+      toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
   // other points or lines (three creases nearly meeting in one point): clean
   // the arrangement's own pieces and build it again until nothing moves.
@@ -137,7 +141,7 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
     again.points = pieces.points;
     for (size_t p = 0; p < pieces.pieces.size(); ++p)
       for (int l : pieces.lines[p]) again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
-    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, toggles);
+    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles);
     if (!again.changed) break;
     pieces = sheet_pieces(again, toggles, has_boundary);
   }

@@ -80,7 +80,8 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern) {
   return soup;
 }
 
-SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, const std::vector<char>& boundary_line) {
+SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, double hub_reach,
+                         const std::vector<char>& boundary_line) {
   const auto& raw = in.points;
   const auto& raw_segments = in.segments;
   const auto& raw_line = in.segment_line;
@@ -151,7 +152,11 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, c
   for (size_t v = 0; v < raw.size(); ++v) {
     if (degree[v] == 0) continue;
     const bool dangling = degree[v] == 1;
-    const double reach = dangling ? snap : tolerance;
+    // A hub (three or more segments end there) draws lines that pass it by
+    // less than `hub_reach`: a line drawn through a hub that misses it by a
+    // hair would otherwise cross the hub's lines in a cluster of points
+    // micrometres apart, which no sound triangles can mesh.
+    const double reach = dangling ? snap : degree[v] >= 3 ? std::max(tolerance, hub_reach) : tolerance;
     const Eigen::Vector2d p = pos[v];
     std::vector<int> near;
     grid.near(p, reach, [&](int s) { near.push_back(s); });

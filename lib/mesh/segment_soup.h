@@ -15,10 +15,12 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 
 /// `soup` with points within `tolerance` (mm, > 0) merged, segments split at
 /// points within the tolerance of them, and dangling ends within `snap` (mm,
-/// >= tolerance) of a point or segment moved onto it; `changed` says whether
-/// anything moved. boundary_line[line]: the line bounds the sheet; its
-/// dangling ends snap to other such lines first.
-SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap,
+/// >= tolerance) of a point or segment moved onto it; a segment passing
+/// within `hub_reach` of a point where three or more segments end is split
+/// there too (routed through the hub). `changed` says whether anything
+/// moved. boundary_line[line]: the line bounds the sheet; its dangling ends
+/// snap to other such lines first.
+SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,
                          const std::vector<char>& boundary_line);
 
 }  // namespace cf::mesh

@@ -176,6 +176,34 @@ TEST(CreaseMesh, GapsAndDuplicatesWithinToleranceAreClosed) {
   EXPECT_LT((m.V.row(end) - Eigen::RowVector2d(0.001, 30)).norm(), 0.01);
 }
 
+// Facet lines drawn through a hub where four of them meet, two missing it by
+// 0.02 and 0.03 mm (more than the merge tolerance, 0.014 mm here): they are
+// routed through the hub instead of crossing its lines in a cluster of
+// points micrometres apart (Origami Simulator's curvedPleatSimple has one).
+TEST(CreaseMesh, LinesMissingAHubByAHairGoThroughIt) {
+  const Vec hub(50, 50);
+  std::vector<Line> lines{square(0, 0, 100, "sheet")};
+  for (const Vec end : {Vec(0, 0), Vec(100, 0), Vec(100, 100), Vec(0, 100)})
+    lines.push_back(line({hub, end}, LineKind::Facet, 0, "spoke"));
+  lines.push_back(line({{0, 50.02}, {100, 50.02}}, LineKind::Facet, 0, "across"));
+  lines.push_back(line({{50.03, 0}, {49.97, 100}}, LineKind::Facet, 0, "down"));
+  auto p = pattern_of(lines);
+  auto m = checked_mesh(p, MeshOptions{}, "hub");
+  double shortest = INFINITY;
+  for (int e = 0; e < m.E.rows(); ++e) shortest = std::min(shortest, (m.V.row(m.E(e, 0)) - m.V.row(m.E(e, 1))).norm());
+  EXPECT_GT(shortest, 0.5);
+  // The hub is one vertex with eight facet edges: four spokes, and both
+  // passing lines on either side.
+  int at_hub = -1;
+  for (int v = 0; v < m.V.rows(); ++v)
+    if ((m.V.row(v) - hub.transpose()).norm() < 1e-9) at_hub = v;
+  ASSERT_GE(at_hub, 0);
+  int facets = 0;
+  for (int e = 0; e < m.E.rows(); ++e)
+    if ((m.E(e, 0) == at_hub || m.E(e, 1) == at_hub) && m.assignment[e] == 'F') ++facets;
+  EXPECT_EQ(facets, 8);
+}
+
 TEST(CreaseMesh, NoTriangleOnTwoCreases) {
   // Creases fanning out of one vertex at 40°, 60° and 90°.
   std::vector<Line> lines{square(0, 0, 50, "sheet")};
