@@ -141,6 +141,7 @@ struct PrimoSolver::Impl {
   struct RunState {
     bool need_refactor = false;  // the lagged factor proved stale
     double prev_decrement = std::numeric_limits<double>::infinity();  // last Newton decrement −gᵀu
+    double fresh_gain = 0;  // relative energy decrease of the last freshly factored step (lag_min_gain)
     // Gauss–Newton until a fresh step overshoots (needs a halving): then the
     // residuals' curvature matters (a stressed equilibrium) and stays on.
     bool curvature = false;
@@ -884,6 +885,8 @@ SolveStats PrimoSolver::solve() {
   // like one call of k iterations.
   bool& need_refactor = s.run.need_refactor;
   double& prev_decrement = s.run.prev_decrement;
+  double& fresh_gain = s.run.fresh_gain;
+  const bool gain_rule = o.lag_min_gain > 0;
   bool& curvature = s.run.curvature;
   bool& far = s.run.far;
   for (int it = 1; it <= o.max_iterations; ++it) {
@@ -942,7 +945,7 @@ SolveStats PrimoSolver::solve() {
       // The Newton decrement falls fast under a fresh factor; when a lagged
       // one no longer halves it per iteration, convergence has slowed to a
       // crawl and a refactorisation pays for itself.
-      if (lagged && predicted > 0.5 * prev_decrement) {
+      if (lagged && !gain_rule && predicted > 0.5 * prev_decrement) {
         lagged = false;
         is.lagged_rejected = true;
         continue;
@@ -1003,7 +1006,16 @@ SolveStats PrimoSolver::solve() {
     // A lagged step that needed a halving or fell short of half its model's
     // promise means the factor is stale.
     if (o.second_order && is.refactored && is.halvings > 0) curvature = true;
-    const bool good_step = is.halvings == 0 && decrease >= 0.5 * predicted;
+    bool good_step;
+    if (gain_rule) {
+      // Linear convergence (a soft sheet under stiff stretch): a fresh factor
+      // gains little more per iteration than a lagged one, so keep the lagged
+      // factor while it earns lag_min_gain of what the last fresh one did.
+      if (is.refactored) fresh_gain = rel;
+      good_step = is.refactored || rel >= o.lag_min_gain * fresh_gain;
+    } else {
+      good_step = is.halvings == 0 && decrease >= 0.5 * predicted;
+    }
     need_refactor = !good_step;
     prev_decrement = predicted;
     if (E <= s.energy_floor || (rel < o.tolerance && (is.refactored || good_step))) {

@@ -67,6 +67,13 @@ struct PrimoOptions {
   /// or after a step that needed a halving or achieved less than half the
   /// decrease its model predicted. false: refactor every iteration.
   bool reuse_factorization = true;
+  /// > 0 replaces the Newton-decrement rule above for a problem that
+  /// converges linearly (a soft sheet held by a stiff stretch term, where a
+  /// fresh factor gains little more per iteration than a lagged one): the
+  /// lagged factor is kept while each lagged step lowers the energy by at
+  /// least this fraction of the relative decrease the last freshly factored
+  /// step achieved; a step that falls short makes the next one refactor.
+  double lag_min_gain = 0;
   /// Local shape matching: up to this many Gauss–Seidel sweeps, each unit
   /// rigidly fitted (Horn) to its neighbours' matching points, before a
   /// global step while the state is far from rest (at the first iteration
