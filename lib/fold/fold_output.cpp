@@ -98,18 +98,43 @@ std::string input_hash(const std::string& bytes) {
   return buf;
 }
 
-std::string state_text(const FoldState& s) {
-  std::string out = "{\n  \"step\": " + std::to_string(s.step) + ",\n  \"input_hash\": " + Json(s.input_hash).dump() +
-                    ",\n  \"options\": " + s.options_json + ",\n  \"unit_motions\": [";
-  for (size_t u = 0; u < s.motions.size(); ++u) {
-    const RigidMotion& m = s.motions[u];
+namespace {
+
+// Rigid motions as arrays of 12 hex floats (R row by row, then t).
+std::string motions_text(const std::vector<RigidMotion>& motions) {
+  std::string out = "[";
+  for (size_t u = 0; u < motions.size(); ++u) {
+    const RigidMotion& m = motions[u];
     out += u ? ",\n    [" : "\n    [";
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) out += "\"" + hex_double(m.R(i, j)) + "\",";
     for (int i = 0; i < 3; ++i) out += "\"" + hex_double(m.t(i)) + (i < 2 ? "\"," : "\"");
     out += "]";
   }
-  out += s.motions.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  out += motions.empty() ? "]" : "\n  ]";
+  return out;
+}
+
+std::vector<RigidMotion> parse_motions(const Json& list, const std::string& name, const std::string& key) {
+  std::vector<RigidMotion> out;
+  for (const Json& m : list) {
+    if (m.size() != 12) throw Error(name, "a unit motion needs 12 numbers", key);
+    RigidMotion r;
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) r.R(i, k) = parse_hex_double(m[static_cast<size_t>(i * 3 + k)].get<std::string>(), name);
+    for (int i = 0; i < 3; ++i) r.t(i) = parse_hex_double(m[static_cast<size_t>(9 + i)].get<std::string>(), name);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string state_text(const FoldState& s) {
+  std::string out = "{\n  \"step\": " + std::to_string(s.step) + ",\n  \"input_hash\": " + Json(s.input_hash).dump() +
+                    ",\n  \"options\": " + s.options_json + ",\n  \"unit_motions\": " +
+                    motions_text(s.motions) + ",\n  \"previous_unit_motions\": " +
+                    motions_text(s.previous_motions) + "\n}\n";
   return out;
 }
 
@@ -120,14 +145,8 @@ FoldState parse_state(const std::string& text, const std::string& name) {
     s.step = j.at("step").get<int>();
     s.input_hash = j.at("input_hash").get<std::string>();
     s.options_json = j.at("options").dump();
-    for (const Json& m : j.at("unit_motions")) {
-      if (m.size() != 12) throw Error(name, "a unit motion needs 12 numbers", "unit_motions");
-      RigidMotion r;
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) r.R(i, k) = parse_hex_double(m[static_cast<size_t>(i * 3 + k)].get<std::string>(), name);
-      for (int i = 0; i < 3; ++i) r.t(i) = parse_hex_double(m[static_cast<size_t>(9 + i)].get<std::string>(), name);
-      s.motions.push_back(r);
-    }
+    s.motions = parse_motions(j.at("unit_motions"), name, "unit_motions");
+    s.previous_motions = parse_motions(j.at("previous_unit_motions"), name, "previous_unit_motions");
   } catch (const Json::exception& e) {
     throw Error(name, std::string("not a state.json of curvefold-fold: ") + e.what());
   }

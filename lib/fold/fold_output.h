@@ -42,6 +42,7 @@ struct FoldState {
   std::string input_hash;    ///< input_hash() of mesh.fold's bytes
   std::string options_json;  ///< options_json() of the run
   std::vector<RigidMotion> motions;  ///< per unit
+  std::vector<RigidMotion> previous_motions;  ///< per unit at step − 1 (empty at step 0)
 };
 
 /// 64-bit FNV-1a of the bytes, as 16 hex digits: identifies the input of a run.

@@ -67,7 +67,8 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
       throw Error(state_path.string(), "--resume with different options (that run used " + old.options_json +
                                            ", this one " + state.options_json + ")");
     if (old.step < 0 || old.step > seq.last_step() ||
-        static_cast<int>(old.motions.size()) != seq.units().num_units)
+        static_cast<int>(old.motions.size()) != seq.units().num_units ||
+        (!old.previous_motions.empty() && old.previous_motions.size() != old.motions.size()))
       throw Error(state_path.string(), "does not match the mesh (step or unit count)");
     const fs::path report_path = dir / "report.json";
     const FoldReport old_report = parse_report(read_file(report_path), report_path.string());
@@ -93,7 +94,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     for (const auto& entry : fs::directory_iterator(dir))
       if (std::regex_match(entry.path().filename().string(), leftover)) doomed.push_back(entry.path());
     for (const auto& p : doomed) fs::remove(p);
-    seq.restore(old.step, old.motions);
+    seq.restore(old.step, old.motions, old.previous_motions);
     first = old.step + 1;
     result.resumed_from = first;
   } else {
@@ -135,6 +136,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     write_file_atomic(dir / "report.json", report_text(report));
     state.step = k;
     state.motions = seq.unit_motions();
+    state.previous_motions = seq.previous_unit_motions();
     write_file_atomic(dir / "state.json", state_text(state));
     result.last_complete_step = k;
     if (progress && k < seq.last_step()) progress->update(k + 1, step_title(k, r.angle_deg));

@@ -12,7 +12,7 @@ namespace cf::fold {
 namespace {
 
 constexpr double kFloorTolerance = 1e-9;
-constexpr int kChunk = 5;
+constexpr int kChunk = 2;
 
 std::string step_name(int step, double angle_deg) {
   return "step " + std::to_string(step) + " (" + format_number(angle_deg) + "°)";
@@ -27,6 +27,9 @@ struct FoldSequence::Impl {
   PrimoSolver solver;
   double final_angle = 0;  // the largest capped target
   int last_step = 0;
+  // Unit motions of the last two finished steps (step 0: the flat sheet),
+  // for the predictor; `before` is empty until two steps exist.
+  std::vector<RigidMotion> last, before;
 
   static PrimoOptions primo_options(const FoldOptions& o) {
     PrimoOptions p;
@@ -41,6 +44,9 @@ struct FoldSequence::Impl {
     p.max_iterations = std::min(kChunk, o.max_iterations);
     p.tolerance = kFloorTolerance;
     p.threads = o.threads;
+    // The sheet is soft in bending and stiff in stretch, so iterations
+    // converge linearly and a fresh factor buys little over a lagged one.
+    p.lag_min_gain = 0.25;
     return p;
   }
 
@@ -58,6 +64,31 @@ struct FoldSequence::Impl {
     // term still holds the two prisms together.
     for (const auto& h : units.free_hinges) solver.set_hinge(h[0], h[1], 0.0, 0.0);
     pose(0);
+    last = motions();
+  }
+
+  std::vector<RigidMotion> motions() const {
+    std::vector<RigidMotion> out;
+    out.reserve(static_cast<size_t>(units.num_units));
+    for (int u = 0; u < units.num_units; ++u) out.push_back(solver.motion(u));
+    return out;
+  }
+
+  // Linear predictor: every free unit repeats the motion it made over the
+  // last step (a rigid fold about a fixed line is then exact), kept only if
+  // it lowers the energy. Returns the energy the step starts from.
+  double predict(double E_posed) {
+    if (before.empty()) return E_posed;
+    for (int u = 0; u < units.num_units; ++u) {
+      if (solver.is_fixed(u)) continue;
+      const RigidMotion& a = before[static_cast<size_t>(u)];
+      const RigidMotion& b = last[static_cast<size_t>(u)];
+      solver.set_motion(u, b.then(a.inverse().then(b)));
+    }
+    const double E = solver.energy().total();
+    if (E < E_posed) return E;
+    for (int u = 0; u < units.num_units; ++u) solver.set_motion(u, last[static_cast<size_t>(u)]);
+    return E_posed;
   }
 
   double angle(int step) const { return std::min(step * options.step_deg, final_angle); }
@@ -117,11 +148,13 @@ StepResult FoldSequence::solve_step(int step) {
     for (int unit : m->units.anchor_units) m->solver.set_fixed(unit, false);
     for (int unit : m->units.anchor_units) m->solver.set_fixed(unit, true);
   }
+  // The stop rule's scale: what posing this step's angles on the last
+  // solution disturbed, before the predictor removes most of it.
+  const double E0 = m->solver.energy().total();
+  m->predict(E0);
   try {
-    double E0 = -1;
     while (r.iterations < m->options.max_iterations) {
       const SolveStats stats = m->solver.solve();
-      if (E0 < 0) E0 = stats.energy_start;
       r.factorizations += stats.factorizations;
       r.iterations += static_cast<int>(stats.iterations.size());
       for (const IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
@@ -150,21 +183,23 @@ StepResult FoldSequence::solve_step(int step) {
                                  ") has strain " + format_number(r.figures.strain_max) + " > limit " +
                                  format_number(m->options.max_strain));
   }
+  m->before = std::move(m->last);
+  m->last = m->motions();
   r.seconds = timer.seconds();
   return r;
 }
 
-std::vector<RigidMotion> FoldSequence::unit_motions() const {
-  std::vector<RigidMotion> out;
-  out.reserve(static_cast<size_t>(m->units.num_units));
-  for (int u = 0; u < m->units.num_units; ++u) out.push_back(m->solver.motion(u));
-  return out;
-}
+std::vector<RigidMotion> FoldSequence::unit_motions() const { return m->last; }
+std::vector<RigidMotion> FoldSequence::previous_unit_motions() const { return m->before; }
 
-void FoldSequence::restore(int step, const std::vector<RigidMotion>& motions) {
+void FoldSequence::restore(int step, const std::vector<RigidMotion>& motions,
+                           const std::vector<RigidMotion>& previous) {
   CHECK_EQ(static_cast<int>(motions.size()), m->units.num_units);
+  CHECK(previous.empty() || static_cast<int>(previous.size()) == m->units.num_units);
   m->pose(step);
   for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, motions[static_cast<size_t>(u)]);
+  m->last = motions;
+  m->before = previous;
 }
 
 }  // namespace cf::fold

@@ -28,7 +28,7 @@ struct FoldOptions {
   double stretch_weight = 1000;
   /// Newton-type iterations per step at most.
   int max_iterations = 50;
-  /// A step stops when a round of (up to 5) iterations lowers the energy by
+  /// A step stops when a round of (up to 2) iterations lowers the energy by
   /// less than this fraction of the energy the step started with (right
   /// after posing the creases), or at the solver's energy floor (a rigid
   /// fold: exact).
@@ -84,16 +84,20 @@ class FoldSequence {
   /// Signed angle of each units().creases entry at step k, degrees.
   std::vector<double> crease_angles_deg(int step) const;
 
-  /// Poses every crease for step k and solves from the current state.
-  /// Throws StepDiverged when the energy or positions become non-finite or
+  /// Poses every crease for step k, predicts each unit's motion from the
+  /// last two steps (kept only if that lowers the energy) and solves. Throws StepDiverged when the energy or positions become non-finite or
   /// strain exceeds options.max_strain (the state is then unusable).
   StepResult solve_step(int step);
 
-  /// Rigid motion of every unit (the whole solver state between steps).
+  /// Rigid motion of every unit after the last finished step (the solver
+  /// state between steps; the flat sheet before the first).
   std::vector<RigidMotion> unit_motions() const;
+  /// The same for the step before it (empty before two steps exist): the
+  /// predictor extrapolates from both.
+  std::vector<RigidMotion> previous_unit_motions() const;
   /// Puts the sequence in the state of a finished step: poses of `step` and
-  /// the given unit motions (as returned by unit_motions() then).
-  void restore(int step, const std::vector<RigidMotion>& motions);
+  /// the unit motions unit_motions() and previous_unit_motions() returned then.
+  void restore(int step, const std::vector<RigidMotion>& motions, const std::vector<RigidMotion>& previous);
 
   const CreaseUnits& units() const;
   const PrimoSolver& solver() const;

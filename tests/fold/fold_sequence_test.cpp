@@ -77,6 +77,32 @@ TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
   }
 }
 
+// A rigid fold about a fixed line moves every unit by the same rotation per
+// step, so the predictor (each unit repeats its last step's motion) lands on
+// the next step's solution: with two steps behind it, a step starts far below
+// the energy posing alone leaves and needs one fresh factorisation at most.
+TEST(FoldSequence, ThePredictorLandsAStraightFoldOnItsNextStep) {
+  const CreaseMesh m = straight('V', 90);
+  FoldOptions o;
+  o.tolerance = 1e-14;
+  FoldSequence seq(m, o);
+  for (int k = 0; k <= 3; ++k) seq.solve_step(k);
+  for (int k = 4; k <= 12; ++k) {
+    const StepResult r = seq.solve_step(k);
+    EXPECT_LE(r.factorizations, 1) << "step " << k;
+    EXPECT_LE(r.figures.strain_max, 1e-9) << "step " << k;
+  }
+  // Without history (a fresh sequence restored to a step with no previous
+  // motions) the same step needs the full solve.
+  FoldSequence cold(m, o);
+  cold.restore(12, seq.unit_motions(), {});
+  const StepResult r = cold.solve_step(13);
+  FoldSequence warm(m, o);
+  warm.restore(12, seq.unit_motions(), seq.previous_unit_motions());
+  const StepResult w = warm.solve_step(13);
+  EXPECT_LT(w.iterations, r.iterations);
+}
+
 TEST(FoldSequence, ACurvedCreaseFoldsTo90DegreesWithSmallStrain) {
   // One arc (ring 4 of 8) across a 90° annular sector, 384 triangles.
   const CreaseMesh m = crease_mesh_from_fold(arc_crease_sheet(8, 24, 60, 140, 90, {{4, 'V'}}, 90), "arc.fold");
@@ -98,14 +124,18 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
   FoldOptions o;
   o.max_angle_deg = 12;
   FoldSequence a(m, o);
-  std::vector<RigidMotion> at5;
+  std::vector<RigidMotion> at5, at4;
   std::vector<Eigen::MatrixX3d> xa;
   for (int k = 0; k <= a.last_step(); ++k) {
     xa.push_back(a.solve_step(k).X);
-    if (k == 5) at5 = a.unit_motions();
+    if (k == 5) {
+      at5 = a.unit_motions();
+      at4 = a.previous_unit_motions();
+    }
   }
+  ASSERT_FALSE(at4.empty());
   FoldSequence b(m, o);
-  b.restore(5, at5);
+  b.restore(5, at5, at4);
   for (int k = 6; k <= b.last_step(); ++k) {
     const Eigen::MatrixX3d xb = b.solve_step(k).X;
     ASSERT_TRUE((xb.array() == xa[static_cast<size_t>(k)].array()).all()) << "step " << k;
