@@ -142,6 +142,7 @@ struct PrimoSolver::Impl {
     bool need_refactor = false;  // the lagged factor proved stale
     double prev_decrement = std::numeric_limits<double>::infinity();  // last Newton decrement −gᵀu
     double fresh_gain = 0;  // relative energy decrease of the last freshly factored step (lag_min_gain)
+    int iterations = 0;     // accepted iterations since the change (lag_min_gain)
     // Gauss–Newton until a fresh step overshoots (needs a halving): then the
     // residuals' curvature matters (a stressed equilibrium) and stays on.
     bool curvature = false;
@@ -1011,14 +1012,23 @@ SolveStats PrimoSolver::solve() {
       // Linear convergence (a soft sheet under stiff stretch): a fresh factor
       // gains little more per iteration than a lagged one, so keep the lagged
       // factor while it earns lag_min_gain of what the last fresh one did.
-      if (is.refactored) fresh_gain = rel;
+      // The first iteration after a change removes the change itself (a
+      // predicted fold step: most of the energy) and sets no yardstick for
+      // the polishing iterations after it; until a later fresh step sets
+      // one, the first lagged step does.
+      const bool first = ++s.run.iterations == 1;
+      if (!is.refactored && !(fresh_gain > 0)) fresh_gain = rel;
       good_step = is.refactored || rel >= o.lag_min_gain * fresh_gain;
+      if (is.refactored && !first) fresh_gain = rel;
     } else {
       good_step = is.halvings == 0 && decrease >= 0.5 * predicted;
     }
     need_refactor = !good_step;
     prev_decrement = predicted;
-    if (E <= s.energy_floor || (rel < o.tolerance && (is.refactored || good_step))) {
+    // Under lag_min_gain only a fresh factor may declare convergence: a
+    // stale one's tiny steps would fake it, so it hands over to a fresh one.
+    if (gain_rule && !is.refactored && rel < o.tolerance) need_refactor = true;
+    if (E <= s.energy_floor || (rel < o.tolerance && (is.refactored || (!gain_rule && good_step)))) {
       st.converged = true;
       break;
     }

@@ -72,7 +72,9 @@ struct PrimoOptions {
   /// fresh factor gains little more per iteration than a lagged one): the
   /// lagged factor is kept while each lagged step lowers the energy by at
   /// least this fraction of the relative decrease the last freshly factored
-  /// step achieved; a step that falls short makes the next one refactor.
+  /// step achieved (not counting the first iteration after a change, which
+  /// removes the change itself); a step that falls short makes the next one
+  /// refactor.
   double lag_min_gain = 0;
   /// Local shape matching: up to this many Gauss–Seidel sweeps, each unit
   /// rigidly fitted (Horn) to its neighbours' matching points, before a
