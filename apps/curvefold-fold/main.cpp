@@ -33,7 +33,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--iterations", o.max_iterations, "solver iterations per step at most")->capture_default_str();
   app.add_option("--tolerance", o.tolerance, "a step stops when an iteration gains less than this fraction of its starting energy")->capture_default_str();
-  app.add_option("--max-strain", o.max_strain, "a step whose largest edge strain exceeds this has diverged")
+  app.add_option("--max-strain", o.max_strain,
+                 "a step whose largest edge strain exceeds this has diverged (edges shorter than the mean "
+                 "measured against the mean length)")
       ->capture_default_str();
   app.add_option("--threads", o.threads, "solver threads (outputs do not depend on it)")->capture_default_str();
   app.add_flag("--resume", run.resume, "continue from the last finished step in the output folder");

@@ -49,6 +49,9 @@ StepFigures step_figures(const CreaseMesh& mesh, const CreaseUnits& units, const
   }
   s.crease_error_mean_deg = units.creases.empty() ? 0 : sum / static_cast<double>(units.creases.size());
 
+  double mean_l0 = 0;
+  for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) mean_l0 += (mesh.V.row(mesh.E(e, 1)) - mesh.V.row(mesh.E(e, 0))).norm();
+  if (mesh.E.rows() > 0) mean_l0 /= static_cast<double>(mesh.E.rows());
   double ssum = 0, gmax = 0;
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
     const int p = mesh.E(e, 0), q = mesh.E(e, 1);
@@ -57,6 +60,7 @@ StepFigures step_figures(const CreaseMesh& mesh, const CreaseUnits& units, const
     const double strain = std::abs(l / l0 - 1);
     ssum += strain;
     if (raise_max(s.strain_max, strain)) s.strain_max_edge = static_cast<int>(e);
+    if (raise_max(s.stretch_max, std::abs(l - l0) / std::max(l0, mean_l0))) s.stretch_max_edge = static_cast<int>(e);
     const int a = mesh.edge_faces(e, 0), b = mesh.edge_faces(e, 1);
     if (a < 0 || b < 0) continue;
     for (int v : {p, q}) {

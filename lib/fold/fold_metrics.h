@@ -15,6 +15,12 @@ struct StepFigures {
   double crease_error_max_deg = 0, crease_error_mean_deg = 0;  ///< |measured − target| over driven creases
   double strain_max = 0, strain_mean = 0;  ///< |l/l0 − 1| over every mesh edge
   int strain_max_edge = -1;                ///< mesh.fold edge index of strain_max
+  /// max |l − l0| / max(l0, mean l0): strain with edges shorter than the mean
+  /// measured against the mean length, so that a micro-edge of a drawn
+  /// cluster (a few µm, its ends averaged prism corners) cannot dominate it.
+  /// What a fold's divergence check uses.
+  double stretch_max = 0;
+  int stretch_max_edge = -1;
   double gap_max = 0;  ///< max distance between two prisms' copies of a shared edge end / edge length
 };
 

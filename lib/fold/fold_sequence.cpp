@@ -176,11 +176,11 @@ StepResult FoldSequence::solve_step(int step) {
   r.X = m->solver.vertices();
   if (!r.X.allFinite()) throw StepDiverged(step, name + " diverged: vertex positions are not finite");
   r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), m->crease_angles(step));
-  if (!(r.figures.strain_max <= m->options.max_strain)) {
-    const int e = r.figures.strain_max_edge;
+  if (!(r.figures.stretch_max <= m->options.max_strain)) {
+    const int e = r.figures.stretch_max_edge;
     throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +
                                  std::to_string(m->mesh.E(e, 0)) + "-" + std::to_string(m->mesh.E(e, 1)) +
-                                 ") has strain " + format_number(r.figures.strain_max) + " > limit " +
+                                 ") has strain " + format_number(r.figures.stretch_max) + " > limit " +
                                  format_number(m->options.max_strain));
   }
   m->before = std::move(m->last);

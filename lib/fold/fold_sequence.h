@@ -35,7 +35,10 @@ struct FoldOptions {
   double tolerance = 1e-6;
   /// Threads for the solver; outputs are identical for any count.
   int threads = 1;
-  /// A step whose largest edge strain |l/l0 − 1| exceeds this has diverged.
+  /// A step whose largest edge strain exceeds this has diverged; an edge
+  /// shorter than the mean rest edge counts its length change against the
+  /// mean (StepFigures::stretch_max), so micro-edges of a drawn cluster do
+  /// not stop a fold that is sound elsewhere.
   double max_strain = 0.5;
   /// Let a step start with the numeric factorisation left by the previous
   /// step (the solver's lagged factor). Off by default: each step then starts

@@ -50,6 +50,13 @@ TEST(FoldMetrics, StrainAndGapOfAKnownDeformation) {
   EXPECT_NEAR(s.strain_max, 0.01, 1e-12);
   EXPECT_GT(s.strain_mean, 0);
   EXPECT_LT(s.strain_mean, 0.01);
+  // The divergence figure counts the 10 mm horizontals, shorter than the
+  // mean edge, against the mean: 0.1 mm over it (the diagonals gain 0.5%).
+  double mean_l0 = 0;
+  for (Eigen::Index e = 0; e < m.E.rows(); ++e) mean_l0 += (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).norm();
+  mean_l0 /= static_cast<double>(m.E.rows());
+  ASSERT_GT(mean_l0, 10.5);
+  EXPECT_NEAR(s.stretch_max, 0.1 / mean_l0, 1e-12);
   // Targets of 30° against a flat state: an error of 30° on every crease.
   s = step_figures(m, u, m.V, corners, std::vector<double>(u.creases.size(), 30.0));
   EXPECT_NEAR(s.crease_error_max_deg, 30, 1e-12);
