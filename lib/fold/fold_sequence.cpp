@@ -141,13 +141,12 @@ StepResult FoldSequence::solve_step(int step) {
   r.angle_deg = m->angle(step);
   const std::string name = step_name(step, r.angle_deg);
   m->pose(step);
-  if (!m->options.reuse_factor_across_steps) {
-    // Unfixing and refixing the anchors drops the solver's lagged factor (its
-    // fixed rows change), so this step does not depend on the last one's
-    // factorisation: state.json then holds all a resumed run needs.
-    for (int unit : m->units.anchor_units) m->solver.set_fixed(unit, false);
-    for (int unit : m->units.anchor_units) m->solver.set_fixed(unit, true);
-  }
+  // Each step starts with a fresh factorisation. The predicted state is a
+  // real change, which a factor lagged from the last step handles poorly
+  // (measured: 2.9 factorisations and 9 iterations per step instead of 1.1
+  // and 4.7), and the step's result then depends only on the unit motions and
+  // poses that state.json stores, so --resume is exact.
+  m->solver.drop_factorization();
   // The stop rule's scale: what posing this step's angles on the last
   // solution disturbed, before the predictor removes most of it.
   const double E0 = m->solver.energy().total();

@@ -40,11 +40,6 @@ struct FoldOptions {
   /// mean (StepFigures::stretch_max), so micro-edges of a drawn cluster do
   /// not stop a fold that is sound elsewhere.
   double max_strain = 0.5;
-  /// Let a step start with the numeric factorisation left by the previous
-  /// step (the solver's lagged factor). Off by default: each step then starts
-  /// from a fresh factorisation, so its result depends only on the unit
-  /// motions and poses, which state.json stores, and --resume is exact.
-  bool reuse_factor_across_steps = false;
 };
 
 /// A step that could not be solved: the message names the step, its angle and

@@ -797,6 +797,11 @@ int PrimoSolver::unit_of_face(int face) const {
 const PrimoOptions& PrimoSolver::options() const { return m->opt; }
 double PrimoSolver::prism_height() const { return m->h; }
 
+void PrimoSolver::drop_factorization() {
+  m->factor_valid = false;
+  m->run.need_refactor = false;
+}
+
 void PrimoSolver::set_fixed(int unit, bool fixed) {
   CHECK(unit >= 0 && unit < num_units());
   if (m->units[size_t(unit)].fixed == fixed) return;

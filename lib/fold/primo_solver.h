@@ -169,6 +169,11 @@ class PrimoSolver {
   /// toward a's normal, FOLD's valley). weight multiplies the term on that edge.
   void set_hinge(int face_a, int face_b, double angle_rad, double weight = 1);
 
+  /// Forgets the numeric factor, so the next solve() starts with a fresh
+  /// one: its result then depends only on the current motions, poses and
+  /// hinges (what a caller can store to continue exactly later).
+  void drop_factorization();
+
   /// Newton-type iterations from the current state. Throws cf::Error when an
   /// energy or step becomes non-finite (the state is left as before that step).
   SolveStats solve();
