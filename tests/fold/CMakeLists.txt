@@ -6,6 +6,7 @@ cf_add_module_test(fold
   fold_metrics_test.cpp
   fold_sequence_test.cpp
   fold_run_test.cpp
+  fold_corpus_test.cpp
   primo_solver_test.cpp
   deform_cli_test.cpp
   deform_constraints_test.cpp
@@ -22,6 +23,10 @@ endif()
 target_link_libraries(fold_tests PRIVATE nlohmann_json::nlohmann_json)
 if(TARGET curvefold-fold)
   add_dependencies(fold_tests curvefold-fold)
+endif()
+# fold_corpus_test meshes drawn patterns with curvefold-mesh first.
+if(TARGET curvefold-mesh)
+  add_dependencies(fold_tests curvefold-mesh)
 endif()
 # Benchmark against CGAL's Surface_mesh_deformation (scripts/bench deform);
 # not a test, so it may see CGAL beside cf_fold.

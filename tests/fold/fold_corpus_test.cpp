@@ -1,0 +1,79 @@
+// End to end on drawn patterns: curvefold-mesh then curvefold-fold with
+// default options, 0° to 90°, as a user runs them. The bar for these
+// patterns: at the last step, at most 1% strain on any edge and 0.5° mean
+// crease-angle error. Published patterns are read from the shared corpus
+// (skipped with a message where it is absent), ours from patterns/.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "util/atomic_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kBin(CF_BIN_DIR);
+
+int run(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Drawn {
+  const char* path;  // under the corpus folder, or "patterns/..." in the source tree
+  bool corpus;
+};
+
+class DrawnPattern : public ::testing::TestWithParam<Drawn> {};
+
+TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
+  const Drawn d = GetParam();
+  const fs::path svg = d.corpus ? fs::path(CF_CORPUS_DIR) / d.path : fs::path(CF_SOURCE_DIR) / d.path;
+  if (!fs::exists(svg)) GTEST_SKIP() << svg << " is absent (the shared corpus is not here)";
+  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
+    if (!fs::exists(kBin / tool)) GTEST_SKIP() << tool << " is not built";
+  const fs::path dir = fs::temp_directory_path() / ("cf_fold_corpus_" + std::to_string(::getpid()) + "_" +
+                                                   svg.stem().string());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(run((kBin / "curvefold-mesh").string() + " " + svg.string() + " -o " + (dir / "mesh.fold").string() +
+                " 2> " + (dir / "mesh.log").string()),
+            0)
+      << cf::read_file(dir / "mesh.log");
+  ASSERT_EQ(run((kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() + " -o " +
+                (dir / "out").string() + " 2> " + (dir / "fold.log").string()),
+            0)
+      << cf::read_file(dir / "fold.log");
+  const nlohmann::json r = nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"));
+  EXPECT_EQ(r["status"], "complete");
+  ASSERT_EQ(r["steps"].size(), 91u);
+  const nlohmann::json& last = r["steps"].back();
+  EXPECT_EQ(last["angle_deg"], 90);
+  EXPECT_LE(last["strain"]["max"].get<double>(), 0.01);
+  EXPECT_LE(last["crease_angle_error_deg"]["mean"].get<double>(), 0.5);
+  // It really folded: some vertex stands well off the sheet's plane.
+  double lift = 0;
+  const nlohmann::json doc = nlohmann::json::parse(cf::read_file(dir / "out" / "folded.fold"));
+  for (const auto& v : doc["file_frames"].back()["vertices_coords"]) lift = std::max(lift, std::abs(v[2].get<double>()));
+  EXPECT_GT(lift, 10);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Patterns, DrawnPattern,
+                         ::testing::Values(Drawn{"origami-simulator/curved/wavy_pleats.svg", true},
+                                           Drawn{"origami-simulator/curved/curvedPleatSimple.svg", true},
+                                           Drawn{"patterns/curved-pleat.svg", false}),
+                         [](const ::testing::TestParamInfo<Drawn>& p) {
+                           std::string n = fs::path(p.param.path).stem().string();
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+}  // namespace
