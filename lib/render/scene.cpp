@@ -256,11 +256,15 @@ Eigen::MatrixX2d mapped_uv(const io::ObjMesh& mesh, Object& o) {
   return uv;
 }
 
-io::ObjMesh read_mesh(const Context& c, const fs::path& path, const std::string& where, bool from_cli) {
+// replaceable: --mesh could stand in for this one (the first mesh, no --mesh
+// given), so the message says so: a scene kept without its mesh (a generated
+// file) still renders any OBJ.
+io::ObjMesh read_mesh(const Context& c, const fs::path& path, const std::string& where, bool from_cli,
+                      bool replaceable) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     if (from_cli) throw Error(path.string(), "cannot read mesh", where);
-    c.fail("cannot read mesh \"" + path.string() + "\"", where);
+    c.fail("cannot read mesh \"" + path.string() + "\"" + (replaceable ? "; pass --mesh STEP.obj" : ""), where);
   }
   return io::read_obj(path);
 }
@@ -352,7 +356,8 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
       const bool replace = ov.mesh && !mesh_replaced;
       const fs::path path = replace ? *ov.mesh : c.resolve(mesh_key);
       mesh_replaced = mesh_replaced || replace;
-      io::ObjMesh mesh = read_mesh(c, path, replace ? "--mesh" : ob.path("mesh"), replace);
+      io::ObjMesh mesh =
+          read_mesh(c, path, replace ? "--mesh" : ob.path("mesh"), replace, !ov.mesh && s.meshes.empty());
       check_finite(mesh, path);
       MeshObject m;
       m.source = path.string();

@@ -8,6 +8,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "cli_runner.h"
@@ -233,10 +235,57 @@ TEST_F(CliErrorTest, BadTypes) {
 }
 
 TEST_F(CliErrorTest, MissingMesh) {
+  // The first mesh is the one --mesh replaces, so its message says to pass one.
   expect_rejected(edit(kGood, "sheet.obj", "nope.obj"), "",
-                  scene_path() + ": cannot read mesh \"" + (dir / "nope.obj").string() + "\" (objects[0].mesh)");
+                  scene_path() + ": cannot read mesh \"" + (dir / "nope.obj").string() +
+                      "\"; pass --mesh STEP.obj (objects[0].mesh)");
+  // A later mesh is not replaced by --mesh: no such advice, with or without it.
+  const std::string two = edit(kGood, R"({"mesh": "sheet.obj", "material": "grey"})",
+                               R"({"mesh": "sheet.obj", "material": "grey"}, {"mesh": "nope.obj", "material": "grey"})");
+  const std::string second =
+      scene_path() + ": cannot read mesh \"" + (dir / "nope.obj").string() + "\" (objects[1].mesh)";
+  expect_rejected(two, "", second);
+  expect_rejected(two, "--mesh '" + (dir / "sphere.obj").string() + "'", second);
   expect_rejected(kGood, "--mesh '" + (dir / "gone.obj").string() + "'",
                   (dir / "gone.obj").string() + ": cannot read mesh (--mesh)");
+}
+
+// The scenes in scenes/ ship without their default mesh (sheet.obj is made
+// by scenes/make_sheet.py, not kept in git). Each is copied into the test's
+// directory, so nothing is written to the source tree: without the mesh the
+// tool says what to do; with --mesh, or once the sheet is generated, it renders.
+TEST_F(CliErrorTest, ShippedScenesNeedAGivenOrGeneratedMesh) {
+  const auto out = dir / "out.exr";
+  const std::string small = " --size 24x16 --spp 1 --threads 1";
+  io::write_obj(dir / "step.obj", folded_sheet_mesh(10, 6, 2, 30));  // with vt, for backlit's texture
+  const bool have_python = std::system("python3 --version > /dev/null 2>&1") == 0;
+  for (const char* name : {"studio.json", "backlit.json"}) {
+    SCOPED_TRACE(name);
+    const auto scene = dir / name;
+    std::filesystem::copy_file(std::filesystem::path(CF_SOURCE_DIR) / "scenes" / name, scene,
+                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::remove(dir / "sheet.obj");  // SetUp's sheet is not the shipped one
+    const std::string args = "'" + scene.string() + "' -o '" + out.string() + "'" + small;
+
+    auto r = run_render(args, dir);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "curvefold-render: " + scene.string() + ": cannot read mesh \"" + (dir / "sheet.obj").string() +
+                         "\"; pass --mesh STEP.obj (objects[0].mesh)\n");
+    EXPECT_FALSE(std::filesystem::exists(out));
+
+    r = run_render(args + " --mesh '" + (dir / "step.obj").string() + "'", dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::remove(out));
+
+    if (!have_python) continue;
+    const std::string make = "python3 '" + std::string(CF_SOURCE_DIR) + "/scenes/make_sheet.py' > '" +
+                             (dir / "sheet.obj").string() + "'";
+    ASSERT_EQ(std::system(make.c_str()), 0) << make;
+    r = run_render(args, dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::remove(out));
+  }
+  if (!have_python) GTEST_SKIP() << "python3 not found: the scenes were not rendered with scenes/make_sheet.py's sheet";
 }
 
 TEST_F(CliErrorTest, NanVertices) {
