@@ -110,6 +110,11 @@ std::string model_json(const CreaseMesh& mesh, const FoldSequence& seq, const Fo
            "(face term with the rest dihedral at the target, weight soft_hinge_weight) instead")
       .str("undriven", "U creases are free hinges (no face term across them, edge term kept); cuts are boundaries; "
                        "facet and other interior edges are ordinary flat edges")
+      .str("step_solve", "each step first moves every unit by the motion it made over the last step (a linear "
+                    "predictor, kept only if it lowers the energy), then iterates from one fresh numeric "
+                    "factorisation, reused while a lagged iteration earns a quarter of the gain of a fresh one, "
+                    "in rounds of 2 iterations until a round gains less than tolerance times the energy that "
+                    "posing the step's angles cost")
       .raw("constraint", constraint)
       .integer("free_hinges", static_cast<long long>(u.free_hinges.size()))
       .integer("units", u.num_units)
