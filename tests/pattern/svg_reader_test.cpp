@@ -128,8 +128,9 @@ TEST(SvgReader, RoundedRect) {
                 p.y() <= 90 + 1e-9)
         << p.transpose();
     const Vector2d c(p.x() < 30 ? 15 : 45, p.y() < 80 ? 75 : 85);
-    if (std::abs(p.x() - 30) > 15 && std::abs(p.y() - 80) > 5 - 1e-9)
+    if (std::abs(p.x() - 30) > 15 && std::abs(p.y() - 80) > 5 - 1e-9) {
       EXPECT_NEAR((p - c).norm(), 5, 1e-9) << p.transpose();
+    }
   }
   // ry="auto" is ry = rx.
   auto autor = read(sheet(R"svg(<rect id="r" x="10" y="10" width="40" height="20" rx="5" ry="auto"
