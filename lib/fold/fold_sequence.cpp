@@ -76,19 +76,17 @@ struct FoldSequence::Impl {
 
   // Linear predictor: every free unit repeats the motion it made over the
   // last step (a rigid fold about a fixed line is then exact), kept only if
-  // it lowers the energy. Returns the energy the step starts from.
-  double predict(double E_posed) {
-    if (before.empty()) return E_posed;
+  // it lowers the energy below E_posed, the energy right after posing.
+  void predict(double E_posed) {
+    if (before.empty()) return;
     for (int u = 0; u < units.num_units; ++u) {
       if (solver.is_fixed(u)) continue;
       const RigidMotion& a = before[static_cast<size_t>(u)];
       const RigidMotion& b = last[static_cast<size_t>(u)];
       solver.set_motion(u, b.then(a.inverse().then(b)));
     }
-    const double E = solver.energy().total();
-    if (E < E_posed) return E;
+    if (solver.energy().total() < E_posed) return;
     for (int u = 0; u < units.num_units; ++u) solver.set_motion(u, last[static_cast<size_t>(u)]);
-    return E_posed;
   }
 
   double angle(int step) const { return std::min(step * options.step_deg, final_angle); }
