@@ -74,7 +74,8 @@ struct PrimoOptions {
   /// least this fraction of the relative decrease the last freshly factored
   /// step achieved (not counting the first iteration after a change, which
   /// removes the change itself); a step that falls short makes the next one
-  /// refactor.
+  /// refactor. Where iterations converge quadratically (plain PriMo) it costs
+  /// more factorisations than refactoring every iteration; leave it 0 there.
   double lag_min_gain = 0;
   /// Local shape matching: up to this many Gauss–Seidel sweeps, each unit
   /// rigidly fitted (Horn) to its neighbours' matching points, before a

@@ -318,21 +318,34 @@ TEST(PrimoSolver, AcceptedStepsNeverRaiseTheEnergyAndFixedUnitsStayBitwise) {
 TEST(PrimoSolver, LaggedFactorisationReachesTheSameShape) {
   const int nx = 12;
   const Mesh m = grid(nx, 2);
-  Eigen::MatrixX3d shapes[2];
-  int factorizations[2];
-  for (const bool reuse : {false, true}) {
+  // A fresh factor every iteration, the Newton-decrement lagging rule, and
+  // the lag_min_gain rule (what curved folding uses).
+  Eigen::MatrixX3d shapes[3];
+  int factorizations[3];
+  for (int mode = 0; mode < 3; ++mode) {
     PrimoOptions o;
-    o.reuse_factorization = reuse;
+    o.reuse_factorization = mode > 0;
+    o.lag_min_gain = mode == 2 ? 0.25 : 0;
     o.tolerance = 1e-12;
     o.max_iterations = 200;
     PrimoSolver s(m.V, m.F, o);
     bend_strip(s, nx, 0.8);
     const SolveStats st = s.solve();
-    EXPECT_TRUE(st.converged);
-    shapes[reuse] = s.vertices();
-    factorizations[reuse] = st.factorizations;
+    EXPECT_TRUE(st.converged) << "mode " << mode;
+    // Converged means a fresh factor had the last word.
+    ASSERT_FALSE(st.iterations.empty());
+    if (mode == 2) {
+      EXPECT_TRUE(st.iterations.back().refactored || st.iterations.back().lambda == 0);
+    }
+    shapes[mode] = s.vertices();
+    factorizations[mode] = st.factorizations;
   }
-  EXPECT_LT((shapes[0] - shapes[1]).cwiseAbs().maxCoeff(), 1e-4 * bbox_diagonal(m.V));
+  for (int mode = 1; mode < 3; ++mode)
+    EXPECT_LT((shapes[0] - shapes[mode]).cwiseAbs().maxCoeff(), 1e-4 * bbox_diagonal(m.V)) << "mode " << mode;
+  // The decrement rule saves factorisations here. The gain rule does not
+  // (15 against 9 when written): this bar converges quadratically, where a
+  // fresh factor is worth its cost; the rule is for the linear convergence
+  // of a folding sheet (see PrimoOptions::lag_min_gain).
   EXPECT_LE(factorizations[1], factorizations[0]);
 }
 
