@@ -183,7 +183,7 @@ TEST(CreaseMesh, GapsAndDuplicatesWithinToleranceAreClosed) {
 TEST(CreaseMesh, LinesMissingAHubByAHairGoThroughIt) {
   const Vec hub(50, 50);
   std::vector<Line> lines{square(0, 0, 100, "sheet")};
-  for (const Vec end : {Vec(0, 0), Vec(100, 0), Vec(100, 100), Vec(0, 100)})
+  for (const Vec& end : {Vec(0, 0), Vec(100, 0), Vec(100, 100), Vec(0, 100)})
     lines.push_back(line({hub, end}, LineKind::Facet, 0, "spoke"));
   lines.push_back(line({{0, 50.02}, {100, 50.02}}, LineKind::Facet, 0, "across"));
   lines.push_back(line({{50.03, 0}, {49.97, 100}}, LineKind::Facet, 0, "down"));
