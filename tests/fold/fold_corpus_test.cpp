@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <ostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -29,6 +30,9 @@ struct Drawn {
   const char* path;  // under the corpus folder, or "patterns/..." in the source tree
   bool corpus;
 };
+
+// Test listings name the file, not the struct's bytes.
+void PrintTo(const Drawn& d, std::ostream* os) { *os << d.path; }
 
 class DrawnPattern : public ::testing::TestWithParam<Drawn> {};
 
