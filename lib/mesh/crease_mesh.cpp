@@ -17,9 +17,7 @@ namespace {
 
 using pattern::LineKind;
 
-constexpr const char* kKinds = "BMVCFU";
-
-int kind_slot(LineKind k) { return static_cast<int>(std::string_view(kKinds).find(static_cast<char>(k))); }
+int kind_slot(LineKind k) { return static_cast<int>(pattern::kLineKindLetters.find(static_cast<char>(k))); }
 
 // What a piece of the arrangement becomes in the mesh.
 struct PieceRole {

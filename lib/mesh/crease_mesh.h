@@ -65,7 +65,7 @@ struct MeshSummary {
   int crease_pair_splits = 0;
   /// Triangles spanning from one crease to another that were split (free_strips).
   int strip_splits = 0;
-  /// Indexed by the letter's position in "BMVCFU".
+  /// Indexed by the letter's position in pattern::kLineKindLetters ("BMVCFU").
   KindTotals kinds[6];
   /// Problems that did not stop meshing (lines outside the sheet, a capped refinement).
   std::vector<std::string> warnings;

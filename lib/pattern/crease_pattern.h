@@ -4,7 +4,9 @@
 // readers produce it; curvefold-mesh's triangulation consumes it.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cf::pattern {
@@ -18,6 +20,16 @@ enum class LineKind : char {
   Facet = 'F',       ///< yellow: a flat line the mesh must contain
   Unassigned = 'U',  ///< magenta: an undriven crease, a free hinge
 };
+
+/// Every LineKind's letter, in declaration order.
+inline constexpr std::string_view kLineKindLetters = "BMVCFU";
+
+/// The kind an upper-case FOLD assignment letter names; none for any other
+/// character (J included: it names no line).
+inline std::optional<LineKind> line_kind_of(char letter) {
+  if (kLineKindLetters.find(letter) == std::string_view::npos) return std::nullopt;
+  return static_cast<LineKind>(letter);
+}
 
 /// True for M and V, the creases a fold sequence drives.
 inline bool is_driven(LineKind k) { return k == LineKind::Mountain || k == LineKind::Valley; }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "io/fold_document.h"
 #include "util/error.h"
@@ -191,29 +192,11 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
     Line l;
     l.points = {P[static_cast<size_t>(i)], P[static_cast<size_t>(j)]};
     l.source = where;
-    switch (a) {
-      case 'B':
-        l.kind = LineKind::Boundary;
-        break;
-      case 'M':
-        l.kind = LineKind::Mountain;
-        break;
-      case 'V':
-        l.kind = LineKind::Valley;
-        break;
-      case 'F':
-        l.kind = LineKind::Facet;
-        break;
-      case 'C':
-        l.kind = LineKind::Cut;
-        break;
-      case 'U':
-        l.kind = LineKind::Unassigned;
-        break;
-      default:
-        throw Error(name, std::string("unknown assignment \"") + a + "\"",
-                    "edges_assignment[" + std::to_string(e) + "]");
-    }
+    const std::optional<LineKind> kind = line_kind_of(a);
+    if (!kind)
+      throw Error(name, std::string("unknown assignment \"") + a + "\"",
+                  "edges_assignment[" + std::to_string(e) + "]");
+    l.kind = *kind;
     if (is_driven(l.kind)) {
       const double sign = l.kind == LineKind::Valley ? 1 : -1;
       double angle = sign * 180;
