@@ -36,6 +36,7 @@ function(cf_add_module_test module)
   set(target ${module}_tests)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE cf_${module} GTest::gtest GTest::gtest_main cf_warnings)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tool_run.h
   target_compile_definitions(${target} PRIVATE
     CF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CF_BINARY_DIR="${PROJECT_BINARY_DIR}"

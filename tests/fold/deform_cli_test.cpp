@@ -2,33 +2,25 @@
 // file and item, exit 2 and no output; good runs are byte-deterministic.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "tool_run.h"
 #include "util/atomic_file.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / "cf_deform_cli_test";
+using cf::ToolRun;
 
-struct ToolRun {
-  int exit_code = -1;
-  std::string err;
-};
+const fs::path kDir = fs::temp_directory_path() / "cf_deform_cli_test";
 
 ToolRun deform(const std::string& args) {
   fs::create_directories(kDir);
   const fs::path err = kDir / "stderr.txt";
-  const std::string cmd = std::string(CF_BIN_DIR) + "/curvefold-deform " + args + " 2>" + err.string() + " >/dev/null";
-  const int status = std::system(cmd.c_str());
-  ToolRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = cf::read_file(err);
-  return r;
+  return cf::run_tool(std::string(CF_BIN_DIR) + "/curvefold-deform " + args + " >/dev/null", err);
 }
 
 fs::path file(const std::string& name, const std::string& text) {
@@ -47,7 +39,7 @@ void expect_bad(const std::string& args, const std::string& line) {
   fs::remove(out);
   fs::remove(report);
   const ToolRun r = deform(args + " -o " + out.string() + " --report " + report.string());
-  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "curvefold-deform: " + line + "\n");
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(report));
@@ -80,7 +72,7 @@ TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
   {
     SCOPED_TRACE("malformed");
     const ToolRun r = deform(quad.string() + " --constraints " + malformed.string() + " -o " + (kDir / "m.obj").string());
-    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err.rfind("curvefold-deform: " + malformed.string() + ": malformed JSON: parse error at line 1", 0), 0u)
         << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
@@ -97,7 +89,7 @@ TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
   {
     SCOPED_TRACE("bad option value");
     const ToolRun r = deform("--generate torus -o " + (kDir / "t.obj").string());
-    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err.rfind("curvefold-deform: --generate: ", 0), 0u) << r.err;
     EXPECT_FALSE(fs::exists(kDir / "t.obj"));
   }
@@ -109,10 +101,10 @@ TEST(DeformCli, ScrambleSameSeedSameBytesAnyThreads) {
                  report = kDir / "scramble.json";
   ASSERT_EQ(deform(base + " --threads 1 -o " + a.string() + " --write-input " + in.string() + " --report " +
                    report.string())
-                .exit_code,
+                .status,
             0);
-  ASSERT_EQ(deform(base + " --threads 2 -o " + b.string()).exit_code, 0);
-  ASSERT_EQ(deform(base + " --threads 1 -o " + c.string()).exit_code, 0);
+  ASSERT_EQ(deform(base + " --threads 2 -o " + b.string()).status, 0);
+  ASSERT_EQ(deform(base + " --threads 1 -o " + c.string()).status, 0);
   const std::string ta = cf::read_file(a);
   EXPECT_EQ(ta, cf::read_file(b));
   EXPECT_EQ(ta, cf::read_file(c));
@@ -143,7 +135,7 @@ TEST(DeformCli, BendDemoFromTheReadme) {
   const fs::path out = kDir / "bend.obj";
   const ToolRun r = deform("--generate bar --constraints " + std::string(CF_SOURCE_DIR) +
                        "/scenes/deform/bend-bar.json -o " + out.string());
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(out));
   EXPECT_NE(r.err.find("converged"), std::string::npos) << r.err;
 }

@@ -4,15 +4,14 @@
 // crease-angle error. Published patterns are read from the shared corpus
 // (skipped with a message where it is absent), ours from patterns/.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <ostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tool_run.h"
 #include "util/atomic_file.h"
 
 namespace {
@@ -20,11 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kBin(CF_BIN_DIR);
-
-int run(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 struct Drawn {
   const char* path;  // under the corpus folder, or "patterns/..." in the source tree
@@ -46,14 +40,13 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
                                                    svg.stem().string());
   fs::remove_all(dir);
   fs::create_directories(dir);
-  ASSERT_EQ(run((kBin / "curvefold-mesh").string() + " " + svg.string() + " -o " + (dir / "mesh.fold").string() +
-                " 2> " + (dir / "mesh.log").string()),
-            0)
-      << cf::read_file(dir / "mesh.log");
-  ASSERT_EQ(run((kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() + " -o " +
-                (dir / "out").string() + " 2> " + (dir / "fold.log").string()),
-            0)
-      << cf::read_file(dir / "fold.log");
+  const cf::ToolRun mesh = cf::run_tool(
+      (kBin / "curvefold-mesh").string() + " " + svg.string() + " -o " + (dir / "mesh.fold").string(), dir / "mesh.log");
+  ASSERT_EQ(mesh.status, 0) << mesh.err;
+  const cf::ToolRun fold = cf::run_tool(
+      (kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() + " -o " + (dir / "out").string(),
+      dir / "fold.log");
+  ASSERT_EQ(fold.status, 0) << fold.err;
   const nlohmann::json r = nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"));
   EXPECT_EQ(r["status"], "complete");
   ASSERT_EQ(r["steps"].size(), 91u);

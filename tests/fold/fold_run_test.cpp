@@ -18,6 +18,7 @@
 #include "fold/fold_output.h"
 #include "fold_test_meshes.h"
 #include "io/obj_file.h"
+#include "tool_run.h"
 #include "util/atomic_file.h"
 
 namespace cf::fold {
@@ -53,11 +54,9 @@ class FoldRun : public ::testing::Test {
 
   // Runs the tool; returns its exit status and keeps its stderr in m_err.
   int run(const std::string& args) {
-    const fs::path err = m_dir / "stderr.txt";
-    const std::string cmd = kTool.string() + " " + args + " 2> " + err.string();
-    const int status = std::system(cmd.c_str());
-    m_err = read_file(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const ToolRun r = run_tool(kTool.string() + " " + args, m_dir / "stderr.txt");
+    m_err = r.err;
+    return r.status;
   }
 
   fs::path m_dir;

@@ -2,7 +2,6 @@
 // one line naming the file and the problem, exit status 2, nothing written.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -11,6 +10,7 @@
 
 #include "io/fold_document.h"
 #include "io/obj_file.h"
+#include "tool_run.h"
 #include "util/atomic_file.h"
 
 namespace {
@@ -30,11 +30,11 @@ MeshRun run_mesh(const std::string& name, const std::string& content, const std:
   fs::create_directories(dir);
   std::ofstream(dir / name, std::ios::binary) << content;
   const std::string cmd = "cd '" + dir.string() + "' && '" CF_BIN_DIR "/curvefold-mesh' '" + name +
-                          "' -o mesh.fold --obj mesh.obj " + extra + " 2> ../cf_mesh_cli_err.txt";
+                          "' -o mesh.fold --obj mesh.obj " + extra;
+  const cf::ToolRun run = cf::run_tool(cmd, dir.parent_path() / "cf_mesh_cli_err.txt");
   MeshRun r;
-  const int raw = std::system(cmd.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.err = cf::read_file(dir.parent_path() / "cf_mesh_cli_err.txt");
+  r.status = run.status;
+  r.err = run.err;
   for (const auto& e : fs::directory_iterator(dir)) r.files.push_back(e.path().filename().string());
   std::sort(r.files.begin(), r.files.end());
   return r;

@@ -2,31 +2,18 @@
 // Runs the built curvefold-render with arguments and captures its exit
 // status and stderr, for tests of what a user sees.
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tool_run.h"
 
 namespace cf::render::testing {
 
-struct CliResult {
-  int status = -1;
-  std::string err;  ///< stderr, whole
-};
+using CliResult = ToolRun;
 
 inline CliResult run_render(const std::string& args, const std::filesystem::path& dir) {
   const auto err_file = dir / "stderr.txt";
-  const std::string cmd = std::string(CF_BIN_DIR) + "/curvefold-render " + args + " 2> '" + err_file.string() + "'";
-  const int raw = std::system(cmd.c_str());
-  CliResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_file);
-  std::ostringstream s;
-  s << in.rdbuf();
-  r.err = s.str();
+  CliResult r = run_tool(std::string(CF_BIN_DIR) + "/curvefold-render " + args, err_file);
   std::filesystem::remove(err_file);
   return r;
 }
