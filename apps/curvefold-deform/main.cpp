@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
-#include "fold/deform_constraints.h"
-#include "fold/deform_report.h"
-#include "fold/demo_meshes.h"
-#include "fold/shape_edit.h"
-#include "fold/triangle_mesh_file.h"
+#include "deform/deform_constraints.h"
+#include "deform/deform_report.h"
+#include "deform/demo_meshes.h"
+#include "deform/deformed_shape.h"
+#include "deform/triangle_mesh_file.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/timer.h"
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   std::optional<std::uint64_t> scramble;
   std::vector<double> size;
   std::vector<int> segments;
-  cf::fold::ShapeEditOptions options;
+  cf::deform::DeformOptions options;
   options.solver.max_iterations = 50;
   double resolution = 4;
 
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--substeps", options.substeps, "move handles in this many steps (0: the constraints' value, default 1)")
       ->check(CLI::Range(0, 10000));
-  app.add_option("--prism-height", options.solver.prism_height,
+  app.add_option("--prism-half-height,--prism-height", options.solver.prism_half_height,
                  "prism half-height in mesh units (0: half the mean edge length)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--threads", options.solver.threads, "threads for assembly and projection (same result for any)")
@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
     return cf::kExitBadInput;
   }
 
-  cf::fold::TriangleMesh mesh;
-  cf::fold::DeformConstraints constraints;
+  cf::deform::TriangleMesh mesh;
+  cf::deform::DeformConstraints constraints;
   std::string mesh_name;
   try {
     if (generate.empty() == mesh_path.empty())
@@ -85,8 +85,8 @@ int main(int argc, char** argv) {
     if (generate.empty() && (!size.empty() || !segments.empty() || app.count("--resolution")))
       throw cf::Error("--size, --segments and --resolution only apply with --generate");
     if (!generate.empty()) {
-      cf::fold::DemoMeshOptions demo;
-      demo.shape = cf::fold::demo_shape_named(generate);
+      cf::deform::DemoMeshOptions demo;
+      demo.shape = cf::deform::demo_shape_named(generate);
       for (size_t k = 0; k < size.size(); ++k) {
         if (!(size[k] > 0)) throw cf::Error("--size components must be positive");
         demo.size[static_cast<int>(k)] = size[k];
@@ -96,41 +96,41 @@ int main(int argc, char** argv) {
         demo.segments[static_cast<int>(k)] = segments[k];
       }
       demo.resolution = resolution;
-      mesh = cf::fold::demo_mesh(demo);
+      mesh = cf::deform::demo_mesh(demo);
       mesh_name = "generated " + generate;
-      cf::fold::check_triangle_mesh(mesh, mesh_name);
+      cf::deform::check_triangle_mesh(mesh, mesh_name);
     } else {
-      mesh = cf::fold::read_triangle_mesh(mesh_path);
+      mesh = cf::deform::read_triangle_mesh(mesh_path);
       mesh_name = mesh_path;
     }
-    if (!constraints_path.empty()) constraints = cf::fold::read_deform_constraints(constraints_path);
+    if (!constraints_path.empty()) constraints = cf::deform::read_deform_constraints(constraints_path);
     // Validate the constraints against the mesh before any work or output.
-    (void)cf::fold::face_roles(constraints, mesh);
+    (void)cf::deform::face_roles(constraints, mesh);
   } catch (const cf::Error& e) {
     say(e.what());
     return cf::kExitBadInput;
   }
 
   options.scramble_seed = scramble;
-  cf::fold::ShapeEditResult result;
+  cf::deform::DeformResult result;
   try {
-    result = cf::fold::edited_shape(mesh, constraints, options);
+    result = cf::deform::deformed_shape(mesh, constraints, options);
   } catch (const cf::Error& e) {
     say(e.what());
     return cf::kExitFailed;
   }
 
   try {
-    if (!write_input.empty()) cf::fold::write_triangle_mesh_obj(write_input, mesh, {"curvefold-deform input: " + mesh_name});
-    cf::fold::write_triangle_mesh_obj(out_path, {result.V, mesh.F}, {"curvefold-deform"});
+    if (!write_input.empty()) cf::deform::write_triangle_mesh_obj(write_input, mesh, {"curvefold-deform input: " + mesh_name});
+    cf::deform::write_triangle_mesh_obj(out_path, {result.V, mesh.F}, {"curvefold-deform"});
     if (!report_path.empty()) {
-      cf::fold::DeformReportInfo info;
+      cf::deform::DeformReportInfo info;
       info.mesh = mesh_name;
       info.vertices = static_cast<int>(mesh.V.rows());
       info.faces = static_cast<int>(mesh.F.rows());
       info.scramble_seed = scramble;
       info.total_s = total.seconds();
-      cf::write_file_atomic(report_path, cf::fold::deform_report_json(result, info));
+      cf::write_file_atomic(report_path, cf::deform::deform_report_json(result, info));
     }
   } catch (const cf::Error& e) {
     say(e.what());

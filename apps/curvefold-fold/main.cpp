@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", dir, "output folder (created if missing)")->required();
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")->capture_default_str();
   app.add_option("--max-angle", o.max_angle_deg, "no crease folds beyond this, degrees")->capture_default_str();
-  app.add_option("--prism-height", o.prism_height, "prism half-height, mm (0: half the mean edge length)")
+  app.add_option("--prism-half-height,--prism-height", o.prism_half_height, "prism half-height, mm (0: half the mean edge length)")
       ->capture_default_str();
   app.add_option("--stretch-weight", o.stretch_weight, "weight of the stretch term (the bend term has 1)")
       ->capture_default_str();
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     require(std::isfinite(o.step_deg) && o.step_deg > 0, "--step: must be a positive number of degrees");
     require(std::isfinite(o.max_angle_deg) && o.max_angle_deg > 0 && o.max_angle_deg <= 180,
             "--max-angle: must be in (0, 180] degrees");
-    require(std::isfinite(o.prism_height) && o.prism_height >= 0, "--prism-height: must be >= 0 mm");
+    require(std::isfinite(o.prism_half_height) && o.prism_half_height >= 0, "--prism-half-height: must be >= 0 mm");
     require(std::isfinite(o.stretch_weight) && o.stretch_weight > 0, "--stretch-weight: must be positive");
     require(o.max_iterations >= 1, "--iterations: must be at least 1");
     require(std::isfinite(o.tolerance) && o.tolerance > 0, "--tolerance: must be positive");

@@ -21,7 +21,7 @@ int find_root(std::vector<int>& parent, int x) {
 
 }  // namespace
 
-CreaseUnits crease_units(const CreaseMesh& mesh) {
+CreaseUnits crease_units(const FoldMesh& mesh) {
   const Eigen::Index nf = mesh.F.rows();
   CreaseUnits u;
   std::vector<int> pair_of(static_cast<size_t>(nf), -1);  // face -> index into u.creases
@@ -116,12 +116,12 @@ CreaseUnits crease_units(const CreaseMesh& mesh) {
   return u;
 }
 
-std::array<RigidMotion, 2> crease_face_poses(const CreaseMesh& mesh, const DrivenCrease& crease, double angle_deg) {
+std::array<primo::RigidMotion, 2> crease_face_poses(const FoldMesh& mesh, const DrivenCrease& crease, double angle_deg) {
   const Eigen::Vector3d p = mesh.V.row(crease.p), q = mesh.V.row(crease.q);
   const double half = 0.5 * angle_deg * std::numbers::pi / 180.0;
   // Face a lies left of p→q: rotating it by +φ about p→q turns its inward
   // direction ẑ×d toward +z (d×(ẑ×d) = ẑ); face b, on the right, by −φ.
-  return {RigidMotion::about_axis(p, q - p, half), RigidMotion::about_axis(p, q - p, -half)};
+  return {primo::RigidMotion::about_axis(p, q - p, half), primo::RigidMotion::about_axis(p, q - p, -half)};
 }
 
 }  // namespace cf::fold

@@ -10,8 +10,8 @@
 #include <array>
 #include <vector>
 
-#include "fold/crease_mesh_input.h"
-#include "fold/rigid_motion.h"
+#include "fold/fold_mesh.h"
+#include "primo/rigid_motion.h"
 
 namespace cf::fold {
 
@@ -42,12 +42,12 @@ struct CreaseUnits {
 };
 
 /// Pairs each driven crease's faces greedily in edge order.
-CreaseUnits crease_units(const CreaseMesh& mesh);
+CreaseUnits crease_units(const FoldMesh& mesh);
 
 /// Poses of crease.face_a and crease.face_b inside their unit at signed fold
 /// angle `angle_deg`: rotations by +θ/2 (face_a) and −θ/2 (face_b) about the
 /// crease line p→q of the rest mesh, so a valley (+) lifts both faces toward
 /// the front normal +z and a mountain (−) lowers them.
-std::array<RigidMotion, 2> crease_face_poses(const CreaseMesh& mesh, const DrivenCrease& crease, double angle_deg);
+std::array<primo::RigidMotion, 2> crease_face_poses(const FoldMesh& mesh, const DrivenCrease& crease, double angle_deg);
 
 }  // namespace cf::fold

@@ -33,7 +33,7 @@ double fold_angle_deg(const Eigen::MatrixX3d& X, int p, int q, int ra, int rb) {
   return std::atan2(nb.cross(na).dot(d), na.dot(nb)) * 180.0 / std::numbers::pi;
 }
 
-StepFigures step_figures(const CreaseMesh& mesh, const CreaseUnits& units, const Eigen::MatrixX3d& X,
+StepFigures step_figures(const FoldMesh& mesh, const CreaseUnits& units, const Eigen::MatrixX3d& X,
                          const Eigen::MatrixX3d& corners, const std::vector<double>& target_deg) {
   CHECK_EQ(target_deg.size(), units.creases.size());
   StepFigures s;
@@ -60,7 +60,7 @@ StepFigures step_figures(const CreaseMesh& mesh, const CreaseUnits& units, const
     const double strain = std::abs(l / l0 - 1);
     ssum += strain;
     if (raise_max(s.strain_max, strain)) s.strain_max_edge = static_cast<int>(e);
-    if (raise_max(s.stretch_max, std::abs(l - l0) / std::max(l0, mean_l0))) s.stretch_max_edge = static_cast<int>(e);
+    if (raise_max(s.guard_strain_max, std::abs(l - l0) / std::max(l0, mean_l0))) s.guard_strain_max_edge = static_cast<int>(e);
     const int a = mesh.edge_faces(e, 0), b = mesh.edge_faces(e, 1);
     if (a < 0 || b < 0) continue;
     for (int v : {p, q}) {

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "fold/crease_mesh_input.h"
+#include "fold/fold_mesh.h"
 #include "fold/crease_units.h"
 
 namespace cf::fold {
@@ -19,8 +19,8 @@ struct StepFigures {
   /// measured against the mean length, so that a micro-edge of a drawn
   /// cluster (a few µm, its ends averaged prism corners) cannot dominate it.
   /// What a fold's divergence check uses.
-  double stretch_max = 0;
-  int stretch_max_edge = -1;
+  double guard_strain_max = 0;
+  int guard_strain_max_edge = -1;
   double gap_max = 0;  ///< max distance between two prisms' copies of a shared edge end / edge length
 };
 
@@ -33,7 +33,7 @@ double fold_angle_deg(const Eigen::MatrixX3d& X, int p, int q, int ra, int rb);
 /// Figures of one state. X: #V by 3 written positions; corners: the solver's
 /// face_corners() (#F*3 by 3); target_deg: the current signed angle of each
 /// entry of units.creases.
-StepFigures step_figures(const CreaseMesh& mesh, const CreaseUnits& units, const Eigen::MatrixX3d& X,
+StepFigures step_figures(const FoldMesh& mesh, const CreaseUnits& units, const Eigen::MatrixX3d& X,
                          const Eigen::MatrixX3d& corners, const std::vector<double>& target_deg);
 
 /// The vertex of face f that is neither p nor q.

@@ -79,7 +79,7 @@ std::string options_json(const FoldOptions& o) {
   return Object()
       .num("step_deg", o.step_deg)
       .num("max_angle_deg", o.max_angle_deg)
-      .num("prism_height", o.prism_height)
+      .num("prism_half_height", o.prism_half_height)
       .num("stretch_weight", o.stretch_weight)
       .num("face_weight", 1)
       .integer("iterations", o.max_iterations)
@@ -88,7 +88,7 @@ std::string options_json(const FoldOptions& o) {
       .text();
 }
 
-std::string model_json(const CreaseMesh& mesh, const FoldSequence& seq, const FoldOptions& o) {
+std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const FoldOptions& o) {
   const CreaseUnits& u = seq.units();
   std::string anchors = "[";
   for (size_t i = 0; i < u.anchor_faces.size(); ++i) anchors += (i ? "," : "") + std::to_string(u.anchor_faces[i]);
@@ -119,7 +119,7 @@ std::string model_json(const CreaseMesh& mesh, const FoldSequence& seq, const Fo
       .integer("free_hinges", static_cast<long long>(u.free_hinges.size()))
       .integer("units", u.num_units)
       .raw("anchor_faces", anchors)
-      .num("prism_height", seq.prism_height())
+      .num("prism_half_height", seq.prism_half_height())
       .integer("vertices", mesh.V.rows())
       .integer("faces", mesh.F.rows())
       .integer("edges", mesh.E.rows())

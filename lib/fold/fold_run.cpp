@@ -5,7 +5,8 @@
 #include <regex>
 #include <system_error>
 
-#include "fold/fold_output.h"
+#include "fold/fold_state.h"
+#include "fold/step_files.h"
 #include "fold/fold_report.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -39,7 +40,7 @@ void remove_earlier_outputs(const fs::path& dir) {
 FoldRunResult fold_to_directory(const FoldRunOptions& o) {
   const std::string name = o.input.string();
   const std::string bytes = read_file(o.input);
-  const CreaseMesh mesh = crease_mesh_from_fold(io::parse_fold(bytes, name), name);
+  const FoldMesh mesh = fold_mesh_from_document(io::parse_fold(bytes, name), name);
   FoldSequence seq(mesh, o.fold);
   const fs::path dir = o.output_dir;
 

@@ -21,19 +21,19 @@ std::string step_name(int step, double angle_deg) {
 }  // namespace
 
 struct FoldSequence::Impl {
-  const CreaseMesh& mesh;
+  const FoldMesh& mesh;
   FoldOptions options;
   CreaseUnits units;
-  PrimoSolver solver;
+  primo::PrimoSolver solver;
   double final_angle = 0;  // the largest capped target
   int last_step = 0;
   // Unit motions of the last two finished steps (step 0: the flat sheet),
   // for the predictor; `before` is empty until two steps exist.
-  std::vector<RigidMotion> last, before;
+  std::vector<primo::RigidMotion> last, before;
 
-  static PrimoOptions primo_options(const FoldOptions& o) {
-    PrimoOptions p;
-    p.prism_height = o.prism_height;
+  static primo::PrimoOptions primo_options(const FoldOptions& o) {
+    primo::PrimoOptions p;
+    p.prism_half_height = o.prism_half_height;
     p.face_weight = 1;
     p.edge_weight = o.stretch_weight;
     // A few iterations per solve() call (the solver refreshes a stale lagged
@@ -50,7 +50,7 @@ struct FoldSequence::Impl {
     return p;
   }
 
-  Impl(const CreaseMesh& mesh_, const FoldOptions& o)
+  Impl(const FoldMesh& mesh_, const FoldOptions& o)
       : mesh(mesh_), options(o), units(crease_units(mesh_)),
         solver(mesh_.V, mesh_.F, primo_options(o), units.face_unit) {
     for (const DrivenCrease& c : units.creases)
@@ -67,8 +67,8 @@ struct FoldSequence::Impl {
     last = motions();
   }
 
-  std::vector<RigidMotion> motions() const {
-    std::vector<RigidMotion> out;
+  std::vector<primo::RigidMotion> motions() const {
+    std::vector<primo::RigidMotion> out;
     out.reserve(static_cast<size_t>(units.num_units));
     for (int u = 0; u < units.num_units; ++u) out.push_back(solver.motion(u));
     return out;
@@ -81,8 +81,8 @@ struct FoldSequence::Impl {
     if (before.empty()) return;
     for (int u = 0; u < units.num_units; ++u) {
       if (solver.is_fixed(u)) continue;
-      const RigidMotion& a = before[static_cast<size_t>(u)];
-      const RigidMotion& b = last[static_cast<size_t>(u)];
+      const primo::RigidMotion& a = before[static_cast<size_t>(u)];
+      const primo::RigidMotion& b = last[static_cast<size_t>(u)];
       solver.set_motion(u, b.then(a.inverse().then(b)));
     }
     if (solver.energy().total() < E_posed) return;
@@ -119,7 +119,7 @@ struct FoldSequence::Impl {
   }
 };
 
-FoldSequence::FoldSequence(const CreaseMesh& mesh, const FoldOptions& options)
+FoldSequence::FoldSequence(const FoldMesh& mesh, const FoldOptions& options)
     : m(std::make_unique<Impl>(mesh, options)) {}
 FoldSequence::~FoldSequence() = default;
 FoldSequence::FoldSequence(FoldSequence&&) noexcept = default;
@@ -129,8 +129,8 @@ int FoldSequence::last_step() const { return m->last_step; }
 double FoldSequence::angle_deg(int step) const { return m->angle(step); }
 std::vector<double> FoldSequence::crease_angles_deg(int step) const { return m->crease_angles(step); }
 const CreaseUnits& FoldSequence::units() const { return m->units; }
-const PrimoSolver& FoldSequence::solver() const { return m->solver; }
-double FoldSequence::prism_height() const { return m->solver.prism_height(); }
+const primo::PrimoSolver& FoldSequence::solver() const { return m->solver; }
+double FoldSequence::prism_half_height() const { return m->solver.prism_half_height(); }
 
 StepResult FoldSequence::solve_step(int step) {
   const Timer timer;
@@ -151,10 +151,10 @@ StepResult FoldSequence::solve_step(int step) {
   m->predict(E0);
   try {
     while (r.iterations < m->options.max_iterations) {
-      const SolveStats stats = m->solver.solve();
+      const primo::SolveStats stats = m->solver.solve();
       r.factorizations += stats.factorizations;
       r.iterations += static_cast<int>(stats.iterations.size());
-      for (const IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
+      for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
       // Done at the energy floor, when no descent is left, or when a call's
       // iterations gain less than `tolerance` of what posing this step cost.
       if (stats.converged || stats.iterations.empty() ||
@@ -173,11 +173,11 @@ StepResult FoldSequence::solve_step(int step) {
   r.X = m->solver.vertices();
   if (!r.X.allFinite()) throw StepDiverged(step, name + " diverged: vertex positions are not finite");
   r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), m->crease_angles(step));
-  if (!(r.figures.stretch_max <= m->options.max_strain)) {
-    const int e = r.figures.stretch_max_edge;
+  if (!(r.figures.guard_strain_max <= m->options.max_strain)) {
+    const int e = r.figures.guard_strain_max_edge;
     throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +
                                  std::to_string(m->mesh.E(e, 0)) + "-" + std::to_string(m->mesh.E(e, 1)) +
-                                 ") has strain " + format_number(r.figures.stretch_max) + " > limit " +
+                                 ") has strain " + format_number(r.figures.guard_strain_max) + " > limit " +
                                  format_number(m->options.max_strain));
   }
   m->before = std::move(m->last);
@@ -186,11 +186,11 @@ StepResult FoldSequence::solve_step(int step) {
   return r;
 }
 
-std::vector<RigidMotion> FoldSequence::unit_motions() const { return m->last; }
-std::vector<RigidMotion> FoldSequence::previous_unit_motions() const { return m->before; }
+std::vector<primo::RigidMotion> FoldSequence::unit_motions() const { return m->last; }
+std::vector<primo::RigidMotion> FoldSequence::previous_unit_motions() const { return m->before; }
 
-void FoldSequence::restore(int step, const std::vector<RigidMotion>& motions,
-                           const std::vector<RigidMotion>& previous) {
+void FoldSequence::restore(int step, const std::vector<primo::RigidMotion>& motions,
+                           const std::vector<primo::RigidMotion>& previous) {
   CHECK_EQ(static_cast<int>(motions.size()), m->units.num_units);
   CHECK(previous.empty() || static_cast<int>(previous.size()) == m->units.num_units);
   m->pose(step);

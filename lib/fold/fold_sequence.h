@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "fold/crease_mesh_input.h"
+#include "fold/fold_mesh.h"
 #include "fold/crease_units.h"
 #include "fold/fold_metrics.h"
-#include "fold/primo_solver.h"
-#include "fold/rigid_motion.h"
+#include "primo/primo_solver.h"
+#include "primo/rigid_motion.h"
 
 namespace cf::fold {
 
@@ -23,7 +23,7 @@ struct FoldOptions {
   /// No crease folds beyond this, degrees (0, 180].
   double max_angle_deg = 90;
   /// Prism half-height, mm; <= 0 lets the solver pick half the mean edge length.
-  double prism_height = 0;
+  double prism_half_height = 0;
   /// Weight of the edge (stretch) term; the face (bend) term has weight 1.
   double stretch_weight = 1000;
   /// Newton-type iterations per step at most.
@@ -37,7 +37,7 @@ struct FoldOptions {
   int threads = 1;
   /// A step whose largest edge strain exceeds this has diverged; an edge
   /// shorter than the mean rest edge counts its length change against the
-  /// mean (StepFigures::stretch_max), so micro-edges of a drawn cluster do
+  /// mean (StepFigures::guard_strain_max), so micro-edges of a drawn cluster do
   /// not stop a fold that is sound elsewhere.
   double max_strain = 0.5;
 };
@@ -57,7 +57,7 @@ struct StepResult {
   int step = 0;
   double angle_deg = 0;  ///< the driving angle min(k · step, largest capped target)
   StepFigures figures;
-  PrimoEnergy energy;
+  primo::PrimoEnergy energy;
   int iterations = 0, factorizations = 0;
   double factorization_seconds = 0;  ///< time spent in numeric factorisations
   bool converged = false;  ///< the solve stopped on its tolerance, not its iteration cap
@@ -70,7 +70,7 @@ class FoldSequence {
   /// Builds the units, the solver (its analysis is done once here) and
   /// anchors one unit per piece of the sheet. Throws cf::Error for meshes the
   /// solver refuses.
-  FoldSequence(const CreaseMesh& mesh, const FoldOptions& options);
+  FoldSequence(const FoldMesh& mesh, const FoldOptions& options);
   ~FoldSequence();
   FoldSequence(FoldSequence&&) noexcept;
   FoldSequence& operator=(FoldSequence&&) noexcept;
@@ -89,17 +89,17 @@ class FoldSequence {
 
   /// Rigid motion of every unit after the last finished step (the solver
   /// state between steps; the flat sheet before the first).
-  std::vector<RigidMotion> unit_motions() const;
+  std::vector<primo::RigidMotion> unit_motions() const;
   /// The same for the step before it (empty before two steps exist): the
   /// predictor extrapolates from both.
-  std::vector<RigidMotion> previous_unit_motions() const;
+  std::vector<primo::RigidMotion> previous_unit_motions() const;
   /// Puts the sequence in the state of a finished step: poses of `step` and
   /// the unit motions unit_motions() and previous_unit_motions() returned then.
-  void restore(int step, const std::vector<RigidMotion>& motions, const std::vector<RigidMotion>& previous);
+  void restore(int step, const std::vector<primo::RigidMotion>& motions, const std::vector<primo::RigidMotion>& previous);
 
   const CreaseUnits& units() const;
-  const PrimoSolver& solver() const;
-  double prism_height() const;
+  const primo::PrimoSolver& solver() const;
+  double prism_half_height() const;
 
  private:
   struct Impl;

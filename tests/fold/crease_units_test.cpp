@@ -15,7 +15,7 @@ using testing::straight_crease_sheet;
 
 // Positions with every face of each rigid pair posed at angle_deg and the
 // vertices of crease edges taken from face_a's pose (they lie on the axis).
-Eigen::MatrixX3d posed_far_vertices(const CreaseMesh& m, const DrivenCrease& c, double angle_deg) {
+Eigen::MatrixX3d posed_far_vertices(const FoldMesh& m, const DrivenCrease& c, double angle_deg) {
   Eigen::MatrixX3d X = m.V;
   const auto poses = crease_face_poses(m, c, angle_deg);
   const int ra = third_vertex(m.F, c.face_a, c.p, c.q), rb = third_vertex(m.F, c.face_b, c.p, c.q);
@@ -27,7 +27,7 @@ Eigen::MatrixX3d posed_far_vertices(const CreaseMesh& m, const DrivenCrease& c, 
 }
 
 TEST(CreaseUnits, EachCreaseEdgePairsItsTwoFacesAndNothingElse) {
-  const CreaseMesh m = crease_mesh_from_fold(straight_crease_sheet(6, 5, 60, 50, 'V', 90), "m.fold");
+  const FoldMesh m = fold_mesh_from_document(straight_crease_sheet(6, 5, 60, 50, 'V', 90), "m.fold");
   const CreaseUnits u = crease_units(m);
   EXPECT_EQ(u.rigid_pairs, 5);
   EXPECT_EQ(u.soft_hinges, 0);
@@ -53,7 +53,7 @@ TEST(CreaseUnits, EachCreaseEdgePairsItsTwoFacesAndNothingElse) {
 
 TEST(CreaseUnits, NarrowStripBetweenTwoCreasesKeepsItsOwnFreeFaces) {
   // Concentric arcs on rings 2 and 3: the strip between them is one quad wide.
-  const CreaseMesh m = crease_mesh_from_fold(
+  const FoldMesh m = fold_mesh_from_document(
       arc_crease_sheet(5, 12, 40, 80, 60, {{2, 'V'}, {3, 'M'}}, 60), "m.fold");
   const CreaseUnits u = crease_units(m);
   EXPECT_EQ(u.rigid_pairs, 24);
@@ -76,7 +76,7 @@ TEST(CreaseUnits, AFaceOnTwoCreasesFallsBackToASoftHinge) {
       doc.edges_foldAngle(e) = -90;
     }
   }
-  const CreaseMesh m = crease_mesh_from_fold(doc, "m.fold");
+  const FoldMesh m = fold_mesh_from_document(doc, "m.fold");
   const CreaseUnits u = crease_units(m);
   EXPECT_EQ(u.rigid_pairs + u.soft_hinges, 8);
   EXPECT_GT(u.soft_hinges, 0);
@@ -96,7 +96,7 @@ TEST(CreaseUnits, AFaceOnTwoCreasesFallsBackToASoftHinge) {
 TEST(CreaseUnits, ValleyLiftsBothFacesTowardTheFrontMountainLowersThem) {
   for (const char letter : {'V', 'M'}) {
     const double target = letter == 'V' ? 90 : -90;
-    const CreaseMesh m = crease_mesh_from_fold(straight_crease_sheet(4, 3, 40, 30, letter, target), "m.fold");
+    const FoldMesh m = fold_mesh_from_document(straight_crease_sheet(4, 3, 40, 30, letter, target), "m.fold");
     const CreaseUnits u = crease_units(m);
     for (const DrivenCrease& c : u.creases) {
       for (const double angle : {1.0, 30.0, 90.0, 150.0}) {
@@ -140,7 +140,7 @@ TEST(CreaseUnits, AnchorsOnePerPieceNearItsCentroid) {
     const bool on_q = a.vertices_coords(q, 0) == a.vertices_coords(p, 0);
     return on && on_q ? std::make_pair('V', 90.0) : std::make_pair('F', 0.0);
   });
-  const CreaseMesh m = crease_mesh_from_fold(a, "m.fold");
+  const FoldMesh m = fold_mesh_from_document(a, "m.fold");
   const CreaseUnits u = crease_units(m);
   ASSERT_EQ(u.anchor_faces.size(), 2u);
   for (size_t i = 0; i < 2; ++i) {

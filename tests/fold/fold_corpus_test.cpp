@@ -13,6 +13,7 @@
 
 #include "tool_run.h"
 #include "util/atomic_file.h"
+#include "test_dir.h"
 
 namespace {
 
@@ -36,9 +37,7 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
   if (!fs::exists(svg)) GTEST_SKIP() << svg << " is absent (the shared corpus is not here)";
   for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
     if (!fs::exists(kBin / tool)) GTEST_SKIP() << tool << " is not built";
-  const fs::path dir = fs::temp_directory_path() / ("cf_fold_corpus_" + std::to_string(::getpid()) + "_" +
-                                                   svg.stem().string());
-  fs::remove_all(dir);
+  const fs::path dir = cf::test::test_path(svg.stem().string());
   fs::create_directories(dir);
   const cf::ToolRun mesh = cf::run_tool(
       (kBin / "curvefold-mesh").string() + " " + svg.string() + " -o " + (dir / "mesh.fold").string(), dir / "mesh.log");

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "fold/rigid_motion.h"
+#include "primo/rigid_motion.h"
 #include "fold_test_meshes.h"
 
 namespace cf::fold {
@@ -18,11 +18,11 @@ TEST(FoldMetrics, FoldAngleIsSignedAndInvariantToRigidMotion) {
       -1, 0.5, 0,  // ra (left of p→q)
       1, 0.3, 0;   // rb (right)
   EXPECT_NEAR(fold_angle_deg(X, 0, 1, 2, 3), 0, 1e-12);
-  const RigidMotion spin = RigidMotion::about_axis({0.3, -2, 1}, {1, 2, 3}, 0.7);
+  const primo::RigidMotion spin = primo::RigidMotion::about_axis({0.3, -2, 1}, {1, 2, 3}, 0.7);
   for (const double angle : {-170.0, -90.0, -10.0, 10.0, 45.0, 90.0, 179.0}) {
     Eigen::MatrixX3d Y = X;
     // Turning b by −θ about p→q lifts it toward +z for θ > 0 (b is on the right).
-    const RigidMotion turn = RigidMotion::about_axis({0, 0, 0}, {0, 1, 0}, -angle * std::numbers::pi / 180);
+    const primo::RigidMotion turn = primo::RigidMotion::about_axis({0, 0, 0}, {0, 1, 0}, -angle * std::numbers::pi / 180);
     Y.row(3) = turn.apply(X.row(3).transpose()).transpose();
     EXPECT_GT(Y(3, 2) * angle, 0);
     EXPECT_NEAR(fold_angle_deg(Y, 0, 1, 2, 3), angle, 1e-9);
@@ -32,7 +32,7 @@ TEST(FoldMetrics, FoldAngleIsSignedAndInvariantToRigidMotion) {
 }
 
 TEST(FoldMetrics, StrainAndGapOfAKnownDeformation) {
-  const CreaseMesh m = crease_mesh_from_fold(testing::straight_crease_sheet(2, 2, 20, 20, 'V', 90), "m.fold");
+  const FoldMesh m = fold_mesh_from_document(testing::straight_crease_sheet(2, 2, 20, 20, 'V', 90), "m.fold");
   const CreaseUnits u = crease_units(m);
   Eigen::MatrixX3d corners(m.F.rows() * 3, 3);
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)
@@ -56,7 +56,7 @@ TEST(FoldMetrics, StrainAndGapOfAKnownDeformation) {
   for (Eigen::Index e = 0; e < m.E.rows(); ++e) mean_l0 += (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).norm();
   mean_l0 /= static_cast<double>(m.E.rows());
   ASSERT_GT(mean_l0, 10.5);
-  EXPECT_NEAR(s.stretch_max, 0.1 / mean_l0, 1e-12);
+  EXPECT_NEAR(s.guard_strain_max, 0.1 / mean_l0, 1e-12);
   // Targets of 30° against a flat state: an error of 30° on every crease.
   s = step_figures(m, u, m.V, corners, std::vector<double>(u.creases.size(), 30.0));
   EXPECT_NEAR(s.crease_error_max_deg, 30, 1e-12);

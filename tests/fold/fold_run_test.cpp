@@ -15,11 +15,13 @@
 #include <thread>
 
 #include "fold/fold_metrics.h"
-#include "fold/fold_output.h"
+#include "fold/fold_state.h"
+#include "fold/step_files.h"
 #include "fold_test_meshes.h"
 #include "io/obj_file.h"
 #include "tool_run.h"
 #include "util/atomic_file.h"
+#include "test_dir.h"
 
 namespace cf::fold {
 namespace {
@@ -34,14 +36,7 @@ class FoldRun : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kTool)) GTEST_SKIP() << kTool << " is not built";
-    m_dir = fs::temp_directory_path() /
-            ("cf_fold_run_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-  }
-  void TearDown() override {
-    if (!m_dir.empty()) fs::remove_all(m_dir);
+    m_dir = cf::test::test_dir();
   }
 
   fs::path write_mesh(const std::string& name, const io::FoldDocument& doc) {
@@ -85,7 +80,7 @@ std::map<std::string, std::string> outputs(const fs::path& dir) {
 TEST_F(FoldRun, WritesOneObjPerStepAndAFoldFrameThatAgreesWithIt) {
   const fs::path mesh = write_mesh("straight.fold", straight_crease_sheet(6, 4, 60, 40, 'V', 90));
   ASSERT_EQ(run(mesh.string() + " -o " + (m_dir / "out").string() + " --max-angle 10 --tolerance 1e-14"), 0) << m_err;
-  const CreaseMesh m = read_crease_mesh(mesh);
+  const FoldMesh m = read_fold_mesh(mesh);
   const io::FoldDocument folded = io::read_fold(m_dir / "out" / "folded.fold");
   ASSERT_EQ(folded.frames.size(), 11u);
   EXPECT_EQ(folded.file_creator, "curvefold-fold");

@@ -13,12 +13,12 @@ namespace {
 using testing::arc_crease_sheet;
 using testing::straight_crease_sheet;
 
-CreaseMesh straight(char letter, double target) {
-  return crease_mesh_from_fold(straight_crease_sheet(6, 4, 60, 40, letter, target), "straight.fold");
+FoldMesh straight(char letter, double target) {
+  return fold_mesh_from_document(straight_crease_sheet(6, 4, 60, 40, letter, target), "straight.fold");
 }
 
 TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
-  const CreaseMesh m = straight('V', 60);
+  const FoldMesh m = straight('V', 60);
   FoldOptions o;
   FoldSequence seq(m, o);
   EXPECT_EQ(seq.last_step(), 60);
@@ -36,7 +36,7 @@ TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
   EXPECT_EQ(coarse.angle_deg(7), 45);
   for (double a : coarse.crease_angles_deg(7)) EXPECT_EQ(a, 45);
 
-  const CreaseMesh mountain = straight('M', -120);
+  const FoldMesh mountain = straight('M', -120);
   FoldSequence seq_m(mountain, FoldOptions{});
   EXPECT_EQ(seq_m.last_step(), 90);
   for (double a : seq_m.crease_angles_deg(30)) EXPECT_EQ(a, -30);
@@ -47,7 +47,7 @@ TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
 TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
   for (const char letter : {'V', 'M'}) {
     const double sign = letter == 'V' ? 1 : -1;
-    const CreaseMesh m = straight(letter, sign * 90);
+    const FoldMesh m = straight(letter, sign * 90);
     FoldOptions o;
     o.tolerance = 1e-14;  // iterate to the solver's energy floor: the exact fold is reachable
     FoldSequence seq(m, o);
@@ -82,7 +82,7 @@ TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
 // the next step's solution: with two steps behind it, a step starts far below
 // the energy posing alone leaves and needs one fresh factorisation at most.
 TEST(FoldSequence, ThePredictorLandsAStraightFoldOnItsNextStep) {
-  const CreaseMesh m = straight('V', 90);
+  const FoldMesh m = straight('V', 90);
   FoldOptions o;
   o.tolerance = 1e-14;
   FoldSequence seq(m, o);
@@ -105,7 +105,7 @@ TEST(FoldSequence, ThePredictorLandsAStraightFoldOnItsNextStep) {
 
 TEST(FoldSequence, ACurvedCreaseFoldsTo90DegreesWithSmallStrain) {
   // One arc (ring 4 of 8) across a 90° annular sector, 384 triangles.
-  const CreaseMesh m = crease_mesh_from_fold(arc_crease_sheet(8, 24, 60, 140, 90, {{4, 'V'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(8, 24, 60, 140, 90, {{4, 'V'}}, 90), "arc.fold");
   FoldSequence seq(m, FoldOptions{});
   ASSERT_EQ(seq.last_step(), 90);
   StepResult r;
@@ -120,11 +120,11 @@ TEST(FoldSequence, ACurvedCreaseFoldsTo90DegreesWithSmallStrain) {
 }
 
 TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
-  const CreaseMesh m = crease_mesh_from_fold(arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_angle_deg = 12;
   FoldSequence a(m, o);
-  std::vector<RigidMotion> at5, at4;
+  std::vector<primo::RigidMotion> at5, at4;
   std::vector<Eigen::MatrixX3d> xa;
   for (int k = 0; k <= a.last_step(); ++k) {
     xa.push_back(a.solve_step(k).X);
@@ -143,7 +143,7 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
 }
 
 TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
-  const CreaseMesh m = crease_mesh_from_fold(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'M'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'M'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_angle_deg = 8;
   FoldSequence one(m, o);
@@ -157,7 +157,7 @@ TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
 }
 
 TEST(FoldSequence, ExplodingStrainStopsWithTheStepAndTheEdge) {
-  const CreaseMesh m = crease_mesh_from_fold(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_strain = 1e-7;  // a curved fold strains the sheet more than this at once
   FoldSequence seq(m, o);
@@ -174,7 +174,7 @@ TEST(FoldSequence, ExplodingStrainStopsWithTheStepAndTheEdge) {
 }
 
 TEST(FoldSequence, NonFiniteEnergyStopsCleanly) {
-  const CreaseMesh m = straight('V', 90);
+  const FoldMesh m = straight('V', 90);
   FoldOptions o;
   o.stretch_weight = std::numeric_limits<double>::infinity();
   try {

@@ -6,12 +6,13 @@
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "test_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 fs::path scratch_file(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("cf_io_test_" + name);
+  const fs::path p = cf::test::test_path(name);
   cf::write_file_atomic(p, text);
   return p;
 }
@@ -29,7 +30,7 @@ TEST(ObjFile, RoundTripKeepsOrderAndBytes) {
   m.FT = m.F;
   m.FN = m.F;
   m.comments = {"step 3 angle 3"};
-  const fs::path p = fs::temp_directory_path() / "cf_io_test_rt.obj";
+  const fs::path p = cf::test::test_path("rt.obj");
   cf::io::write_obj(p, m);
   const auto back = cf::io::read_obj(p);
   EXPECT_EQ(back.V, m.V);

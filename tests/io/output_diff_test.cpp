@@ -7,6 +7,7 @@
 #include "io/fold_document.h"
 #include "io/obj_file.h"
 #include "util/error.h"
+#include "test_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -20,8 +21,7 @@ cf::io::ObjMesh triangle(double z) {
   return m;
 }
 fs::path folder(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("cf_diff_test_" + name);
-  fs::remove_all(d);
+  const fs::path d = cf::test::test_path(name);
   fs::create_directories(d);
   return d;
 }

@@ -15,6 +15,3 @@ add_test(NAME mesh.svg_lengths
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(mesh.svg_lengths PROPERTIES SKIP_RETURN_CODE 77 LABELS mesh)
 
-# scripts/bench mesh; not a test.
-add_executable(curvefold-bench-mesh bench_mesh.cpp)
-target_link_libraries(curvefold-bench-mesh PRIVATE cf_mesh cf_warnings)

@@ -12,6 +12,7 @@
 #include "io/obj_file.h"
 #include "tool_run.h"
 #include "util/atomic_file.h"
+#include "test_dir.h"
 
 namespace {
 
@@ -21,20 +22,23 @@ struct MeshRun {
   int status = -1;
   std::string err;
   std::vector<std::string> files;  // what the folder holds afterwards, sorted
+  fs::path dir;                    // the folder it ran in
 };
 
 // Runs curvefold-mesh in a fresh folder holding only `name` with `content`.
 MeshRun run_mesh(const std::string& name, const std::string& content, const std::string& extra = "") {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("cf_mesh_cli_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  // Each call gets its own subfolder; stderr goes beside it, not into it.
+  static int runs = 0;
+  const fs::path dir = cf::test::test_path("run" + std::to_string(runs++));
   fs::create_directories(dir);
   std::ofstream(dir / name, std::ios::binary) << content;
   const std::string cmd = "cd '" + dir.string() + "' && '" CF_BIN_DIR "/curvefold-mesh' '" + name +
                           "' -o mesh.fold --obj mesh.obj " + extra;
-  const cf::ToolRun run = cf::run_tool(cmd, dir.parent_path() / "cf_mesh_cli_err.txt");
+  const cf::ToolRun run = cf::run_tool(cmd, fs::path(dir.string() + ".stderr"));
   MeshRun r;
   r.status = run.status;
   r.err = run.err;
+  r.dir = dir;
   for (const auto& e : fs::directory_iterator(dir)) r.files.push_back(e.path().filename().string());
   std::sort(r.files.begin(), r.files.end());
   return r;
@@ -74,7 +78,7 @@ TEST(CurvefoldMesh, WritesMeshAndObj) {
   EXPECT_EQ(r.files, (std::vector<std::string>{"mesh.fold", "mesh.obj", "one.svg"}));
   EXPECT_NE(r.err.find("triangles"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("valley"), std::string::npos) << r.err;
-  const fs::path dir = fs::path(::testing::TempDir()) / ("cf_mesh_cli_" + std::to_string(::getpid()));
+  const fs::path& dir = r.dir;
   const auto doc = cf::io::read_fold(dir / "mesh.fold");
   EXPECT_EQ(doc.file_creator.rfind("curvefold-mesh ", 0), 0u);
   EXPECT_EQ(doc.frame_classes, std::vector<std::string>{"creasePattern"});
@@ -86,7 +90,7 @@ TEST(CurvefoldMesh, WritesMeshAndObj) {
   const std::string first = cf::read_file(dir / "mesh.fold");
   const MeshRun again = run_mesh("one.svg", svg);
   ASSERT_EQ(again.status, 0);
-  EXPECT_EQ(cf::read_file(dir / "mesh.fold"), first);
+  EXPECT_EQ(cf::read_file(again.dir / "mesh.fold"), first);
 }
 
 TEST(CurvefoldMesh, WarningsNameTheFile) {

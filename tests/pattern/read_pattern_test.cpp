@@ -9,6 +9,7 @@
 
 #include "pattern/svg_reader.h"
 #include "util/error.h"
+#include "test_dir.h"
 
 namespace cf::pattern {
 namespace {
@@ -24,10 +25,7 @@ const char* kFold = R"json({"vertices_coords": [[0,0],[10,0],[10,10],[0,10]],
 class TempDir {
  public:
   TempDir()
-      : m_path(fs::temp_directory_path() / ("cf_pattern_test_" + std::to_string(::getpid()))) {
-    fs::create_directories(m_path);
-  }
-  ~TempDir() { fs::remove_all(m_path); }
+      : m_path(cf::test::test_dir()) {}
   fs::path write(const std::string& name, const std::string& text) const {
     fs::path p = m_path / name;
     std::ofstream(p, std::ios::binary) << text;

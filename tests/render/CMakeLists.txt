@@ -14,6 +14,3 @@ find_package(OpenEXR REQUIRED)
 target_link_libraries(render_tests PRIVATE OpenEXR::OpenEXR)
 add_dependencies(render_tests curvefold-render)
 
-# scripts/bench render (not a test).
-add_executable(curvefold-bench-render bench_render.cpp)
-target_link_libraries(curvefold-bench-render PRIVATE cf_render TBB::tbb cf_warnings)

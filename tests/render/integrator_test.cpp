@@ -15,13 +15,13 @@
 #include "render/exr_output.h"
 #include "render/scene.h"
 #include "test_meshes.h"
+#include "test_dir.h"
 
 namespace cf::render {
 namespace {
 
 using testing::folded_sheet_mesh;
 using testing::sphere_mesh;
-using testing::temp_dir;
 
 // Mean of the beauty's channel c over pixels the object covers completely.
 double covered_mean(const Film& film, int c, int* count = nullptr) {
@@ -52,7 +52,7 @@ RenderOptions quiet(int threads = 2) {
 class IntegratorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = temp_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir = cf::test::test_subdir(::testing::UnitTest::GetInstance()->current_test_info()->name());
     io::write_obj(dir / "sphere.obj", sphere_mesh(1, 48, 96));
     io::write_obj(dir / "sheet.obj", folded_sheet_mesh(40, 20, 4, 40));
   }

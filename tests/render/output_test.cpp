@@ -17,13 +17,13 @@
 #include "render/texture.h"
 #include "test_meshes.h"
 #include "util/atomic_file.h"
+#include "test_dir.h"
 
 namespace cf::render {
 namespace {
 
 using testing::folded_sheet_mesh;
 using testing::run_render;
-using testing::temp_dir;
 
 // A film whose every value says where it is, so misplaced pixels show.
 Film numbered_film(int w, int h, PixelRect window) {
@@ -75,7 +75,7 @@ const std::set<std::string> kChannels = {"R",        "G",        "B",        "A"
 
 class OutputTest : public ::testing::Test {
  protected:
-  void SetUp() override { dir = temp_dir(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  void SetUp() override { dir = cf::test::test_subdir(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
   void TearDown() override { std::filesystem::remove_all(dir); }
   std::filesystem::path dir;
 };

@@ -17,6 +17,7 @@
 #include "test_meshes.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "test_dir.h"
 
 namespace cf::render {
 namespace {
@@ -25,7 +26,6 @@ using testing::folded_sheet_mesh;
 using testing::last_line;
 using testing::run_render;
 using testing::sphere_mesh;
-using testing::temp_dir;
 
 const char* kGood = R"({
   "camera": {"eye": [0, -4, 2], "target": [0, 0, 0], "up": [0, 0, 1], "fov_deg": 35},
@@ -38,7 +38,7 @@ const char* kGood = R"({
 class SceneTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = temp_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir = cf::test::test_subdir(::testing::UnitTest::GetInstance()->current_test_info()->name());
     io::write_obj(dir / "sheet.obj", folded_sheet_mesh(10, 6, 2, 30));
     io::write_obj(dir / "sphere.obj", sphere_mesh(2, 8, 16));
   }

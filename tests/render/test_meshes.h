@@ -73,13 +73,5 @@ inline io::ObjMesh folded_sheet_mesh(int nx, int ny, int folds, double angle_deg
   return m;
 }
 
-/// A fresh empty folder under the system temporary directory.
-inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("curvefold-render-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 }  // namespace cf::render::testing

@@ -9,6 +9,7 @@
 #include "render/png_output.h"
 #include "test_meshes.h"
 #include "util/error.h"
+#include "test_dir.h"
 
 namespace cf::render {
 namespace {
@@ -60,7 +61,7 @@ TEST(ProceduralTexture, CheckerStripesAndNoise) {
 }
 
 TEST(ReadImage, PngAndExrWrittenByTheRendererReadBack) {
-  const auto dir = testing::temp_dir("read_image");
+  const auto dir = cf::test::test_subdir("read_image");
   Film film(5, 3, {0, 0, 5, 3});
   for (size_t i = 0; i < film.rgb.size(); ++i) film.rgb[i] = static_cast<float>(i % 7) / 8;
   write_exr(dir / "a.exr", film);

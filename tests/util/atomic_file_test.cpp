@@ -5,13 +5,13 @@
 #include <filesystem>
 
 #include "util/error.h"
+#include "test_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("cf_util_test_" + name);
-  fs::remove_all(d);
+  fs::path d = cf::test::test_path(name);
   fs::create_directories(d);
   return d;
 }

@@ -1,0 +1,96 @@
+// curvefold-bench-fold [--steps N] [--big-steps N]: folds a curved pleat (two
+// concentric arcs, valley and mountain) meshed to about 2.5k, 10k and 40k
+// triangles from 0° toward 90° and reports, per size, ms per 1° step,
+// iterations and numeric factorisations per step, and the mean time of one
+// numeric factorisation of the same system measured in the same run (the
+// baseline: a step costs step_over_factorization factorisations' worth of
+// time). The 40k sheet folds only the first --big-steps steps (default 10) to
+// keep the benchmark near ten minutes on two cores. Last line: JSON.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "fold/fold_sequence.h"
+#include "fold_test_meshes.h"
+#include "util/number_format.h"
+#include "util/timer.h"
+
+namespace {
+
+using namespace cf::fold;
+
+struct Figures {
+  int faces = 0, steps = 0;
+  double ms_per_step = 0, iterations_per_step = 0, factorizations_per_step = 0, ms_per_factorization = 0;
+  double final_strain_max = 0, final_error_mean = 0;
+};
+
+Figures fold(int target_faces, int steps) {
+  const double r_in = 60, r_out = 180, span = 120;
+  const auto [nr, na] = testing::arc_grid_for(target_faces, r_in, r_out, span);
+  const FoldMesh mesh = fold_mesh_from_document(
+      testing::arc_crease_sheet(nr, na, r_in, r_out, span, {{nr / 3, 'V'}, {2 * nr / 3, 'M'}}, 90), "pleat");
+  FoldSequence seq(mesh, FoldOptions{});
+  Figures f;
+  f.faces = static_cast<int>(mesh.F.rows());
+  f.steps = std::min(steps, seq.last_step());
+  seq.solve_step(0);
+  double seconds = 0, fact_s = 0;
+  long iterations = 0, facts = 0;
+  for (int k = 1; k <= f.steps; ++k) {
+    const StepResult r = seq.solve_step(k);
+    seconds += r.seconds;
+    iterations += r.iterations;
+    facts += r.factorizations;
+    fact_s += r.factorization_seconds;
+    f.final_strain_max = r.figures.strain_max;
+    f.final_error_mean = r.figures.crease_error_mean_deg;
+  }
+  f.ms_per_step = 1e3 * seconds / f.steps;
+  f.iterations_per_step = static_cast<double>(iterations) / f.steps;
+  f.factorizations_per_step = static_cast<double>(facts) / f.steps;
+  f.ms_per_factorization = facts ? 1e3 * fact_s / static_cast<double>(facts) : 0;
+  std::printf("%6d faces  %3d steps  %9.1f ms/step  %5.1f iterations/step  %4.2f factorisations/step  "
+              "%7.2f ms/factorisation  step = %5.1f factorisations  last step: strain max %.2g, "
+              "crease error mean %.2g deg\n",
+              f.faces, f.steps, f.ms_per_step, f.iterations_per_step, f.factorizations_per_step,
+              f.ms_per_factorization, f.ms_per_step / f.ms_per_factorization, f.final_strain_max,
+              f.final_error_mean);
+  std::fflush(stdout);
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int steps = 90, big_steps = 10;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--big-steps")) big_steps = std::atoi(argv[i + 1]);
+  }
+  std::printf("fold benchmark: curved pleat, default options (1 deg steps, stretch weight 1000)\n");
+  const Figures small = fold(2500, steps), mid = fold(10000, steps), big = fold(40000, big_steps);
+  // Growth of the time per step with size, least squares over the three sizes.
+  const double xs[3] = {std::log(small.faces), std::log(mid.faces), std::log(big.faces)};
+  const double ys[3] = {std::log(small.ms_per_step), std::log(mid.ms_per_step), std::log(big.ms_per_step)};
+  const double mx = (xs[0] + xs[1] + xs[2]) / 3, my = (ys[0] + ys[1] + ys[2]) / 3;
+  double sxy = 0, sxx = 0;
+  for (int i = 0; i < 3; ++i) {
+    sxy += (xs[i] - mx) * (ys[i] - my);
+    sxx += (xs[i] - mx) * (xs[i] - mx);
+  }
+  const double exponent = sxy / sxx;
+  std::printf("target: a 1 deg step costs at most 2 numeric factorisations: %s (%.2f factorisations/step, "
+              "step time = %.1f factorisations)\n",
+              mid.factorizations_per_step <= 2 ? "met" : "not met", mid.factorizations_per_step,
+              mid.ms_per_step / mid.ms_per_factorization);
+  std::printf("{\"bench\":\"fold\",\"faces\":%d,\"steps\":%d,\"ms_per_step\":%s,\"factorizations_per_step\":%s,"
+              "\"step_over_factorization\":%s,\"scaling_exponent\":%s}\n",
+              mid.faces, mid.steps, cf::format_number(std::round(mid.ms_per_step * 10) / 10).c_str(),
+              cf::format_number(std::round(mid.factorizations_per_step * 100) / 100).c_str(),
+              cf::format_number(std::round(mid.ms_per_step / mid.ms_per_factorization * 100) / 100).c_str(),
+              cf::format_number(std::round(exponent * 100) / 100).c_str());
+}

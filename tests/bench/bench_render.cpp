@@ -1,0 +1,134 @@
+// curvefold-bench-render: path-tracer throughput on a folded sheet of paper
+// (~20k triangles, paper BSDF, studio lights), against Embree alone tracing
+// the same rays. The camera and bounce rays of a first pass are recorded and
+// replayed through rtcIntersect1 with nothing else per ray: the ratio says
+// how much of the time goes into everything that is not ray traversal
+// (sampling, BSDF evaluation, shadow rays count as rays). Runs at 1 thread
+// and at all threads; the last line is JSON.
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "render/integrator.h"
+#include "render/scene.h"
+#include "test_meshes.h"
+#include "util/timer.h"
+
+namespace {
+
+using namespace cf::render;
+
+double raw_rays_per_s(const Accel& accel, const std::vector<RawRay>& rays, int threads, std::int64_t& hits) {
+  tbb::task_arena arena(threads);
+  std::atomic<std::int64_t> h{0};
+  const cf::Timer t;
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+      h += accel.intersect_raw(rays, r.begin(), r.end());
+    });
+  });
+  const double s = t.seconds();
+  hits = h.load();
+  return static_cast<double>(rays.size()) / s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int width = argc > 1 ? std::atoi(argv[1]) : 320, height = width * 3 / 4;
+  const int spp = argc > 2 ? std::atoi(argv[2]) : 8;
+  // A fresh scratch folder of this run, removed at the end.
+  const auto dir = std::filesystem::temp_directory_path() / ("curvefold-bench-render-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const cf::io::ObjMesh sheet = testing::folded_sheet_mesh(100, 100, 6, 50);
+  cf::io::write_obj(dir / "sheet.obj", sheet);
+  const std::string json = R"({
+    "camera": {"auto": true, "direction": [0.55, -1, 0.75], "fov_deg": 32, "margin": 0.9},
+    "film": {"width": )" + std::to_string(width) + R"(, "height": )" + std::to_string(height) +
+                           R"(, "spp": )" + std::to_string(spp) + R"(, "max_depth": 8},
+    "environment": {"constant": [0.16, 0.18, 0.21]},
+    "lights": [
+      {"type": "quad", "space": "bounds", "corner": [-2.6, -2.2, 2.2], "u": [1.6, 0, 0], "v": [0, 1.2, 0.9],
+       "radiance": [9, 8.6, 8]},
+      {"type": "sun", "direction": [1, 0.6, 1.4], "irradiance": [0.5, 0.52, 0.58], "angle_deg": 20}],
+    "materials": {"paper": {"type": "paper"}, "floor": {"type": "diffuse", "albedo": [0.62, 0.6, 0.57]}},
+    "objects": [{"mesh": "sheet.obj", "material": "paper"}],
+    "ground": {"material": "floor"}})";
+  const Scene scene = parse_scene(json, dir / "scene.json");
+  const Renderer renderer(scene);
+
+  // First pass: the rays the integrator traces (camera and bounce).
+  std::vector<RawRay> recorded;
+  RenderOptions rec;
+  rec.progress = false;
+  rec.threads = all;
+  rec.record = &recorded;
+  RenderStats rec_stats;
+  renderer.render(rec, &rec_stats);
+  std::printf("scene: %lld triangles, %dx%d, %d spp; %zu camera+bounce rays, %lld shadow rays\n",
+              static_cast<long long>(sheet.F.rows()), width, height, spp, recorded.size(),
+              static_cast<long long>(rec_stats.shadow_rays));
+
+  double pt[2] = {0, 0}, pt_isect[2] = {0, 0}, raw[2] = {0, 0};
+  const int counts[2] = {1, all};
+  for (int k = 0; k < 2; ++k) {
+    // Best of three runs each: the machine may be shared, and the best run is
+    // the one least disturbed.
+    for (int rep = 0; rep < 3; ++rep) {
+      RenderOptions o;
+      o.progress = false;
+      o.threads = counts[k];
+      RenderStats st;
+      renderer.render(o, &st);
+      pt[k] = std::max(pt[k], static_cast<double>(st.rays) / st.seconds);
+      pt_isect[k] = std::max(pt_isect[k], static_cast<double>(st.rays - st.shadow_rays) / st.seconds);
+      std::int64_t hits = 0;
+      raw[k] = std::max(raw[k], raw_rays_per_s(renderer.accel(), recorded, counts[k], hits));
+    }
+    std::printf("threads %d: path tracer %.4g rays/s (%.4g camera+bounce rays/s), rtcIntersect1 alone %.4g rays/s, ratio %.3f\n",
+                counts[k], pt[k], pt_isect[k], raw[k], pt[k] / raw[k]);
+  }
+  std::printf("scaling 1 -> %d threads: path tracer %.2fx, raw Embree %.2fx\n", all, pt[1] / pt[0], raw[1] / raw[0]);
+
+  // Diagnostic: the same scene with a Lambertian sheet, so the integrator's
+  // own overhead shows apart from the paper BSDF's cost.
+  std::string diffuse_json = json;
+  diffuse_json.replace(diffuse_json.find(R"("paper": {"type": "paper"})"), 26,
+                       R"("paper": {"type": "diffuse", "albedo": 0.8})");
+  const Scene diffuse_scene = parse_scene(diffuse_json, dir / "scene.json");
+  const Renderer diffuse_renderer(diffuse_scene);
+  std::vector<RawRay> diffuse_rays;
+  rec.record = &diffuse_rays;
+  diffuse_renderer.render(rec);
+  double pt_diffuse = 0, raw_diffuse = 0;
+  for (int rep = 0; rep < 2; ++rep) {
+    RenderOptions o;
+    o.progress = false;
+    o.threads = all;
+    RenderStats st;
+    diffuse_renderer.render(o, &st);
+    pt_diffuse = std::max(pt_diffuse, static_cast<double>(st.rays) / st.seconds);
+    std::int64_t hits = 0;
+    raw_diffuse = std::max(raw_diffuse, raw_rays_per_s(diffuse_renderer.accel(), diffuse_rays, all, hits));
+  }
+  std::printf("diffuse sheet, %d threads: path tracer %.4g rays/s, rtcIntersect1 alone %.4g rays/s, ratio %.3f\n", all,
+              pt_diffuse, raw_diffuse, pt_diffuse / raw_diffuse);
+  std::filesystem::remove_all(dir);
+  std::printf(
+      "{\"bench\":\"render\",\"rays_per_s\":%.6g,\"embree_raw_rays_per_s\":%.6g,\"over_embree_raw\":%.4f,"
+      "\"threads\":%d,\"rays_per_s_1_thread\":%.6g,\"embree_raw_rays_per_s_1_thread\":%.6g,"
+      "\"camera_bounce_rays_per_s\":%.6g,\"scaling\":%.3f,\"over_embree_raw_diffuse\":%.4f,\"triangles\":%lld}\n",
+      pt[1], raw[1], pt[1] / raw[1], all, pt[0], raw[0], pt_isect[1], pt[1] / pt[0], pt_diffuse / raw_diffuse,
+      static_cast<long long>(sheet.F.rows()));
+  return 0;
+}

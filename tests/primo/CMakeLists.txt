@@ -1,0 +1,4 @@
+cf_add_module_test(primo
+  bilinear_energy_test.cpp
+  horn_fit_test.cpp
+  primo_solver_test.cpp)
