@@ -58,4 +58,7 @@ endforeach()
 foreach(module ${CF_MODULES})
   add_subdirectory(tests/${module})
 endforeach()
+# Tests of the tools together: the job driver, the farm, the fold goldens.
+add_subdirectory(tests/pipeline)
+add_subdirectory(tests/goldens)
 add_subdirectory(tests/bench)
