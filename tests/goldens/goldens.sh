@@ -1,0 +1,33 @@
+# What the fold goldens are, shared by scripts/update-goldens (which writes
+# them) and the golden tests (which compare against them). Sourced by bash.
+#
+# Each golden is tests/goldens/NAME/: mesh.fold, step_000.obj … step_003.obj
+# and report.json of patterns/NAME.svg meshed and folded with the options
+# below (coarse, 20 mm triangles, and in 30° steps, so a test takes seconds).
+golden_patterns=(curved-crease curved-pleat)
+golden_mesh_args=(--max-edge 20)
+golden_fold_args=(--step 30 --max-angle 90 --threads 1)
+# The tolerances the tests compare with (curvefold-diff options): vertex
+# positions within 1e-5 mm (sheets are 120–200 mm, so 1e-7 of their size),
+# report figures within 1e-4 relative or 1e-9 absolute; topology, crease
+# labels, status and step count exactly. The solver is deterministic on one
+# machine (any thread count gives the same bytes); these leave room for
+# another CPU's floating-point kernels, not for a change of the fold model.
+golden_diff_args=(--tolerance 1e-5 --report-tolerance 1e-4 --report-abs-tolerance 1e-9)
+
+# golden_fold NAME OUT BIN: meshes and folds pattern NAME into OUT (mesh.fold, steps/).
+golden_fold() {
+  local name=$1 out=$2 bin=$3 src
+  src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+  mkdir -p "$out"
+  "$bin/curvefold-mesh" "$src/patterns/$name.svg" -o "$out/mesh.fold" "${golden_mesh_args[@]}" 2>/dev/null
+  # From inside OUT, so the step files name their source "mesh.fold" wherever OUT is.
+  (cd "$out" && "$bin/curvefold-fold" mesh.fold -o steps "${golden_fold_args[@]}" 2>/dev/null)
+}
+
+# collect OUT DIR: the files of a golden, taken from golden_fold's OUT, in DIR.
+collect() {
+  local out=$1 dir=$2 f
+  mkdir -p "$dir"
+  cp "$out/mesh.fold" "$out"/steps/step_*.obj "$out/steps/report.json" "$dir/"
+}
