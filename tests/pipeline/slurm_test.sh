@@ -69,6 +69,7 @@ show_logs() {
   done
 }
 trap 'rc=$?; stop_daemons; [ $rc -eq 0 ] || show_logs; finish' EXIT
+trap 'exit 143' TERM INT  # ctest's timeout: still stop the daemons
 
 munged -F --force --socket="$socket" --key-file="$c/munge-key/munge.key" --pid-file="$c/run/munged.pid" \
   --log-file="$c/log/munged.log" --seed-file="$c/run/munged.seed" &
@@ -79,13 +80,15 @@ slurmctld -D -f "$SLURM_CONF" >"$c/log/slurmctld.out" 2>&1 &
 pids+=($!)
 slurmd -D -f "$SLURM_CONF" -N localhost >"$c/log/slurmd.out" 2>&1 &
 pids+=($!)
+names=(munged slurmctld slurmd)
 up=""
 for _ in $(seq 1 60); do
-  state=$(sinfo -h -N -n localhost -o '%t' 2>/dev/null || true)
+  for i in 0 1 2; do kill -0 "${pids[$i]}" 2>/dev/null || fail "${names[$i]} exited while the cluster started"; done
+  state=$(timeout 5 sinfo -h -N -n localhost -o '%t' 2>/dev/null || true)
   case "$state" in idle*|mix*|alloc*) up=1; break ;; esac
   sleep 0.5
 done
-[ -n "$up" ] || fail "the one-node cluster did not come up (sinfo: ${state:-no answer})"
+[ -n "$up" ] || fail "the one-node cluster did not come up within 30 s (sinfo: ${state:-no answer})"
 
 tiny_job "$work/job" 2
 started=$(date +%s)
@@ -94,7 +97,7 @@ ids=$("$CF_SOURCE_DIR/scripts/curvefold-slurm" "$work/job/job.json" -o "$work/ou
 echo "submitted: $ids"
 read -r _ fold _ frames _ sheet <<<"$ids"
 deadline=$((started + 240))
-while squeue -h -j "$fold,$frames,$sheet" 2>/dev/null | grep -q .; do
+while timeout 10 squeue -h -j "$fold,$frames,$sheet" 2>/dev/null | grep -q .; do
   [ "$(date +%s)" -lt $deadline ] || { squeue >&2; fail "the jobs did not finish within 240 s"; }
   sleep 1
 done
@@ -109,7 +112,7 @@ done
 before=$(stat -c %.9Y "$work/out/frames/frame_001.exr")
 ids=$("$CF_SOURCE_DIR/scripts/curvefold-slurm" "$work/job/job.json" -o "$work/out" -- --time=5)
 read -r _ fold _ frames _ sheet <<<"$ids"
-while squeue -h -j "$fold,$frames,$sheet" 2>/dev/null | grep -q .; do
+while timeout 10 squeue -h -j "$fold,$frames,$sheet" 2>/dev/null | grep -q .; do
   [ "$(date +%s)" -lt $((deadline + 120)) ] || fail "the resubmitted jobs did not finish"
   sleep 1
 done
