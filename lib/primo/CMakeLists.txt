@@ -18,7 +18,13 @@ add_library(cf_primo STATIC
   bilinear_energy.cpp
   horn_fit.cpp
   mesh_topology.cpp
-  primo_solver.cpp)
+  primo_consensus_restart.cpp
+  primo_local_steps.cpp
+  primo_rest_geometry.cpp
+  primo_setup.cpp
+  primo_solve.cpp
+  primo_solver.cpp
+  primo_system.cpp)
 target_include_directories(cf_primo PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(cf_primo SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cf_primo

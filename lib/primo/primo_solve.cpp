@@ -1,0 +1,256 @@
+// PrimoSolver::solve(): Newton-type iterations, each (while far from rest)
+// Gauss–Seidel local shape matching sweeps, then one global step: assemble
+// the 6×6-block system into its fixed CSC value slots (fixed units become
+// identity rows, so the pattern never changes), factor it with CHOLMOD or
+// reuse the last factor (PrimoOptions::reuse_factorization), solve, project
+// every unit to a rigid motion (Horn), accept λ = 1 if the energy drops,
+// else halve λ (or double it while a full step keeps lowering it). A solve
+// whose units disagree wildly (a scrambled mesh) starts with a rotation
+// consensus restart. Everything is deterministic for any thread count.
+//
+// Step control lives in Impl::run and carries over between solve() calls
+// until the problem changes, so k calls of one iteration each behave like
+// one call of k iterations.
+//
+// Lagged factorisation: after an accepted step the next iteration (and the
+// first of the next solve()) first tries the last numeric factor with a
+// freshly assembled gradient. It refactors when the lagged step's Newton
+// decrement (−gᵀu) is more than half the previous iteration's (convergence
+// slowed), when the step fails to lower the energy within two halvings, or
+// after a step that needed a halving or achieved less than half the decrease
+// its model predicted. lag_min_gain > 0 replaces the Newton-decrement rule
+// for a problem that converges linearly (a soft sheet held by a stiff
+// stretch term, where a fresh factor gains little more per iteration than a
+// lagged one): the lagged factor is kept while each lagged step lowers the
+// energy by at least that fraction of the relative decrease the last freshly
+// factored step achieved (not counting the first iteration after a change,
+// which removes the change itself).
+//
+// second_order: Newton rather than Gauss–Newton once a fresh Gauss–Newton
+// step of this solve() overshot (needed a halving): from then on each unit's
+// rotation block also gets the curvature its residuals give along rigid
+// motions, its negative eigenvalues dropped so the system stays SPD. Near a
+// stressed equilibrium (a bent bar) that is what makes full steps succeed;
+// where the residuals vanish at the solution (a rigid fold) Gauss–Newton is
+// already quadratic.
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "primo/primo_solver_impl.h"
+#include "util/error.h"
+#include "util/timer.h"
+
+namespace cf::primo {
+
+// A solve whose units disagree by more than restart_angle on average starts
+// with the rotation consensus restart, kept if it lowers the energy.
+void PrimoSolver::Impl::try_restart(double& E, SolveStats& st, std::vector<RigidMotion>& trial) {
+  if (!(opt.restart_angle > 0 && mean_rotation_mismatch() > opt.restart_angle)) return;
+  Timer t;
+  consensus_restart(trial);
+  const double Er = energy_of(trial).total();
+  if (Er < E) {
+    E = Er;
+    std::swap(motion, trial);
+    st.restarted = true;
+  }
+  st.restart_s = t.seconds();
+}
+
+// Local sweeps only where large rotations are still to be made: a state
+// whose neighbouring units disagree by more than local_sweep_angle on
+// average, or after a global step that turned some unit that far. A sweep is
+// kept only if the energy drops.
+void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is,
+                                     std::vector<RigidMotion>& trial) {
+  bool& far = run.far;
+  if (it == 1 && far) far = mean_rotation_mismatch() > opt.local_sweep_angle;
+  if (!far || opt.local_sweeps <= 0) return;
+  Timer t;
+  trial = motion;
+  for (int sweep = 0; sweep < opt.local_sweeps; ++sweep) {
+    local_sweep(trial);
+    const double Es = energy_of(trial).total();
+    if (!std::isfinite(Es))
+      throw Error("solver diverged: non-finite energy at iteration " + std::to_string(it));
+    if (!(Es < E)) break;
+    E = Es;
+    motion = trial;
+    ++is.local_sweeps;
+  }
+  is.local_s = t.seconds();
+}
+
+// One global step from energy E: the lagged factor if allowed, else a fresh
+// one; then the line search. Returns whether a step lowered the energy (to
+// E1, state in trial); predicted is −gᵀu of the factor used.
+bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveStats& st,
+                                    std::vector<RigidMotion>& trial,
+                                    std::vector<RigidMotion>& trial2, double& E1,
+                                    double& predicted) {
+  const PrimoOptions& o = opt;
+  const bool gain_rule = o.lag_min_gain > 0;
+  Eigen::VectorXd u;
+  bool lagged = o.reuse_factorization && factor_valid && !run.need_refactor;
+  bool accepted = false;
+  for (;;) {
+    Timer t;
+    double damping = o.damping;
+    assemble(!lagged, damping, run.curvature);
+    is.assembly_s += t.seconds();
+    if (!lagged) {
+      t.reset();
+      chol.factorize(A);
+      // Not positive definite to working precision: raise the damping.
+      for (int tries = 0; chol.info() != Eigen::Success && tries < 6; ++tries) {
+        damping = std::max(damping * 100, 1e-10);
+        assemble(true, damping, run.curvature);
+        chol.factorize(A);
+      }
+      if (chol.info() != Eigen::Success) {
+        factor_valid = false;
+        throw Error("solver diverged: factorisation failed at iteration " + std::to_string(it));
+      }
+      is.factorization_s += t.seconds();
+      is.refactored = true;
+      ++st.factorizations;
+      factor_valid = true;
+    }
+    t.reset();
+    u = chol.solve(-g);
+    is.solve_s += t.seconds();
+    if (!u.allFinite())
+      throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
+    predicted = -g.dot(u);  // decrease the quadratic model of this factor promises
+    // The Newton decrement falls fast under a fresh factor; when a lagged
+    // one no longer halves it per iteration, convergence has slowed to a
+    // crawl and a refactorisation pays for itself.
+    if (lagged && !gain_rule && predicted > 0.5 * run.prev_decrement) {
+      lagged = false;
+      is.lagged_rejected = true;
+      continue;
+    }
+    double lambda = 1;
+    const int max_halvings = lagged ? std::min(2, o.max_halvings) : o.max_halvings;
+    int halvings = 0;
+    t.reset();
+    for (;; ++halvings) {
+      project(u, lambda, trial);
+      E1 = energy_of(trial).total();
+      if (!std::isfinite(E1))
+        throw Error("solver diverged: non-finite energy at iteration " + std::to_string(it));
+      if (E1 < E) {
+        accepted = true;
+        break;
+      }
+      if (halvings == max_halvings) break;
+      lambda *= 0.5;
+    }
+    // A full step that worked may be short (a lagged factor whose
+    // curvature is stale, or the linearised rotations): try doubling it.
+    if (accepted && halvings == 0) {
+      for (int e = 0; e < o.max_expansions; ++e) {
+        project(u, 2 * lambda, trial2);
+        const double E2 = energy_of(trial2).total();
+        if (!(E2 < E1)) break;
+        std::swap(trial, trial2);
+        E1 = E2;
+        lambda *= 2;
+      }
+    }
+    is.projection_s += t.seconds();
+    is.halvings = halvings;
+    is.lambda = accepted ? lambda : 0;
+    if (accepted || !lagged) break;
+    lagged = false;  // the lagged factor gave no descent: refactor and redo this iteration
+    is.lagged_rejected = true;
+  }
+  return accepted;
+}
+
+// After an accepted step from E_before to E_after: decides whether the next
+// iteration may reuse the factor, and returns whether solve() has converged.
+bool PrimoSolver::Impl::step_control(double E_before, double E_after, double predicted,
+                                     const IterationStats& is) {
+  const PrimoOptions& o = opt;
+  const bool gain_rule = o.lag_min_gain > 0;
+  const double decrease = E_before - E_after;
+  const double rel = decrease / E_before;
+  // A lagged step that needed a halving or fell short of half its model's
+  // promise means the factor is stale.
+  if (o.second_order && is.refactored && is.halvings > 0) run.curvature = true;
+  bool good_step;
+  if (gain_rule) {
+    // Linear convergence (a soft sheet under stiff stretch): a fresh factor
+    // gains little more per iteration than a lagged one, so keep the lagged
+    // factor while it earns lag_min_gain of what the last fresh one did.
+    // The first iteration after a change removes the change itself (a
+    // predicted fold step: most of the energy) and sets no yardstick for
+    // the polishing iterations after it; until a later fresh step sets
+    // one, the first lagged step does.
+    const bool first = ++run.iterations == 1;
+    if (!is.refactored && !(run.fresh_gain > 0)) run.fresh_gain = rel;
+    good_step = is.refactored || rel >= o.lag_min_gain * run.fresh_gain;
+    if (is.refactored && !first) run.fresh_gain = rel;
+  } else {
+    good_step = is.halvings == 0 && decrease >= 0.5 * predicted;
+  }
+  run.need_refactor = !good_step;
+  run.prev_decrement = predicted;
+  // Under lag_min_gain only a fresh factor may declare convergence: a
+  // stale one's tiny steps would fake it, so it hands over to a fresh one.
+  if (gain_rule && !is.refactored && rel < o.tolerance) run.need_refactor = true;
+  return E_after <= energy_floor ||
+         (rel < o.tolerance && (is.refactored || (!gain_rule && good_step)));
+}
+
+SolveStats PrimoSolver::solve() {
+  Impl& s = *m;
+  SolveStats st;
+  std::vector<RigidMotion> trial(s.motion.size()), trial2(s.motion.size());
+  double E = s.energy_of(s.motion).total();
+  st.energy_start = E;
+  if (!std::isfinite(E)) throw Error("solver diverged: non-finite energy at iteration 0");
+  if (E <= s.energy_floor) {
+    st.energy_end = E;
+    st.converged = true;
+    return st;
+  }
+  s.try_restart(E, st, trial);
+  for (int it = 1; it <= s.opt.max_iterations; ++it) {
+    IterationStats is;
+    is.iteration = it;
+    s.local_sweeps(it, E, is, trial);
+    double E1 = E, predicted = 0;
+    if (!s.global_step(it, E, is, st, trial, trial2, E1, predicted)) {
+      // No descent along a fresh Newton direction even at λ = 2^-max_halvings:
+      // at a minimum to working precision (or stuck).
+      is.energy = E;
+      st.iterations.push_back(is);
+      st.converged = true;
+      break;
+    }
+    for (int k = 0; k < s.num_units(); ++k)
+      if (!s.units[size_t(k)].fixed)
+        is.max_rotation = std::max(
+            is.max_rotation,
+            Eigen::AngleAxisd(trial[size_t(k)].R * s.motion[size_t(k)].R.transpose()).angle());
+    s.run.far = is.max_rotation > s.opt.local_sweep_angle;
+    std::swap(s.motion, trial);
+    const double E_before = E;
+    E = E1;
+    is.energy = E;
+    st.iterations.push_back(is);
+    if (s.step_control(E_before, E, predicted, is)) {
+      st.converged = true;
+      break;
+    }
+  }
+  st.energy_end = E;
+  return st;
+}
+
+}  // namespace cf::primo
