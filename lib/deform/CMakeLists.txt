@@ -13,5 +13,5 @@ add_library(cf_deform STATIC
 target_include_directories(cf_deform PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_deform
   PUBLIC cf_primo cf_io cf_util Eigen3::Eigen
-  PRIVATE OpenMeshCore OpenMeshTools nlohmann_json::nlohmann_json cf_warnings)
+  PRIVATE OpenMeshCore OpenMeshTools cf_warnings)
 target_compile_definitions(cf_deform PRIVATE _USE_MATH_DEFINES)

@@ -1,105 +1,58 @@
 #include "deform/deform_constraints.h"
 
 #include <cmath>
-#include <initializer_list>
-#include <nlohmann/json.hpp>
+#include <optional>
 
+#include "io/json.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace cf::deform {
 namespace {
 
-using nlohmann::json;
+using io::JsonValue;
 
-// Walks the JSON with the path of every value at hand, so each error names
-// exactly where it is ("handles[0].transform.rotate.axis[2]").
-class Reader {
- public:
-  explicit Reader(std::string file) : m_file(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& what, const std::string& where) const {
-    throw Error(m_file, what, where.empty() ? "top level" : where);
-  }
-
-  void only_keys(const json& j, const std::string& where, std::initializer_list<const char*> keys) const {
-    if (!j.is_object()) fail("expected an object", where);
-    for (const auto& item : j.items()) {
-      bool known = false;
-      for (const char* k : keys) known = known || item.key() == k;
-      if (!known) fail("unknown key '" + item.key() + "'", join(where, item.key()));
-    }
-  }
-
-  double number(const json& j, const std::string& where) const {
-    if (!j.is_number()) fail("expected a number", where);
-    const double x = j.get<double>();
-    if (!std::isfinite(x)) fail("number is not finite", where);
-    return x;
-  }
-
-  Eigen::Vector3d vec3(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != 3) fail("expected an array of 3 numbers", where);
-    Eigen::Vector3d v;
-    for (int k = 0; k < 3; ++k) v[k] = number(j[k], where + "[" + std::to_string(k) + "]");
-    return v;
-  }
-
-  std::vector<int> indices(const json& j, const std::string& where) const {
-    if (!j.is_array()) fail("expected an array of indices", where);
-    std::vector<int> out;
-    out.reserve(j.size());
-    for (size_t i = 0; i < j.size(); ++i) {
-      const std::string w = where + "[" + std::to_string(i) + "]";
-      if (!j[i].is_number_integer()) fail("expected an integer index", w);
-      const auto v = j[i].get<long long>();
-      if (v < 0 || v > 2147483647LL) fail("index " + std::to_string(v) + " out of range", w);
-      out.push_back(static_cast<int>(v));
-    }
-    return out;
-  }
-
-  static std::string join(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-
-  const std::string& file() const { return m_file; }
-
- private:
-  std::string m_file;
-};
-
-void read_region_keys(const Reader& r, const json& j, const std::string& where, ConstraintRegion& region) {
-  region.where = where;
-  if (j.contains("vertices")) region.vertices = r.indices(j["vertices"], where + ".vertices");
-  if (j.contains("faces")) region.faces = r.indices(j["faces"], where + ".faces");
-  if (j.contains("box")) {
-    const std::string w = where + ".box";
-    r.only_keys(j["box"], w, {"min", "max"});
-    if (!j["box"].contains("min")) r.fail("missing key 'min'", w);
-    if (!j["box"].contains("max")) r.fail("missing key 'max'", w);
-    ConstraintRegion::Box box{r.vec3(j["box"]["min"], w + ".min"), r.vec3(j["box"]["max"], w + ".max")};
-    if ((box.min.array() > box.max.array()).any()) r.fail("box min exceeds max", w);
-    region.boxes.push_back(box);
-  }
-  if (!j.contains("vertices") && !j.contains("faces") && !j.contains("box"))
-    r.fail("region needs 'vertices', 'faces' or 'box'", where);
+Eigen::Vector3d vec3(const JsonValue& v) {
+  const std::vector<double> x = v.numbers(3);
+  return {x[0], x[1], x[2]};
 }
 
-HandleTransform read_transform(const Reader& r, const json& j, const std::string& where) {
-  r.only_keys(j, where, {"rotate", "translate"});
-  HandleTransform t;
-  if (j.contains("rotate")) {
-    const std::string w = where + ".rotate";
-    r.only_keys(j["rotate"], w, {"axis", "angle_deg", "center"});
-    if (!j["rotate"].contains("axis")) r.fail("missing key 'axis'", w);
-    if (!j["rotate"].contains("angle_deg")) r.fail("missing key 'angle_deg'", w);
-    t.axis = r.vec3(j["rotate"]["axis"], w + ".axis");
-    if (!(t.axis.norm() > 0)) r.fail("rotation axis is zero", w + ".axis");
-    t.angle_deg = r.number(j["rotate"]["angle_deg"], w + ".angle_deg");
-    if (j["rotate"].contains("center")) t.center = r.vec3(j["rotate"]["center"], w + ".center");
+std::vector<int> indices(const JsonValue& v) {
+  std::vector<int> out;
+  for (const JsonValue& i : v.elements()) out.push_back(i.index());
+  return out;
+}
+
+void read_region_keys(const JsonValue& j, ConstraintRegion& region) {
+  region.where = j.path();
+  const std::optional<JsonValue> vertices = j.find("vertices"), faces = j.find("faces"),
+                                 box = j.find("box");
+  if (vertices) region.vertices = indices(*vertices);
+  if (faces) region.faces = indices(*faces);
+  if (box) {
+    box->allow_keys({"min", "max"});
+    const JsonValue min = box->at("min"), max = box->at("max");
+    ConstraintRegion::Box b{vec3(min), vec3(max)};
+    if ((b.min.array() > b.max.array()).any()) box->fail("box min exceeds max");
+    region.boxes.push_back(b);
   }
-  if (j.contains("translate")) t.translate = r.vec3(j["translate"], where + ".translate");
+  if (!vertices && !faces && !box) j.fail("region needs 'vertices', 'faces' or 'box'");
+}
+
+HandleTransform read_transform(const JsonValue& j) {
+  j.allow_keys({"rotate", "translate"});
+  HandleTransform t;
+  if (const std::optional<JsonValue> rotate = j.find("rotate")) {
+    rotate->allow_keys({"axis", "angle_deg", "center"});
+    const JsonValue axis = rotate->at("axis");
+    const JsonValue angle = rotate->at("angle_deg");
+    t.axis = vec3(axis);
+    if (!(t.axis.norm() > 0)) axis.fail("rotation axis is zero");
+    t.angle_deg = angle.number();
+    if (const std::optional<JsonValue> center = rotate->find("center")) t.center = vec3(*center);
+  }
+  if (const std::optional<JsonValue> translate = j.find("translate"))
+    t.translate = vec3(*translate);
   return t;
 }
 
@@ -111,49 +64,33 @@ primo::RigidMotion HandleTransform::motion(double fraction) const {
 }
 
 DeformConstraints parse_deform_constraints(const std::string& text, const std::string& name) {
-  Reader r(name);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message starts "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
-    std::string what = e.what();
-    const auto colon = what.find("parse error");
-    if (colon != std::string::npos) what = what.substr(colon);
-    throw Error(name, "malformed JSON: " + what);
-  }
-  r.only_keys(j, "", {"fixed", "handles", "substeps"});
+  const JsonValue j = io::parse_json(text, name);
+  j.allow_keys({"fixed", "handles", "substeps"});
   DeformConstraints c;
   c.file = name;
-  if (j.contains("fixed")) {
-    if (!j["fixed"].is_array()) r.fail("expected an array of regions", "fixed");
-    for (size_t i = 0; i < j["fixed"].size(); ++i) {
-      const std::string w = "fixed[" + std::to_string(i) + "]";
-      r.only_keys(j["fixed"][i], w, {"vertices", "faces", "box"});
+  if (const std::optional<JsonValue> fixed = j.find("fixed")) {
+    if (!fixed->is_array())
+      fixed->fail("expected an array of regions, found " + fixed->type_name());
+    for (const JsonValue& f : fixed->elements()) {
+      f.allow_keys({"vertices", "faces", "box"});
       ConstraintRegion region;
-      read_region_keys(r, j["fixed"][i], w, region);
+      read_region_keys(f, region);
       c.fixed.push_back(std::move(region));
     }
   }
-  if (j.contains("handles")) {
-    if (!j["handles"].is_array()) r.fail("expected an array of handles", "handles");
-    for (size_t i = 0; i < j["handles"].size(); ++i) {
-      const std::string w = "handles[" + std::to_string(i) + "]";
-      const json& h = j["handles"][i];
-      r.only_keys(h, w, {"vertices", "faces", "box", "transform"});
+  if (const std::optional<JsonValue> handles = j.find("handles")) {
+    if (!handles->is_array())
+      handles->fail("expected an array of handles, found " + handles->type_name());
+    for (const JsonValue& h : handles->elements()) {
+      h.allow_keys({"vertices", "faces", "box", "transform"});
       ConstraintHandle handle;
-      read_region_keys(r, h, w, handle.region);
-      if (!h.contains("transform")) r.fail("missing key 'transform'", w);
-      handle.transform = read_transform(r, h["transform"], w + ".transform");
+      read_region_keys(h, handle.region);
+      handle.transform = read_transform(h.at("transform"));
       c.handles.push_back(std::move(handle));
     }
   }
-  if (j.contains("substeps")) {
-    if (!j["substeps"].is_number_integer() || j["substeps"].get<long long>() < 1 ||
-        j["substeps"].get<long long>() > 10000)
-      r.fail("expected an integer from 1 to 10000", "substeps");
-    c.substeps = j["substeps"].get<int>();
-  }
+  if (const std::optional<JsonValue> substeps = j.find("substeps"))
+    c.substeps = static_cast<int>(substeps->integer(1, 10000));
   return c;
 }
 

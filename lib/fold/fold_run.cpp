@@ -1,13 +1,13 @@
 #include "fold/fold_run.h"
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
 #include <system_error>
 
+#include "fold/fold_report.h"
 #include "fold/fold_state.h"
 #include "fold/step_files.h"
-#include "fold/fold_report.h"
+#include "io/json.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -18,8 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Both are options_json() texts; equal values dump to equal text.
 bool same_json(const std::string& a, const std::string& b) {
-  return nlohmann::json::parse(a) == nlohmann::json::parse(b);
+  return io::parse_json(a, "options").dump() == io::parse_json(b, "options").dump();
 }
 
 // Outputs of an earlier run in `dir`, so a fresh run never leaves a stale

@@ -3,14 +3,12 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
+#include "io/json.h"
 #include "util/error.h"
 
 namespace cf::fold {
 namespace {
-
-using Json = nlohmann::json;
 
 std::string hex_double(double x) {
   char buf[40];
@@ -18,10 +16,11 @@ std::string hex_double(double x) {
   return std::string(buf, r.ptr);
 }
 
-double parse_hex_double(const std::string& s, const std::string& name) {
+double parse_hex_double(const io::JsonValue& v) {
+  const std::string s = v.string();
   double x = 0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), x, std::chars_format::hex);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size()) throw Error(name, "malformed number \"" + s + "\"");
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size()) v.fail("malformed number \"" + s + "\"");
   return x;
 }
 
@@ -40,29 +39,27 @@ std::string input_hash(const std::string& bytes) {
 
 namespace {
 
-// Rigid motions as arrays of 12 hex floats (R row by row, then t).
-std::string motions_text(const std::vector<primo::RigidMotion>& motions) {
-  std::string out = "[";
-  for (size_t u = 0; u < motions.size(); ++u) {
-    const primo::RigidMotion& m = motions[u];
-    out += u ? ",\n    [" : "\n    [";
+// Rigid motions as arrays of 12 hex floats (R row by row, then t), one per line.
+void write_motions(io::JsonWriter& w, const std::vector<primo::RigidMotion>& motions) {
+  w.begin_array();
+  for (const primo::RigidMotion& m : motions) {
+    w.begin_array(io::JsonWriter::Layout::kInline);
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) out += "\"" + hex_double(m.R(i, j)) + "\",";
-    for (int i = 0; i < 3; ++i) out += "\"" + hex_double(m.t(i)) + (i < 2 ? "\"," : "\"");
-    out += "]";
+      for (int j = 0; j < 3; ++j) w.string(hex_double(m.R(i, j)));
+    for (int i = 0; i < 3; ++i) w.string(hex_double(m.t(i)));
+    w.end_array();
   }
-  out += motions.empty() ? "]" : "\n  ]";
-  return out;
+  w.end_array();
 }
 
-std::vector<primo::RigidMotion> parse_motions(const Json& list, const std::string& name, const std::string& key) {
+std::vector<primo::RigidMotion> parse_motions(const io::JsonValue& list) {
   std::vector<primo::RigidMotion> out;
-  for (const Json& m : list) {
-    if (m.size() != 12) throw Error(name, "a unit motion needs 12 numbers", key);
+  for (const io::JsonValue& m : list.elements()) {
+    if (m.size() != 12) m.fail("a unit motion needs 12 numbers");
     primo::RigidMotion r;
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) r.R(i, k) = parse_hex_double(m[static_cast<size_t>(i * 3 + k)].get<std::string>(), name);
-    for (int i = 0; i < 3; ++i) r.t(i) = parse_hex_double(m[static_cast<size_t>(9 + i)].get<std::string>(), name);
+      for (int k = 0; k < 3; ++k) r.R(i, k) = parse_hex_double(m[static_cast<size_t>(i * 3 + k)]);
+    for (int i = 0; i < 3; ++i) r.t(i) = parse_hex_double(m[static_cast<size_t>(9 + i)]);
     out.push_back(r);
   }
   return out;
@@ -71,25 +68,28 @@ std::vector<primo::RigidMotion> parse_motions(const Json& list, const std::strin
 }  // namespace
 
 std::string state_text(const FoldState& s) {
-  std::string out = "{\n  \"step\": " + std::to_string(s.step) + ",\n  \"input_hash\": " + Json(s.input_hash).dump() +
-                    ",\n  \"options\": " + s.options_json + ",\n  \"unit_motions\": " +
-                    motions_text(s.motions) + ",\n  \"previous_unit_motions\": " +
-                    motions_text(s.previous_motions) + "\n}\n";
-  return out;
+  io::JsonWriter w;
+  w.begin_object();
+  w.key("step").integer(s.step);
+  w.key("input_hash").string(s.input_hash);
+  w.key("options").raw(s.options_json);
+  write_motions(w.key("unit_motions"), s.motions);
+  write_motions(w.key("previous_unit_motions"), s.previous_motions);
+  w.end_object();
+  return w.text();
 }
 
 FoldState parse_state(const std::string& text, const std::string& name) {
+  const io::JsonValue j = io::parse_json(text, name);
+  j.allow_keys({"step", "input_hash", "options", "unit_motions", "previous_unit_motions"});
   FoldState s;
-  try {
-    const Json j = Json::parse(text);
-    s.step = j.at("step").get<int>();
-    s.input_hash = j.at("input_hash").get<std::string>();
-    s.options_json = j.at("options").dump();
-    s.motions = parse_motions(j.at("unit_motions"), name, "unit_motions");
-    s.previous_motions = parse_motions(j.at("previous_unit_motions"), name, "previous_unit_motions");
-  } catch (const Json::exception& e) {
-    throw Error(name, std::string("not a state.json of curvefold-fold: ") + e.what());
-  }
+  s.step = static_cast<int>(j.at("step").integer(0, 1 << 30));
+  s.input_hash = j.at("input_hash").string();
+  const io::JsonValue options = j.at("options");
+  if (!options.is_object()) options.fail("expected an object, found " + options.type_name());
+  s.options_json = options.dump();
+  s.motions = parse_motions(j.at("unit_motions"));
+  s.previous_motions = parse_motions(j.at("previous_unit_motions"));
   return s;
 }
 

@@ -1,6 +1,7 @@
 # io: the files between stages (FOLD, OBJ). Stage libraries meet here.
 add_library(cf_io STATIC
   fold_document.cpp
+  json.cpp
   obj_file.cpp
   output_diff.cpp)
 target_include_directories(cf_io PUBLIC ${PROJECT_SOURCE_DIR}/lib)

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "io/json.h"
 #include "mesh/segment_soup.h"
 #include "mesh/sheet_triangulation.h"
 #include "util/check.h"
@@ -63,19 +64,6 @@ PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& 
   if (r.kind == LineKind::Mountain || r.kind == LineKind::Valley || r.kind == LineKind::Unassigned)
     r.angle = pat.lines[best].fold_angle_deg;
   return r;
-}
-
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += static_cast<char>(c);
-    else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else o += static_cast<char>(c);
-  }
-  return o + "\"";
 }
 
 // "a, b, c and 4 more" for warnings that would otherwise flood the terminal.
@@ -380,7 +368,8 @@ io::FoldDocument mesh_fold_document(const CreaseMesh& mesh, const std::string& c
   for (size_t i = 0; i < mesh.edge_source.size(); ++i) src += (i ? "," : "") + std::to_string(mesh.edge_source[i]);
   doc.extra["curvefold:edges_source"] = src + "]";
   std::string names = "[";
-  for (size_t i = 0; i < mesh.sources.size(); ++i) names += (i ? "," : "") + json_string(mesh.sources[i]);
+  for (size_t i = 0; i < mesh.sources.size(); ++i)
+    names += (i ? "," : "") + io::json_quoted(mesh.sources[i]);
   doc.extra["curvefold:sources"] = names + "]";
   std::string kinds = "[";
   for (size_t i = 0; i < mesh.source_assignment.size(); ++i) kinds += (i ? ",\"" : "\"") + std::string(1, mesh.source_assignment[i]) + "\"";

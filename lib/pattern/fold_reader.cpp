@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "io/fold_document.h"
+#include "io/json.h"
 #include "util/error.h"
 
 namespace cf::pattern {
@@ -63,9 +64,6 @@ double unit_mm(const std::string& unit, const std::string& name) {
 
 CreasePattern read_fold_pattern(const std::string& text, const std::string& name,
                                 const PatternOptions& options) {
-  if (std::all_of(text.begin(), text.end(),
-                  [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
-    throw Error(name, "empty file");
   const io::FoldDocument doc = io::parse_fold(text, name);
   const Eigen::MatrixXd& X = doc.vertices_coords;
   const Eigen::Index nv = X.rows(), ne = doc.edges_vertices.rows();
@@ -182,7 +180,7 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
             ? static_cast<char>(std::toupper(static_cast<unsigned char>(doc.edges_assignment[e])))
             : 'U';
     if (a == 'J') continue;  // join edges only split faces for rendering
-    const std::string where = "edges_vertices[" + std::to_string(e) + "]";
+    const std::string where = io::json_path("edges_vertices", static_cast<size_t>(e));
     const int i = doc.edges_vertices(e, 0), j = doc.edges_vertices(e, 1);
     if (i == j || P[static_cast<size_t>(i)] == P[static_cast<size_t>(j)])
       throw Error(
@@ -195,7 +193,7 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
     const std::optional<LineKind> kind = line_kind_of(a);
     if (!kind)
       throw Error(name, std::string("unknown assignment \"") + a + "\"",
-                  "edges_assignment[" + std::to_string(e) + "]");
+                  io::json_path("edges_assignment", static_cast<size_t>(e)));
     l.kind = *kind;
     if (is_driven(l.kind)) {
       const double sign = l.kind == LineKind::Valley ? 1 : -1;

@@ -71,8 +71,11 @@ TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
     SCOPED_TRACE("malformed");
     const ToolRun r = deform(quad.string() + " --constraints " + malformed.string() + " -o " + (cf::test::test_dir() / "m.obj").string());
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err.rfind("curvefold-deform: " + malformed.string() + ": malformed JSON: parse error at line 1", 0), 0u)
+    EXPECT_EQ(r.err.rfind(
+                  "curvefold-deform: " + malformed.string() + ": malformed JSON: syntax error", 0),
+              0u)
         << r.err;
+    EXPECT_NE(r.err.find(" (line 1)\n"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
     EXPECT_FALSE(fs::exists(cf::test::test_dir() / "m.obj"));
   }

@@ -76,18 +76,22 @@ TEST(DeformConstraints, ErrorsNameTheJsonPath) {
             "c.json: region needs 'vertices', 'faces' or 'box' (handles[0])");
   EXPECT_EQ(parse_error(R"({"fixed": [{"vertices": [1, -2]}]})"), "c.json: index -2 out of range (fixed[0].vertices[1])");
   EXPECT_EQ(parse_error(R"({"fixed": [{"vertices": [1, 2.5]}]})"),
-            "c.json: expected an integer index (fixed[0].vertices[1])");
+            "c.json: expected an index, found 2.5 (fixed[0].vertices[1])");
   EXPECT_EQ(parse_error(R"({"fixed": [{"box": {"min": [0,0], "max": [1,1,1]}}]})"),
             "c.json: expected an array of 3 numbers (fixed[0].box.min)");
   EXPECT_EQ(parse_error(R"({"fixed": [{"box": {"min": [2,0,0], "max": [1,1,1]}}]})"),
             "c.json: box min exceeds max (fixed[0].box)");
-  EXPECT_EQ(parse_error(R"({"handles": [{"faces": [0], "transform": {"translate": [0, "a", 0]}}]})"),
-            "c.json: expected a number (handles[0].transform.translate[1])");
-  EXPECT_EQ(parse_error(R"({"substeps": 0})"), "c.json: expected an integer from 1 to 10000 (substeps)");
-  EXPECT_EQ(parse_error(R"([1, 2])"), "c.json: expected an object (top level)");
-  EXPECT_EQ(parse_error(R"({"fixed": {"faces": [1]}})"), "c.json: expected an array of regions (fixed)");
+  EXPECT_EQ(
+      parse_error(R"({"handles": [{"faces": [0], "transform": {"translate": [0, "a", 0]}}]})"),
+      "c.json: expected a number, found string (handles[0].transform.translate[1])");
+  EXPECT_EQ(parse_error(R"({"substeps": 0})"),
+            "c.json: expected an integer from 1 to 10000, found 0 (substeps)");
+  EXPECT_EQ(parse_error(R"([1, 2])"), "c.json: expected an object, found array (top level)");
+  EXPECT_EQ(parse_error(R"({"fixed": {"faces": [1]}})"),
+            "c.json: expected an array of regions, found object (fixed)");
   const std::string malformed = parse_error("{\"fixed\": [\n");
-  EXPECT_EQ(malformed.rfind("c.json: malformed JSON: parse error at line 2", 0), 0u) << malformed;
+  EXPECT_EQ(malformed.rfind("c.json: malformed JSON: syntax error", 0), 0u) << malformed;
+  EXPECT_NE(malformed.find(" (line 2)"), std::string::npos) << malformed;
 }
 
 TEST(DeformConstraints, FaceMembershipRules) {

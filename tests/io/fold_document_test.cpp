@@ -65,9 +65,11 @@ TEST(FoldDocument, MissingFoldAngleIsEmptyAndNullIsNaN) {
 }
 
 TEST(FoldDocument, ErrorsNameFileAndJsonPath) {
-  EXPECT_EQ(error_of(""), "t.fold: file is empty");
-  EXPECT_EQ(error_of("{\n\"a\": [1,\n}"), "t.fold: malformed JSON (line 3)");
-  EXPECT_EQ(error_of("[1,2]"), "t.fold: expected a JSON object at the top level, found array ($)");
+  EXPECT_EQ(error_of(""), "t.fold: empty file");
+  const std::string malformed = error_of("{\n\"a\": [1,\n}");
+  EXPECT_EQ(malformed.rfind("t.fold: malformed JSON: syntax error", 0), 0u) << malformed;
+  EXPECT_NE(malformed.find(" (line 3)"), std::string::npos) << malformed;
+  EXPECT_EQ(error_of("[1,2]"), "t.fold: expected an object, found array (top level)");
   EXPECT_EQ(error_of(R"({"vertices_coords":[[0,0],[1,"x"]]})"),
             "t.fold: expected a number, found string (vertices_coords[1][1])");
   EXPECT_EQ(error_of(R"({"vertices_coords":[[0,0],[1e300,0]]})"),

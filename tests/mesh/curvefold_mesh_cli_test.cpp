@@ -106,7 +106,8 @@ TEST(CurvefoldMesh, WarningsNameTheFile) {
 TEST(CurvefoldMesh, BadInputIsOneLineAndWritesNothing) {
   expect_refused("malformed.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0L10 10")",
                  "malformed XML: Error parsing start element tag (line 1)");
-  expect_refused("malformed.fold", R"({"vertices_coords": [[0,0],)", "malformed JSON (line 1)");
+  expect_refused_around("malformed.fold", R"({"vertices_coords": [[0,0],)",
+                        "malformed JSON: syntax error", " (line 1)");
   expect_refused("empty.svg", "", "empty file");
   expect_refused("open.svg",
                  R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)"
