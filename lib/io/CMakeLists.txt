@@ -6,6 +6,7 @@ add_library(cf_io STATIC
   exr_image.cpp
   exr_tiles.cpp
   fold_document.cpp
+  json.cpp
   obj_file.cpp
   output_diff.cpp
   report_diff.cpp)
