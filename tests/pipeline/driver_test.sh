@@ -29,8 +29,8 @@ grep -q '"status": *"complete"' "$out/steps/report.json" || fail "the fold is no
 [ "$(wc -l <"$work/run2.txt")" -eq 1 ] && grep -q "up to date, nothing to do" "$work/run2.txt" ||
   fail "a second run says in one line that there is nothing to do, got: $(cat "$work/run2.txt")"
 
-# Frames every 90° of a 45° fold are steps 0 and 2; every step of 4 steps of a
-# fold to 70° in 30° steps ends with the last (step 3, 70°).
+# Frames every 90° of a fold in 45° steps are steps 0 and 2; every second step
+# of a fold to 70° in 30° steps (steps 0-3) also takes the last, step 3 (70°).
 sed 's/"steps": \[0, 1, 2\]/"every_deg": 90/' "$work/job/job.json" >"$work/job/every.json"
 "$make_job" "$work/job/every.json" -o "$work/every" --generate-only >/dev/null
 grep -qx "FRAMES := 000 002" "$work/every/Makefile" || fail "every_deg 90: $(grep FRAMES "$work/every/Makefile")"
