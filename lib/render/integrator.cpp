@@ -34,8 +34,8 @@ struct GeometryInfo {
 // A triangle list for a ground plane: a square of side 400 radii centred
 // under the meshes; far enough that it reads as infinite, small enough that
 // single-precision intersection stays accurate.
-void plane_triangles(const PlaneDesc& p, const Eigen::Vector3d& center, double radius, Eigen::MatrixX3d& V,
-                     Eigen::MatrixX3i& F) {
+void plane_triangles(const PlaneDesc& p, const Eigen::Vector3d& center, double radius,
+                     Eigen::MatrixX3d& V, Eigen::MatrixX3i& F) {
   Eigen::Vector3d s, t;
   orthonormal_basis(p.normal, s, t);
   const Eigen::Vector3d c = center - (center.dot(p.normal) - p.height) * p.normal;
@@ -60,8 +60,12 @@ double power_heuristic(double a, double b) {
 struct Frame {
   Eigen::Vector3d s, t, n;
   explicit Frame(const Eigen::Vector3d& normal) : n(normal) { orthonormal_basis(n, s, t); }
-  Eigen::Vector3d to_local(const Eigen::Vector3d& w) const { return {w.dot(s), w.dot(t), w.dot(n)}; }
-  Eigen::Vector3d to_world(const Eigen::Vector3d& w) const { return w.x() * s + w.y() * t + w.z() * n; }
+  Eigen::Vector3d to_local(const Eigen::Vector3d& w) const {
+    return {w.dot(s), w.dot(t), w.dot(n)};
+  }
+  Eigen::Vector3d to_world(const Eigen::Vector3d& w) const {
+    return w.x() * s + w.y() * t + w.z() * n;
+  }
 };
 
 // The BSDF at one hit, built in place (no allocation per hit).
@@ -114,7 +118,23 @@ std::vector<Triangle> triangles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3
   return out;
 }
 
-bool textured(const MaterialDesc& m) { return m.front_texture || m.back_texture || m.thickness_texture; }
+// A triangle's unit shading normals at its corners (turned to its face's side).
+struct CornerNormals {
+  Eigen::Vector3d n0, n1, n2;
+};
+
+std::vector<CornerNormals> corner_normals(const Eigen::MatrixX3d& N) {
+  std::vector<CornerNormals> out(static_cast<size_t>(N.rows() / 3));
+  for (size_t f = 0; f < out.size(); ++f) {
+    const Eigen::Index c = static_cast<Eigen::Index>(f) * 3;
+    out[f] = {N.row(c).transpose(), N.row(c + 1).transpose(), N.row(c + 2).transpose()};
+  }
+  return out;
+}
+
+bool textured(const MaterialDesc& m) {
+  return m.front_texture || m.back_texture || m.thickness_texture;
+}
 
 struct Renderer::Impl {
   const Scene& scene;
@@ -122,18 +142,21 @@ struct Renderer::Impl {
   Lights lights;
   Camera camera;
   std::vector<GeometryInfo> geometry;
-  std::vector<std::vector<Triangle>> tris;  // per geometry (meshes and planes)
+  std::vector<std::vector<Triangle>> tris;          // per geometry (meshes and planes)
+  std::vector<std::vector<CornerNormals>> normals;  // per geometry; empty: flat shading
   std::vector<int> geometry_material;
   // Untextured materials are the same BSDF at every hit: built once.
   std::vector<std::unique_ptr<Bsdf>> fixed_bsdf;
   double offset_scale;  // self-intersection offsets grow with coordinates
 
-  explicit Impl(const Scene& s)
-      : scene(s), lights(s), camera(s.camera, s.film.width, s.film.height) {
+  Impl(const Scene& s, LightChoice light_choice)
+      : scene(s), lights(s, light_choice), camera(s.camera, s.film.width, s.film.height) {
     for (size_t i = 0; i < s.meshes.size(); ++i) {
-      CHECK_EQ(accel.add_triangles(s.meshes[i].V, s.meshes[i].F), static_cast<int>(geometry.size()));
+      CHECK_EQ(accel.add_triangles(s.meshes[i].V, s.meshes[i].F),
+               static_cast<int>(geometry.size()));
       geometry.push_back({GeometryInfo::Kind::kMesh, static_cast<int>(i)});
       tris.push_back(triangles(s.meshes[i].V, s.meshes[i].F));
+      normals.push_back(corner_normals(s.meshes[i].N));
       geometry_material.push_back(s.meshes[i].material);
     }
     for (size_t i = 0; i < s.planes.size(); ++i) {
@@ -143,6 +166,7 @@ struct Renderer::Impl {
       CHECK_EQ(accel.add_triangles(V, F), static_cast<int>(geometry.size()));
       geometry.push_back({GeometryInfo::Kind::kPlane, static_cast<int>(i)});
       tris.push_back(triangles(V, F));
+      normals.emplace_back();
       geometry_material.push_back(s.planes[i].material);
     }
     for (size_t i = 0; i < s.quads.size(); ++i) {
@@ -170,17 +194,40 @@ struct Renderer::Impl {
 
   // Ray origin moved off the surface at p (geometric normal n) to the side
   // direction d leaves on, by a margin above single-precision hit error.
-  Eigen::Vector3d offset(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& d) const {
+  Eigen::Vector3d offset(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                         const Eigen::Vector3d& d) const {
     const double eps = 2e-5 * (p.cwiseAbs().maxCoeff() + 1e-3 * offset_scale);
     return p + (d.dot(n) > 0 ? eps : -eps) * n;
   }
 
   struct Surface {
     Eigen::Vector3d p, n;  // position, unit geometric (front) normal
+    Eigen::Vector3d ns;    // unit shading normal, on n's side (n when flat)
+    // Hanika's shading points: p moved onto the corners' tangent planes on
+    // the front side and on the back side (p when flat).
+    Eigen::Vector3d p_front, p_back;
     Eigen::Vector2d uv{0, 0};
     int material = 0;
     bool has_uv = false;
   };
+
+  // Hanika, "Hacking the shadow terminator" (Ray Tracing Gems II, 2021): the
+  // flat triangle lies below the smooth surface its normals describe, so rays
+  // leaving it graze neighbouring facets (the faceted terminator). Each
+  // corner's tangent plane lifts p by its distance below that plane (never
+  // pushes it down), the lifts blended barycentrically. sign: +1 for rays
+  // leaving on the normals' side, -1 for the other side (then the corners'
+  // planes face the other way and lift only where that side is convex).
+  static Eigen::Vector3d shading_point(const Triangle& t, const CornerNormals& cn, double b0,
+                                       double b1, double b2, const Eigen::Vector3d& p,
+                                       double sign) {
+    auto lifted = [&](const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
+      const Eigen::Vector3d d = p - v;
+      const double below = std::min(0.0, sign * d.dot(n));
+      return Eigen::Vector3d(v + d - below * sign * n);
+    };
+    return b0 * lifted(t.v0, cn.n0) + b1 * lifted(t.v1, cn.n1) + b2 * lifted(t.v2, cn.n2);
+  }
 
   Surface surface(const RayHit& h) const {
     Surface sf;
@@ -191,14 +238,29 @@ struct Renderer::Impl {
       const auto& m = scene.meshes[static_cast<size_t>(geometry[g].index)];
       if (m.UV.rows() > 0) {
         const Eigen::Index c = static_cast<Eigen::Index>(h.primitive) * 3;
-        sf.uv = ((1 - h.u - h.v) * m.UV.row(c) + h.u * m.UV.row(c + 1) + h.v * m.UV.row(c + 2)).transpose();
+        sf.uv = ((1 - h.u - h.v) * m.UV.row(c) + h.u * m.UV.row(c + 1) + h.v * m.UV.row(c + 2))
+                    .transpose();
         sf.has_uv = true;
       }
     }
     // From the double-precision triangle, not origin + t·d: the hit point then
     // lies on the surface to double precision whatever Embree's float error.
-    sf.p = (1 - h.u - h.v) * t.v0 + h.u * t.v1 + h.v * t.v2;
+    const double b0 = 1 - h.u - h.v;
+    sf.p = b0 * t.v0 + h.u * t.v1 + h.v * t.v2;
     sf.n = t.n;
+    sf.ns = t.n;
+    sf.p_front = sf.p_back = sf.p;
+    const auto& cn_list = normals[g];
+    if (!cn_list.empty()) {
+      const CornerNormals& cn = cn_list[static_cast<size_t>(h.primitive)];
+      const Eigen::Vector3d ns = b0 * cn.n0 + h.u * cn.n1 + h.v * cn.n2;
+      const double len = ns.norm();
+      if (len > 1e-6 && ns.dot(t.n) > 0) {
+        sf.ns = ns / len;
+        sf.p_front = shading_point(t, cn, b0, h.u, h.v, sf.p, 1);
+        sf.p_back = shading_point(t, cn, b0, h.u, h.v, sf.p, -1);
+      }
+    }
     return sf;
   }
 
@@ -236,8 +298,8 @@ struct Renderer::Impl {
   };
 
   // bsdf: scratch space for the BSDF at each hit, reused across paths.
-  Color trace(PixelSampler& rng, Eigen::Vector3d o, Eigen::Vector3d d, const RenderOptions& opt, Aov& aov,
-              PathStats& st, std::vector<RawRay>* record, HitBsdf& bsdf) const {
+  Color trace(PixelSampler& rng, Eigen::Vector3d o, Eigen::Vector3d d, const RenderOptions& opt,
+              Aov& aov, PathStats& st, std::vector<RawRay>* record, HitBsdf& bsdf) const {
     Color L = Color::Zero(), beta = Color::Ones();
     double prev_pdf = 0;
     const bool nee = opt.next_event && lights.count() > 0;
@@ -245,16 +307,20 @@ struct Renderer::Impl {
       RayHit h;
       ++st.rays;
       if (record)
-        record->push_back({{static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z())},
-                           {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())},
-                           0.f, INFINITY});
+        record->push_back(
+            {{static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z())},
+             {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())},
+             0.f,
+             INFINITY});
       const bool mis = nee && bounce > 0;
       if (!accel.intersect(o, d, 0, INFINITY, h)) {
         const Color env = lights.environment(d);
-        if ((env > 0).any()) L += beta * env * (mis ? power_heuristic(prev_pdf, lights.environment_pdf(d)) : 1.0);
+        if ((env > 0).any())
+          L += beta * env * (mis ? power_heuristic(prev_pdf, lights.environment_pdf(d)) : 1.0);
         for (int i = 0; i < lights.sun_count(); ++i) {
           const Color ls = lights.sun(i, d);
-          if ((ls > 0).any()) L += beta * ls * (mis ? power_heuristic(prev_pdf, lights.sun_pdf(i, d)) : 1.0);
+          if ((ls > 0).any())
+            L += beta * ls * (mis ? power_heuristic(prev_pdf, lights.sun_pdf(i, d)) : 1.0);
         }
         break;
       }
@@ -265,18 +331,34 @@ struct Renderer::Impl {
       }
       if (g.kind == GeometryInfo::Kind::kLight) {
         const Color le = lights.quad_radiance(g.index, d);
-        if ((le > 0).any()) L += beta * le * (mis ? power_heuristic(prev_pdf, lights.quad_pdf(g.index, d, h.t)) : 1.0);
+        if ((le > 0).any())
+          L +=
+              beta * le * (mis ? power_heuristic(prev_pdf, lights.quad_pdf(g.index, d, h.t)) : 1.0);
         if (bounce == 0) aov.normal = -d;
         break;  // emitters do not reflect
       }
       const Surface sf = surface(h);
-      const Frame frame(sf.n);
+      // Shading frame from the smooth normal, unless it puts the viewer on the
+      // other side than the geometry does (silhouettes of coarse meshes): then
+      // the facet's own normal. Reflection or transmission is always decided
+      // by the geometric normal: a direction the two frames put on different
+      // sides contributes nothing, so no light leaks through the sheet.
+      const double wo_g = -d.dot(sf.n);
+      if (wo_g == 0) break;
+      const Frame frame((-d).dot(sf.ns) * wo_g > 0 ? sf.ns : sf.n);
       const Eigen::Vector3d wo = frame.to_local(-d);
       if (wo.z() == 0) break;
+      auto consistent = [&](const Eigen::Vector3d& w_world, const Eigen::Vector3d& w_local) {
+        return w_world.dot(sf.n) * w_local.z() > 0;
+      };
+      // The origin for rays leaving towards direction w (Hanika's point on w's side).
+      auto origin = [&](const Eigen::Vector3d& w) {
+        return offset(w.dot(sf.n) > 0 ? sf.p_front : sf.p_back, sf.n, w);
+      };
       bsdf_at(sf, wo.z() > 0, bsdf);
       if (bounce == 0) {
         aov.albedo = bsdf.get().albedo(wo);
-        aov.normal = wo.z() > 0 ? sf.n : Eigen::Vector3d(-sf.n);
+        aov.normal = wo.z() > 0 ? frame.n : Eigen::Vector3d(-frame.n);
       }
       if (bounce >= scene.film.max_depth) break;
 
@@ -285,13 +367,25 @@ struct Renderer::Impl {
         const Eigen::Vector2d ul = rng.next2();
         if (const auto ls = lights.sample(sf.p, uc, ul)) {
           const Eigen::Vector3d wi = frame.to_local(ls->wi);
-          const Color f = bsdf.get().eval(wo, wi) * std::abs(wi.z());
+          const Color f = consistent(ls->wi, wi) ? Color(bsdf.get().eval(wo, wi) * std::abs(wi.z()))
+                                                 : Color::Zero();
           if ((f > 0).any()) {
-            const Eigen::Vector3d so = offset(sf.p, sf.n, ls->wi);
-            const double tfar = std::isinf(ls->distance) ? INFINITY : (ls->distance - (so - sf.p).norm()) * (1 - 1e-5);
+            // Aimed at the sampled light point itself from the moved origin:
+            // stopping short along ls->wi instead can overshoot the light's
+            // plane when the origin was lifted towards it, and the light
+            // would shadow itself (1-3 % too dark near grazing light).
+            const Eigen::Vector3d so = origin(ls->wi);
+            Eigen::Vector3d sd = ls->wi;
+            double tfar = INFINITY;
+            if (!std::isinf(ls->distance)) {
+              sd = sf.p + ls->distance * ls->wi - so;
+              const double len = sd.norm();
+              sd /= len;
+              tfar = len * (1 - 1e-4);
+            }
             ++st.rays;
             ++st.shadow;
-            if (!accel.occluded(so, ls->wi, 0, tfar)) {
+            if (!accel.occluded(so, sd, 0, tfar)) {
               const double w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf.get().pdf(wo, wi));
               L += beta * f * ls->radiance * (w / ls->pdf);
             }
@@ -303,10 +397,11 @@ struct Renderer::Impl {
       const Eigen::Vector2d ud = rng.next2();
       const auto bs = bsdf.get().sample(wo, ulobe, ud);
       if (!bs || !(bs->pdf > 0) || !bs->weight.allFinite()) break;
+      d = frame.to_world(bs->wi).normalized();
+      if (!consistent(d, bs->wi)) break;
       beta *= bs->weight;
       prev_pdf = bs->pdf;
-      d = frame.to_world(bs->wi).normalized();
-      o = offset(sf.p, sf.n, d);
+      o = origin(d);
       if (bounce >= 2) {
         const double q = std::min(0.95, beta.maxCoeff());
         if (!(rng.next() < q)) break;
@@ -317,14 +412,16 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const Scene& scene) : m(std::make_unique<Impl>(scene)) {}
+Renderer::Renderer(const Scene& scene, LightChoice light_choice)
+    : m(std::make_unique<Impl>(scene, light_choice)) {}
 Renderer::~Renderer() = default;
 const Accel& Renderer::accel() const { return m->accel; }
 
 Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   const Scene& scene = m->scene;
   const PixelRect window = opt.crop.value_or(PixelRect{0, 0, scene.film.width, scene.film.height});
-  CHECK(window.x0 >= 0 && window.y0 >= 0 && window.x1 <= scene.film.width && window.y1 <= scene.film.height);
+  CHECK(window.x0 >= 0 && window.y0 >= 0 && window.x1 <= scene.film.width &&
+        window.y1 <= scene.film.height);
   Film film(scene.film.width, scene.film.height, window);
   const int ts = std::max(1, opt.tile_size);
   const int tiles_x = (window.width() + ts - 1) / ts, tiles_y = (window.height() + ts - 1) / ts;
@@ -375,7 +472,8 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
         if (hits > 0) {
           const double len = normal.norm();
           if (len > 0)
-            for (int c = 0; c < 3; ++c) film.normal[3 * i + c] = static_cast<float>(normal[c] / len);
+            for (int c = 0; c < 3; ++c)
+              film.normal[3 * i + c] = static_cast<float>(normal[c] / len);
           film.depth[i] = static_cast<float>(depth / hits);
         }
       }
@@ -389,7 +487,9 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
     if (progress) progress->update(n);
   };
 
-  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = opt.threads > 0
+                          ? opt.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
@@ -401,7 +501,8 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   const std::int64_t samples = static_cast<std::int64_t>(film.pixel_count()) * spp;
   if (progress) {
     char note[160];
-    std::snprintf(note, sizeof note, "%.3g samples/s, %.3g rays/s", samples / std::max(seconds, 1e-9),
+    std::snprintf(note, sizeof note, "%.3g samples/s, %.3g rays/s",
+                  samples / std::max(seconds, 1e-9),
                   static_cast<double>(rays.load()) / std::max(seconds, 1e-9));
     progress->finish(note);
   }

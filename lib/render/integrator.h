@@ -1,7 +1,7 @@
 #pragma once
 // Unidirectional path tracing: next-event estimation to one light per vertex
-// and BSDF sampling, combined by multiple importance sampling (power
-// heuristic); Russian roulette after three bounces. Tiles run on oneTBB with
+// (chosen by power) and BSDF sampling, combined by multiple importance
+// sampling (power heuristic); Russian roulette after three bounces. Tiles run on oneTBB with
 // flush-to-zero on; every number is drawn from a per-(pixel, sample) counter
 // hash, so a pixel is the same bits whatever the threads, tiles or crop.
 
@@ -12,16 +12,17 @@
 
 #include "render/accel.h"
 #include "render/film.h"
+#include "render/lights.h"
 #include "render/scene.h"
 
 namespace cf::render {
 
 struct RenderOptions {
-  int threads = 0;                  ///< worker threads; 0: all cores
-  std::optional<PixelRect> crop;    ///< pixels to render; none: the whole image
-  bool next_event = true;           ///< light sampling + MIS (off: BSDF sampling only, for tests)
-  bool progress = true;             ///< report on stderr
-  int tile_size = 16;               ///< pixels per tile side
+  int threads = 0;                ///< worker threads; 0: all cores
+  std::optional<PixelRect> crop;  ///< pixels to render; none: the whole image
+  bool next_event = true;         ///< light sampling + MIS (off: BSDF sampling only, for tests)
+  bool progress = true;           ///< report on stderr
+  int tile_size = 16;             ///< pixels per tile side
   /// When set, camera and bounce rays (not shadow rays) are appended here,
   /// for the benchmark's replay through Embree alone.
   std::vector<RawRay>* record = nullptr;
@@ -29,8 +30,8 @@ struct RenderOptions {
 
 struct RenderStats {
   double seconds = 0;
-  std::int64_t samples = 0;      ///< pixel samples (pixels · spp)
-  std::int64_t rays = 0;         ///< all rays traced: camera, bounce and shadow
+  std::int64_t samples = 0;  ///< pixel samples (pixels · spp)
+  std::int64_t rays = 0;     ///< all rays traced: camera, bounce and shadow
   std::int64_t shadow_rays = 0;
 };
 
@@ -38,7 +39,7 @@ struct RenderStats {
 /// number of times. The scene must outlive the renderer.
 class Renderer {
  public:
-  explicit Renderer(const Scene& scene);
+  explicit Renderer(const Scene& scene, LightChoice light_choice = LightChoice::kPower);
   ~Renderer();
 
   /// Renders the options' window of the scene's film.

@@ -17,9 +17,9 @@ double luminance(const Color& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722
 // conditional over the columns of each row, sampled by inverting their CDFs.
 struct Lights::Distribution2D {
   int w = 0, h = 0;
-  std::vector<double> row_cdf;   // h + 1
-  std::vector<double> col_cdf;   // h * (w + 1)
-  std::vector<double> density;   // w * h, normalised so that the mean over cells is 1
+  std::vector<double> row_cdf;  // h + 1
+  std::vector<double> col_cdf;  // h * (w + 1)
+  std::vector<double> density;  // w * h, normalised so that the mean over cells is 1
 
   Distribution2D(const std::vector<double>& weight, int w_, int h_) : w(w_), h(h_) {
     col_cdf.assign(static_cast<size_t>(h) * (w + 1), 0);
@@ -32,7 +32,8 @@ struct Lights::Distribution2D {
       total += c[w];
     }
     density.resize(weight.size());
-    for (size_t i = 0; i < weight.size(); ++i) density[i] = weight[i] / total * static_cast<double>(w) * h;
+    for (size_t i = 0; i < weight.size(); ++i)
+      density[i] = weight[i] / total * static_cast<double>(w) * h;
   }
 
   // Index i with cdf[i] <= x < cdf[i+1] among n cells, and the position in it.
@@ -64,7 +65,8 @@ struct Lights::Distribution2D {
 Lights::~Lights() = default;
 Lights::Lights(Lights&&) noexcept = default;
 
-Lights::Lights(const Scene& scene) : m_quads(scene.quads), m_env(scene.environment) {
+Lights::Lights(const Scene& scene, LightChoice choice)
+    : m_quads(scene.quads), m_env(scene.environment) {
   for (size_t i = 0; i < m_quads.size(); ++i) {
     const Eigen::Vector3d n = m_quads[i].u.cross(m_quads[i].v);
     m_quad_area.push_back(n.norm());
@@ -79,7 +81,8 @@ Lights::Lights(const Scene& scene) : m_quads(scene.quads), m_env(scene.environme
     sun.irradiance = s.irradiance;
     sun.cos_max = std::cos(s.angle_deg * kPi / 360);
     m_suns.push_back(sun);
-    if ((s.irradiance > 0).any()) m_entries.push_back({Kind::kSun, static_cast<int>(m_suns.size() - 1)});
+    if ((s.irradiance > 0).any())
+      m_entries.push_back({Kind::kSun, static_cast<int>(m_suns.size() - 1)});
   }
   const double rot = m_env.rotation_deg * kPi / 180;
   m_cos_rot = std::cos(rot);
@@ -108,6 +111,68 @@ Lights::Lights(const Scene& scene) : m_quads(scene.quads), m_env(scene.environme
     m_env_on = (m_env.constant * m_env.intensity > 0).any();
   }
   if (m_env_on) m_entries.push_back({Kind::kEnvironment, 0});
+
+  // Power of each light into the bounding sphere of radius r (pbrt's
+  // heuristic): a quad sends π·L·A (twice when two-sided), a sun E·πr², an
+  // environment of mean radiance L̄ sends 4π²r²·L̄ through the sphere.
+  const double r = scene.bounds_radius;
+  std::vector<double> power;
+  for (const Entry& e : m_entries) {
+    switch (e.kind) {
+      case Kind::kQuad: {
+        const auto& q = m_quads[static_cast<size_t>(e.index)];
+        power.push_back(kPi * luminance(q.radiance) * m_quad_area[static_cast<size_t>(e.index)] *
+                        (q.two_sided ? 2 : 1));
+        break;
+      }
+      case Kind::kSun:
+        power.push_back(luminance(m_suns[static_cast<size_t>(e.index)].irradiance) * kPi * r * r);
+        break;
+      case Kind::kEnvironment:
+        power.push_back(4 * kPi * kPi * r * r * environment_mean_luminance());
+        break;
+    }
+  }
+  double total = 0;
+  for (double& w : power) {
+    // Every light keeps a share (a colour luminance calls dark is still a light).
+    w = std::max(w, 1e-300);
+    total += w;
+  }
+  m_quad_choice.assign(m_quads.size(), 0);
+  m_sun_choice.assign(m_suns.size(), 0);
+  m_choice_cdf.assign(1, 0);
+  for (size_t i = 0; i < m_entries.size(); ++i) {
+    Entry& e = m_entries[i];
+    e.probability = choice == LightChoice::kPower ? power[i] / total
+                                                  : 1.0 / static_cast<double>(m_entries.size());
+    m_choice_cdf.push_back(m_choice_cdf.back() + e.probability);
+    switch (e.kind) {
+      case Kind::kQuad:
+        m_quad_choice[static_cast<size_t>(e.index)] = e.probability;
+        break;
+      case Kind::kSun:
+        m_sun_choice[static_cast<size_t>(e.index)] = e.probability;
+        break;
+      case Kind::kEnvironment:
+        m_env_choice = e.probability;
+        break;
+    }
+  }
+  if (!m_entries.empty()) m_choice_cdf.back() = 1;
+}
+
+double Lights::environment_mean_luminance() const {
+  if (!m_env.map) return luminance(m_env.constant * m_env.intensity);
+  // Mean over the sphere: rows weighted by sinθ (the area of their band).
+  const Image& img = *m_env.map;
+  double sum = 0, weight = 0;
+  for (int y = 0; y < img.height; ++y) {
+    const double sin_theta = std::sin(kPi * (y + 0.5) / img.height);
+    for (int x = 0; x < img.width; ++x) sum += luminance(img.at(x, y)) * sin_theta;
+    weight += sin_theta * img.width;
+  }
+  return weight > 0 ? sum / weight * m_env.intensity : 0;
 }
 
 Eigen::Vector2d Lights::env_uv(const Eigen::Vector3d& d) const {
@@ -137,11 +202,11 @@ Color Lights::environment(const Eigen::Vector3d& dir) const {
 
 double Lights::environment_pdf(const Eigen::Vector3d& dir) const {
   if (!m_env_on) return 0;
-  if (!m_env_dist) return uniform_sphere_pdf() * choice();
+  if (!m_env_dist) return uniform_sphere_pdf() * m_env_choice;
   const Eigen::Vector2d uv = env_uv(dir);
   const double sin_theta = std::sin(kPi * uv.y());
   if (sin_theta <= 0) return 0;
-  return m_env_dist->pdf(uv) / (2 * kPi * kPi * sin_theta) * choice();
+  return m_env_dist->pdf(uv) / (2 * kPi * kPi * sin_theta) * m_env_choice;
 }
 
 Color Lights::sun(int i, const Eigen::Vector3d& dir) const {
@@ -153,7 +218,7 @@ Color Lights::sun(int i, const Eigen::Vector3d& dir) const {
 double Lights::sun_pdf(int i, const Eigen::Vector3d& dir) const {
   const Sun& s = m_suns[static_cast<size_t>(i)];
   if (s.cos_max >= 1 || dir.dot(s.dir) < s.cos_max || !(s.irradiance > 0).any()) return 0;
-  return 1 / (2 * kPi * (1 - s.cos_max)) * choice();
+  return 1 / (2 * kPi * (1 - s.cos_max)) * m_sun_choice[static_cast<size_t>(i)];
 }
 
 Color Lights::quad_radiance(int i, const Eigen::Vector3d& dir) const {
@@ -167,14 +232,19 @@ double Lights::quad_pdf(int i, const Eigen::Vector3d& dir, double distance) cons
   if (!(q.radiance > 0).any()) return 0;
   const double cos_l = std::abs(dir.dot(m_quad_normal[static_cast<size_t>(i)]));
   if (cos_l <= 0) return 0;
-  return distance * distance / (cos_l * m_quad_area[static_cast<size_t>(i)]) * choice();
+  return distance * distance / (cos_l * m_quad_area[static_cast<size_t>(i)]) *
+         m_quad_choice[static_cast<size_t>(i)];
 }
 
 std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_choice,
                                           const Eigen::Vector2d& u) const {
   if (m_entries.empty()) return std::nullopt;
   const size_t n = m_entries.size();
-  const Entry& e = m_entries[std::min(n - 1, static_cast<size_t>(u_choice * static_cast<double>(n)))];
+  const size_t k =
+      static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
+                          m_choice_cdf.begin()) -
+      1;
+  const Entry& e = m_entries[std::min(n - 1, k)];
   LightSample ls;
   switch (e.kind) {
     case Kind::kQuad: {
@@ -197,30 +267,31 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       if (s.cos_max >= 1) {
         ls.wi = s.dir;
         ls.radiance = s.irradiance;
-        ls.pdf = choice();
+        ls.pdf = e.probability;
         ls.delta = true;
         return ls;
       }
       const double cos_t = 1 - u.x() * (1 - s.cos_max);
       const double sin_t = std::sqrt(std::max(0.0, 1 - cos_t * cos_t));
       const double phi = 2 * kPi * u.y();
-      ls.wi = (s.dir * cos_t + s.s * (sin_t * std::cos(phi)) + s.t * (sin_t * std::sin(phi))).normalized();
+      ls.wi = (s.dir * cos_t + s.s * (sin_t * std::cos(phi)) + s.t * (sin_t * std::sin(phi)))
+                  .normalized();
       ls.radiance = s.radiance;
-      ls.pdf = 1 / (2 * kPi * (1 - s.cos_max)) * choice();
+      ls.pdf = 1 / (2 * kPi * (1 - s.cos_max)) * e.probability;
       return ls;
     }
     case Kind::kEnvironment: {
       ls.distance = INFINITY;
       if (!m_env_dist) {
         ls.wi = square_to_uniform_sphere(u);
-        ls.pdf = uniform_sphere_pdf() * choice();
+        ls.pdf = uniform_sphere_pdf() * e.probability;
       } else {
         double pdf_uv = 0;
         const Eigen::Vector2d uv = m_env_dist->sample(u, pdf_uv);
         const double sin_theta = std::sin(kPi * uv.y());
         if (!(sin_theta > 0)) return std::nullopt;
         ls.wi = env_dir(uv);
-        ls.pdf = pdf_uv / (2 * kPi * kPi * sin_theta) * choice();
+        ls.pdf = pdf_uv / (2 * kPi * kPi * sin_theta) * e.probability;
       }
       ls.radiance = environment(ls.wi);
       if (!(ls.pdf > 0)) return std::nullopt;

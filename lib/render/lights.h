@@ -3,8 +3,10 @@
 // quad area lights (uniform in area), sun discs (uniform in the cone; a delta
 // direction when the angle is 0) and the environment (uniform sphere when
 // constant, the luminance·sinθ distribution of a lat-long map otherwise).
-// One light is chosen uniformly per estimate; every pdf here includes that
-// choice, so the integrator's MIS weights compare like with like.
+// One light is chosen per estimate, with probability proportional to its
+// power (the flux it sends into the scene's bounding sphere) or uniformly;
+// every pdf here includes that choice, so the integrator's MIS weights compare
+// like with like.
 
 #include <Eigen/Core>
 #include <optional>
@@ -15,23 +17,32 @@
 namespace cf::render {
 
 struct LightSample {
-  Eigen::Vector3d wi;        ///< unit, from the shaded point towards the light
-  double distance = 0;       ///< to the light point; infinity for distant lights
-  Color radiance;            ///< emitted radiance (irradiance for a delta sun)
-  double pdf = 0;            ///< solid-angle density incl. the light choice (choice probability when delta)
-  bool delta = false;        ///< no BSDF sample can find it (no MIS)
+  Eigen::Vector3d wi;   ///< unit, from the shaded point towards the light
+  double distance = 0;  ///< to the light point; infinity for distant lights
+  Color radiance;       ///< emitted radiance (irradiance for a delta sun)
+  double pdf = 0;  ///< solid-angle density incl. the light choice (choice probability when delta)
+  bool delta = false;  ///< no BSDF sample can find it (no MIS)
+};
+
+/// How next-event estimation picks one light.
+enum class LightChoice {
+  kPower,    ///< proportional to emitted power (luminance · area · π, ...)
+  kUniform,  ///< every light equally likely (for comparison)
 };
 
 class Lights {
  public:
-  explicit Lights(const Scene& scene);
+  explicit Lights(const Scene& scene, LightChoice choice = LightChoice::kPower);
   ~Lights();
   Lights(Lights&&) noexcept;
 
   /// Number of lights next-event estimation chooses from.
   int count() const { return static_cast<int>(m_entries.size()); }
+  /// Probability that sample() picks light entry i (in [0, count())).
+  double choice_probability(int i) const { return m_entries[static_cast<size_t>(i)].probability; }
   /// A light sample for shading point p; empty when nothing can be sampled.
-  std::optional<LightSample> sample(const Eigen::Vector3d& p, double u_choice, const Eigen::Vector2d& u) const;
+  std::optional<LightSample> sample(const Eigen::Vector3d& p, double u_choice,
+                                    const Eigen::Vector2d& u) const;
 
   /// Radiance of the environment alone along a direction that escaped the scene.
   Color environment(const Eigen::Vector3d& dir) const;
@@ -54,6 +65,7 @@ class Lights {
   struct Entry {
     Kind kind;
     int index;
+    double probability = 0;  // of being chosen
   };
   struct Sun {
     Eigen::Vector3d dir, s, t;
@@ -61,6 +73,10 @@ class Lights {
     double cos_max;
   };
   std::vector<Entry> m_entries;
+  std::vector<double> m_choice_cdf;  // count() + 1, ends at 1
+  // Choice probability per quad, per sun and of the environment (0: not a light).
+  std::vector<double> m_quad_choice, m_sun_choice;
+  double m_env_choice = 0;
   std::vector<QuadLightDesc> m_quads;
   std::vector<Eigen::Vector3d> m_quad_normal;
   std::vector<double> m_quad_area;
@@ -69,7 +85,7 @@ class Lights {
   bool m_env_on = false;
   double m_cos_rot = 1, m_sin_rot = 0;
   std::unique_ptr<Distribution2D> m_env_dist;
-  double choice() const { return 1.0 / static_cast<double>(m_entries.size()); }
+  double environment_mean_luminance() const;
   Eigen::Vector2d env_uv(const Eigen::Vector3d& dir) const;
   Eigen::Vector3d env_dir(const Eigen::Vector2d& uv) const;
 };

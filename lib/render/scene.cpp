@@ -34,10 +34,13 @@ struct Context {
 // nobody asked for, so a typo never silently falls back to a default.
 class Object {
  public:
-  Object(const Context& c, const Json& j, std::string path) : m_c(c), m_j(j), m_path(std::move(path)) {
+  Object(const Context& c, const Json& j, std::string path)
+      : m_c(c), m_j(j), m_path(std::move(path)) {
     if (!j.is_object()) c.fail("expected an object", m_path.empty() ? "root" : m_path);
   }
-  std::string path(const std::string& key) const { return m_path.empty() ? key : m_path + "." + key; }
+  std::string path(const std::string& key) const {
+    return m_path.empty() ? key : m_path + "." + key;
+  }
   const Context& context() const { return m_c; }
   bool has(const std::string& key) const { return m_j.contains(key); }
   const Json* get(const std::string& key) {
@@ -122,8 +125,10 @@ Eigen::Vector3d unit(const Context& c, const Eigen::Vector3d& v, const std::stri
   return v.normalized();
 }
 
-std::shared_ptr<const Texture> parse_texture(const Context& c, const Json& j, const std::string& where) {
-  if (j.is_string()) return std::make_shared<ImageTexture>(read_image(c.resolve(j.get<std::string>())));
+std::shared_ptr<const Texture> parse_texture(const Context& c, const Json& j,
+                                             const std::string& where) {
+  if (j.is_string())
+    return std::make_shared<ImageTexture>(read_image(c.resolve(j.get<std::string>())));
   Object o(c, j, where);
   const std::string type = o.string("type");
   auto values = [&](Color& a, Color& b) {
@@ -147,7 +152,8 @@ std::shared_ptr<const Texture> parse_texture(const Context& c, const Json& j, co
       if (n->is_number()) {
         cells.setConstant(positive(c, n->get<double>(), o.path("cells")));
       } else if (n->is_array() && n->size() == 2) {
-        for (int i = 0; i < 2; ++i) cells[i] = positive(c, o.as_number((*n)[i], o.path("cells")), o.path("cells"));
+        for (int i = 0; i < 2; ++i)
+          cells[i] = positive(c, o.as_number((*n)[i], o.path("cells")), o.path("cells"));
       } else {
         c.fail("expected a number or two numbers", o.path("cells"));
       }
@@ -168,13 +174,15 @@ std::shared_ptr<const Texture> parse_texture(const Context& c, const Json& j, co
     values(a, b);
     tex = std::make_shared<NoiseTexture>(freq, octaves, static_cast<std::uint64_t>(seed), a, b);
   } else {
-    c.fail("unknown texture type \"" + type + "\" (image, checker, stripes, noise)", o.path("type"));
+    c.fail("unknown texture type \"" + type + "\" (image, checker, stripes, noise)",
+           o.path("type"));
   }
   o.finish();
   return tex;
 }
 
-MaterialDesc parse_material(const Context& c, const std::string& name, const Json& j, const std::string& where) {
+MaterialDesc parse_material(const Context& c, const std::string& name, const Json& j,
+                            const std::string& where) {
   Object o(c, j, where);
   MaterialDesc m;
   m.name = name;
@@ -197,13 +205,16 @@ MaterialDesc parse_material(const Context& c, const std::string& name, const Jso
     };
     auto in_range = [&](const char* key, double& v, double lo, double hi) {
       v = o.number(key, v);
-      if (!(v >= lo && v <= hi)) c.fail("must be in [" + std::to_string(lo).substr(0, 4) + ", " +
-                                            std::to_string(hi).substr(0, 4) + "]", o.path(key));
+      if (!(v >= lo && v <= hi))
+        c.fail("must be in [" + std::to_string(lo).substr(0, 4) + ", " +
+                   std::to_string(hi).substr(0, 4) + "]",
+               o.path(key));
     };
     pos("thickness", p.thickness);
     nonneg("sigma_s", p.sigma_s);
     nonneg("sigma_a", p.sigma_a);
-    if (!(p.sigma_s + p.sigma_a > 0)) c.fail("sigma_s + sigma_a must be positive", o.path("sigma_s"));
+    if (!(p.sigma_s + p.sigma_a > 0))
+      c.fail("sigma_s + sigma_a must be positive", o.path("sigma_s"));
     in_range("g_forward", p.g_forward, -0.999, 0.999);
     in_range("g_backward", p.g_backward, -0.999, 0.999);
     in_range("forward_weight", p.forward_weight, 0, 1);
@@ -233,11 +244,15 @@ Eigen::MatrixX2d mapped_uv(const io::ObjMesh& mesh, Object& o) {
   }
   Eigen::Matrix<double, 2, 3> A = Eigen::Matrix<double, 2, 3>::Zero();
   if (const Json* t = o.get("uv_transform")) {
-    if (!t->is_array() || t->size() != 6) o.context().fail("expected 6 numbers [a,b,c,d,e,f]: u' = a u + b v + c, v' = d u + e v + f", o.path("uv_transform"));
+    if (!t->is_array() || t->size() != 6)
+      o.context().fail("expected 6 numbers [a,b,c,d,e,f]: u' = a u + b v + c, v' = d u + e v + f",
+                       o.path("uv_transform"));
     for (int i = 0; i < 6; ++i) A(i / 3, i % 3) = o.as_number((*t)[i], o.path("uv_transform"));
-    if (o.has("texture_scale")) o.context().fail("give uv_transform or texture_scale, not both", o.path("texture_scale"));
+    if (o.has("texture_scale"))
+      o.context().fail("give uv_transform or texture_scale, not both", o.path("texture_scale"));
   } else if (const Json* s = o.get("texture_scale")) {
-    const double k = positive(o.context(), o.as_number(*s, o.path("texture_scale")), o.path("texture_scale"));
+    const double k =
+        positive(o.context(), o.as_number(*s, o.path("texture_scale")), o.path("texture_scale"));
     A(0, 0) = A(1, 1) = k;
   } else {
     const Eigen::Vector2d lo = mesh.UV.colwise().minCoeff(), hi = mesh.UV.colwise().maxCoeff();
@@ -256,15 +271,46 @@ Eigen::MatrixX2d mapped_uv(const io::ObjMesh& mesh, Object& o) {
   return uv;
 }
 
+// Per-corner shading normals from the OBJ's vn ("smooth": false or no vn:
+// none). Each is turned to its face's side; one farther than the crease angle
+// from the face normal, or degenerate, is replaced by the face normal, so
+// sharp folds stay sharp while coarse curved panels shade smooth.
+Eigen::MatrixX3d corner_normals(const io::ObjMesh& mesh, Object& o) {
+  const bool smooth = o.boolean("smooth", true);
+  const double crease = o.number("smooth_angle_deg", 30);
+  if (!(crease >= 0 && crease <= 90))
+    o.context().fail("must be in [0, 90]", o.path("smooth_angle_deg"));
+  if (!smooth || mesh.N.rows() == 0 || mesh.FN.rows() != mesh.F.rows()) return {};
+  const double cos_crease = std::cos(crease * M_PI / 180);
+  Eigen::MatrixX3d N(mesh.F.rows() * 3, 3);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
+                          c = mesh.V.row(mesh.F(f, 2));
+    Eigen::Vector3d ng = (b - a).cross(c - a);
+    ng = ng.norm() > 0 ? Eigen::Vector3d(ng.normalized()) : Eigen::Vector3d(0, 0, 1);
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d n = mesh.N.row(mesh.FN(f, k)).transpose();
+      const double len = n.norm();
+      n = len > 0 && std::isfinite(len) ? Eigen::Vector3d(n / len) : ng;
+      if (n.dot(ng) < 0) n = -n;
+      if (n.dot(ng) < cos_crease) n = ng;
+      N.row(f * 3 + k) = n.transpose();
+    }
+  }
+  return N;
+}
+
 // replaceable: --mesh could stand in for this one (the first mesh, no --mesh
 // given), so the message says so: a scene kept without its mesh (a generated
 // file) still renders any OBJ.
-io::ObjMesh read_mesh(const Context& c, const fs::path& path, const std::string& where, bool from_cli,
-                      bool replaceable) {
+io::ObjMesh read_mesh(const Context& c, const fs::path& path, const std::string& where,
+                      bool from_cli, bool replaceable) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     if (from_cli) throw Error(path.string(), "cannot read mesh", where);
-    c.fail("cannot read mesh \"" + path.string() + "\"" + (replaceable ? "; pass --mesh STEP.obj" : ""), where);
+    c.fail("cannot read mesh \"" + path.string() + "\"" +
+               (replaceable ? "; pass --mesh STEP.obj" : ""),
+           where);
   }
   return io::read_obj(path);
 }
@@ -322,7 +368,8 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
   auto material_of = [&](Object& obj) {
     const std::string name = obj.string("material");
     const auto it = material_index.find(name);
-    if (it == material_index.end()) c.fail("unknown material \"" + name + "\"", obj.path("material"));
+    if (it == material_index.end())
+      c.fail("unknown material \"" + name + "\"", obj.path("material"));
     return it->second;
   };
 
@@ -356,16 +403,18 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
       const bool replace = ov.mesh && !mesh_replaced;
       const fs::path path = replace ? *ov.mesh : c.resolve(mesh_key);
       mesh_replaced = mesh_replaced || replace;
-      io::ObjMesh mesh =
-          read_mesh(c, path, replace ? "--mesh" : ob.path("mesh"), replace, !ov.mesh && s.meshes.empty());
+      io::ObjMesh mesh = read_mesh(c, path, replace ? "--mesh" : ob.path("mesh"), replace,
+                                   !ov.mesh && s.meshes.empty());
       check_finite(mesh, path);
       MeshObject m;
       m.source = path.string();
       m.material = material_of(ob);
       m.UV = mapped_uv(mesh, ob);
+      m.N = corner_normals(mesh, ob);
       const MaterialDesc& mat = s.materials[static_cast<size_t>(m.material)];
       if ((mat.front_texture || mat.back_texture || mat.thickness_texture) && m.UV.rows() == 0)
-        c.fail("textured material \"" + mat.name + "\" needs texture coordinates (vt) in " + path.string(),
+        c.fail("textured material \"" + mat.name + "\" needs texture coordinates (vt) in " +
+                   path.string(),
                ob.path("material"));
       m.V = std::move(mesh.V);
       m.F = std::move(mesh.F);
@@ -482,9 +531,11 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
         SunLightDesc sun;
         sun.direction = unit(c, l.vec3("direction"), l.path("direction"));
         sun.angle_deg = l.number("angle_deg", 0);
-        if (!(sun.angle_deg >= 0 && sun.angle_deg < 90)) c.fail("must be in [0, 90)", l.path("angle_deg"));
+        if (!(sun.angle_deg >= 0 && sun.angle_deg < 90))
+          c.fail("must be in [0, 90)", l.path("angle_deg"));
         const bool has_rad = l.has("radiance"), has_irr = l.has("irradiance");
-        if (has_rad == has_irr) c.fail("give radiance or irradiance", l.path(has_rad ? "irradiance" : "radiance"));
+        if (has_rad == has_irr)
+          c.fail("give radiance or irradiance", l.path(has_rad ? "irradiance" : "radiance"));
         const double half = sun.angle_deg * M_PI / 360;
         const double solid_factor = M_PI * std::sin(half) * std::sin(half);  // E = L π sin²θ
         if (has_rad) {

@@ -21,19 +21,19 @@ namespace cf::render {
 /// Pinhole or thin-lens camera. Either eye/target/up, or auto-framing.
 struct CameraDesc {
   Eigen::Vector3d eye{0, -4, 2}, target{0, 0, 0}, up{0, 0, 1};
-  double fov_deg = 35;          ///< vertical field of view
-  double aperture = 0;          ///< lens diameter, scene units; 0: pinhole
-  double focus_distance = 0;    ///< scene units; 0: the distance from eye to target
-  bool auto_frame = false;      ///< frame the meshes' bounding sphere
+  double fov_deg = 35;                       ///< vertical field of view
+  double aperture = 0;                       ///< lens diameter, scene units; 0: pinhole
+  double focus_distance = 0;                 ///< scene units; 0: the distance from eye to target
+  bool auto_frame = false;                   ///< frame the meshes' bounding sphere
   Eigen::Vector3d direction{0.35, -1, 0.7};  ///< auto: from target towards the eye
-  double margin = 1.1;          ///< auto: bounding-sphere radius multiplier
+  double margin = 1.1;                       ///< auto: bounding-sphere radius multiplier
 };
 
 struct FilmDesc {
   int width = 640, height = 480;  ///< pixels
   int spp = 64;                   ///< samples per pixel
   std::uint64_t seed = 0;
-  int max_depth = 8;              ///< scattering events per path
+  int max_depth = 8;  ///< scattering events per path
 };
 
 /// Lat-long (equirectangular) environment, z up: u = φ/2π with φ = atan2(y, x)
@@ -42,7 +42,7 @@ struct EnvironmentDesc {
   Color constant = Color::Zero();
   std::shared_ptr<const Image> map;  ///< null: constant only
   double intensity = 1;
-  double rotation_deg = 0;           ///< about +z, counter-clockwise seen from above
+  double rotation_deg = 0;  ///< about +z, counter-clockwise seen from above
 };
 
 /// One-sided emitting parallelogram corner + s·u + t·v, s, t in [0, 1];
@@ -76,16 +76,20 @@ struct MaterialDesc {
 /// A triangle mesh with its material and texture coordinates in [0, 1)
 /// (already mapped from the OBJ's vt).
 struct MeshObject {
-  std::string source;    ///< the OBJ file
-  Eigen::MatrixX3d V;    ///< #V by 3
-  Eigen::MatrixX3i F;    ///< #F by 3, CCW seen from the front
-  Eigen::MatrixX2d UV;   ///< per corner: 3·#F by 2 mapped texture coordinates, or 0 rows
+  std::string source;   ///< the OBJ file
+  Eigen::MatrixX3d V;   ///< #V by 3
+  Eigen::MatrixX3i F;   ///< #F by 3, CCW seen from the front
+  Eigen::MatrixX2d UV;  ///< per corner: 3·#F by 2 mapped texture coordinates, or 0 rows
+  /// Per corner: 3·#F by 3 unit shading normals (the OBJ's vn, turned to the
+  /// face's side), or 0 rows for flat shading. A corner whose vn lies more
+  /// than smooth_angle_deg from its face normal keeps the face normal (creases).
+  Eigen::MatrixX3d N;
   int material = 0;
 };
 
 /// An infinite ground plane (built as a large quad around the meshes).
 struct PlaneDesc {
-  double height = 0;       ///< offset along `normal`
+  double height = 0;  ///< offset along `normal`
   Eigen::Vector3d normal{0, 0, 1};
   int material = 0;
 };

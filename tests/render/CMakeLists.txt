@@ -6,6 +6,7 @@ cf_add_module_test(render
   integrator_test.cpp
   output_test.cpp
   scene_test.cpp
+  shading_test.cpp
   texture_test.cpp)
 
 # The output tests read EXR files back with OpenEXR itself (what other tools

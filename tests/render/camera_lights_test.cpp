@@ -55,24 +55,31 @@ TEST(Camera, ThinLensRaysOfOneFilmPointMeetOnTheFocusPlane) {
 Scene lights_scene() {
   Scene s;
   s.quads.push_back({{-1, -1, 4}, {0, 3, 0}, {2, 0, 0}, Color(1, 2, 3), false});  // faces -z
-  s.suns.push_back({Eigen::Vector3d(1, 1, 2).normalized(), Color::Constant(50), Color::Constant(2), 8});
+  s.suns.push_back(
+      {Eigen::Vector3d(1, 1, 2).normalized(), Color::Constant(50), Color::Constant(2), 8});
   Image map;
   map.width = 16;
   map.height = 8;
   map.rgb.resize(16 * 8 * 3);
-  for (size_t i = 0; i < map.rgb.size(); ++i) map.rgb[i] = static_cast<float>((i * 7919) % 13) * 0.1f;
+  for (size_t i = 0; i < map.rgb.size(); ++i)
+    map.rgb[i] = static_cast<float>((i * 7919) % 13) * 0.1f;
   s.environment.map = std::make_shared<Image>(map);
   s.environment.rotation_deg = 40;
   return s;
 }
 
-TEST(Lights, SampledPdfsAreTheEvaluatedPdfs) {
+// Under both choices (the entries are the quad, the sun, the environment).
+class LightsTest : public ::testing::TestWithParam<LightChoice> {};
+
+TEST_P(LightsTest, SampledPdfsAreTheEvaluatedPdfs) {
   const Scene s = lights_scene();
-  const Lights lights(s);
+  const Lights lights(s, GetParam());
   ASSERT_EQ(lights.count(), 3);
+  const double p_quad = lights.choice_probability(0), p_sun = lights.choice_probability(1);
   const Eigen::Vector3d p(0.2, 0.1, 0);
   int kinds[3] = {0, 0, 0};
-  for (int i = 0; i < 3000; ++i) {
+  const int n = 3000;
+  for (int i = 0; i < n; ++i) {
     PixelSampler rng(3, i, 0, 0);
     const double uc = rng.next();
     const auto ls = lights.sample(p, uc, rng.next2());
@@ -81,9 +88,10 @@ TEST(Lights, SampledPdfsAreTheEvaluatedPdfs) {
     if (std::isinf(ls->distance)) {
       // A distant sample: sun or environment, whichever densities apply.
       const double sum = lights.environment_pdf(ls->wi) + lights.sun_pdf(0, ls->wi);
-      const bool sun = lights.sun(0, ls->wi)[0] > 0 && uc >= 1.0 / 3 && uc < 2.0 / 3;
+      const bool sun = lights.sun(0, ls->wi)[0] > 0 && uc >= p_quad && uc < p_quad + p_sun;
       ++kinds[sun ? 1 : 2];
-      EXPECT_NEAR(sun ? lights.sun_pdf(0, ls->wi) : lights.environment_pdf(ls->wi), ls->pdf, 1e-9 * ls->pdf);
+      EXPECT_NEAR(sun ? lights.sun_pdf(0, ls->wi) : lights.environment_pdf(ls->wi), ls->pdf,
+                  1e-9 * ls->pdf);
       EXPECT_GE(sum, ls->pdf * (1 - 1e-12));
       if (!sun) {
         EXPECT_NEAR(lights.environment(ls->wi)[0], ls->radiance[0], 1e-12);
@@ -94,21 +102,21 @@ TEST(Lights, SampledPdfsAreTheEvaluatedPdfs) {
       EXPECT_EQ(lights.quad_radiance(0, ls->wi)[2], 3);
     }
   }
-  EXPECT_GT(kinds[0], 800);
+  // Each light is picked about as often as its probability says.
+  for (int k = 0; k < 3; ++k)
+    EXPECT_GT(kinds[k], 0.8 * n * lights.choice_probability(k)) << "light " << k;
   // Above the one-sided quad, only its unlit back is seen: no quad samples.
   for (int i = 0; i < 300; ++i) {
     PixelSampler rng(4, i, 0, 0);
-    const auto ls = lights.sample({0, 0, 8}, rng.next() / 3, rng.next2());
+    const auto ls = lights.sample({0, 0, 8}, rng.next() * p_quad * (1 - 1e-9), rng.next2());
     EXPECT_FALSE(ls.has_value());
   }
-  EXPECT_GT(kinds[1], 800);
-  EXPECT_GT(kinds[2], 800);
 }
 
-TEST(Lights, EnvironmentAndSunDensitiesIntegrateToTheirChoiceProbability) {
+TEST_P(LightsTest, EnvironmentAndSunDensitiesIntegrateToTheirChoiceProbability) {
   const Scene s = lights_scene();
-  const Lights lights(s);
-  // Stratified uniform directions: ∫ pdf dω = 1/3 for each distant light.
+  const Lights lights(s, GetParam());
+  // Stratified uniform directions: ∫ pdf dω = each distant light's choice probability.
   const int n = 400;
   double env = 0, sun = 0;
   for (int i = 0; i < n; ++i)
@@ -120,8 +128,36 @@ TEST(Lights, EnvironmentAndSunDensitiesIntegrateToTheirChoiceProbability) {
       sun += lights.sun_pdf(0, w);
     }
   const double dw = 4 * std::numbers::pi / (n * n);
-  EXPECT_NEAR(env * dw, 1.0 / 3, 2e-3);
-  EXPECT_NEAR(sun * dw, 1.0 / 3, 1.5e-2);  // an 8° disc on a 400² grid
+  const double p_sun = lights.choice_probability(1), p_env = lights.choice_probability(2);
+  EXPECT_NEAR(env * dw, p_env, 6e-3 * p_env);
+  EXPECT_NEAR(sun * dw, p_sun, 4.5e-2 * p_sun);  // an 8° disc on a 400² grid
+}
+
+INSTANTIATE_TEST_SUITE_P(Choice, LightsTest,
+                         ::testing::Values(LightChoice::kPower, LightChoice::kUniform),
+                         [](const auto& info) {
+                           return info.param == LightChoice::kPower ? "Power" : "Uniform";
+                         });
+
+TEST(Lights, PowerChoiceFollowsEmittedPower) {
+  Scene s;
+  s.bounds_radius = 2;
+  // Same size, ten times the radiance; a two-sided one of the dim radiance; a sun.
+  s.quads.push_back({{0, 0, 4}, {1, 0, 0}, {0, 1, 0}, Color::Constant(10), false});
+  s.quads.push_back({{0, 0, 5}, {1, 0, 0}, {0, 1, 0}, Color::Constant(1), false});
+  s.quads.push_back({{0, 0, 6}, {1, 0, 0}, {0, 1, 0}, Color::Constant(1), true});
+  s.suns.push_back(
+      {Eigen::Vector3d(0, 0, 1), Color::Zero(), Color::Constant(1 / std::numbers::pi), 0});
+  const Lights lights(s);
+  ASSERT_EQ(lights.count(), 4);
+  // Powers π·10, π, 2π and E·π r² = 4: shares of 10π + 3π + 4.
+  const double total = 13 * std::numbers::pi + 4;
+  EXPECT_NEAR(lights.choice_probability(0), 10 * std::numbers::pi / total, 1e-12);
+  EXPECT_NEAR(lights.choice_probability(1), std::numbers::pi / total, 1e-12);
+  EXPECT_NEAR(lights.choice_probability(2), 2 * std::numbers::pi / total, 1e-12);
+  EXPECT_NEAR(lights.choice_probability(3), 4 / total, 1e-12);
+  const Lights uniform(s, LightChoice::kUniform);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(uniform.choice_probability(i), 0.25);
 }
 
 }  // namespace
