@@ -1,0 +1,237 @@
+#!/usr/bin/env python3
+"""curvefold-render against Mitsuba 3 on one generated scene.
+
+The scene (a ~20k-triangle folded sheet, Lambertian 0.7, flat shading, one
+quad light and a constant environment, 320x240, 64 spp, 8 scattering events,
+Russian roulette from the third) is written here for both renderers. Each
+renders it twice with different seeds; the images must agree in mean (within
+2%) and per pixel up to noise: the mean squared difference between the two
+renderers is compared with what their own seed-to-seed differences predict.
+Throughput is pixel samples per second of the render itself (scene loading
+excluded; Mitsuba's LLVM variant timed after a first, compiling run). The
+last line is JSON.
+
+usage: render_vs_mitsuba.py BIN_DIR MITSUBA_DIR [--threads N] [--spp N]
+"""
+
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+WIDTH, HEIGHT = 320, 240
+ALBEDO = 0.7
+DEPTH = 8  # scattering events per path (curvefold's max_depth)
+RR_FROM = 3  # Russian roulette decides after the third scattering event
+ENV = [0.16, 0.18, 0.21]
+# The quad light in world coordinates (corner, u, v): emits towards u x v.
+QUAD = {"corner": [-186.0, -141.0, 223.0], "u": [0.0, 115.0, 86.0], "v": [154.0, 0.0, 0.0]}
+RADIANCE = [9.0, 8.6, 8.0]
+EYE, TARGET, UP, FOV = [190.0, -159.0, 184.0], [64.0, 70.0, 12.0], [0.0, 0.0, 1.0], 32.0
+
+
+def folded_sheet(path, nx=100, ny=100, folds=6, angle_deg=50, width=200, depth=140):
+    """The benchmark's zig-zag sheet (tests/render/test_meshes.h), no vn."""
+    a = math.radians(angle_deg)
+    panel = width / folds
+    lines = []
+    for j in range(ny + 1):
+        for i in range(nx + 1):
+            x, y = width * i / nx, depth * j / ny
+            s = x / panel
+            k = math.floor(s)
+            f = s - k
+            tri = f if int(k) % 2 == 0 else 1 - f
+            z = panel * math.sin(a) * tri + 0.0008 * (y - depth / 2) ** 2
+            lines.append("v %.17g %.17g %.17g" % (x * math.cos(a), y, z))
+    for j in range(ny):
+        for i in range(nx):
+            v00 = j * (nx + 1) + i + 1
+            v10, v01 = v00 + 1, v00 + nx + 1
+            v11 = v01 + 1
+            lines.append("f %d %d %d" % (v00, v10, v11))
+            lines.append("f %d %d %d" % (v00, v11, v01))
+    with open(path, "w") as out:
+        out.write("\n".join(lines) + "\n")
+    return 2 * nx * ny
+
+
+def curvefold_scene(path, mesh, spp, seed):
+    scene = {
+        "camera": {"eye": EYE, "target": TARGET, "up": UP, "fov_deg": FOV},
+        "film": {"width": WIDTH, "height": HEIGHT, "spp": spp, "seed": seed, "max_depth": DEPTH},
+        "environment": {"constant": ENV},
+        "lights": [dict(type="quad", radiance=RADIANCE, **QUAD)],
+        "materials": {"white": {"type": "diffuse", "albedo": ALBEDO}},
+        "objects": [{"mesh": mesh, "material": "white", "smooth": False}],
+    }
+    with open(path, "w") as out:
+        json.dump(scene, out)
+
+
+def run_curvefold(bin_dir, scene, exr, threads):
+    """Renders; returns the samples/s the tool reports for the render alone."""
+    proc = subprocess.run([os.path.join(bin_dir, "curvefold-render"), scene, "-o", exr, "--threads", str(threads)],
+                          capture_output=True, text=True, check=True)
+    m = re.search(r"([0-9.e+]+) samples/s", proc.stderr)
+    if not m:
+        sys.exit("render_vs_mitsuba: curvefold-render reported no samples/s: " + proc.stderr[-300:])
+    return float(m.group(1))
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def mitsuba_scene(mi, mesh, spp, seed):
+    c, u, v = QUAD["corner"], QUAD["u"], QUAD["v"]
+    n = cross(u, v)
+    ln = math.sqrt(sum(x * x for x in n))
+    n = [x / ln for x in n]
+    centre = [c[i] + 0.5 * u[i] + 0.5 * v[i] for i in range(3)]
+    # Mitsuba's rectangle is [-1, 1]^2 in z = 0, emitting towards +z.
+    m = [[0.5 * u[i], 0.5 * v[i], n[i], centre[i]] for i in range(3)] + [[0, 0, 0, 1]]
+    return mi.load_dict({
+        "type": "scene",
+        "integrator": {"type": "path", "max_depth": DEPTH + 1, "rr_depth": RR_FROM, "hide_emitters": False},
+        "sensor": {
+            "type": "perspective", "fov": FOV, "fov_axis": "y",
+            "to_world": mi.ScalarTransform4f().look_at(origin=EYE, target=TARGET, up=UP),
+            "sampler": {"type": "independent", "sample_count": spp, "seed": seed},
+            "film": {"type": "hdrfilm", "width": WIDTH, "height": HEIGHT, "rfilter": {"type": "box"},
+                     "pixel_format": "rgb"},
+        },
+        "env": {"type": "constant", "radiance": {"type": "rgb", "value": ENV}},
+        "light": {"type": "rectangle", "to_world": mi.ScalarTransform4f(m),
+                  "emitter": {"type": "area", "radiance": {"type": "rgb", "value": RADIANCE}}},
+        "sheet": {"type": "obj", "filename": mesh, "face_normals": True,
+                  "bsdf": {"type": "twosided", "material": {"type": "diffuse",
+                                                             "reflectance": {"type": "rgb", "value": ALBEDO}}}},
+    })
+
+
+def exr_rgb(mi, path):
+    """The beauty's R, G, B of a curvefold EXR (which also holds A and AOVs)."""
+    bmp = mi.Bitmap(path)
+    names = [bmp.struct_()[i].name for i in range(bmp.channel_count())]
+    t = mi.TensorXf(bmp)
+    flat, ch = list(t.array), bmp.channel_count()
+    idx = [names.index(c) for c in "RGB"]
+    return [flat[i * ch + c] for i in range(len(flat) // ch) for c in idx]
+
+
+def find_libllvm():
+    """A libLLVM of version 16 or newer (Dr.Jit's LLVM backend emits intrinsics
+    LLVM 15 cannot lower), or None."""
+    import glob
+    best = None
+    for path in glob.glob("/usr/lib/*/libLLVM*.so*") + glob.glob("/usr/lib/llvm-*/lib/libLLVM*.so*"):
+        m = re.search(r"libLLVM(?:-|\.so\.)(\d+)", os.path.basename(path))
+        if m and int(m.group(1)) >= 16 and (best is None or int(m.group(1)) > best[0]):
+            best = (int(m.group(1)), path)
+    return best[1] if best else None
+
+
+def mean(x):
+    return sum(x) / len(x)
+
+
+def mse(a, b):
+    return sum((p - q) ** 2 for p, q in zip(a, b)) / len(a)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("bin_dir")
+    ap.add_argument("mitsuba_dir")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--spp", type=int, default=64)
+    ap.add_argument("--keep", help="folder to write both renderers' first images to (PNG)")
+    args = ap.parse_args()
+    sys.path.insert(0, args.mitsuba_dir)
+    libllvm = os.environ.get("DRJIT_LIBLLVM_PATH") or find_libllvm()
+    if libllvm:
+        os.environ["DRJIT_LIBLLVM_PATH"] = libllvm
+    import drjit as dr
+    import mitsuba as mi
+
+    with tempfile.TemporaryDirectory(prefix="curvefold-vs-mitsuba-") as tmp:
+        mesh = os.path.join(tmp, "sheet.obj")
+        triangles = folded_sheet(mesh)
+        cf_img, cf_rate = [], []
+        for seed in (0, 1):
+            scene = os.path.join(tmp, "scene%d.json" % seed)
+            curvefold_scene(scene, mesh, args.spp, seed)
+            exr = os.path.join(tmp, "cf%d.exr" % seed)
+            cf_rate.append(run_curvefold(args.bin_dir, scene, exr, args.threads))
+            mi.set_variant("scalar_rgb")
+            cf_img.append(exr_rgb(mi, exr))
+            if args.keep and seed == 0:
+                os.makedirs(args.keep, exist_ok=True)
+                mi.util.write_bitmap(os.path.join(args.keep, "curvefold.png"),
+                                     mi.TensorXf(cf_img[0], shape=(HEIGHT, WIDTH, 3)))
+
+        results = {}
+        variants = ["scalar_rgb"]
+        if not libllvm:
+            print("llvm_ad_rgb skipped: no libLLVM 16 or newer (apt-get install libllvm19)")
+        elif "llvm_ad_rgb" in mi.variants():
+            try:
+                mi.set_variant("llvm_ad_rgb")
+                variants.append("llvm_ad_rgb")
+            except Exception as e:  # no libLLVM on this machine
+                print("llvm_ad_rgb unavailable: %s" % e)
+        for variant in variants:
+            mi.set_variant(variant)
+            dr.set_thread_count(args.threads)
+            imgs, rates = [], []
+            runs = (0, 0, 1) if variant.startswith("llvm") else (0, 1)  # the first LLVM run compiles
+            for k, seed in enumerate(runs):
+                sc = mitsuba_scene(mi, mesh, args.spp, seed)
+                t = time.perf_counter()
+                img = mi.render(sc, spp=args.spp, seed=seed)
+                dr.eval(img)
+                dr.sync_thread()
+                s = time.perf_counter() - t
+                if variant.startswith("llvm") and k == 0:
+                    continue
+                rates.append(WIDTH * HEIGHT * args.spp / s)
+                if args.keep and len(imgs) == 0:
+                    os.makedirs(args.keep, exist_ok=True)
+                    mi.util.write_bitmap(os.path.join(args.keep, variant + ".png"), img)
+                imgs.append(list(mi.TensorXf(img).array))
+            results[variant] = (imgs, rates)
+
+    cf_mean = mean(cf_img[0] + cf_img[1])
+    noise_cf = mse(cf_img[0], cf_img[1]) / 2
+    out = {"bench": "render_vs_mitsuba", "threads": args.threads, "width": WIDTH, "height": HEIGHT, "spp": args.spp,
+           "triangles": triangles, "curvefold_samples_per_s": round(max(cf_rate), 1)}
+    ok = True
+    for variant, (imgs, rates) in results.items():
+        m_mean = mean(imgs[0] + imgs[1])
+        noise_m = mse(imgs[0], imgs[1]) / 2
+        # Independent noise: E|a - b|^2 = var_a + var_b, each var from seed pairs.
+        cross_err = (mse(cf_img[0], imgs[0]) + mse(cf_img[1], imgs[1])) / 2
+        noise_ratio = cross_err / (noise_cf + noise_m)
+        mean_ratio = cf_mean / m_mean
+        short = variant.replace("_ad", "").replace("_rgb", "")
+        print("%s: %.4g samples/s; curvefold %.4g samples/s (%.2fx); mean curvefold/mitsuba %.4f; "
+              "cross error / noise %.3f" % (variant, max(rates), max(cf_rate), max(cf_rate) / max(rates), mean_ratio,
+                                           noise_ratio))
+        out["mitsuba_%s_samples_per_s" % short] = round(max(rates), 1)
+        out["over_mitsuba_%s" % short] = round(max(cf_rate) / max(rates), 3)
+        out["mean_ratio_%s" % short] = round(mean_ratio, 4)
+        out["error_over_noise_%s" % short] = round(noise_ratio, 3)
+        ok = ok and abs(mean_ratio - 1) <= 0.02 and noise_ratio <= 1.15
+    out["images_agree"] = ok
+    print(json.dumps(out, separators=(",", ":")))
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
