@@ -15,6 +15,8 @@ set(CF_RENDER_SOURCES
   microfacet.cpp
   multipole.cpp
   paper_bsdf.cpp
+  paper_single_scattering.cpp
+  paper_table.cpp
   png_output.cpp
   scene.cpp
   texture.cpp)

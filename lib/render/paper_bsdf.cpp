@@ -1,229 +1,71 @@
 #include "render/paper_bsdf.h"
 
+// The paper BSDF of Papas, de Mesa and Jensen 2014 ("A Physically-Based BSDF
+// for Modeling the Appearance of Paper"): a thin slab of fibres between two
+// rough dielectric faces, seen from either side (z > 0 is the front face,
+// z < 0 the back). Per face s (index η_s, GGX width α_s = roughness_s):
+//
+//  - specular: GGX reflection F(wo·h) D G2 / (4 |cos o| |cos i|), height-
+//    correlated Smith G2, Fresnel at the microfacet angle (reciprocal).
+//  - boundary transmittance T_s(μ) = 1 - E_s(μ), E_s the specular lobe's
+//    directional albedo: what the face does not reflect enters the slab.
+//  - single scattering (Hanrahan & Krueger 1993) in reflection and
+//    transmission: directions refract at the mean surface, scatter once by
+//    the two-lobe Henyey-Greenstein phase, attenuate along both internal
+//    paths over the optical thickness τ = (σs + σa) thickness; weighted by
+//    T on entry and exit and by the single-scattering albedo σs / σt.
+//  - multiple scattering: the multipole diffusion totals R and T of the slab
+//    (Donner & Jensen 2005, integrated over r in closed form, multipole.h)
+//    distributed near-Lambertian as f = R K_s(μo) K_s(μi) / (π k_s) and
+//    f = T K_f(μf) K_b(μb) / (π max(k_f, k_b)), where K_s(μ) is the light
+//    entering at μ that neither escapes by single scattering nor crosses the
+//    slab unscattered, and k_s = 2 ∫ K_s μ dμ. This symmetric product is
+//    reciprocal, and its integral over wi is exactly R K_s(μo): without
+//    absorption (R + T = 1) every bit of light that enters comes out.
+//  - unscattered light U(μ) = T(μ) e^{-τ/μ'} crosses the sheet; the rough far
+//    face spreads it, and it leaves through the diffuse transmission lobe with
+//    the same product construction.
+//  - tints multiply the subsurface lobes: tint_s for reflection on side s,
+//    sqrt(tint_front tint_back) for transmission (symmetric, so reciprocal).
+//
+// Energy: with σa = 0 and white tints the furnace is 1 (to the ~1e-3 of the
+// tables) whenever the faces agree; with unequal faces the transmission lobes
+// use the smaller of the two directions' totals (reciprocity) and the
+// multiple-scattering remainder goes to reflection, while a little of the
+// unscattered light is lost (negligible unless the sheet is nearly clear).
+// Approximations: the published model's structure with the above energy
+// bookkeeping; refraction at the smooth mean surface for single scattering;
+// diffusion exit distribution shaped by K rather than by T alone; tables in
+// τ and μ per material (built once, ~0.1-0.3 s, shared by all threads).
+//
+// Indices below 1 are taken as 1, roughness is clamped to [1e-3, 1].
+// Units: only optical depths σ · thickness enter, so σ and thickness need
+// only be reciprocal units of each other (σ per mm, thickness in mm assumed).
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "render/fresnel.h"
 #include "render/henyey_greenstein.h"
 #include "render/microfacet.h"
 #include "render/multipole.h"
+#include "render/paper_single_scattering.h"
+#include "render/paper_table.h"
 #include "render/sampling.h"
 #include "util/check.h"
-
-#include <algorithm>
-#include <cmath>
-#include <memory>
-#include <mutex>
-#include <numbers>
-#include <vector>
 
 namespace cf::render {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// Side 0 is the front (z > 0), side 1 the back. Per-face quantities are
-// computed in the face's own frame, where the face normal is +z.
-int side_of(const Eigen::Vector3d& w) { return w.z() > 0 ? 0 : 1; }
-Eigen::Vector3d to_face(const Eigen::Vector3d& w, int side) {
-  return side == 0 ? w : Eigen::Vector3d(w.x(), w.y(), -w.z());
-}
-
-}  // namespace
-
-namespace detail {
-// Everything the single-scattering lobes depend on besides the thickness.
-struct Optics {
-  double albedo;                     // σs / σt
-  double g_forward, g_backward, w_forward;
-  double eta[2], alpha[2];           // per face
-  bool operator==(const Optics&) const = default;
-};
-}  // namespace detail
-
-namespace {
 using detail::Optics;
-
-double phase(const Optics& o, double cos_theta) {
-  return henyey_greenstein_two_lobe(cos_theta, o.g_forward, o.g_backward, o.w_forward);
-}
-
-// Attenuation factor of single scattering through the slab between internal
-// cosines a and b: (e^{-τ/b} - e^{-τ/a}) / (b - a), symmetric in a and b.
-double transmission_attenuation(double tau, double a, double b) {
-  if (b < a) std::swap(a, b);  // factor out the larger exponential: no 0 · ∞
-  const double x = tau * (b - a) / (a * b);  // τ/a - τ/b >= 0
-  const double eb = std::exp(-tau / b);
-  if (std::abs(x) < 1e-9) return eb * tau / (a * b);
-  return eb * (-std::expm1(-x)) / (b - a);
-}
-
-// Single scattering back out of the face it entered (Hanrahan & Krueger 1993
-// with refraction at the face): directions refract at the smooth mean
-// surface, scatter once by the phase function, attenuate along both paths.
-// wo, wi in the face frame (z > 0); to, ti the boundary transmittances.
-double single_reflection(const Optics& o, int side, double tau, const Eigen::Vector3d& wo,
-                         const Eigen::Vector3d& wi, double to, double ti) {
-  const double eta = o.eta[side];
-  const double mo = refracted_cosine(wo.z(), eta), mi = refracted_cosine(wi.z(), eta);
-  const Eigen::Vector3d t_in(-wi.x() / eta, -wi.y() / eta, -mi);  // propagating into the slab
-  const Eigen::Vector3d t_out(wo.x() / eta, wo.y() / eta, mo);    // propagating out
-  const double att = -std::expm1(-tau * (1 / mi + 1 / mo)) / (mi + mo);
-  // 1/η²: the solid-angle compression at the entry face (the radiance gain η²
-  // on entry and loss 1/η² on exit cancel).
-  return o.albedo * ti * to * phase(o, t_in.dot(t_out)) * att / (eta * eta);
-}
-
-// Single scattering through the sheet, wi and wo on opposite sides (global
-// frame). With different face indices the Jacobian 1/η² becomes 1/(η_i η_o),
-// the symmetric choice (exact when the indices agree).
-double single_transmission(const Optics& o, double tau, const Eigen::Vector3d& wo,
-                           const Eigen::Vector3d& wi, double to, double ti) {
-  const int so = side_of(wo), si = side_of(wi);
-  const double eo = o.eta[so], ei = o.eta[si];
-  const double mo = refracted_cosine(std::abs(wo.z()), eo), mi = refracted_cosine(std::abs(wi.z()), ei);
-  const double zi = wi.z() > 0 ? 1.0 : -1.0, zo = -zi;
-  const Eigen::Vector3d t_in(-wi.x() / ei, -wi.y() / ei, -zi * mi);
-  const Eigen::Vector3d t_out(wo.x() / eo, wo.y() / eo, zo * mo);
-  return o.albedo * ti * to * phase(o, t_in.dot(t_out)) * transmission_attenuation(tau, mi, mo) /
-         (ei * eo);
-}
-
-}  // namespace
-
-namespace detail {
-// Per-material tables. Per face: the GGX lobe's directional albedo E(μ), and
-// so the boundary transmittance T(μ) = 1 - E(μ), the fraction of light
-// arriving at cosine μ that enters the slab (Fresnel and masking losses both
-// go inside, so the faces neither create nor destroy energy). Over (optical
-// thickness τ, cosine μ): what light entering at μ does in the slab: escapes
-// by single scattering (reflected SS_r / transmitted SS_t) or, scattering at
-// least once more, K(μ) = T(μ) (1 - e^{-τ/μ'}) - SS_r(μ) - SS_t(μ), which feeds
-// the diffusion lobes; and k = 2 ∫ K μ dμ, the normalisation of K as an exit
-// distribution. U(μ) = T(μ) e^{-τ/μ'} is the light that crosses the slab
-// unscattered; the rough far face spreads it, and the model sends it out as a
-// diffuse transmission with the same symmetric construction (u = 2 ∫ U μ dμ). τ is sampled uniformly in τ / (1 + τ), μ uniformly in √μ
-// (the albedos bend most at grazing angles).
-struct PaperTable {
-  static constexpr int kTau = 32, kMu = 32;
-  static constexpr int kQuadMu = 24, kQuadPhi = 24;  // integration over exit directions
-  static constexpr int kAlbedoQuad = 96;             // GGX albedo quadrature (n × n)
-  Optics key;
-  std::vector<double> spec[2];                     // [mu]
-  std::vector<double> ss_r[2], ss_t[2], k_in[2], u_in[2];  // [tau][mu]
-  std::vector<double> k_norm[2], u_norm[2];                // [tau]
-
-  static double tau_of(int t) {
-    const double u = double(t) / (kTau - 1);
-    return t == kTau - 1 ? 1e6 : u / (1 - u);
-  }
-  static double mu_of(int m) {
-    const double x = double(m) / (kMu - 1);
-    return x * x;
-  }
-  static void mu_cell(double mu, int& m, double& f) {
-    const double x = std::sqrt(std::clamp(mu, 0.0, 1.0)) * (kMu - 1);
-    m = std::min(int(x), kMu - 2);
-    f = x - m;
-  }
-  double specular_albedo(int side, double mu) const {
-    int m;
-    double f;
-    mu_cell(mu, m, f);
-    return (1 - f) * spec[side][m] + f * spec[side][m + 1];
-  }
-  double transmittance(int side, double mu) const {
-    return std::max(0.0, 1 - specular_albedo(side, mu));
-  }
-  // A [tau][mu] table at row t (exact τ node), interpolated in μ as PaperBsdf does.
-  static double row_at(const std::vector<double>& v, int t, double mu) {
-    int m;
-    double f;
-    mu_cell(mu, m, f);
-    return (1 - f) * v[t * kMu + m] + f * v[t * kMu + m + 1];
-  }
-  // 2 ∫ v μ dμ of row t; linear in the table, so interpolating it in τ is exact.
-  static double hemispherical(const std::vector<double>& v, int t) {
-    constexpr int kFine = 512;
-    double sum = 0;
-    for (int i = 0; i < kFine; ++i) {
-      const double mu = (i + 0.5) / kFine;
-      sum += row_at(v, t, mu) * mu;
-    }
-    return 2 * sum / kFine;
-  }
-
-  explicit PaperTable(const Optics& o) : key(o) {
-    for (int s = 0; s < 2; ++s) {
-      spec[s].resize(kMu);
-      for (int m = 0; m < kMu; ++m)
-        spec[s][m] = ggx_reflection_albedo_quadrature(mu_of(m), o.alpha[s], o.eta[s], kAlbedoQuad);
-    }
-    // Exit transmittances at the quadrature nodes, per face.
-    std::vector<double> mu_q(kQuadMu), t_q[2];
-    for (int q = 0; q < kQuadMu; ++q) mu_q[q] = (q + 0.5) / kQuadMu;
-    for (int s = 0; s < 2; ++s) {
-      t_q[s].resize(kQuadMu);
-      for (int q = 0; q < kQuadMu; ++q) t_q[s][q] = transmittance(s, mu_q[q]);
-    }
-    const double dmu = 1.0 / kQuadMu, dphi = kPi / kQuadPhi;
-    for (int s = 0; s < 2; ++s) {
-      ss_r[s].assign(kTau * kMu, 0);
-      ss_t[s].assign(kTau * kMu, 0);
-      k_in[s].assign(kTau * kMu, 0);
-      u_in[s].assign(kTau * kMu, 0);
-      k_norm[s].assign(kTau, 0);
-      u_norm[s].assign(kTau, 0);
-      const double zs = s == 0 ? 1 : -1;
-      for (int t = 0; t < kTau; ++t) {
-        const double tau = tau_of(t);
-        for (int m = 0; m < kMu; ++m) {
-          const double mu = std::max(mu_of(m), 1e-6);
-          const Eigen::Vector3d wi(std::sqrt(1 - mu * mu), 0, zs * mu);  // global frame
-          const double ti = transmittance(s, mu);
-          double r = 0, tr = 0;
-          if (tau > 0)
-            for (int q = 0; q < kQuadMu; ++q) {
-              const double mo = mu_q[q], so = std::sqrt(1 - mo * mo);
-              for (int p = 0; p < kQuadPhi; ++p) {
-                // wi lies in the xz-plane, so the integrand is even in φ: [0, π] twice.
-                const double phi = (p + 0.5) * dphi;
-                const Eigen::Vector3d w(so * std::cos(phi), so * std::sin(phi), mo);
-                r += single_reflection(o, s, tau, w, to_face(wi, s), t_q[s][q], ti) * mo;
-                tr += single_transmission(o, tau, to_face(w, 1 - s), wi, t_q[1 - s][q], ti) * mo;
-              }
-            }
-          const double scale = 2 * dmu * dphi;
-          r *= scale;
-          tr *= scale;
-          const double unscattered = std::exp(-tau / refracted_cosine(mu, o.eta[s]));
-          ss_r[s][t * kMu + m] = r;
-          ss_t[s][t * kMu + m] = tr;
-          k_in[s][t * kMu + m] = std::max(0.0, ti * (1 - unscattered) - r - tr);
-          u_in[s][t * kMu + m] = ti * unscattered;
-        }
-        k_norm[s][t] = hemispherical(k_in[s], t);
-        u_norm[s][t] = hemispherical(u_in[s], t);
-      }
-    }
-  }
-};
-}  // namespace detail
-
-namespace {
+using detail::paper_table;
 using detail::PaperTable;
-
-// The table for an optics key: a thread-local hit for the common case (every
-// hit on one material), otherwise a locked search of the process-wide list,
-// building on first use (~0.2 s per material).
-const PaperTable& paper_table(const Optics& o) {
-  thread_local const PaperTable* last = nullptr;
-  if (last && last->key == o) return *last;
-  static std::mutex mutex;
-  static std::vector<std::unique_ptr<PaperTable>> tables;
-  std::lock_guard<std::mutex> lock(mutex);
-  for (const auto& t : tables)
-    if (t->key == o) return *(last = t.get());
-  tables.push_back(std::make_unique<PaperTable>(o));
-  return *(last = tables.back().get());
-}
+using detail::side_of;
+using detail::single_reflection;
+using detail::single_transmission;
+using detail::to_face;
 
 double mean(const Color& c) { return c.mean(); }
 
@@ -324,7 +166,8 @@ Color PaperBsdf::eval_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Ve
     case kSpecularBack: {
       const int s = lobe == kSpecularFront ? 0 : 1;
       if (so != s || si != s) return Color::Zero();
-      return Color::Constant(GgxReflection(o.alpha[s], o.eta[s]).eval(to_face(wo, s), to_face(wi, s)));
+      return Color::Constant(
+          GgxReflection(o.alpha[s], o.eta[s]).eval(to_face(wo, s), to_face(wi, s)));
     }
     case kSingleReflect: {
       if (so != si) return Color::Zero();
@@ -349,7 +192,8 @@ Color PaperBsdf::eval_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Ve
       double f = 0;
       if (m_k_max > 0) f += m_ms_t * multiple_in(so, mo) * multiple_in(si, mi) / (kPi * m_k_max);
       if (m_u_max > 0)
-        f += table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) / (kPi * m_u_max);
+        f += table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) /
+             (kPi * m_u_max);
       return m_tint_t * f;
     }
     default:
@@ -409,17 +253,19 @@ std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_albedos(const Eigen::V
   if (wo.z() == 0) return a;
   const int s = side_of(wo);
   const double mu = std::abs(wo.z());
-    a[s == 0 ? kSpecularFront : kSpecularBack] = m_table->specular_albedo(s, mu);
+  a[s == 0 ? kSpecularFront : kSpecularBack] = m_table->specular_albedo(s, mu);
   a[kSingleReflect] = table_value(m_table->ss_r[s], mu);
   a[kSingleTransmit] = table_value(m_table->ss_t[s], mu);
   const double k = multiple_in(s, mu);
   a[kDiffuseReflect] = m_ms_r[s] * k;
-  a[kDiffuseTransmit] = (m_k_max > 0 ? m_ms_t * k * m_k[1 - s] / m_k_max : 0) +
-                        (m_u_max > 0 ? table_value(m_table->u_in[s], mu) * m_u[1 - s] / m_u_max : 0);
+  a[kDiffuseTransmit] =
+      (m_k_max > 0 ? m_ms_t * k * m_k[1 - s] / m_k_max : 0) +
+      (m_u_max > 0 ? table_value(m_table->u_in[s], mu) * m_u[1 - s] / m_u_max : 0);
   return a;
 }
 
-std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_probabilities(const Eigen::Vector3d& wo) const {
+std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_probabilities(
+    const Eigen::Vector3d& wo) const {
   auto p = lobe_albedos(wo);
   if (wo.z() == 0) return p;
   const int s = side_of(wo);
@@ -454,7 +300,8 @@ Color PaperBsdf::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) cons
   double sub = single_transmission(o, m_tau, wo, wi, to, ti);
   if (m_k_max > 0) sub += m_ms_t * ko * ki / (kPi * m_k_max);
   if (m_u_max > 0)
-    sub += table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) / (kPi * m_u_max);
+    sub +=
+        table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) / (kPi * m_u_max);
   return m_tint_t * sub;
 }
 

@@ -2,44 +2,11 @@
 // The paper BSDF of Papas, de Mesa and Jensen 2014 ("A Physically-Based BSDF
 // for Modeling the Appearance of Paper"): a thin slab of fibres between two
 // rough dielectric faces, seen from either side (z > 0 is the front face,
-// z < 0 the back). Per face s (index η_s, GGX width α_s = roughness_s):
-//
-//  - specular: GGX reflection F(wo·h) D G2 / (4 |cos o| |cos i|), height-
-//    correlated Smith G2, Fresnel at the microfacet angle (reciprocal).
-//  - boundary transmittance T_s(μ) = 1 - E_s(μ), E_s the specular lobe's
-//    directional albedo: what the face does not reflect enters the slab.
-//  - single scattering (Hanrahan & Krueger 1993) in reflection and
-//    transmission: directions refract at the mean surface, scatter once by
-//    the two-lobe Henyey-Greenstein phase, attenuate along both internal
-//    paths over the optical thickness τ = (σs + σa) thickness; weighted by
-//    T on entry and exit and by the single-scattering albedo σs / σt.
-//  - multiple scattering: the multipole diffusion totals R and T of the slab
-//    (Donner & Jensen 2005, integrated over r in closed form, multipole.h)
-//    distributed near-Lambertian as f = R K_s(μo) K_s(μi) / (π k_s) and
-//    f = T K_f(μf) K_b(μb) / (π max(k_f, k_b)), where K_s(μ) is the light
-//    entering at μ that neither escapes by single scattering nor crosses the
-//    slab unscattered, and k_s = 2 ∫ K_s μ dμ. This symmetric product is
-//    reciprocal, and its integral over wi is exactly R K_s(μo): without
-//    absorption (R + T = 1) every bit of light that enters comes out.
-//  - unscattered light U(μ) = T(μ) e^{-τ/μ'} crosses the sheet; the rough far
-//    face spreads it, and it leaves through the diffuse transmission lobe with
-//    the same product construction.
-//  - tints multiply the subsurface lobes: tint_s for reflection on side s,
-//    sqrt(tint_front tint_back) for transmission (symmetric, so reciprocal).
-//
-// Energy: with σa = 0 and white tints the furnace is 1 (to the ~1e-3 of the
-// tables) whenever the faces agree; with unequal faces the transmission lobes
-// use the smaller of the two directions' totals (reciprocity) and the
-// multiple-scattering remainder goes to reflection, while a little of the
-// unscattered light is lost (negligible unless the sheet is nearly clear).
-// Approximations: the published model's structure with the above energy
-// bookkeeping; refraction at the smooth mean surface for single scattering;
-// diffusion exit distribution shaped by K rather than by T alone; tables in
-// τ and μ per material (built once, ~0.1-0.3 s, shared by all threads).
-//
-// Indices below 1 are taken as 1, roughness is clamped to [1e-3, 1].
-// Units: only optical depths σ · thickness enter, so σ and thickness need
-// only be reciprocal units of each other (σ per mm, thickness in mm assumed).
+// z < 0 the back); six lobes (GGX reflection per face, single scattering and
+// diffusion in reflection and transmission). How each is built, and its
+// energy bookkeeping: paper_bsdf.cpp. Indices below 1 are taken as 1,
+// roughness is clamped to [1e-3, 1]. Units: only optical depths
+// σ · thickness enter (σ per mm with thickness in mm assumed).
 
 #include "render/bsdf.h"
 
@@ -49,21 +16,23 @@
 namespace cf::render {
 
 namespace detail {
-struct PaperTable;  // per-material single-scattering tables (paper_bsdf.cpp)
+struct PaperTable;  // per-material single-scattering tables (paper_table.h)
 }  // namespace detail
 
 /// Material parameters of a sheet of paper. Defaults from the Atrc renderer's
 /// paper material (DESIGN.md "Rendering"). σ and thickness are in reciprocal
 /// units of each other (σ per mm with thickness in mm, assumed); only the
 /// optical depths thickness·σ enter the model.
-struct PaperParams {  // defaults from the Atrc renderer's paper material (DESIGN.md)
-  double thickness = 0.262;        // slab thickness in the unit σ is per (mm, with σ in mm⁻¹)
-  double sigma_s = 81.38;          // scattering coefficient
-  double sigma_a = 0.001;          // absorption coefficient
+struct PaperParams {         // defaults from the Atrc renderer's paper material (DESIGN.md)
+  double thickness = 0.262;  // slab thickness in the unit σ is per (mm, with σ in mm⁻¹)
+  double sigma_s = 81.38;    // scattering coefficient
+  double sigma_a = 0.001;    // absorption coefficient
   double g_forward = 0.335, g_backward = -0.841, forward_weight = 0.997;  // two-lobe HG phase
   double ior_front = 1.29, ior_back = 1.55;
   double roughness_front = 0.419, roughness_back = 0.892;
-  Color tint_front = Color::Ones(), tint_back = Color::Ones();  // colour texture multipliers (albedo of the fibres seen from each side)
+  Color tint_front = Color::Ones(),
+        tint_back =
+            Color::Ones();  // colour texture multipliers (albedo of the fibres seen from each side)
 };
 
 /// The paper BSDF at one hit point. Built per hit (textures vary thickness and
@@ -121,14 +90,14 @@ class PaperBsdf final : public Bsdf {
 
   PaperParams m_p;
   const detail::PaperTable* m_table = nullptr;  // shared, lives as long as the process
-  double m_tau = 0;                              // optical thickness σt · thickness
-  int m_tau_index = 0;                           // table cell of m_tau
+  double m_tau = 0;                             // optical thickness σt · thickness
+  int m_tau_index = 0;                          // table cell of m_tau
   double m_tau_frac = 0;
-  double m_Rd = 0, m_Td = 0;                     // multipole totals, front-lit
-  double m_k[2] = {0, 0}, m_k_max = 0;           // exit normalisations 2∫K μ dμ per side
-  double m_ms_r[2] = {0, 0}, m_ms_t = 0;         // multiple-scattering lobe scales
-  double m_u[2] = {0, 0}, m_u_max = 0;           // exit normalisations of unscattered light
-  Color m_tint_t = Color::Ones();                // sqrt(tint_front tint_back)
+  double m_Rd = 0, m_Td = 0;              // multipole totals, front-lit
+  double m_k[2] = {0, 0}, m_k_max = 0;    // exit normalisations 2∫K μ dμ per side
+  double m_ms_r[2] = {0, 0}, m_ms_t = 0;  // multiple-scattering lobe scales
+  double m_u[2] = {0, 0}, m_u_max = 0;    // exit normalisations of unscattered light
+  Color m_tint_t = Color::Ones();         // sqrt(tint_front tint_back)
 };
 
 }  // namespace cf::render
