@@ -19,10 +19,13 @@ set(CF_RENDER_SOURCES
   paper_table.cpp
   png_output.cpp
   scene.cpp
+  scene_lights.cpp
+  scene_materials.cpp
+  scene_objects.cpp
   texture.cpp)
 
 add_library(cf_render STATIC ${CF_RENDER_SOURCES})
 target_include_directories(cf_render PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_render
   PUBLIC cf_io cf_util Eigen3::Eigen
-  PRIVATE embree TBB::tbb OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json cf_warnings)
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR PNG::PNG cf_warnings)

@@ -188,16 +188,16 @@ TEST_F(SceneTest, LibraryErrorsNameFileAndJsonPath) {
   EXPECT_EQ(message(edit(kGood, R"("type": "quad")", R"("type": "spot")")),
             file + ": unknown light type \"spot\" (quad, sun) (lights[0].type)");
   EXPECT_EQ(message(edit(kGood, R"("type": "paper")", R"("type": "paper", "sigma": 3)")),
-            file + ": unknown key (materials.paper.sigma)");
+            file + ": unknown key 'sigma' (materials.paper.sigma)");
   EXPECT_EQ(message(edit(kGood, R"("width": 16)", R"("width": 0)")), file + ": must be at least 1 (film.width)");
   EXPECT_EQ(message(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": 180)")), file + ": must be in (0, 180) (camera.fov_deg)");
   EXPECT_EQ(message(edit(kGood, R"("constant": [1, 1, 1])", R"("constant": [1, 1, 1], "map": "sky.exr")")),
             file + ": give constant or map, not both (environment.map)");
-  EXPECT_EQ(message(edit(kGood, R"("mesh": "sheet.obj", )", "")), file + ": missing key (objects[0].mesh)");
+  EXPECT_EQ(message(edit(kGood, R"("mesh": "sheet.obj", )", "")), file + ": missing key 'mesh' (objects[0])");
   EXPECT_EQ(message(edit(kGood, R"("grey": {"type": "diffuse", "albedo": [0.6, 0.6, 0.6]})",
                          R"("grey": {"type": "diffuse", "front_texture": {"type": "checker", "cells": "8"}})")),
             file + ": expected a number or two numbers (materials.grey.front_texture.cells)");
-  EXPECT_EQ(message("[1, 2]"), file + ": expected an object (root)");
+  EXPECT_EQ(message("[1, 2]"), file + ": expected an object, found array (top level)");
 }
 
 // The command line: exact one-line messages, exit 2, no output file.
@@ -221,15 +221,15 @@ class CliErrorTest : public SceneTest {
 
 TEST_F(CliErrorTest, UnknownKey) {
   expect_rejected(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": 35, "fovy": 20)"), "",
-                  scene_path() + ": unknown key (camera.fovy)");
+                  scene_path() + ": unknown key 'fovy' (camera.fovy)");
   expect_rejected(edit(kGood, R"("seed": 0,)", R"("seed": 0, "samples": 3,)"), "",
-                  scene_path() + ": unknown key (film.samples)");
+                  scene_path() + ": unknown key 'samples' (film.samples)");
 }
 
 TEST_F(CliErrorTest, BadTypes) {
-  expect_rejected(edit(kGood, R"("spp": 2)", R"("spp": "many")"), "", scene_path() + ": expected an integer (film.spp)");
+  expect_rejected(edit(kGood, R"("spp": 2)", R"("spp": "many")"), "", scene_path() + ": expected an integer, found string (film.spp)");
   expect_rejected(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": "wide")"), "",
-                  scene_path() + ": expected a number (camera.fov_deg)");
+                  scene_path() + ": expected a number, found string (camera.fov_deg)");
   expect_rejected(edit(kGood, R"("objects": [{"mesh": "sheet.obj", "material": "grey"}])", R"("objects": {"a": 1})"), "",
                   scene_path() + ": expected a non-empty array (objects)");
 }
@@ -305,8 +305,9 @@ TEST_F(CliErrorTest, MalformedJson) {
   const auto scene = write("scene.json", R"({"camera": {"eye": [0, -4, 2],}})");
   const auto r = run_render("'" + scene.string() + "' -o '" + (dir / "out.exr").string() + "'", dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err.rfind("curvefold-render: " + scene.string() + ": malformed JSON: parse error at line 1", 0), 0u)
+  EXPECT_EQ(r.err.rfind("curvefold-render: " + scene.string() + ": malformed JSON: ", 0), 0u)
       << r.err;
+  EXPECT_NE(r.err.find("(line 1)"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line";
   EXPECT_FALSE(std::filesystem::exists(dir / "out.exr"));
 }
