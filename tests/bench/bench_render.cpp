@@ -58,12 +58,13 @@ int main(int argc, char** argv) {
                            R"(, "spp": )" + std::to_string(spp) + R"(, "max_depth": 8},
     "environment": {"constant": [0.16, 0.18, 0.21]},
     "lights": [
-      {"type": "quad", "space": "bounds", "corner": [-2.6, -2.2, 2.2], "u": [1.6, 0, 0], "v": [0, 1.2, 0.9],
+      {"type": "quad", "space": "bounds", "corner": [-2.6, -2.2, 2.2], "u": [0, 1.2, 0.9], "v": [1.6, 0, 0],
        "radiance": [9, 8.6, 8]},
       {"type": "sun", "direction": [1, 0.6, 1.4], "irradiance": [0.5, 0.52, 0.58], "angle_deg": 20}],
     "materials": {"paper": {"type": "paper"}, "floor": {"type": "diffuse", "albedo": [0.62, 0.6, 0.57]}},
     "objects": [{"mesh": "sheet.obj", "material": "paper"}],
     "ground": {"material": "floor"}})";
+  // The quad emits towards u × v: down onto the sheet.
   const Scene scene = parse_scene(json, dir / "scene.json");
   const Renderer renderer(scene);
 
