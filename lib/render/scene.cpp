@@ -21,7 +21,7 @@ using scene_reader::Object;
 using scene_reader::positive;
 using scene_reader::unit;
 
-void film(const Context& c, Object& root, const SceneOverrides& ov, Scene& s) {
+void read_film(const Context& c, Object& root, const SceneOverrides& ov, Scene& s) {
   // Film first: its size decides the aspect ratio auto-framing needs.
   if (const auto j = root.get("film")) {
     Object f(c, *j);
@@ -42,7 +42,7 @@ void film(const Context& c, Object& root, const SceneOverrides& ov, Scene& s) {
   if (s.film.max_depth <= 0) c.fail("must be positive", "film.max_depth");
 }
 
-void camera(const Context& c, Object& root, Scene& s) {
+void read_camera(const Context& c, Object& root, Scene& s) {
   if (const auto j = root.get("camera")) {
     Object cam(c, *j);
     CameraDesc& d = s.camera;
@@ -88,13 +88,13 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file,
   Object root(c, io::parse_json(text, c.file));
   Scene s;
   s.file = file;
-  film(c, root, ov, s);
+  read_film(c, root, ov, s);
   std::map<std::string, int> material_index;
   s.materials = scene_reader::materials(c, root.get("materials"), material_index);
-  scene_reader::objects(c, root, material_index, ov, s);
-  camera(c, root, s);
-  if (const auto j = root.get("environment")) scene_reader::environment(c, *j, s);
-  if (const auto j = root.get("lights")) scene_reader::lights(c, *j, s);
+  scene_reader::read_objects(c, root, material_index, ov, s);
+  read_camera(c, root, s);
+  if (const auto j = root.get("environment")) scene_reader::read_environment(c, *j, s);
+  if (const auto j = root.get("lights")) scene_reader::read_lights(c, *j, s);
   root.finish();
   return s;
 }

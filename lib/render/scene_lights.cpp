@@ -9,7 +9,7 @@
 
 namespace cf::render::scene_reader {
 
-void environment(const Context& c, const io::JsonValue& j, Scene& s) {
+void read_environment(const Context& c, const io::JsonValue& j, Scene& s) {
   {
     Object e(c, j);
     EnvironmentDesc& env = s.environment;
@@ -26,7 +26,7 @@ void environment(const Context& c, const io::JsonValue& j, Scene& s) {
   }
 }
 
-void lights(const Context& c, const io::JsonValue& j, Scene& s) {
+void read_lights(const Context& c, const io::JsonValue& j, Scene& s) {
   {
     if (!j.is_array()) c.fail("expected an array", "lights");
     for (const io::JsonValue& light : j.elements()) {

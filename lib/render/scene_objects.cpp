@@ -99,8 +99,8 @@ void check_finite(const io::ObjMesh& m, const std::filesystem::path& path) {
 
 }  // namespace
 
-void objects(const Context& c, Object& root, const std::map<std::string, int>& material_index,
-             const SceneOverrides& ov, Scene& s) {
+void read_objects(const Context& c, Object& root, const std::map<std::string, int>& material_index,
+                  const SceneOverrides& ov, Scene& s) {
   auto material_of = [&](Object& obj) {
     const std::string name = obj.string("material");
     const auto it = material_index.find(name);

@@ -100,11 +100,11 @@ std::vector<MaterialDesc> materials(const Context& c, const std::optional<io::Js
                                     std::map<std::string, int>& index);
 /// "objects" and "ground": meshes (loaded, --mesh replacing the first) and
 /// planes into `s`, and the meshes' bounding sphere.
-void objects(const Context& c, Object& root, const std::map<std::string, int>& material_index,
-             const SceneOverrides& ov, Scene& s);
+void read_objects(const Context& c, Object& root, const std::map<std::string, int>& material_index,
+                  const SceneOverrides& ov, Scene& s);
 /// "environment" into s.environment.
-void environment(const Context& c, const io::JsonValue& j, Scene& s);
+void read_environment(const Context& c, const io::JsonValue& j, Scene& s);
 /// "lights" (quads, suns) into `s` (bounds already known).
-void lights(const Context& c, const io::JsonValue& j, Scene& s);
+void read_lights(const Context& c, const io::JsonValue& j, Scene& s);
 
 }  // namespace cf::render::scene_reader
