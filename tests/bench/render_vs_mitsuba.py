@@ -8,10 +8,10 @@ renders it twice with different seeds; the images must agree in mean (within
 2%) and per pixel up to noise: the mean squared difference between the two
 renderers is compared with what their own seed-to-seed differences predict.
 Throughput is pixel samples per second of the render itself (scene loading
-excluded; Mitsuba's LLVM variant timed after a first, compiling run). The
-last line is JSON.
+excluded; Mitsuba's LLVM variant timed after a first, compiling run), the
+best of interleaved rounds. The last line is JSON.
 
-usage: render_vs_mitsuba.py BIN_DIR MITSUBA_DIR [--threads N] [--spp N]
+usage: render_vs_mitsuba.py BIN_DIR MITSUBA_DIR [--threads N] [--spp N] [--rounds N] [--keep DIR]
 """
 
 import argparse
@@ -151,6 +151,7 @@ def main():
     ap.add_argument("mitsuba_dir")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--spp", type=int, default=64)
+    ap.add_argument("--rounds", type=int, default=2, help="interleaved rounds of both seeds (best rate counts)")
     ap.add_argument("--keep", help="folder to write both renderers' first images to (PNG)")
     args = ap.parse_args()
     sys.path.insert(0, args.mitsuba_dir)
@@ -163,53 +164,61 @@ def main():
     with tempfile.TemporaryDirectory(prefix="curvefold-vs-mitsuba-") as tmp:
         mesh = os.path.join(tmp, "sheet.obj")
         triangles = folded_sheet(mesh)
-        cf_img, cf_rate = [], []
-        for seed in (0, 1):
+
+        def curvefold_run(seed):
             scene = os.path.join(tmp, "scene%d.json" % seed)
             curvefold_scene(scene, mesh, args.spp, seed)
             exr = os.path.join(tmp, "cf%d.exr" % seed)
-            cf_rate.append(run_curvefold(args.bin_dir, scene, exr, args.threads))
+            rate = run_curvefold(args.bin_dir, scene, exr, args.threads)
             mi.set_variant("scalar_rgb")
-            cf_img.append(exr_rgb(mi, exr))
-            if args.keep and seed == 0:
-                os.makedirs(args.keep, exist_ok=True)
-                mi.util.write_bitmap(os.path.join(args.keep, "curvefold.png"),
-                                     mi.TensorXf(cf_img[0], shape=(HEIGHT, WIDTH, 3)))
+            return rate, exr_rgb(mi, exr)
 
-        results = {}
+        def mitsuba_run(variant, seed):
+            mi.set_variant(variant)
+            dr.set_thread_count(args.threads)
+            sc = mitsuba_scene(mi, mesh, args.spp, seed)
+            t = time.perf_counter()
+            img = mi.render(sc, spp=args.spp, seed=seed)
+            dr.eval(img)
+            dr.sync_thread()
+            return WIDTH * HEIGHT * args.spp / (time.perf_counter() - t), img
+
         variants = ["scalar_rgb"]
         if not libllvm:
             print("llvm_ad_rgb skipped: no libLLVM 16 or newer (apt-get install libllvm19)")
         elif "llvm_ad_rgb" in mi.variants():
             try:
-                mi.set_variant("llvm_ad_rgb")
+                mitsuba_run("llvm_ad_rgb", 0)  # the first run compiles its kernels: not timed
                 variants.append("llvm_ad_rgb")
-            except Exception as e:  # no libLLVM on this machine
+            except Exception as e:  # no usable libLLVM on this machine
                 print("llvm_ad_rgb unavailable: %s" % e)
-        for variant in variants:
-            mi.set_variant(variant)
-            dr.set_thread_count(args.threads)
-            imgs, rates = [], []
-            runs = (0, 0, 1) if variant.startswith("llvm") else (0, 1)  # the first LLVM run compiles
-            for k, seed in enumerate(runs):
-                sc = mitsuba_scene(mi, mesh, args.spp, seed)
-                t = time.perf_counter()
-                img = mi.render(sc, spp=args.spp, seed=seed)
-                dr.eval(img)
-                dr.sync_thread()
-                s = time.perf_counter() - t
-                if variant.startswith("llvm") and k == 0:
-                    continue
-                rates.append(WIDTH * HEIGHT * args.spp / s)
-                if args.keep and len(imgs) == 0:
-                    os.makedirs(args.keep, exist_ok=True)
-                    mi.util.write_bitmap(os.path.join(args.keep, variant + ".png"), img)
-                imgs.append(list(mi.TensorXf(img).array))
-            results[variant] = (imgs, rates)
+
+        # Rounds interleave the renderers, so a change in the machine's load
+        # hits all of them alike; each throughput is the best of its runs.
+        cf_img, cf_rate = [], []
+        results = {v: ([], []) for v in variants}
+        for r in range(args.rounds):
+            for seed in (0, 1):
+                rate, img = curvefold_run(seed)
+                cf_rate.append(rate)
+                if r == 0:
+                    cf_img.append(img)
+                for variant in variants:
+                    rate, img = mitsuba_run(variant, seed)
+                    results[variant][1].append(rate)
+                    if r == 0:
+                        results[variant][0].append(list(mi.TensorXf(img).array))
+                        if args.keep and seed == 0:
+                            os.makedirs(args.keep, exist_ok=True)
+                            mi.util.write_bitmap(os.path.join(args.keep, variant + ".png"), img)
+        if args.keep:
+            mi.set_variant("scalar_rgb")
+            mi.util.write_bitmap(os.path.join(args.keep, "curvefold.png"),
+                                 mi.TensorXf(cf_img[0], shape=(HEIGHT, WIDTH, 3)))
 
     cf_mean = mean(cf_img[0] + cf_img[1])
     noise_cf = mse(cf_img[0], cf_img[1]) / 2
-    out = {"bench": "render_vs_mitsuba", "threads": args.threads, "width": WIDTH, "height": HEIGHT, "spp": args.spp,
+    out = {"bench": "render_vs_mitsuba", "threads": args.threads, "rounds": args.rounds, "width": WIDTH, "height": HEIGHT, "spp": args.spp,
            "triangles": triangles, "curvefold_samples_per_s": round(max(cf_rate), 1)}
     ok = True
     for variant, (imgs, rates) in results.items():
