@@ -1,6 +1,7 @@
 #include "deform/deform_constraints.h"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "io/json.h"
@@ -59,7 +60,8 @@ HandleTransform read_transform(const JsonValue& j) {
 }  // namespace
 
 primo::RigidMotion HandleTransform::motion(double fraction) const {
-  const primo::RigidMotion rot = primo::RigidMotion::about_axis(center, axis, fraction * angle_deg * M_PI / 180.0);
+  const primo::RigidMotion rot =
+      primo::RigidMotion::about_axis(center, axis, fraction * angle_deg * std::numbers::pi / 180.0);
   return rot.then(primo::RigidMotion::translation(fraction * translate));
 }
 

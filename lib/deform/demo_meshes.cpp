@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "util/error.h"
@@ -99,13 +100,13 @@ TriangleMesh plane(const Eigen::Vector3d& s, const DemoMeshOptions& o) {
 
 TriangleMesh cylinder(const Eigen::Vector3d& s, const DemoMeshOptions& o) {
   const double r = s[0] / 2, h = s[2];
-  const int na = segments_for(o.segments[0], M_PI * s[0], o.resolution, 3);
+  const int na = segments_for(o.segments[0], std::numbers::pi * s[0], o.resolution, 3);
   const int nz = segments_for(o.segments[1], h, o.resolution, 1);
   check_count(2LL * na * nz);
   Builder b;
   for (int k = 0; k <= nz; ++k)
     for (int i = 0; i < na; ++i) {
-      const double phi = 2 * M_PI * i / na;
+      const double phi = 2 * std::numbers::pi * i / na;
       b.vertex(r * std::cos(phi), r * std::sin(phi), h * k / nz);
     }
   auto at = [&](int i, int k) { return k * na + (i % na); };
@@ -116,15 +117,15 @@ TriangleMesh cylinder(const Eigen::Vector3d& s, const DemoMeshOptions& o) {
 
 TriangleMesh sphere(const Eigen::Vector3d& s, const DemoMeshOptions& o) {
   const double r = s[0] / 2;
-  const int na = segments_for(o.segments[0], M_PI * s[0], o.resolution, 3);
+  const int na = segments_for(o.segments[0], std::numbers::pi * s[0], o.resolution, 3);
   const int nr = o.segments[1] > 0 ? std::max(2, o.segments[1]) : std::max(2, (na + 1) / 2);
   check_count(2LL * na * (nr - 1));
   Builder b;
   const int north = b.vertex(0, 0, r);
   for (int k = 1; k < nr; ++k) {
-    const double theta = M_PI * k / nr;
+    const double theta = std::numbers::pi * k / nr;
     for (int i = 0; i < na; ++i) {
-      const double phi = 2 * M_PI * i / na;
+      const double phi = 2 * std::numbers::pi * i / na;
       b.vertex(r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi), r * std::cos(theta));
     }
   }

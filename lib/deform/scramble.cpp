@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "util/check.h"
@@ -19,7 +20,8 @@ std::vector<primo::RigidMotion> scrambled_motions(const Eigen::MatrixX3d& V, con
   std::vector<primo::RigidMotion> out(static_cast<size_t>(F.rows()));
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     if (!scramble[static_cast<size_t>(f)]) continue;
-    const double u1 = uniform(), u2 = 2 * M_PI * uniform(), u3 = 2 * M_PI * uniform();
+    const double u1 = uniform(), u2 = 2 * std::numbers::pi * uniform(),
+                 u3 = 2 * std::numbers::pi * uniform();
     const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
     const Eigen::Quaterniond q(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3));
     const Eigen::Vector3d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0;

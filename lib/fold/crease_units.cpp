@@ -6,18 +6,10 @@
 #include <numeric>
 
 #include "util/check.h"
+#include "util/disjoint_sets.h"
 
 namespace cf::fold {
 namespace {
-
-// Union-find over faces for the edge-connected pieces of the sheet.
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[static_cast<size_t>(x)] != x) {
-    parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-    x = parent[static_cast<size_t>(x)];
-  }
-  return x;
-}
 
 }  // namespace
 
@@ -65,19 +57,16 @@ CreaseUnits crease_units(const FoldMesh& mesh) {
 
   // Pieces: faces joined by any edge with two faces (creases and hinges too;
   // only cuts and the outline separate).
-  std::vector<int> parent(static_cast<size_t>(nf));
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets parent(static_cast<size_t>(nf));
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
     const int a = mesh.edge_faces(e, 0), b = mesh.edge_faces(e, 1);
-    if (a < 0 || b < 0) continue;
-    const int ra = find_root(parent, a), rb = find_root(parent, b);
-    if (ra != rb) parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    if (a >= 0 && b >= 0) parent.unite(a, b);
   }
   std::vector<int> piece(static_cast<size_t>(nf));
   std::vector<int> piece_of_root(static_cast<size_t>(nf), -1);
   int num_pieces = 0;
   for (Eigen::Index f = 0; f < nf; ++f) {
-    const int r = find_root(parent, static_cast<int>(f));
+    const int r = parent.find(static_cast<int>(f));
     if (piece_of_root[static_cast<size_t>(r)] < 0) piece_of_root[static_cast<size_t>(r)] = num_pieces++;
     piece[static_cast<size_t>(f)] = piece_of_root[static_cast<size_t>(r)];
   }

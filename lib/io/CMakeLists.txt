@@ -3,6 +3,7 @@ add_library(cf_io STATIC
   fold_document.cpp
   json.cpp
   obj_file.cpp
-  output_diff.cpp)
+  output_diff.cpp
+  triangle_mesh_check.cpp)
 target_include_directories(cf_io PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_io PUBLIC cf_util Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json cf_warnings)

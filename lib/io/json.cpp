@@ -10,6 +10,7 @@
 #include "util/check.h"
 #include "util/error.h"
 #include "util/number_format.h"
+#include "util/text.h"
 
 namespace cf::io {
 
@@ -225,7 +226,7 @@ void JsonObject::finish() const {
 }
 
 JsonValue parse_json(const std::string& text, const std::string& file) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(file, "empty file");
+  if (is_blank(text)) throw Error(file, "empty file");
   auto doc = std::make_shared<JsonValue::Document>();
   doc->file = file;
   try {

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "util/disjoint_sets.h"
 #include "util/error.h"
 #include "util/number_format.h"
 
@@ -12,20 +13,6 @@ namespace cf::mesh {
 namespace {
 
 constexpr double kAbsurdCoordinate = 1e9;
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  // The smaller index survives, so representatives follow document order.
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 // A uniform grid over the plane for neighbour queries within the tolerance.
 class Grid {
@@ -90,7 +77,7 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
   // Merge points within the tolerance of an earlier kept point, greedily in
   // document order. Not transitively: creases converging on a spine would
   // otherwise chain into one cluster far wider than the tolerance.
-  UnionFind uf(raw.size());
+  DisjointSets uf(raw.size());  // representatives: the earliest point
   {
     Grid grid(tolerance);
     for (size_t i = 0; i < raw.size(); ++i) {
@@ -104,7 +91,7 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
         grid.add_box(raw[i], raw[i], static_cast<int>(i));
       } else {
         changed |= raw[i] != raw[rep];
-        uf.parent[i] = rep;  // rep is its own representative: only those enter the grid
+        uf.unite(static_cast<int>(i), rep);  // rep < i: only representatives enter the grid
       }
     }
   }

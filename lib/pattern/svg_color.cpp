@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pattern/svg_number.h"
+#include "util/text.h"
 
 namespace cf::pattern {
 namespace {
@@ -138,17 +139,10 @@ std::optional<Paint> parse_rgb_function(const std::string& args) {
 }  // namespace
 
 std::optional<Paint> parse_paint(std::string_view text) {
-  std::string s;
-  for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  size_t b = 0;
-  while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  s = s.substr(b);
+  std::string s = lowercase(trim(text));
   // "!important" has no meaning for us beyond the value itself.
-  if (auto bang = s.find("!important"); bang != std::string::npos) {
-    s = s.substr(0, bang);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  }
+  if (auto bang = s.find("!important"); bang != std::string::npos)
+    s = std::string(trim(std::string_view(s).substr(0, bang)));
   if (s.empty()) return std::nullopt;
   if (s == "none" || s == "transparent") return Paint{};
   if (s == "currentcolor") return Paint{Paint::Kind::CurrentColor, {}, 1};

@@ -17,6 +17,7 @@
 #include "pattern/svg_transform.h"
 #include "util/error.h"
 #include "util/number_format.h"
+#include "util/text.h"
 
 namespace cf::pattern {
 namespace {
@@ -49,13 +50,6 @@ std::string local_name(const char* name) {
   std::string n(name);
   if (n.starts_with("svg:")) n = n.substr(4);
   return n;
-}
-
-std::string trim(std::string_view s) {
-  size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return std::string(s.substr(b, e - b));
 }
 
 std::string id_list(const std::vector<std::string>& ids) {
@@ -137,7 +131,7 @@ class SvgReader {
                                    "display", "visibility",     "color"};
     Declarations d;
     for (const char* p : kProps)
-      if (auto a = n.attribute(p)) d[p] = trim(a.value());
+      if (auto a = n.attribute(p)) d[p] = std::string(trim(a.value()));
     std::vector<std::string> classes;
     std::istringstream cls(n.attribute("class").value());
     for (std::string c; cls >> c;) classes.push_back(c);
@@ -148,7 +142,7 @@ class SvgReader {
   }
 
   double opacity_value(const std::string& v, const pugi::xml_node& n, const char* prop) const {
-    std::string s = trim(v);
+    std::string s(trim(v));
     bool pct = !s.empty() && s.back() == '%';
     if (pct) s.pop_back();
     double x;
@@ -161,7 +155,7 @@ class SvgReader {
   double user_length(const pugi::xml_node& n, const char* attr, double fallback) const {
     pugi::xml_attribute a = n.attribute(attr);
     if (!a || trim(a.value()) == "auto") return fallback;  // SVG 2's rx/ry="auto"
-    std::string s = trim(a.value());
+    std::string s(trim(a.value()));
     size_t p = 0;
     double x;
     if (!read_svg_number(s, p, x))
@@ -181,7 +175,7 @@ class SvgReader {
   std::optional<double> viewport_mm(const pugi::xml_node& n, const char* attr) const {
     pugi::xml_attribute a = n.attribute(attr);
     if (!a) return std::nullopt;
-    std::string s = trim(a.value());
+    std::string s(trim(a.value()));
     if (s.empty() || s == "auto" || s.back() == '%') return std::nullopt;
     size_t p = 0;
     double x;
@@ -497,9 +491,7 @@ void SvgReader::walk(const pugi::xml_node& n, const Affine2d& parent_ctm, const 
 }
 
 CreasePattern SvgReader::read() {
-  if (std::all_of(m_text.begin(), m_text.end(),
-                  [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
-    throw Error(m_name, "empty file");
+  if (is_blank(m_text)) throw Error(m_name, "empty file");
   pugi::xml_document doc;
   pugi::xml_parse_result r =
       doc.load_buffer(m_text.data(), m_text.size(), pugi::parse_default | pugi::parse_declaration);

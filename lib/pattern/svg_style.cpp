@@ -3,20 +3,10 @@
 #include <algorithm>
 #include <cctype>
 
+#include "util/text.h"
+
 namespace cf::pattern {
 namespace {
-
-std::string trimmed(std::string_view s) {
-  size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return std::string(s.substr(b, e - b));
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string without_comments(std::string_view css) {
   std::string out;
@@ -82,11 +72,11 @@ Declarations parse_declarations(std::string_view text) {
     std::string_view decl = text.substr(p, e - p);
     size_t colon = decl.find(':');
     if (colon != std::string_view::npos) {
-      std::string prop = lower(trimmed(decl.substr(0, colon)));
-      std::string value = trimmed(decl.substr(colon + 1));
+      std::string prop = lowercase(trim(decl.substr(0, colon)));
+      std::string value(trim(decl.substr(colon + 1)));
       // Priority is not modelled; "!important" only must not spoil the value.
       if (auto bang = value.find("!important"); bang != std::string::npos)
-        value = trimmed(value.substr(0, bang));
+        value = std::string(trim(std::string_view(value).substr(0, bang)));
       if (!prop.empty()) out[prop] = value;
     }
     p = e + 1;
@@ -101,7 +91,7 @@ void StyleSheet::add(std::string_view text) {
     size_t open = css.find('{', p);
     size_t semi = css.find(';', p);
     if (open == std::string::npos) break;
-    std::string prelude = trimmed(std::string_view(css).substr(p, open - p));
+    std::string prelude(trim(std::string_view(css).substr(p, open - p)));
     if (prelude.starts_with('@') && semi < open) {  // @import ...; @charset ...;
       p = semi + 1;
       continue;
@@ -124,7 +114,7 @@ void StyleSheet::add(std::string_view text) {
     while (b <= prelude.size()) {
       size_t e = prelude.find(',', b);
       if (e == std::string::npos) e = prelude.size();
-      std::string sel = trimmed(std::string_view(prelude).substr(b, e - b));
+      std::string sel(trim(std::string_view(prelude).substr(b, e - b)));
       StyleRule rule;
       if (parse_selector(sel, rule)) {
         rule.order = static_cast<int>(rules.size());

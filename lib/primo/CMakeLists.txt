@@ -22,7 +22,7 @@ add_library(cf_primo STATIC
 target_include_directories(cf_primo PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(cf_primo SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cf_primo
-  PUBLIC cf_util Eigen3::Eigen
+  PUBLIC cf_io cf_util Eigen3::Eigen
   PRIVATE OpenMeshCore TBB::tbb
           ${CHOLMOD_LIBRARY} ${CHOLMOD_DEPS} ${LAPACK_LIBRARY} ${OPENBLAS_LIBRARY} cf_warnings)
 # OpenMesh's headers need this to avoid M_PI clashes.

@@ -8,6 +8,7 @@
 #include <string>
 #include <tuple>
 
+#include "io/triangle_mesh_check.h"
 #include "util/error.h"
 
 namespace cf::primo {
@@ -23,47 +24,13 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
   throw Error("", what, "face " + std::to_string(face));
 }
 
-// OpenMesh refuses some non-manifold input only with a message on its log; we
-// find the cases first ourselves so the error names the face.
-void check_edges(const Eigen::MatrixX3i& F) {
-  // (min vertex, max vertex, direction 0/1, face) for every halfedge.
-  std::vector<std::array<int, 4>> half;
-  half.reserve(size_t(F.rows()) * 3);
-  for (int f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      half.push_back({std::min(a, b), std::max(a, b), a < b ? 0 : 1, f});
-    }
-  std::sort(half.begin(), half.end());
-  for (size_t i = 0; i < half.size();) {
-    size_t j = i;
-    while (j < half.size() && half[j][0] == half[i][0] && half[j][1] == half[i][1]) ++j;
-    if (j - i > 2) fail("non-manifold edge " + std::to_string(half[i][0]) + "-" + std::to_string(half[i][1]) +
-                            " shared by more than two faces",
-                        half[i + 2][3]);
-    if (j - i == 2 && half[i][2] == half[i + 1][2])
-      fail("inconsistently oriented faces at edge " + std::to_string(half[i][0]) + "-" +
-               std::to_string(half[i][1]),
-           half[i + 1][3]);
-    i = j;
-  }
-}
-
 }  // namespace
 
 MeshTopology mesh_topology(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
   const int nv = int(V.rows()), nf = int(F.rows());
-  if (nf == 0) throw Error("", "mesh has no faces");
-  for (int f = 0; f < nf; ++f) {
-    for (int k = 0; k < 3; ++k)
-      if (F(f, k) < 0 || F(f, k) >= nv) fail("vertex index " + std::to_string(F(f, k)) + " out of range", f);
-    if (F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2)) fail("degenerate (zero-area) face", f);
-    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-    const double twice_area = (b - a).cross(c - a).norm();
-    if (!(twice_area > 1e-12 * longest)) fail("degenerate (zero-area) face", f);
-  }
-  check_edges(F);
+  // OpenMesh refuses some bad input only with a message on its log: check
+  // first, so the error names the face.
+  io::check_triangle_mesh(V, F, "");
 
   TriMesh mesh;
   std::vector<TriMesh::VertexHandle> vh(static_cast<size_t>(nv));

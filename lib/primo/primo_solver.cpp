@@ -17,6 +17,7 @@
 #include "primo/horn_fit.h"
 #include "primo/mesh_topology.h"
 #include "util/check.h"
+#include "util/disjoint_sets.h"
 #include "util/error.h"
 #include "util/timer.h"
 
@@ -728,14 +729,11 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, c
       throw Error("", "unit " + std::to_string(u) + " has no faces (ids must be 0.." + std::to_string(nu - 1) + ")");
   // Units must be edge-connected: union-find over the edges inside units.
   {
-    std::vector<int> parent(static_cast<size_t>(nf));
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&](int x) {
-      while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-      return x;
-    };
+    DisjointSets sets(static_cast<size_t>(nf));
+    const auto root = [&](int x) { return sets.find(x); };
     for (const InteriorEdge& e : s.topo.interior_edges)
-      if (s.face_unit[size_t(e.face_a)] == s.face_unit[size_t(e.face_b)]) parent[size_t(root(e.face_a))] = root(e.face_b);
+      if (s.face_unit[size_t(e.face_a)] == s.face_unit[size_t(e.face_b)])
+        sets.unite(e.face_a, e.face_b);
     for (int u = 0; u < nu; ++u) {
       const std::vector<int>& faces = s.units[size_t(u)].faces;
       const int r0 = root(faces[0]);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "render/sampling.h"
 
@@ -12,7 +13,7 @@ Camera::Camera(const CameraDesc& d, int width, int height)
   m_forward = (d.target - d.eye).normalized();
   m_right = m_forward.cross(d.up).normalized();
   m_up = m_right.cross(m_forward);
-  m_tan_half = std::tan(d.fov_deg * M_PI / 360);
+  m_tan_half = std::tan(d.fov_deg * std::numbers::pi / 360);
   m_aspect = static_cast<double>(width) / height;
   m_lens_radius = d.aperture / 2;
   m_focus = d.focus_distance > 0 ? d.focus_distance : (d.target - d.eye).norm();

@@ -9,7 +9,6 @@
 
 namespace cf::render {
 namespace {
-constexpr double kPi = std::numbers::pi;
 double luminance(const Color& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 }  // namespace
 
@@ -77,11 +76,11 @@ Lights::Lights(const Scene& scene) : m_quads(scene.quads), m_env(scene.environme
     orthonormal_basis(sun.dir, sun.s, sun.t);
     sun.radiance = s.radiance;
     sun.irradiance = s.irradiance;
-    sun.cos_max = std::cos(s.angle_deg * kPi / 360);
+    sun.cos_max = std::cos(s.angle_deg * std::numbers::pi / 360);
     m_suns.push_back(sun);
     if ((s.irradiance > 0).any()) m_entries.push_back({Kind::kSun, static_cast<int>(m_suns.size() - 1)});
   }
-  const double rot = m_env.rotation_deg * kPi / 180;
+  const double rot = m_env.rotation_deg * std::numbers::pi / 180;
   m_cos_rot = std::cos(rot);
   m_sin_rot = std::sin(rot);
   if (m_env.map) {
@@ -89,7 +88,7 @@ Lights::Lights(const Scene& scene) : m_quads(scene.quads), m_env(scene.environme
     std::vector<double> weight(static_cast<size_t>(img.width) * img.height);
     double total = 0;
     for (int y = 0; y < img.height; ++y) {
-      const double sin_theta = std::sin(kPi * (y + 0.5) / img.height);
+      const double sin_theta = std::sin(std::numbers::pi * (y + 0.5) / img.height);
       for (int x = 0; x < img.width; ++x) {
         const double wgt = luminance(img.at(x, y)) * sin_theta;
         weight[static_cast<size_t>(y) * img.width + x] = wgt;
@@ -114,14 +113,14 @@ Eigen::Vector2d Lights::env_uv(const Eigen::Vector3d& d) const {
   // Undo the rotation about z, then lat-long with +z at the top row.
   const double x = m_cos_rot * d.x() + m_sin_rot * d.y();
   const double y = -m_sin_rot * d.x() + m_cos_rot * d.y();
-  double u = std::atan2(y, x) / (2 * kPi);
+  double u = std::atan2(y, x) / (2 * std::numbers::pi);
   if (u < 0) u += 1;
-  const double v = std::acos(std::clamp(d.z(), -1.0, 1.0)) / kPi;
+  const double v = std::acos(std::clamp(d.z(), -1.0, 1.0)) / std::numbers::pi;
   return {std::min(u, std::nextafter(1.0, 0.0)), std::min(v, std::nextafter(1.0, 0.0))};
 }
 
 Eigen::Vector3d Lights::env_dir(const Eigen::Vector2d& uv) const {
-  const double phi = 2 * kPi * uv.x(), theta = kPi * uv.y();
+  const double phi = 2 * std::numbers::pi * uv.x(), theta = std::numbers::pi * uv.y();
   const double x = std::sin(theta) * std::cos(phi), y = std::sin(theta) * std::sin(phi);
   return {m_cos_rot * x - m_sin_rot * y, m_sin_rot * x + m_cos_rot * y, std::cos(theta)};
 }
@@ -139,9 +138,9 @@ double Lights::environment_pdf(const Eigen::Vector3d& dir) const {
   if (!m_env_on) return 0;
   if (!m_env_dist) return uniform_sphere_pdf() * choice();
   const Eigen::Vector2d uv = env_uv(dir);
-  const double sin_theta = std::sin(kPi * uv.y());
+  const double sin_theta = std::sin(std::numbers::pi * uv.y());
   if (sin_theta <= 0) return 0;
-  return m_env_dist->pdf(uv) / (2 * kPi * kPi * sin_theta) * choice();
+  return m_env_dist->pdf(uv) / (2 * std::numbers::pi * std::numbers::pi * sin_theta) * choice();
 }
 
 Color Lights::sun(int i, const Eigen::Vector3d& dir) const {
@@ -153,7 +152,7 @@ Color Lights::sun(int i, const Eigen::Vector3d& dir) const {
 double Lights::sun_pdf(int i, const Eigen::Vector3d& dir) const {
   const Sun& s = m_suns[static_cast<size_t>(i)];
   if (s.cos_max >= 1 || dir.dot(s.dir) < s.cos_max || !(s.irradiance > 0).any()) return 0;
-  return 1 / (2 * kPi * (1 - s.cos_max)) * choice();
+  return 1 / (2 * std::numbers::pi * (1 - s.cos_max)) * choice();
 }
 
 Color Lights::quad_radiance(int i, const Eigen::Vector3d& dir) const {
@@ -203,10 +202,10 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       }
       const double cos_t = 1 - u.x() * (1 - s.cos_max);
       const double sin_t = std::sqrt(std::max(0.0, 1 - cos_t * cos_t));
-      const double phi = 2 * kPi * u.y();
+      const double phi = 2 * std::numbers::pi * u.y();
       ls.wi = (s.dir * cos_t + s.s * (sin_t * std::cos(phi)) + s.t * (sin_t * std::sin(phi))).normalized();
       ls.radiance = s.radiance;
-      ls.pdf = 1 / (2 * kPi * (1 - s.cos_max)) * choice();
+      ls.pdf = 1 / (2 * std::numbers::pi * (1 - s.cos_max)) * choice();
       return ls;
     }
     case Kind::kEnvironment: {
@@ -217,10 +216,10 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       } else {
         double pdf_uv = 0;
         const Eigen::Vector2d uv = m_env_dist->sample(u, pdf_uv);
-        const double sin_theta = std::sin(kPi * uv.y());
+        const double sin_theta = std::sin(std::numbers::pi * uv.y());
         if (!(sin_theta > 0)) return std::nullopt;
         ls.wi = env_dir(uv);
-        ls.pdf = pdf_uv / (2 * kPi * kPi * sin_theta) * choice();
+        ls.pdf = pdf_uv / (2 * std::numbers::pi * std::numbers::pi * sin_theta) * choice();
       }
       ls.radiance = environment(ls.wi);
       if (!(ls.pdf > 0)) return std::nullopt;

@@ -9,9 +9,6 @@
 #include <numbers>
 
 namespace cf::render {
-namespace {
-constexpr double kPi = std::numbers::pi;
-}  // namespace
 
 GgxReflection::GgxReflection(double alpha, double eta)
     : m_alpha(std::clamp(alpha, 1e-3, 1.0)), m_eta(eta) {}
@@ -21,7 +18,7 @@ double GgxReflection::distribution(const Eigen::Vector3d& h) const {
   if (c2 <= 0) return 0;
   const double a2 = m_alpha * m_alpha;
   const double d = c2 * (a2 - 1) + 1;
-  return a2 / (kPi * d * d);
+  return a2 / (std::numbers::pi * d * d);
 }
 
 double GgxReflection::smith_lambda(const Eigen::Vector3d& w) const {
@@ -59,7 +56,7 @@ Eigen::Vector3d GgxReflection::visible_normal(const Eigen::Vector3d& wo,
       len2 > 0 ? Eigen::Vector3d(-vh.y(), vh.x(), 0) / std::sqrt(len2) : Eigen::Vector3d(1, 0, 0);
   const Eigen::Vector3d t2 = vh.cross(t1);
   const double r = std::sqrt(u.x());
-  const double phi = 2 * kPi * u.y();
+  const double phi = 2 * std::numbers::pi * u.y();
   const double p1 = r * std::cos(phi);
   double p2 = r * std::sin(phi);
   const double s = 0.5 * (1 + vh.z());

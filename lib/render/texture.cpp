@@ -11,6 +11,7 @@
 
 #include "render/rng.h"
 #include "util/error.h"
+#include "util/text.h"
 
 namespace cf::render {
 namespace {
@@ -81,8 +82,7 @@ Color lerp(const Color& a, const Color& b, double t) { return a + (b - a) * t; }
 }  // namespace
 
 Image read_image(const std::filesystem::path& path, bool linear) {
-  std::string ext = path.extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string ext = lowercase(path.extension().string());
   Image img;
   if (ext == ".png")
     img = read_png(path, linear);

@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -55,8 +56,9 @@ Task bend_task(const Eigen::Vector3i& segments) {
   }
   // Quarter circle between x = s0 and x = s1: the section at s1 goes to
   // (s0 + R, 0, R) facing +z. Rotation by -90° about y, then translation.
-  const double s0 = kEnd, s1 = kLength - kEnd, R = (s1 - s0) / (M_PI / 2);
-  t.handle = cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -1, 0), M_PI / 2);
+  const double s0 = kEnd, s1 = kLength - kEnd, R = (s1 - s0) / (std::numbers::pi / 2);
+  t.handle = cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -1, 0),
+                                                std::numbers::pi / 2);
   t.handle.t = Eigen::Vector3d(s0 + R, 0, R) - t.handle.R * Eigen::Vector3d(s1, 0, 0);
   t.diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   return t;

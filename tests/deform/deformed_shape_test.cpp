@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "deform/demo_meshes.h"
 #include "deform/rigid_alignment.h"
@@ -92,7 +93,7 @@ TEST(DeformedShape, BendBarDemoHoldsConstraintsAndBendsSmoothly) {
   // no edge much beyond that and no sharp crease between neighbouring faces.
   const EdgeFigures e = edge_figures(bar, r.V);
   EXPECT_LT(e.max_strain, 0.2);
-  EXPECT_LT(e.max_normal_turn, 20 * M_PI / 180);
+  EXPECT_LT(e.max_normal_turn, 20 * std::numbers::pi / 180);
   // The middle of the bar really moved off the axis (it bent, not stayed).
   double max_z = 0;
   for (Eigen::Index v = 0; v < bar.V.rows(); ++v) max_z = std::max(max_z, r.V(v, 2));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "deform/demo_meshes.h"
@@ -42,7 +43,8 @@ TEST(RigidAlignment, RecoversRandomMotionsIncludingHalfTurns) {
   Eigen::MatrixX3d P(40, 3);
   for (int i = 0; i < 40; ++i) P.row(i) << u(rng), u(rng), u(rng);
   for (int trial = 0; trial < 50; ++trial) {
-    const double angle = trial < 10 ? M_PI - 1e-9 * trial : M_PI * (u(rng) + 1) / 2;
+    const double angle =
+        trial < 10 ? std::numbers::pi - 1e-9 * trial : std::numbers::pi * (u(rng) + 1) / 2;
     const Eigen::Vector3d axis(u(rng), u(rng), u(rng));
     cf::primo::RigidMotion m = cf::primo::RigidMotion::about_axis({u(rng), u(rng), u(rng)}, axis, angle);
     m.t += Eigen::Vector3d(u(rng), u(rng), u(rng));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "util/error.h"
 
@@ -143,7 +144,7 @@ TEST(FoldReader, OrigamiSimulatorXZPlaneIsProjectedWithFacesCounterClockwise) {
 
 TEST(FoldReader, TiltedPlaneIsProjected) {
   // The unit square rotated 30° about the x axis: lengths survive the projection.
-  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 R"json({"vertices_coords": [[0,0,0],[1,0,0],[1,%.17g,%.17g],[0,%.17g,%.17g]],

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <random>
 #include <string>
 #include <tuple>
@@ -395,12 +396,14 @@ TEST(PrimoSolver, HingeSettlesAtItsDihedral) {
       PrimoSolver s(m.V, m.F, o);
       s.set_fixed(0, true);
       // The fold sign is symmetric: naming the faces the other way round is the same hinge.
-      if (swap) s.set_hinge(1, 0, deg * M_PI / 180);
-      else s.set_hinge(0, 1, deg * M_PI / 180);
+      if (swap)
+        s.set_hinge(1, 0, deg * std::numbers::pi / 180);
+      else
+        s.set_hinge(0, 1, deg * std::numbers::pi / 180);
       const SolveStats st = s.solve();
       EXPECT_TRUE(st.converged) << deg;
       const Eigen::MatrixX3d C = s.face_corners();
-      const double got = fold_angle(C, 0, 1, m.V.row(3), m.V.row(0)) * 180 / M_PI;
+      const double got = fold_angle(C, 0, 1, m.V.row(3), m.V.row(0)) * 180 / std::numbers::pi;
       EXPECT_NEAR(got, deg, 1e-5) << "swap " << swap;
       // The two copies of the hinge edge meet.
       EXPECT_LT((C.row(3 * 0 + 0) - C.row(3 * 1 + 0)).norm(), 1e-7);
@@ -437,7 +440,7 @@ TEST(PrimoSolver, PosedFacePairKeepsItsRelativePose) {
   units << 0, 0, 1, 1, 2, 2;
   PrimoSolver s(m.V, m.F, {}, units);
   const Eigen::Vector3d a = m.V.row(m.F(2, 0)), c = m.V.row(m.F(2, 2));  // diagonal of square 1, face 2's order
-  const double angle = 40 * M_PI / 180;
+  const double angle = 40 * std::numbers::pi / 180;
   // Face 2 runs the diagonal c→a; −angle about that direction folds face 3 toward face 2's normal.
   const RigidMotion pose = RigidMotion::about_axis(a, a - c, -angle);
   s.set_face_pose(3, pose);
@@ -570,7 +573,8 @@ TEST(PrimoSolver, BadInputNamesTheFace) {
   EXPECT_NE(error_of(degenerate).find("face"), std::string::npos);
   Mesh repeated = m;
   repeated.F(4, 1) = repeated.F(4, 0);
-  EXPECT_NE(error_of(repeated).find("degenerate (zero-area) face (face 4)"), std::string::npos);
+  EXPECT_NE(error_of(repeated).find("degenerate face: repeated vertex ("), std::string::npos);
+  EXPECT_NE(error_of(repeated).find(" (face 4)"), std::string::npos);
   // A third face on the diagonal of square 0 (edge 0-4).
   Mesh fin = m;
   fin.V.conservativeResize(fin.V.rows() + 1, 3);

@@ -1,0 +1,20 @@
+#pragma once
+// Small text helpers for the readers (SVG attributes, CSS values, file
+// extensions). ASCII only: the "C" locale's notion of space and case, so a
+// user's locale never changes how a file is read.
+
+#include <string>
+#include <string_view>
+
+namespace cf {
+
+/// True for ' ', '\t', '\n', '\v', '\f', '\r'.
+bool is_space(char c);
+/// `s` without leading and trailing spaces (a view into `s`).
+std::string_view trim(std::string_view s);
+/// True when `s` is empty or only spaces.
+bool is_blank(std::string_view s);
+/// `s` with ASCII letters in lower case.
+std::string lowercase(std::string_view s);
+
+}  // namespace cf

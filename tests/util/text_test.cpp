@@ -1,0 +1,28 @@
+#include "util/text.h"
+
+#include <gtest/gtest.h>
+
+namespace cf {
+namespace {
+
+TEST(Text, TrimRemovesAsciiSpaceAtBothEnds) {
+  EXPECT_EQ(trim("  a b\t\n"), "a b");
+  EXPECT_EQ(trim("\v\f\r x"), "x");
+  EXPECT_EQ(trim(""), "");
+  EXPECT_EQ(trim(" \n "), "");
+  EXPECT_EQ(trim("ab"), "ab");
+  // Not space: a no-break space's UTF-8 bytes stay.
+  EXPECT_EQ(trim("\xc2\xa0x"), "\xc2\xa0x");
+}
+
+TEST(Text, BlankAndLowercase) {
+  EXPECT_TRUE(is_blank(""));
+  EXPECT_TRUE(is_blank(" \t\r\n"));
+  EXPECT_FALSE(is_blank(" x "));
+  EXPECT_EQ(lowercase(".SVG"), ".svg");
+  EXPECT_EQ(lowercase("Mixed-Case_09"), "mixed-case_09");
+  EXPECT_EQ(lowercase("\xc3\x89"), "\xc3\x89");  // only ASCII letters change
+}
+
+}  // namespace
+}  // namespace cf
