@@ -60,21 +60,13 @@ double unit_mm(const std::string& unit, const std::string& name) {
   return it->second;
 }
 
-}  // namespace
+const std::string kFolded = "is a folded state, not a crease pattern";
 
-CreasePattern read_fold_pattern(const std::string& text, const std::string& name,
-                                const PatternOptions& options) {
-  const io::FoldDocument doc = io::parse_fold(text, name);
-  const Eigen::MatrixXd& X = doc.vertices_coords;
-  const Eigen::Index nv = X.rows(), ne = doc.edges_vertices.rows();
-  if (nv == 0) throw Error(name, "no vertices", "vertices_coords");
-  if (ne == 0) throw Error(name, "no edges", "edges_vertices");
-  const double to_mm = unit_mm(doc.frame_unit, name);
-  const bool labelled_folded = std::find(doc.frame_classes.begin(), doc.frame_classes.end(),
-                                         "foldedForm") != doc.frame_classes.end();
-  const std::string folded = "is a folded state, not a crease pattern";
-
-  // Coordinates onto the sheet's plane, in mm.
+// The vertices X (#V by 2 or 3, in the file's unit) on the sheet's plane, in
+// mm. Refuses 3-D vertices that leave their best-fit plane.
+std::vector<Vector2d> sheet_points(const Eigen::MatrixXd& X, double to_mm,
+                                   const std::string& name) {
+  const Eigen::Index nv = X.rows();
   std::vector<Vector2d> P(static_cast<size_t>(nv));
   if (X.cols() == 2) {
     for (Eigen::Index i = 0; i < nv; ++i) P[i] = Vector2d(X(i, 0), X(i, 1));
@@ -91,7 +83,7 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.3g", off * to_mm);
       throw Error(name,
-                  folded + ": its vertices leave their best-fit plane by up to " + buf + " mm",
+                  kFolded + ": its vertices leave their best-fit plane by up to " + buf + " mm",
                   "vertices_coords");
     }
     Vector3d u, v;
@@ -118,11 +110,14 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
     }
   }
   for (auto& p : P) p *= to_mm;
+  return P;
+}
 
-  CreasePattern cp;
-  cp.file = name;
-
-  // A flat state whose faces face both ways, or overlap, has been folded.
+// Refuses a flat state that has been folded: faces facing both ways or
+// overlapping, or labelled foldedForm with vertices on one another. Faces
+// run counter-clockwise, as FOLD draws them, once P is returned.
+void refuse_folded(const io::FoldDocument& doc, bool labelled_folded, const std::string& name,
+                   std::vector<Vector2d>& P) {
   if (!doc.faces_vertices.empty()) {
     std::vector<double> areas;
     std::vector<Vector2d> poly;
@@ -146,9 +141,9 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
     }
     const double total = positive + negative;
     if (total > 0 && std::min(positive, negative) > 1e-9 * total)
-      throw Error(name, folded + ": some faces are flipped over (flat-folded)", "faces_vertices");
+      throw Error(name, kFolded + ": some faces are flipped over (flat-folded)", "faces_vertices");
     if (total > 0 && total > convex_hull_area(P) * (1 + 1e-6))
-      throw Error(name, folded + ": its faces overlap", "faces_vertices");
+      throw Error(name, kFolded + ": its faces overlap", "faces_vertices");
     // Faces counter-clockwise, as FOLD draws them, with y up.
     if (negative > positive)
       for (auto& p : P) p.y() = -p.y();
@@ -159,20 +154,23 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
     });
     for (size_t i = 1; i < sorted.size(); ++i)
       if ((sorted[i] - sorted[i - 1]).norm() <= 1e-12 * (1 + sorted[i].norm()))
-        throw Error(name, folded + ": labelled foldedForm and vertices lie on one another",
+        throw Error(name, kFolded + ": labelled foldedForm and vertices lie on one another",
                     "vertices_coords");
   }
-  if (labelled_folded)
-    cp.warnings.push_back("labelled foldedForm but flat and unfolded; read as a crease pattern");
+}
 
-  for (const auto& p : P)
-    if (!(p.allFinite() && p.cwiseAbs().maxCoeff() <= kAbsurdMm))
-      throw Error(name, "coordinate out of range (|x| > 1e7 mm)", "vertices_coords");
+// One Line per edge (join edges skipped), with the warnings the edges give.
+struct EdgeLines {
+  std::vector<Line> lines;
+  bool any_crease = false;  // a driven or unassigned edge
+};
 
+EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P,
+                     const std::string& name, std::vector<std::string>& warnings) {
+  const Eigen::Index ne = doc.edges_vertices.rows();
+  EdgeLines out;
   const bool has_assignment = !doc.edges_assignment.empty();
-  if (!has_assignment)
-    cp.warnings.push_back("no edges_assignment: every edge read as unassigned (U)");
-  bool any_crease = false;
+  if (!has_assignment) warnings.push_back("no edges_assignment: every edge read as unassigned (U)");
   std::vector<std::string> sign_mismatch;
   for (Eigen::Index e = 0; e < ne; ++e) {
     char a =
@@ -207,15 +205,58 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
       }
       l.fold_angle_deg = angle;
     }
-    any_crease = any_crease || is_driven(l.kind) || l.kind == LineKind::Unassigned;
-    cp.lines.push_back(std::move(l));
+    out.any_crease = out.any_crease || is_driven(l.kind) || l.kind == LineKind::Unassigned;
+    out.lines.push_back(std::move(l));
   }
   if (!sign_mismatch.empty())
-    cp.warnings.push_back(
+    warnings.push_back(
         "edges_foldAngle sign disagrees with the assignment (valley +, mountain -) on " +
         std::to_string(sign_mismatch.size()) + " edges (first: edges_foldAngle[" +
         sign_mismatch.front() + "]); the assignment was kept");
-  if (!any_crease) {
+  return out;
+}
+
+// Scales the lines so the boundary's box (everything's without a boundary) is width_mm wide.
+void scale_to_width(CreasePattern& cp, double width_mm, const std::string& name) {
+  const bool has_b = cp.has_boundary();
+  Eigen::AlignedBox2d box;
+  for (const auto& l : cp.lines)
+    if (!has_b || l.kind == LineKind::Boundary)
+      for (const auto& p : l.points) box.extend(p);
+  if (!(box.sizes().x() > 0))
+    throw Error(name, "cannot scale to a width: the pattern has no width", "vertices_coords");
+  const double s = width_mm / box.sizes().x();
+  for (auto& l : cp.lines)
+    for (auto& p : l.points) p *= s;
+}
+
+}  // namespace
+
+CreasePattern read_fold_pattern(const std::string& text, const std::string& name,
+                                const PatternOptions& options) {
+  const io::FoldDocument doc = io::parse_fold(text, name);
+  const Eigen::MatrixXd& X = doc.vertices_coords;
+  const Eigen::Index nv = X.rows(), ne = doc.edges_vertices.rows();
+  if (nv == 0) throw Error(name, "no vertices", "vertices_coords");
+  if (ne == 0) throw Error(name, "no edges", "edges_vertices");
+  const double to_mm = unit_mm(doc.frame_unit, name);
+  const bool labelled_folded = std::find(doc.frame_classes.begin(), doc.frame_classes.end(),
+                                         "foldedForm") != doc.frame_classes.end();
+
+  std::vector<Vector2d> P = sheet_points(X, to_mm, name);
+  refuse_folded(doc, labelled_folded, name, P);
+
+  CreasePattern cp;
+  cp.file = name;
+  if (labelled_folded)
+    cp.warnings.push_back("labelled foldedForm but flat and unfolded; read as a crease pattern");
+  for (const auto& p : P)
+    if (!(p.allFinite() && p.cwiseAbs().maxCoeff() <= kAbsurdMm))
+      throw Error(name, "coordinate out of range (|x| > 1e7 mm)", "vertices_coords");
+
+  EdgeLines edges = edge_lines(doc, P, name, cp.warnings);
+  cp.lines = std::move(edges.lines);
+  if (!edges.any_crease) {
     if (!options.unassigned_when_no_creases)
       throw Error(name, "no creases: every edge is B, F or C", "edges_assignment");
     for (auto& l : cp.lines)
@@ -223,18 +264,7 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
     cp.warnings.push_back("no creases: facet edges read as unassigned creases (U)");
   }
 
-  if (options.width_mm > 0) {
-    const bool has_b = cp.has_boundary();
-    Eigen::AlignedBox2d box;
-    for (const auto& l : cp.lines)
-      if (!has_b || l.kind == LineKind::Boundary)
-        for (const auto& p : l.points) box.extend(p);
-    if (!(box.sizes().x() > 0))
-      throw Error(name, "cannot scale to a width: the pattern has no width", "vertices_coords");
-    const double s = options.width_mm / box.sizes().x();
-    for (auto& l : cp.lines)
-      for (auto& p : l.points) p *= s;
-  }
+  if (options.width_mm > 0) scale_to_width(cp, options.width_mm, name);
   return cp;
 }
 

@@ -38,6 +38,22 @@ struct Drawn {
   double opacity = 1;          // opacity product × stroke-opacity × alpha
 };
 
+// A drawn element with the assignment its stroke colour gives.
+struct Classified {
+  const Drawn* drawn;
+  std::optional<LineKind> kind;  // nullopt: off-palette
+  std::string colour;            // "#rrggbb" or the text as written
+};
+
+// Every drawn element classified, and per colour the kind and element count.
+struct Classification {
+  std::vector<Classified> items;
+  std::map<std::string, std::pair<std::optional<LineKind>, size_t>> seen;
+};
+
+// An element that becomes lines, with the kind it is read as.
+using KeptElement = std::pair<Classified, LineKind>;
+
 // Inherited properties while walking the tree.
 struct Inherited {
   std::string stroke = "none";
@@ -243,6 +259,15 @@ class SvgReader {
       fail(e.what(), source_of(n));
     }
   }
+
+  pugi::xml_node parsed_root(pugi::xml_document& doc) const;
+  Affine2d root_to_mm(const pugi::xml_node& root) const;
+  void add_reader_warnings(CreasePattern& cp) const;
+  Classification classified(CreasePattern& cp) const;
+  std::vector<KeptElement> kept_elements(const Classification& cls, CreasePattern& cp) const;
+  std::pair<double, double> scale_and_diagonal(const std::vector<KeptElement>& kept) const;
+  void add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal,
+                 CreasePattern& cp) const;
 
   std::vector<Subpath> shape_subpaths(const pugi::xml_node& n, const std::string& tag) const;
   void walk(const pugi::xml_node& n, const Affine2d& ctm, const Inherited& inh, double opacity);
@@ -490,9 +515,31 @@ void SvgReader::walk(const pugi::xml_node& n, const Affine2d& parent_ctm, const 
   if (tag == "text" || tag == "image") m_unsupported.push_back(source_of(n));
 }
 
+// Reading: parse, index ids and styles, walk the tree into m_drawn; then
+// classify by colour, choose what becomes lines, scale and flatten them.
 CreasePattern SvgReader::read() {
-  if (is_blank(m_text)) throw Error(m_name, "empty file");
   pugi::xml_document doc;
+  const pugi::xml_node root = parsed_root(doc);
+  number_elements(root);
+  for (pugi::xpath_node x : root.select_nodes("//*[@id]"))
+    m_ids.emplace(x.node().attribute("id").value(), x.node());
+  collect_styles(root);
+  walk(root, root_to_mm(root), Inherited{}, 1.0);
+
+  CreasePattern cp;
+  cp.file = m_name;
+  add_reader_warnings(cp);
+  const Classification classification = classified(cp);
+  const std::vector<KeptElement> kept = kept_elements(classification, cp);
+  const auto [scale, diagonal] = scale_and_diagonal(kept);
+  add_lines(kept, scale, diagonal, cp);
+  return cp;
+}
+
+// The <svg> element of the text; throws for empty or malformed XML and
+// for any other root.
+pugi::xml_node SvgReader::parsed_root(pugi::xml_document& doc) const {
+  if (is_blank(m_text)) throw Error(m_name, "empty file");
   pugi::xml_parse_result r =
       doc.load_buffer(m_text.data(), m_text.size(), pugi::parse_default | pugi::parse_declaration);
   if (!r) {
@@ -506,12 +553,11 @@ CreasePattern SvgReader::read() {
   if (local_name(root.name()) != "svg")
     fail(std::string("root element is <") + root.name() + ">, not <svg>", "");
 
-  number_elements(root);
-  for (pugi::xpath_node x : root.select_nodes("//*[@id]"))
-    m_ids.emplace(x.node().attribute("id").value(), x.node());
-  collect_styles(root);
+  return root;
+}
 
-  // The root viewport in mm; user units are px when there is no viewBox.
+// The root viewport onto mm with y up; user units are px when there is no viewBox.
+Affine2d SvgReader::root_to_mm(const pugi::xml_node& root) const {
   std::optional<double> w = viewport_mm(root, "width"), h = viewport_mm(root, "height");
   std::optional<Eigen::Vector4d> vb = view_box(root);
   Affine2d to_mm = Affine2d::Identity();
@@ -527,10 +573,11 @@ CreasePattern SvgReader::read() {
   // y up: SVG's y runs down the page; flip about the page's bottom edge.
   Affine2d flip = Affine2d::Identity();
   flip.matrix() << 1, 0, 0, 0, -1, h.value_or(0), 0, 0, 1;
-  walk(root, flip * to_mm, Inherited{}, 1.0);
+  return flip * to_mm;
+}
 
-  CreasePattern cp;
-  cp.file = m_name;
+// What the walk skipped: unsupported CSS, elements not read or drawing nothing.
+void SvgReader::add_reader_warnings(CreasePattern& cp) const {
   for (const auto& s : m_sheet.skipped)
     cp.warnings.push_back("CSS selector \"" + s + "\" not supported; rule ignored");
   if (!m_unsupported.empty())
@@ -541,17 +588,15 @@ CreasePattern SvgReader::read() {
                           id_list(m_empty_ids));
   if (!m_no_stroke_ids.empty())
     cp.warnings.push_back("elements with no stroke ignored: " + id_list(m_no_stroke_ids));
+}
 
-  // Classify by colour.
-  struct Classified {
-    const Drawn* drawn;
-    std::optional<LineKind> kind;  // nullopt: off-palette
-    std::string colour;            // "#rrggbb" or the text as written
-  };
-  std::vector<Classified> items;
+// Classify by colour; warns for off-palette and approximate colours.
+Classification SvgReader::classified(CreasePattern& cp) const {
+  Classification out;
+  std::vector<Classified>& items = out.items;
+  auto& seen = out.seen;                                                   // colour -> kind, count
   std::map<std::string, std::vector<std::string>> off_palette;             // colour -> ids
   std::map<std::string, std::vector<std::string>> approximate;             // colour -> ids, guessed
-  std::map<std::string, std::pair<std::optional<LineKind>, size_t>> seen;  // colour -> kind, count
   for (const Drawn& d : m_drawn) {
     Classified c{&d, std::nullopt, ""};
     if (d.paint && d.paint->kind == Paint::Kind::Color) {
@@ -577,7 +622,15 @@ CreasePattern SvgReader::read() {
     cp.warnings.push_back("stroke " + colour + " is not a pure palette colour; read as " +
                           std::string(1, static_cast<char>(*seen[colour].first)) +
                           " (the nearest pure colour): " + id_list(ids));
+  return out;
+}
 
+// The elements that become lines. Without creases, either refuse or (when
+// the options say so) read black and off-palette strokes as unassigned.
+std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls,
+                                                  CreasePattern& cp) const {
+  const std::vector<Classified>& items = cls.items;
+  const auto& seen = cls.seen;
   bool any_crease = std::any_of(items.begin(), items.end(), [](const Classified& c) {
     return c.kind && (is_driven(*c.kind) || *c.kind == LineKind::Unassigned);
   });
@@ -585,7 +638,7 @@ CreasePattern SvgReader::read() {
     fail("nothing drawn: no line, polyline, polygon, rect, circle, ellipse or path with a stroke",
          "");
 
-  std::vector<std::pair<Classified, LineKind>> kept;
+  std::vector<KeptElement> kept;
   if (!any_crease) {
     if (!m_options.unassigned_when_no_creases) {
       std::string what;
@@ -636,8 +689,13 @@ CreasePattern SvgReader::read() {
     for (const auto& c : items)
       if (c.kind) kept.emplace_back(c, *c.kind);
   }
+  return kept;
+}
 
-  // Scale to the requested width: the boundary's box if there is one, else everything's.
+// The factor to the requested width (1 without one) and the scaled drawing's
+// diagonal, both measured on the boundary's box if there is one, else everything's.
+std::pair<double, double> SvgReader::scale_and_diagonal(
+    const std::vector<KeptElement>& kept) const {
   bool has_b = std::any_of(kept.begin(), kept.end(),
                            [](const auto& k) { return k.second == LineKind::Boundary; });
   Eigen::AlignedBox2d box;
@@ -659,9 +717,14 @@ CreasePattern SvgReader::read() {
     scale = m_options.width_mm / bw;
   }
   const double diagonal = box.isEmpty() ? 0 : scale * box.diagonal().norm();
+  return {scale, diagonal};
+}
+
+// Flattens the kept elements into cp.lines at the curve tolerance.
+void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal,
+                          CreasePattern& cp) const {
   const double tol = m_options.curve_tolerance_mm > 0 ? m_options.curve_tolerance_mm
                                                       : default_curve_tolerance(diagonal);
-
   std::vector<std::string> degenerate;
   for (const auto& [c, kind] : kept) {
     for (const Subpath& sp0 : c.drawn->subpaths) {
@@ -698,7 +761,6 @@ CreasePattern SvgReader::read() {
       flat.push_back(l.source);
   if (!flat.empty())
     cp.warnings.push_back("creases with a 0° target (opacity 0) will not fold: " + id_list(flat));
-  return cp;
 }
 
 }  // namespace
