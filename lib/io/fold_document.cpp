@@ -55,7 +55,8 @@ FoldFrame read_frame(const JsonValue& f) {
       frame.inherit = value.boolean();
     else if (key == "vertices_coords")
       frame.vertices_coords = coords(value);
-    else frame.extra[key] = value.dump();
+    else
+      frame.extra[key] = value.dump();
   }
   return frame;
 }
