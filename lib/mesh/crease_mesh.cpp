@@ -12,6 +12,7 @@
 #include "util/check.h"
 #include "util/error.h"
 #include "util/number_format.h"
+#include "util/text.h"
 
 namespace cf::mesh {
 namespace {
@@ -64,15 +65,6 @@ PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& 
   if (r.kind == LineKind::Mountain || r.kind == LineKind::Valley || r.kind == LineKind::Unassigned)
     r.angle = pat.lines[best].fold_angle_deg;
   return r;
-}
-
-// "a, b, c and 4 more" for warnings that would otherwise flood the terminal.
-std::string some_of(const std::vector<std::string>& names) {
-  std::string s;
-  const size_t shown = std::min<size_t>(names.size(), 5);
-  for (size_t i = 0; i < shown; ++i) s += (i ? ", " : "") + names[i];
-  if (names.size() > shown) s += " and " + std::to_string(names.size() - shown) + " more";
-  return s;
 }
 
 double triangle_min_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
@@ -149,10 +141,12 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
       else if (outside[l] > sum.merge_tolerance_mm) clipped.push_back(pat.lines[l].source);
     }
     if (!dropped.empty())
-      sum.warnings.push_back(std::to_string(dropped.size()) + " line(s) outside the sheet dropped: " + some_of(dropped));
+      sum.warnings.push_back(std::to_string(dropped.size()) +
+                             " line(s) outside the sheet dropped: " + short_list(dropped));
     if (!clipped.empty())
       sum.warnings.push_back(std::to_string(clipped.size()) +
-                             " line(s) run past the sheet's outline, the parts outside dropped: " + some_of(clipped));
+                             " line(s) run past the sheet's outline, the parts outside dropped: " +
+                             short_list(clipped));
   }
 
   // 2. Roles of the kept pieces; interior cuts get a midpoint so that even a
@@ -187,7 +181,8 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   if (!inner_boundary.empty()) {
     std::sort(inner_boundary.begin(), inner_boundary.end());
     inner_boundary.erase(std::unique(inner_boundary.begin(), inner_boundary.end()), inner_boundary.end());
-    sum.warnings.push_back("boundary line(s) inside the sheet kept as facet lines: " + some_of(inner_boundary));
+    sum.warnings.push_back("boundary line(s) inside the sheet kept as facet lines: " +
+                           short_list(inner_boundary));
   }
 
   // 3. Refinement.

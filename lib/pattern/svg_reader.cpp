@@ -68,14 +68,6 @@ std::string local_name(const char* name) {
   return n;
 }
 
-std::string id_list(const std::vector<std::string>& ids) {
-  std::string out;
-  const size_t shown = std::min<size_t>(ids.size(), 5);
-  for (size_t i = 0; i < shown; ++i) out += (i ? ", " : "") + ids[i];
-  if (ids.size() > shown) out += " and " + std::to_string(ids.size() - shown) + " more";
-  return out;
-}
-
 class SvgReader {
  public:
   SvgReader(const std::string& text, const std::string& name, const PatternOptions& options)
@@ -582,12 +574,12 @@ void SvgReader::add_reader_warnings(CreasePattern& cp) const {
     cp.warnings.push_back("CSS selector \"" + s + "\" not supported; rule ignored");
   if (!m_unsupported.empty())
     cp.warnings.push_back("elements not read (text, image, external use): " +
-                          id_list(m_unsupported));
+                          short_list(m_unsupported));
   if (!m_empty_ids.empty())
     cp.warnings.push_back("elements that draw nothing (a bare moveto, zero size) ignored: " +
-                          id_list(m_empty_ids));
+                          short_list(m_empty_ids));
   if (!m_no_stroke_ids.empty())
-    cp.warnings.push_back("elements with no stroke ignored: " + id_list(m_no_stroke_ids));
+    cp.warnings.push_back("elements with no stroke ignored: " + short_list(m_no_stroke_ids));
 }
 
 // Classify by colour; warns for off-palette and approximate colours.
@@ -616,12 +608,13 @@ Classification SvgReader::classified(CreasePattern& cp) const {
     items.push_back(c);
   }
   for (const auto& [colour, ids] : off_palette)
-    cp.warnings.push_back("stroke " + colour +
-                          " is not one of Origami Simulator's colours; ignored: " + id_list(ids));
+    cp.warnings.push_back(
+        "stroke " + colour +
+        " is not one of Origami Simulator's colours; ignored: " + short_list(ids));
   for (const auto& [colour, ids] : approximate)
     cp.warnings.push_back("stroke " + colour + " is not a pure palette colour; read as " +
                           std::string(1, static_cast<char>(*seen[colour].first)) +
-                          " (the nearest pure colour): " + id_list(ids));
+                          " (the nearest pure colour): " + short_list(ids));
   return out;
 }
 
@@ -754,13 +747,14 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
     }
   }
   if (!degenerate.empty())
-    cp.warnings.push_back("zero-length lines ignored: " + id_list(degenerate));
+    cp.warnings.push_back("zero-length lines ignored: " + short_list(degenerate));
   std::vector<std::string> flat;
   for (const auto& l : cp.lines)
     if (is_driven(l.kind) && l.fold_angle_deg == 0 && (flat.empty() || flat.back() != l.source))
       flat.push_back(l.source);
   if (!flat.empty())
-    cp.warnings.push_back("creases with a 0° target (opacity 0) will not fold: " + id_list(flat));
+    cp.warnings.push_back("creases with a 0° target (opacity 0) will not fold: " +
+                          short_list(flat));
 }
 
 }  // namespace

@@ -24,4 +24,12 @@ std::string lowercase(std::string_view s) {
   return out;
 }
 
+std::string short_list(const std::vector<std::string>& names, size_t shown) {
+  std::string s;
+  shown = std::min(shown, names.size());
+  for (size_t i = 0; i < shown; ++i) s += (i ? ", " : "") + names[i];
+  if (names.size() > shown) s += " and " + std::to_string(names.size() - shown) + " more";
+  return s;
+}
+
 }  // namespace cf

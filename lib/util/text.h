@@ -3,8 +3,10 @@
 // extensions). ASCII only: the "C" locale's notion of space and case, so a
 // user's locale never changes how a file is read.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace cf {
 
@@ -16,5 +18,8 @@ std::string_view trim(std::string_view s);
 bool is_blank(std::string_view s);
 /// `s` with ASCII letters in lower case.
 std::string lowercase(std::string_view s);
+/// The first `shown` names, then how many more: "a, b, c and 4 more". For
+/// warnings that would otherwise flood a terminal.
+std::string short_list(const std::vector<std::string>& names, size_t shown = 5);
 
 }  // namespace cf

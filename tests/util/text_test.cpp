@@ -24,5 +24,13 @@ TEST(Text, BlankAndLowercase) {
   EXPECT_EQ(lowercase("\xc3\x89"), "\xc3\x89");  // only ASCII letters change
 }
 
+TEST(Text, ShortListNamesTheFirstFewAndCountsTheRest) {
+  EXPECT_EQ(short_list({}), "");
+  EXPECT_EQ(short_list({"a"}), "a");
+  EXPECT_EQ(short_list({"a", "b", "c"}, 3), "a, b, c");
+  EXPECT_EQ(short_list({"a", "b", "c", "d"}, 2), "a, b and 2 more");
+  EXPECT_EQ(short_list({"1", "2", "3", "4", "5", "6", "7"}), "1, 2, 3, 4, 5 and 2 more");
+}
+
 }  // namespace
 }  // namespace cf
