@@ -1,5 +1,5 @@
 #pragma once
-// Small text helpers for the readers (SVG attributes, CSS values, file
+// Small text functions for the readers (SVG attributes, CSS values, file
 // extensions). ASCII only: the "C" locale's notion of space and case, so a
 // user's locale never changes how a file is read.
 
