@@ -9,6 +9,7 @@ add_library(cf_io STATIC
   json.cpp
   obj_file.cpp
   output_diff.cpp
-  report_diff.cpp)
+  report_diff.cpp
+  triangle_mesh_check.cpp)
 target_include_directories(cf_io PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_io PUBLIC cf_util Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR cf_warnings)
