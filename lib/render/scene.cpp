@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <sstream>
 
@@ -69,7 +70,7 @@ void read_camera(const Context& c, Object& root, Scene& s) {
   if (s.camera.auto_frame) {
     // Distance at which the bounding sphere fits the narrower field of view.
     const double aspect = static_cast<double>(s.film.width) / s.film.height;
-    const double half_v = s.camera.fov_deg * M_PI / 360;
+    const double half_v = s.camera.fov_deg * std::numbers::pi / 360;
     const double half_h = std::atan(std::tan(half_v) * aspect);
     const double half = std::min(half_v, half_h);
     const double dist = s.bounds_radius * s.camera.margin / std::sin(half);

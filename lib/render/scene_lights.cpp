@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 #include <memory>
 
 #include "render/scene_reader.h"
@@ -61,8 +62,8 @@ void read_lights(const Context& c, const io::JsonValue& j, Scene& s) {
         const bool has_rad = l.has("radiance"), has_irr = l.has("irradiance");
         if (has_rad == has_irr)
           c.fail("give radiance or irradiance", l.path(has_rad ? "irradiance" : "radiance"));
-        const double half = sun.angle_deg * M_PI / 360;
-        const double solid_factor = M_PI * std::sin(half) * std::sin(half);  // E = L π sin²θ
+        const double half = sun.angle_deg * std::numbers::pi / 360;
+        const double solid_factor = std::numbers::pi * std::sin(half) * std::sin(half);  // E = L π sin²θ
         if (has_rad) {
           if (sun.angle_deg == 0) c.fail("a sun of angle 0 needs irradiance", l.path("radiance"));
           sun.radiance = l.color("radiance", Color::Zero());

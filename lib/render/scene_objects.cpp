@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "io/obj_file.h"
 #include "render/scene_reader.h"
@@ -57,7 +58,7 @@ Eigen::MatrixX3d corner_normals(const io::ObjMesh& mesh, Object& o) {
   if (!(crease >= 0 && crease <= 90))
     o.context().fail("must be in [0, 90]", o.path("smooth_angle_deg"));
   if (!smooth || mesh.N.rows() == 0 || mesh.FN.rows() != mesh.F.rows()) return {};
-  const double cos_crease = std::cos(crease * M_PI / 180);
+  const double cos_crease = std::cos(crease * std::numbers::pi / 180);
   Eigen::MatrixX3d N(mesh.F.rows() * 3, 3);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),

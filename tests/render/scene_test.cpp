@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -73,7 +74,7 @@ TEST_F(SceneTest, ReadsTheIssueFormAndFramesMeshesAutomatically) {
       ASSERT_TRUE(a.camera.auto_frame);
       const Eigen::Vector3d fwd = (a.camera.target - a.camera.eye).normalized();
       const Eigen::Vector3d right = fwd.cross(a.camera.up).normalized(), up = right.cross(fwd);
-      const double tv = std::tan(a.camera.fov_deg * M_PI / 360), th = tv * a.film.width / a.film.height;
+      const double tv = std::tan(a.camera.fov_deg * std::numbers::pi / 360), th = tv * a.film.width / a.film.height;
       double fill = 0;
       for (Eigen::Index i = 0; i < a.meshes[0].V.rows(); ++i) {
         const Eigen::Vector3d d = a.meshes[0].V.row(i).transpose() - a.camera.eye;
@@ -152,9 +153,9 @@ TEST_F(SceneTest, LightsGroundAndOverrides) {
   ASSERT_EQ(s.suns.size(), 2u);
   EXPECT_NEAR(s.suns[0].direction.z(), 1, 1e-15);
   // E = L π sin²(angle/2) both ways.
-  const double h0 = 5 * M_PI / 180, h1 = 0.5 * M_PI / 180;
-  EXPECT_NEAR(s.suns[0].radiance[0] * M_PI * std::sin(h0) * std::sin(h0), 3, 1e-12);
-  EXPECT_NEAR(s.suns[1].irradiance[0], 100 * M_PI * std::sin(h1) * std::sin(h1), 1e-12);
+  const double h0 = 5 * std::numbers::pi / 180, h1 = 0.5 * std::numbers::pi / 180;
+  EXPECT_NEAR(s.suns[0].radiance[0] * std::numbers::pi * std::sin(h0) * std::sin(h0), 3, 1e-12);
+  EXPECT_NEAR(s.suns[1].irradiance[0], 100 * std::numbers::pi * std::sin(h1) * std::sin(h1), 1e-12);
   // "bounds" space: radii about the bounding-sphere centre (the sphere mesh, radius 2).
   ASSERT_EQ(s.quads.size(), 2u);
   EXPECT_NEAR((s.quads[0].corner - s.bounds_center - Eigen::Vector3d(2, 0, 0)).norm(), 0, 1e-9);
