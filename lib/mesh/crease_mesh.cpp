@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -17,7 +18,9 @@ namespace {
 
 using pattern::LineKind;
 
-int kind_slot(LineKind k) { return static_cast<int>(pattern::kLineKindLetters.find(static_cast<char>(k))); }
+int kind_slot(LineKind k) {
+  return static_cast<int>(pattern::kLineKindLetters.find(static_cast<char>(k)));
+}
 
 // What a piece of the arrangement becomes in the mesh.
 struct PieceRole {
@@ -30,15 +33,21 @@ struct PieceRole {
 // on the boundary). On the outline it is boundary; inside, a cut wins (the
 // sheet is split whatever else is drawn there), then the driven creases, then
 // undriven ones, then facet lines; the first drawn breaks ties.
-PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& lines, PieceSide side) {
+PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& lines,
+                     PieceSide side) {
   auto rank = [](LineKind k) {
     switch (k) {
-      case LineKind::Cut: return 0;
+      case LineKind::Cut:
+        return 0;
       case LineKind::Mountain:
-      case LineKind::Valley: return 1;
-      case LineKind::Unassigned: return 2;
-      case LineKind::Facet: return 3;
-      case LineKind::Boundary: return 4;
+      case LineKind::Valley:
+        return 1;
+      case LineKind::Unassigned:
+        return 2;
+      case LineKind::Facet:
+        return 3;
+      case LineKind::Boundary:
+        return 4;
     }
     return 5;
   };
@@ -68,12 +77,14 @@ PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& 
 std::string json_string(const std::string& s) {
   std::string o = "\"";
   for (unsigned char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += static_cast<char>(c);
+    if (c == '"' || c == '\\')
+      o += '\\', o += static_cast<char>(c);
     else if (c < 0x20) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       o += buf;
-    } else o += static_cast<char>(c);
+    } else
+      o += static_cast<char>(c);
   }
   return o + "\"";
 }
@@ -87,7 +98,8 @@ std::string some_of(const std::vector<std::string>& names) {
   return s;
 }
 
-double triangle_min_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+double triangle_min_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                              const Eigen::Vector2d& c) {
   auto angle = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
     const Eigen::Vector2d u = q - p, v = r - p;
     return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
@@ -95,11 +107,9 @@ double triangle_min_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b
   return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180 / std::numbers::pi;
 }
 
-}  // namespace
-
-const KindTotals& MeshSummary::of(LineKind k) const { return kinds[kind_slot(k)]; }
-
-CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& options) {
+// The diagonal of the pattern's bounding box (mm); refuses empty, non-finite
+// and zero-area patterns.
+double checked_diagonal(const pattern::CreasePattern& pat) {
   if (pat.lines.empty()) throw Error(pat.file, "no lines to mesh");
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
   for (const auto& l : pat.lines)
@@ -110,27 +120,21 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
     }
   const double diagonal = (hi - lo).norm();
   if (!(diagonal > 0)) throw Error(pat.file, "the pattern has zero area (all its points coincide)");
+  return diagonal;
+}
 
-  CreaseMesh mesh;
-  MeshSummary& sum = mesh.summary;
-  sum.merge_tolerance_mm = options.merge_tolerance_mm > 0 ? options.merge_tolerance_mm : 1e-4 * diagonal;
-  sum.snap_tolerance_mm = 10 * sum.merge_tolerance_mm;
-  sum.max_edge_mm = options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40;
-  sum.min_angle_deg = options.min_angle_deg;
-  if (!(sum.min_angle_deg >= 0 && sum.min_angle_deg < 60))
-    throw Error("--min-angle must lie in [0, 60) degrees, not " + format_number(sum.min_angle_deg));
-  for (const auto& l : pat.lines) mesh.sources.push_back(l.source), mesh.source_assignment += static_cast<char>(l.kind);
-
-  // 1. The arrangement and the sheet.
+// 1. The arrangement and the sheet.
+SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) {
   const bool has_boundary = pat.has_boundary();
   std::vector<char> toggles(pat.lines.size());
   for (size_t l = 0; l < pat.lines.size(); ++l)
     toggles[l] = !has_boundary || pat.lines[l].kind == LineKind::Boundary;
   // Lines meeting at a drawn hub reach as far as dangling ends do; the
   // arrangement's own crossings (below) only by the merge tolerance.
-  SheetPieces pieces = sheet_pieces(
-      cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm, toggles),
-      toggles, has_boundary);
+  SheetPieces pieces =
+      sheet_pieces(cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm,
+                                sum.snap_tolerance_mm, toggles),
+                   toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
   // other points or lines (three creases nearly meeting in one point): clean
   // the arrangement's own pieces and build it again until nothing moves.
@@ -138,41 +142,60 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
     SegmentSoup again;
     again.points = pieces.points;
     for (size_t p = 0; p < pieces.pieces.size(); ++p)
-      for (int l : pieces.lines[p]) again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
+      for (int l : pieces.lines[p])
+        again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
     again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles);
     if (!again.changed) break;
     pieces = sheet_pieces(again, toggles, has_boundary);
   }
-  if (pieces.dimension < 2) throw Error(pat.file, "the pattern has zero area (all its lines lie on one straight line)");
+  if (pieces.dimension < 2)
+    throw Error(pat.file, "the pattern has zero area (all its lines lie on one straight line)");
   if (!(pieces.area > 0))
-    throw Error(pat.file, has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
+    throw Error(pat.file,
+                has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
   sum.sheet_area_mm2 = pieces.area;
+  return pieces;
+}
 
-  // Lines (or parts of them) outside the sheet are dropped, and said so.
-  {
-    std::vector<double> inside(pat.lines.size(), 0), outside(pat.lines.size(), 0);
-    for (size_t p = 0; p < pieces.pieces.size(); ++p) {
-      const double len = (pieces.points[pieces.pieces[p][0]] - pieces.points[pieces.pieces[p][1]]).norm();
-      for (int l : pieces.lines[p]) (pieces.side[p] == PieceSide::Outside ? outside : inside)[l] += len;
-    }
-    std::vector<std::string> dropped, clipped, inner_boundary;
-    for (size_t l = 0; l < pat.lines.size(); ++l) {
-      if (outside[l] > 0 && inside[l] == 0) dropped.push_back(pat.lines[l].source);
-      else if (outside[l] > sum.merge_tolerance_mm) clipped.push_back(pat.lines[l].source);
-    }
-    if (!dropped.empty())
-      sum.warnings.push_back(std::to_string(dropped.size()) + " line(s) outside the sheet dropped: " + some_of(dropped));
-    if (!clipped.empty())
-      sum.warnings.push_back(std::to_string(clipped.size()) +
-                             " line(s) run past the sheet's outline, the parts outside dropped: " + some_of(clipped));
+// Lines (or parts of them) outside the sheet are dropped, and said so.
+void warn_outside(const pattern::CreasePattern& pat, const SheetPieces& pieces, MeshSummary& sum) {
+  std::vector<double> inside(pat.lines.size(), 0), outside(pat.lines.size(), 0);
+  for (size_t p = 0; p < pieces.pieces.size(); ++p) {
+    const double len =
+        (pieces.points[pieces.pieces[p][0]] - pieces.points[pieces.pieces[p][1]]).norm();
+    for (int l : pieces.lines[p])
+      (pieces.side[p] == PieceSide::Outside ? outside : inside)[l] += len;
   }
+  std::vector<std::string> dropped, clipped;
+  for (size_t l = 0; l < pat.lines.size(); ++l) {
+    if (outside[l] > 0 && inside[l] == 0)
+      dropped.push_back(pat.lines[l].source);
+    else if (outside[l] > sum.merge_tolerance_mm)
+      clipped.push_back(pat.lines[l].source);
+  }
+  if (!dropped.empty())
+    sum.warnings.push_back(std::to_string(dropped.size()) +
+                           " line(s) outside the sheet dropped: " + some_of(dropped));
+  if (!clipped.empty())
+    sum.warnings.push_back(
+        std::to_string(clipped.size()) +
+        " line(s) run past the sheet's outline, the parts outside dropped: " + some_of(clipped));
+}
 
-  // 2. Roles of the kept pieces; interior cuts get a midpoint so that even a
-  // one-segment cut has a vertex to open.
-  SheetPieces kept;
-  kept.points = pieces.points;
+// The pieces inside the sheet with what each becomes.
+struct KeptPieces {
+  SheetPieces pieces;
   std::vector<PieceRole> roles;
   std::vector<char> is_crease;
+};
+
+// 2. Roles of the kept pieces; interior cuts get a midpoint so that even a
+// one-segment cut has a vertex to open.
+KeptPieces kept_pieces(const pattern::CreasePattern& pat, const SheetPieces& pieces,
+                       MeshSummary& sum) {
+  KeptPieces out;
+  SheetPieces& kept = out.pieces;
+  kept.points = pieces.points;
   std::vector<std::string> inner_boundary;
   for (size_t p = 0; p < pieces.pieces.size(); ++p) {
     if (pieces.side[p] == PieceSide::Outside) continue;
@@ -183,9 +206,9 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
       kept.pieces.push_back({a, b});
       kept.lines.push_back(pieces.lines[p]);
       kept.side.push_back(pieces.side[p]);
-      roles.push_back(role);
-      is_crease.push_back(role.kind == LineKind::Mountain || role.kind == LineKind::Valley ||
-                          role.kind == LineKind::Unassigned);
+      out.roles.push_back(role);
+      out.is_crease.push_back(role.kind == LineKind::Mountain || role.kind == LineKind::Valley ||
+                              role.kind == LineKind::Unassigned);
     };
     auto [a, b] = pieces.pieces[p];
     if (role.kind == LineKind::Cut && pieces.side[p] == PieceSide::Interior) {
@@ -198,11 +221,17 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   }
   if (!inner_boundary.empty()) {
     std::sort(inner_boundary.begin(), inner_boundary.end());
-    inner_boundary.erase(std::unique(inner_boundary.begin(), inner_boundary.end()), inner_boundary.end());
-    sum.warnings.push_back("boundary line(s) inside the sheet kept as facet lines: " + some_of(inner_boundary));
+    inner_boundary.erase(std::unique(inner_boundary.begin(), inner_boundary.end()),
+                         inner_boundary.end());
+    sum.warnings.push_back("boundary line(s) inside the sheet kept as facet lines: " +
+                           some_of(inner_boundary));
   }
+  return out;
+}
 
-  // 3. Refinement.
+// 3. Refinement.
+Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& options,
+                      MeshSummary& sum) {
   RefineOptions ro;
   ro.max_edge = sum.max_edge_mm;
   ro.min_angle_deg = sum.min_angle_deg;
@@ -210,50 +239,75 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   ro.free_strips = options.free_strips;
   // Enough for any mesh the bounds ask for (equilateral triangles of the max
   // edge, with ample room for grading towards short input segments).
-  ro.max_vertices = options.max_vertices > 0
-                        ? options.max_vertices
-                        : static_cast<long>(std::min(2e7, 40 * pieces.area / (0.43 * sum.max_edge_mm * sum.max_edge_mm) +
-                                                              200.0 * kept.points.size() + 10000));
-  const Triangulation tri = refined_triangulation(kept, is_crease, ro);
+  ro.max_vertices =
+      options.max_vertices > 0
+          ? options.max_vertices
+          : static_cast<long>(std::min(2e7, 40 * area / (0.43 * sum.max_edge_mm * sum.max_edge_mm) +
+                                                200.0 * kept.pieces.points.size() + 10000));
+  Triangulation tri = refined_triangulation(kept.pieces, kept.is_crease, ro);
   sum.crease_pair_splits = tri.crease_pair_splits;
   sum.strip_splits = tri.strip_splits;
   if (tri.capped)
     sum.warnings.push_back("refinement stopped at " + std::to_string(tri.V.size()) +
                            " vertices before meeting the angle and size bounds (vertex limit " +
                            std::to_string(ro.max_vertices) + ", or no progress)");
+  return tri;
+}
 
-  // 4. Canonical numbering: vertices by coordinates, faces rotated to start at
-  // their lowest vertex and sorted, so equal inputs give equal files.
+using Faces = std::vector<std::array<int, 3>>;
+using Key = std::pair<int, int>;
+Key key(int a, int b) { return a < b ? Key{a, b} : Key{b, a}; }
+
+void canonical_faces(Faces& F) {
+  for (auto& f : F) std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  std::sort(F.begin(), F.end());
+}
+
+// 4. Canonical numbering: vertices by coordinates, faces rotated to start at
+// their lowest vertex and sorted, so equal inputs give equal files.
+struct Numbered {
+  std::vector<int> order;  // canonical index -> triangulation vertex
+  std::vector<int> rank;   // triangulation vertex -> canonical index
+  Faces F;
+  std::map<Key, int> edge_role;  // canonical vertex pair -> index into kept pieces
+};
+
+Numbered numbered(const Triangulation& tri) {
+  Numbered n;
   const int nv0 = static_cast<int>(tri.V.size());
-  std::vector<int> order(nv0);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
+  n.order.resize(nv0);
+  std::iota(n.order.begin(), n.order.end(), 0);
+  std::sort(n.order.begin(), n.order.end(), [&](int a, int b) {
     return tri.V[a].x() != tri.V[b].x() ? tri.V[a].x() < tri.V[b].x() : tri.V[a].y() < tri.V[b].y();
   });
-  std::vector<int> rank(nv0, -1);
-  for (int i = 0; i < nv0; ++i) rank[order[i]] = i;
-  auto canonical_faces = [](std::vector<std::array<int, 3>>& F) {
-    for (auto& f : F) std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-    std::sort(F.begin(), F.end());
-  };
-  std::vector<std::array<int, 3>> F;
-  for (const auto& f : tri.F) F.push_back({rank[f[0]], rank[f[1]], rank[f[2]]});
-  canonical_faces(F);
-  using Key = std::pair<int, int>;
-  auto key = [](int a, int b) { return a < b ? Key{a, b} : Key{b, a}; };
-  std::map<Key, int> edge_role;  // canonical vertex pair -> index into kept pieces
+  n.rank.assign(nv0, -1);
+  for (int i = 0; i < nv0; ++i) n.rank[n.order[i]] = i;
+  for (const auto& f : tri.F) n.F.push_back({n.rank[f[0]], n.rank[f[1]], n.rank[f[2]]});
+  canonical_faces(n.F);
   for (size_t e = 0; e < tri.edges.size(); ++e)
-    edge_role[key(rank[tri.edges[e][0]], rank[tri.edges[e][1]])] = tri.edge_piece[e];
-  auto is_cut = [&](int a, int b) {
-    auto it = edge_role.find(key(a, b));
-    return it != edge_role.end() && roles[it->second].kind == LineKind::Cut &&
-           kept.side[it->second] == PieceSide::Interior;
-  };
+    n.edge_role[key(n.rank[tri.edges[e][0]], n.rank[tri.edges[e][1]])] = tri.edge_piece[e];
+  return n;
+}
 
-  // 5. Open the cuts: around each vertex, the triangles that stay connected
-  // without crossing a cut share one copy of it; every further group gets its
-  // own. At a cut's end inside the sheet the fan closes around, so that
-  // vertex stays shared.
+// The sheet with its cuts opened: faces on vertex copies.
+struct Opened {
+  Faces G;
+  std::vector<int> original;  // copy -> canonical vertex
+  std::vector<int> first_id;  // canonical vertex -> its first copy
+};
+
+// 5. Open the cuts: around each vertex, the triangles that stay connected
+// without crossing a cut share one copy of it; every further group gets its
+// own. At a cut's end inside the sheet the fan closes around, so that
+// vertex stays shared.
+Opened opened_cuts(const Numbered& n, const KeptPieces& kept) {
+  const Faces& F = n.F;
+  const int nv0 = static_cast<int>(n.order.size());
+  auto is_cut = [&](int a, int b) {
+    auto it = n.edge_role.find(key(a, b));
+    return it != n.edge_role.end() && kept.roles[it->second].kind == LineKind::Cut &&
+           kept.pieces.side[it->second] == PieceSide::Interior;
+  };
   std::vector<std::vector<int>> vertex_faces(nv0);
   for (size_t f = 0; f < F.size(); ++f)
     for (int v : F[f]) vertex_faces[v].push_back(static_cast<int>(f));
@@ -264,7 +318,8 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
     bool touches_cut = false;
     for (int f : fs)
       for (int k = 0; k < 3; ++k)
-        if (F[f][k] == v && (is_cut(v, F[f][(k + 1) % 3]) || is_cut(v, F[f][(k + 2) % 3]))) touches_cut = true;
+        if (F[f][k] == v && (is_cut(v, F[f][(k + 1) % 3]) || is_cut(v, F[f][(k + 2) % 3])))
+          touches_cut = true;
     std::vector<int> comp(fs.size());
     std::iota(comp.begin(), comp.end(), 0);
     if (touches_cut) {
@@ -273,7 +328,9 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
       for (size_t i = 0; i < fs.size(); ++i)
         for (int w : F[fs[i]])
           if (w != v) by_other[w].push_back(static_cast<int>(i));
-      std::function<int(int)> find = [&](int i) { return comp[i] == i ? i : comp[i] = find(comp[i]); };
+      std::function<int(int)> find = [&](int i) {
+        return comp[i] == i ? i : comp[i] = find(comp[i]);
+      };
       for (const auto& [w, loc] : by_other)
         if (!is_cut(v, w))
           for (size_t j = 1; j < loc.size(); ++j) {
@@ -293,26 +350,34 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
     }
     copies[v] = std::max<int>(1, static_cast<int>(copy_of_root.size()));
   }
-  std::vector<int> first_id(nv0 + 1, 0);
-  for (int v = 0; v < nv0; ++v) first_id[v + 1] = first_id[v] + copies[v];
-  const int nv = first_id[nv0];
-  std::vector<int> original(nv);
+  Opened o;
+  o.first_id.assign(nv0 + 1, 0);
+  for (int v = 0; v < nv0; ++v) o.first_id[v + 1] = o.first_id[v] + copies[v];
+  const int nv = o.first_id[nv0];
+  o.original.resize(nv);
   for (int v = 0; v < nv0; ++v)
-    for (int c = 0; c < copies[v]; ++c) original[first_id[v] + c] = v;
-  std::vector<std::array<int, 3>> G(F.size());
+    for (int c = 0; c < copies[v]; ++c) o.original[o.first_id[v] + c] = v;
+  o.G.resize(F.size());
   for (size_t f = 0; f < F.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       CHECK_GE(corner_copy[f][k], 0);
-      G[f][k] = first_id[F[f][k]] + corner_copy[f][k];
+      o.G[f][k] = o.first_id[F[f][k]] + corner_copy[f][k];
     }
-  canonical_faces(G);
+  canonical_faces(o.G);
+  return o;
+}
 
-  // 6. Edges: every side of every triangle once, with its role.
+// 6. Edges: every side of every triangle once, with its role.
+void fill_mesh(const Triangulation& tri, const Numbered& n, const Opened& o, const KeptPieces& kept,
+               CreaseMesh& mesh) {
+  MeshSummary& sum = mesh.summary;
+  const Faces& G = o.G;
+  const int nv = static_cast<int>(o.original.size());
   std::map<Key, int> face_count;
   for (const auto& f : G)
     for (int k = 0; k < 3; ++k) ++face_count[key(f[k], f[(k + 1) % 3])];
   mesh.V.resize(nv, 2);
-  for (int v = 0; v < nv; ++v) mesh.V.row(v) = tri.V[order[original[v]]].transpose();
+  for (int v = 0; v < nv; ++v) mesh.V.row(v) = tri.V[n.order[o.original[v]]].transpose();
   mesh.F.resize(static_cast<Eigen::Index>(G.size()), 3);
   for (size_t f = 0; f < G.size(); ++f) mesh.F.row(f) << G[f][0], G[f][1], G[f][2];
   const Eigen::Index ne = static_cast<Eigen::Index>(face_count.size());
@@ -324,12 +389,12 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   for (const auto& [k, count] : face_count) {
     CHECK_LE(count, 2);
     mesh.E.row(e) << k.first, k.second;
-    auto it = edge_role.find(key(original[k.first], original[k.second]));
+    auto it = n.edge_role.find(key(o.original[k.first], o.original[k.second]));
     LineKind kind = LineKind::Facet;
     double angle = 0;
     int source = -1;
-    if (it != edge_role.end()) {
-      const PieceRole& r = roles[it->second];
+    if (it != n.edge_role.end()) {
+      const PieceRole& r = kept.roles[it->second];
       kind = r.kind, angle = r.angle, source = r.line;
       // A crease can only lie on the outline if rounding put it there.
       if (count == 1 && kind != LineKind::Cut) kind = LineKind::Boundary, angle = 0;
@@ -349,18 +414,47 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   for (Eigen::Index i = 0; i < ne; ++i)
     if (mesh.assignment[i] == 'F' && mesh.edge_source[i] >= 0) {
       ++sum.kinds[kind_slot(LineKind::Facet)].edges;
-      sum.kinds[kind_slot(LineKind::Facet)].length_mm += (mesh.V.row(mesh.E(i, 0)) - mesh.V.row(mesh.E(i, 1))).norm();
+      sum.kinds[kind_slot(LineKind::Facet)].length_mm +=
+          (mesh.V.row(mesh.E(i, 0)) - mesh.V.row(mesh.E(i, 1))).norm();
     }
 
-  for (int v : tri.split_vertices) mesh.crease_split_vertices.push_back(first_id[rank[v]]);
+  for (int v : tri.split_vertices) mesh.crease_split_vertices.push_back(o.first_id[n.rank[v]]);
   std::sort(mesh.crease_split_vertices.begin(), mesh.crease_split_vertices.end());
   sum.vertices = nv;
   sum.triangles = static_cast<int>(G.size());
   sum.smallest_angle_deg = 180;
   for (const auto& f : G)
-    sum.smallest_angle_deg = std::min(sum.smallest_angle_deg,
-                                      triangle_min_angle_deg(mesh.V.row(f[0]).transpose(), mesh.V.row(f[1]).transpose(),
-                                                             mesh.V.row(f[2]).transpose()));
+    sum.smallest_angle_deg =
+        std::min(sum.smallest_angle_deg,
+                 triangle_min_angle_deg(mesh.V.row(f[0]).transpose(), mesh.V.row(f[1]).transpose(),
+                                        mesh.V.row(f[2]).transpose()));
+}
+
+}  // namespace
+
+const KindTotals& MeshSummary::of(LineKind k) const { return kinds[kind_slot(k)]; }
+
+CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& options) {
+  const double diagonal = checked_diagonal(pat);
+  CreaseMesh mesh;
+  MeshSummary& sum = mesh.summary;
+  sum.merge_tolerance_mm =
+      options.merge_tolerance_mm > 0 ? options.merge_tolerance_mm : 1e-4 * diagonal;
+  sum.snap_tolerance_mm = 10 * sum.merge_tolerance_mm;
+  sum.max_edge_mm = options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40;
+  sum.min_angle_deg = options.min_angle_deg;
+  if (!(sum.min_angle_deg >= 0 && sum.min_angle_deg < 60))
+    throw Error("--min-angle must lie in [0, 60) degrees, not " + format_number(sum.min_angle_deg));
+  for (const auto& l : pat.lines)
+    mesh.sources.push_back(l.source), mesh.source_assignment += static_cast<char>(l.kind);
+
+  const SheetPieces pieces = arranged_sheet(pat, sum);
+  warn_outside(pat, pieces, sum);
+  const KeptPieces kept = kept_pieces(pat, pieces, sum);
+  const Triangulation tri = refined(kept, pieces.area, options, sum);
+  const Numbered n = numbered(tri);
+  const Opened o = opened_cuts(n, kept);
+  fill_mesh(tri, n, o, kept, mesh);
   return mesh;
 }
 
@@ -375,15 +469,19 @@ io::FoldDocument mesh_fold_document(const CreaseMesh& mesh, const std::string& c
   doc.edges_vertices = mesh.E;
   doc.edges_assignment = mesh.assignment;
   doc.edges_foldAngle = mesh.fold_angle;
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) doc.faces_vertices.push_back({mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)});
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    doc.faces_vertices.push_back({mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)});
   std::string src = "[";
-  for (size_t i = 0; i < mesh.edge_source.size(); ++i) src += (i ? "," : "") + std::to_string(mesh.edge_source[i]);
+  for (size_t i = 0; i < mesh.edge_source.size(); ++i)
+    src += (i ? "," : "") + std::to_string(mesh.edge_source[i]);
   doc.extra["curvefold:edges_source"] = src + "]";
   std::string names = "[";
-  for (size_t i = 0; i < mesh.sources.size(); ++i) names += (i ? "," : "") + json_string(mesh.sources[i]);
+  for (size_t i = 0; i < mesh.sources.size(); ++i)
+    names += (i ? "," : "") + json_string(mesh.sources[i]);
   doc.extra["curvefold:sources"] = names + "]";
   std::string kinds = "[";
-  for (size_t i = 0; i < mesh.source_assignment.size(); ++i) kinds += (i ? ",\"" : "\"") + std::string(1, mesh.source_assignment[i]) + "\"";
+  for (size_t i = 0; i < mesh.source_assignment.size(); ++i)
+    kinds += (i ? ",\"" : "\"") + std::string(1, mesh.source_assignment[i]) + "\"";
   doc.extra["curvefold:sources_assignment"] = kinds + "]";
   return doc;
 }

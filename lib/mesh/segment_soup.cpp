@@ -68,7 +68,8 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern) {
         throw Error(pattern.file, "coordinate is not finite", line.source);
       if (std::abs(p.x()) > kAbsurdCoordinate || std::abs(p.y()) > kAbsurdCoordinate)
         throw Error(pattern.file,
-                    "absurd coordinate " + format_number(std::max(std::abs(p.x()), std::abs(p.y()))) + " mm",
+                    "absurd coordinate " +
+                        format_number(std::max(std::abs(p.x()), std::abs(p.y()))) + " mm",
                     line.source);
       soup.points.push_back(p);
     }
@@ -80,62 +81,45 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern) {
   return soup;
 }
 
-SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, double hub_reach,
-                         const std::vector<char>& boundary_line) {
-  const auto& raw = in.points;
-  const auto& raw_segments = in.segments;
-  const auto& raw_line = in.segment_line;
-  bool changed = false;
+namespace {
 
-  // Merge points within the tolerance of an earlier kept point, greedily in
-  // document order. Not transitively: creases converging on a spine would
-  // otherwise chain into one cluster far wider than the tolerance.
+// A segment between representative points, of one pattern line.
+struct Seg {
+  int a, b, line;
+};
+
+// Merge points within the tolerance of an earlier kept point, greedily in
+// document order. Not transitively: creases converging on a spine would
+// otherwise chain into one cluster far wider than the tolerance.
+// Returns each point's representative; `changed` is set when one moved.
+std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double tolerance,
+                               bool& changed) {
   UnionFind uf(raw.size());
-  {
-    Grid grid(tolerance);
-    for (size_t i = 0; i < raw.size(); ++i) {
-      int rep = -1;
-      double best = INFINITY;
-      grid.near(raw[i], tolerance, [&](int j) {
-        const double d = (raw[i] - raw[j]).norm();
-        if (d <= tolerance && (d < best || (d == best && j < rep))) rep = j, best = d;
-      });
-      if (rep < 0) {
-        grid.add_box(raw[i], raw[i], static_cast<int>(i));
-      } else {
-        changed |= raw[i] != raw[rep];
-        uf.parent[i] = rep;  // rep is its own representative: only those enter the grid
-      }
+  Grid grid(tolerance);
+  for (size_t i = 0; i < raw.size(); ++i) {
+    int rep = -1;
+    double best = INFINITY;
+    grid.near(raw[i], tolerance, [&](int j) {
+      const double d = (raw[i] - raw[j]).norm();
+      if (d <= tolerance && (d < best || (d == best && j < rep))) rep = j, best = d;
+    });
+    if (rep < 0) {
+      grid.add_box(raw[i], raw[i], static_cast<int>(i));
+    } else {
+      changed |= raw[i] != raw[rep];
+      uf.parent[i] = rep;  // rep is its own representative: only those enter the grid
     }
   }
-  std::vector<Eigen::Vector2d> pos(raw.size());
-  for (size_t i = 0; i < raw.size(); ++i) pos[i] = raw[uf.find(static_cast<int>(i))];
+  std::vector<int> rep(raw.size());
+  for (size_t i = 0; i < raw.size(); ++i) rep[i] = uf.find(static_cast<int>(i));
+  return rep;
+}
 
-  // Segments between representatives; degenerate ones vanish.
-  struct Seg {
-    int a, b, line;
-  };
-  std::vector<Seg> segs;
-  for (size_t s = 0; s < raw_segments.size(); ++s) {
-    int a = uf.find(raw_segments[s][0]), b = uf.find(raw_segments[s][1]);
-    if (a != b) segs.push_back({a, b, raw_line[s]});
-  }
-
-  // A point within the merge tolerance of a segment it is not on splits it,
-  // so the two meet there (a crease drawn through a vertex it misses by a
-  // rounding error). A dangling end (a point of one segment only) reaches
-  // further, to the snap tolerance: to the nearest point or line, for a
-  // stroke that stops just short of the boundary or of another crease; it
-  // moves onto the foot of the perpendicular (or onto the point), and the line
-  // it lands on is split there.
-  std::vector<int> degree(raw.size(), 0), v_line(raw.size(), 0);
-  for (const auto& s : segs) ++degree[s.a], ++degree[s.b], v_line[s.a] = v_line[s.b] = s.line;
-  // Segments go into the cells along them (with their neighbours, so that a
-  // query within one cell of the segment finds it), not into their bounding
-  // boxes, which for a long diagonal would be millions of cells.
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
-  for (const auto& p : raw) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double cell = std::max(snap * 2, (hi - lo).norm() / 512);
+// Segments go into the cells along them (with their neighbours, so that a
+// query within one cell of the segment finds it), not into their bounding
+// boxes, which for a long diagonal would be millions of cells.
+Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
+                  double cell) {
   Grid grid(cell);
   for (size_t s = 0; s < segs.size(); ++s) {
     const Eigen::Vector2d p = pos[segs[s].a], q = pos[segs[s].b];
@@ -146,9 +130,36 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
       grid.add_box(x - pad, x + pad, static_cast<int>(s));
     }
   }
-  std::vector<std::vector<std::pair<double, int>>> splits(segs.size());
-  std::vector<Eigen::Vector2d> moved(raw.size());
-  std::vector<char> moves(raw.size(), 0);
+  return grid;
+}
+
+// What the snapping pass decided: where segments split, and where dangling
+// ends move.
+struct Snaps {
+  std::vector<std::vector<std::pair<double, int>>> splits;  // per segment: (parameter, point)
+  std::vector<Eigen::Vector2d> moved;
+  std::vector<char> moves;
+};
+
+// A point within the merge tolerance of a segment it is not on splits it,
+// so the two meet there (a crease drawn through a vertex it misses by a
+// rounding error). A dangling end (a point of one segment only) reaches
+// further, to the snap tolerance: to the nearest point or line, for a
+// stroke that stops just short of the boundary or of another crease; it
+// moves onto the foot of the perpendicular (or onto the point), and the line
+// it lands on is split there.
+Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& raw,
+            const std::vector<Eigen::Vector2d>& pos, double tolerance, double snap,
+            double hub_reach, const std::vector<char>& boundary_line, bool& changed) {
+  std::vector<int> degree(raw.size(), 0), v_line(raw.size(), 0);
+  for (const auto& s : segs) ++degree[s.a], ++degree[s.b], v_line[s.a] = v_line[s.b] = s.line;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
+  for (const auto& p : raw) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Grid grid = segment_grid(segs, pos, std::max(snap * 2, (hi - lo).norm() / 512));
+  Snaps out;
+  out.splits.resize(segs.size());
+  out.moved.resize(raw.size());
+  out.moves.assign(raw.size(), 0);
   for (size_t v = 0; v < raw.size(); ++v) {
     if (degree[v] == 0) continue;
     const bool dangling = degree[v] == 1;
@@ -156,7 +167,9 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
     // less than `hub_reach`: a line drawn through a hub that misses it by a
     // hair would otherwise cross the hub's lines in a cluster of points
     // micrometres apart, which no sound triangles can mesh.
-    const double reach = dangling ? snap : degree[v] >= 3 ? std::max(tolerance, hub_reach) : tolerance;
+    const double reach = dangling         ? snap
+                         : degree[v] >= 3 ? std::max(tolerance, hub_reach)
+                                          : tolerance;
     const Eigen::Vector2d p = pos[v];
     std::vector<int> near;
     grid.near(p, reach, [&](int s) { near.push_back(s); });
@@ -182,12 +195,13 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
       if (dist > reach) continue;
       const bool inside = (foot - a).norm() > tolerance && (foot - b).norm() > tolerance;
       if (!dangling) {
-        if (inside) splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
+        if (inside) out.splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
         continue;
       }
       const bool better_kind = outline && target_outline && !best_outline;
       if (inside) {
-        if (dist < best_d || better_kind) best_d = dist, best_seg = s, best_end = -1, best_t = t, best_outline = target_outline;
+        if (dist < best_d || better_kind)
+          best_d = dist, best_seg = s, best_end = -1, best_t = t, best_outline = target_outline;
       } else {
         const int end = (foot - a).norm() <= (foot - b).norm() ? sg.a : sg.b;
         const double de = (pos[end] - p).norm();
@@ -199,21 +213,22 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
       }
     }
     if (best_end >= 0) {
-      moved[v] = pos[best_end], moves[v] = 1;
+      out.moved[v] = pos[best_end], out.moves[v] = 1;
     } else if (best_seg >= 0) {
       const auto& sg = segs[best_seg];
-      moved[v] = pos[sg.a] + best_t * (pos[sg.b] - pos[sg.a]), moves[v] = 1;
-      splits[best_seg].emplace_back(best_t, static_cast<int>(v));
+      out.moved[v] = pos[sg.a] + best_t * (pos[sg.b] - pos[sg.a]), out.moves[v] = 1;
+      out.splits[best_seg].emplace_back(best_t, static_cast<int>(v));
     }
   }
-  // Applied after all decisions, so they do not depend on the order; a point
-  // landing on another that moved too is caught by the caller's next round.
-  for (size_t v = 0; v < raw.size(); ++v)
-    if (moves[v] && pos[v] != moved[v]) pos[v] = moved[v], changed = true;
+  return out;
+}
 
+// The soup of `segs` split at their split points, points renumbered in order
+// of first use.
+SegmentSoup split_soup(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
+                       std::vector<std::vector<std::pair<double, int>>>& splits) {
   SegmentSoup soup;
-  soup.changed = changed;
-  std::vector<int> index(raw.size(), -1);
+  std::vector<int> index(pos.size(), -1);
   auto point = [&](int i) {
     if (index[i] < 0) {
       index[i] = static_cast<int>(soup.points.size());
@@ -227,12 +242,42 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
     int prev = point(segs[s].a);
     for (const auto& [t, v] : sp) {
       int next = point(v);
-      if (next != prev) soup.segments.push_back({prev, next}), soup.segment_line.push_back(segs[s].line);
+      if (next != prev)
+        soup.segments.push_back({prev, next}), soup.segment_line.push_back(segs[s].line);
       prev = next;
     }
     int last = point(segs[s].b);
-    if (last != prev) soup.segments.push_back({prev, last}), soup.segment_line.push_back(segs[s].line);
+    if (last != prev)
+      soup.segments.push_back({prev, last}), soup.segment_line.push_back(segs[s].line);
   }
+  return soup;
+}
+
+}  // namespace
+
+SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, double hub_reach,
+                         const std::vector<char>& boundary_line) {
+  const auto& raw = in.points;
+  bool changed = false;
+  const std::vector<int> rep = merged_points(raw, tolerance, changed);
+  std::vector<Eigen::Vector2d> pos(raw.size());
+  for (size_t i = 0; i < raw.size(); ++i) pos[i] = raw[rep[i]];
+
+  // Segments between representatives; degenerate ones vanish.
+  std::vector<Seg> segs;
+  for (size_t s = 0; s < in.segments.size(); ++s) {
+    int a = rep[in.segments[s][0]], b = rep[in.segments[s][1]];
+    if (a != b) segs.push_back({a, b, in.segment_line[s]});
+  }
+
+  Snaps sn = snaps(segs, raw, pos, tolerance, snap, hub_reach, boundary_line, changed);
+  // Applied after all decisions, so they do not depend on the order; a point
+  // landing on another that moved too is caught by the caller's next round.
+  for (size_t v = 0; v < raw.size(); ++v)
+    if (sn.moves[v] && pos[v] != sn.moved[v]) pos[v] = sn.moved[v], changed = true;
+
+  SegmentSoup soup = split_soup(segs, pos, sn.splits);
+  soup.changed = changed;
   return soup;
 }
 
