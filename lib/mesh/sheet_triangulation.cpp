@@ -82,6 +82,36 @@ void nesting_levels(Tr& tr, Toggles toggles) {
   }
 }
 
+// For every finite face: whether its region (the faces reached from it
+// without crossing a toggling edge) has a constrained edge that does not
+// toggle, on its inside or its rim.
+template <typename Tr, typename Toggles>
+std::map<typename Tr::Face_handle, char> lined_regions(Tr& tr, Toggles toggles) {
+  std::map<typename Tr::Face_handle, char> out;
+  for (auto start = tr.finite_faces_begin(); start != tr.finite_faces_end(); ++start) {
+    typename Tr::Face_handle s = start;
+    if (out.count(s)) continue;
+    std::vector<typename Tr::Face_handle> region{s}, stack{s};
+    out[s] = 0;
+    bool lined = false;
+    while (!stack.empty()) {
+      auto f = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        if (toggles(f, i)) continue;
+        if (f->is_constrained(i)) lined = true;
+        auto n = f->neighbor(i);
+        if (tr.is_infinite(n) || out.count(n)) continue;
+        out[n] = 0;
+        region.push_back(n), stack.push_back(n);
+      }
+    }
+    if (lined)
+      for (auto f : region) out[f] = 1;
+  }
+  return out;
+}
+
 bool lex_less(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
 }
@@ -123,9 +153,16 @@ SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggl
     return false;
   };
   nesting_levels(tr, toggles);
+  // The sheet rule: an odd level is sheet; an even level inside the sheet is
+  // a hole only when it is an empty cut-out, nothing but boundary lines
+  // touching it from inside. A region that any crease, cut or facet line
+  // crosses or ends in is sheet, its enclosing boundary lines flat lines.
+  std::map<Tr::Face_handle, char> lined;  // region faces -> a non-boundary line touches the region
+  if (nesting_parity) lined = lined_regions(tr, toggles);
   auto in_sheet = [&](Tr::Face_handle f) {
     if (tr.is_infinite(f)) return false;
-    return nesting_parity ? f->info() % 2 == 1 : f->info() >= 1;
+    if (!nesting_parity) return f->info() >= 1;
+    return f->info() % 2 == 1 || (f->info() >= 2 && lined.at(f));
   };
   for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f)
     if (in_sheet(f)) out.area += CGAL::to_double(tr.triangle(f).area());
@@ -134,9 +171,10 @@ SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggl
   // storage order.
   std::vector<std::pair<Eigen::Vector2d, Tr::Vertex_handle>> verts;
   for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
-    verts.emplace_back(Eigen::Vector2d(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y())),
-                       v);
-  std::sort(verts.begin(), verts.end(), [](const auto& a, const auto& b) { return lex_less(a.first, b.first); });
+    verts.emplace_back(
+        Eigen::Vector2d(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y())), v);
+  std::sort(verts.begin(), verts.end(),
+            [](const auto& a, const auto& b) { return lex_less(a.first, b.first); });
   for (size_t i = 0; i < verts.size(); ++i) {
     verts[i].second->info() = static_cast<int>(i);
     out.points.push_back(verts[i].first);
@@ -156,7 +194,8 @@ SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggl
     if (ia > ib) std::swap(ia, ib);
     pieces.push_back({{ia, ib}, lines_of(a, b), static_cast<PieceSide>(inside)});
   }
-  std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.ends < y.ends; });
+  std::sort(pieces.begin(), pieces.end(),
+            [](const Piece& x, const Piece& y) { return x.ends < y.ends; });
   for (auto& p : pieces) {
     out.pieces.push_back(p.ends);
     out.lines.push_back(std::move(p.lines));
@@ -175,7 +214,8 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
   for (size_t p = 0; p < pieces.pieces.size(); ++p)
     if (pieces.side[p] != PieceSide::Outside)
       for (int i : pieces.pieces[p])
-        if (vh[i] == Tr::Vertex_handle()) vh[i] = tr.insert(K::Point_2(pieces.points[i].x(), pieces.points[i].y()));
+        if (vh[i] == Tr::Vertex_handle())
+          vh[i] = tr.insert(K::Point_2(pieces.points[i].x(), pieces.points[i].y()));
   std::map<const void*, int> constraint_piece;
   for (size_t p = 0; p < pieces.pieces.size(); ++p) {
     if (pieces.side[p] == PieceSide::Outside) continue;
@@ -221,7 +261,8 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
     mesher.init(true);
     int stalled = 0;
     while (!mesher.is_refinement_done()) {
-      if (options.max_vertices > 0 && static_cast<long>(tr.number_of_vertices()) >= options.max_vertices) {
+      if (options.max_vertices > 0 &&
+          static_cast<long>(tr.number_of_vertices()) >= options.max_vertices) {
         out.capped = true;
         break;
       }
@@ -250,10 +291,12 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
     for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
       if (!f->is_in_domain() || crease_edges(f) < 2) continue;
       const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
+      const double la = std::sqrt(CGAL::squared_distance(b, c)),
+                   lb = std::sqrt(CGAL::squared_distance(c, a)),
                    lc = std::sqrt(CGAL::squared_distance(a, b));
       const double w = la + lb + lc;
-      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
+      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w,
+                           (la * a.y() + lb * b.y() + lc * c.y()) / w);
     }
     if (centres.empty()) break;
     out.crease_pair_splits += static_cast<int>(centres.size());
@@ -271,7 +314,8 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
     auto on_crease = [&](Tr::Vertex_handle v) {
       auto e = tr.incident_edges(v), end = e;
       do {
-        if (!tr.is_infinite(*e) && e->first->is_constrained(e->second) && is_crease[edge_piece(e->first, e->second)])
+        if (!tr.is_infinite(*e) && e->first->is_constrained(e->second) &&
+            is_crease[edge_piece(e->first, e->second)])
           return true;
       } while (++e != end);
       return false;
@@ -283,10 +327,12 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
       while (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) ++i;
       if (!on_crease(f->vertex(i))) continue;
       const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
+      const double la = std::sqrt(CGAL::squared_distance(b, c)),
+                   lb = std::sqrt(CGAL::squared_distance(c, a)),
                    lc = std::sqrt(CGAL::squared_distance(a, b));
       const double w = la + lb + lc;
-      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
+      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w,
+                           (la * a.y() + lb * b.y() + lc * c.y()) / w);
     }
     out.strip_splits = static_cast<int>(centres.size());
     for (const auto& c : centres) splits.push_back(tr.insert(c));

@@ -112,18 +112,54 @@ TEST(CreaseMesh, NoBoundaryMeansUnionOfBoundedFaces) {
   EXPECT_NE(m.summary.warnings[0].find("cut through"), std::string::npos) << m.summary.warnings[0];
 }
 
-TEST(CreaseMesh, HolesAreRespected) {
+// An empty cut-out: a region enclosed by boundary lines that only boundary
+// lines touch from inside stays a hole, even with creases running up to it
+// from outside.
+TEST(CreaseMesh, EmptyCutOutKeepsItsHole) {
   auto p = pattern_of({square(0, 0, 100, "outer"), square(30, 30, 40, "hole"),
-                       line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "v")});
-  auto m = crease_mesh(p, {});
+                       line({{0, 50}, {30, 50}}, LineKind::Valley, 90, "v left"),
+                       line({{70, 50}, {100, 50}}, LineKind::Valley, 90, "v right")});
+  auto m = checked_mesh(p, {}, "cut-out");
   EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4 - 1600, 1e-6);
   EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 60, 1e-9);
+  EXPECT_NEAR(m.summary.of(LineKind::Boundary).length_mm, 400 + 160, 1e-9);
   for (int f = 0; f < m.F.rows(); ++f) {
     const Eigen::RowVector2d c = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3;
     EXPECT_FALSE(c.x() > 30 && c.x() < 70 && c.y() > 30 && c.y() < 70);
   }
-  // The pattern's own length counts the part crossing the hole, so the
-  // invariants' length check does not apply; the rest does.
+}
+
+// Nested outlines crossed by a crease (rulings drawn in the boundary colour):
+// every strip the crease crosses is sheet, not every other one, and the
+// inner black lines are flat lines of it, with a warning naming them.
+TEST(CreaseMesh, NestedOutlinesCrossedByCreasesKeepEveryStrip) {
+  std::vector<Line> lines{square(0, 0, 100, "outer")};
+  for (int i = 1; i <= 4; ++i) lines.push_back(square(10.0 * i, 10.0 * i, 100 - 20.0 * i, "ring" + std::to_string(i)));
+  lines.push_back(line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "v"));
+  auto p = pattern_of(lines);
+  auto m = checked_mesh(p, {}, "nested");
+  EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4, 1e-6);
+  EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 100, 1e-9);
+  EXPECT_NEAR(m.summary.of(LineKind::Boundary).length_mm, 400, 1e-9);
+  bool warned = false;
+  for (const auto& w : m.summary.warnings)
+    warned |= w.find("kept as facet lines") != std::string::npos && w.find("ring2") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+// Three nested outlines and a crease lying wholly inside the ring between
+// the second and the third: that ring is sheet too; with the crease in the
+// outer ring instead, the ring nothing but black lines touches is a hole.
+TEST(CreaseMesh, ACreaseEndingInARegionMakesItSheet) {
+  auto p = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"), square(40, 40, 20, "inner"),
+                       line({{25, 50}, {35, 50}}, LineKind::Mountain, -90, "m")});
+  auto m = checked_mesh(p, {}, "ending");
+  // mid's ring (level 2) has the crease: sheet; inner (level 3) is sheet by parity.
+  EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4, 1e-6);
+  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 10, 1e-9);
+  auto empty = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"), square(40, 40, 20, "inner"),
+                           line({{5, 50}, {15, 50}}, LineKind::Mountain, -90, "m")});
+  EXPECT_NEAR(checked_mesh(empty, {}, "empty ring").summary.sheet_area_mm2, 1e4 - 3600 + 400, 1e-6);
 }
 
 TEST(CreaseMesh, CutsOpenTheSheet) {
