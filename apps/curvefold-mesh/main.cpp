@@ -32,6 +32,10 @@ void print_summary(const cf::mesh::MeshSummary& s) {
   const std::pair<LineKind, const char*> kinds[] = {{LineKind::Mountain, "mountain"}, {LineKind::Valley, "valley"},
                                                     {LineKind::Unassigned, "unassigned"}, {LineKind::Cut, "cut"},
                                                     {LineKind::Facet, "facet"}, {LineKind::Boundary, "boundary"}};
+  for (const auto& c : s.cleaned) std::fprintf(stderr, "curvefold-mesh: cleaned: %s\n", c.c_str());
+  if (s.size_sources)
+    std::fprintf(stderr, "curvefold-mesh: triangles graded down to %s mm at %d crease points (curved, ends, crossings)\n",
+                 cf::format_number(s.smallest_size_mm).c_str(), s.size_sources);
   std::string line = "curvefold-mesh: edges:";
   for (const auto& [k, name] : kinds) {
     const auto& t = s.of(k);
@@ -58,6 +62,14 @@ int main(int argc, char** argv) {
   app.add_option("--min-angle", mesh_options.min_angle_deg, "smallest triangle angle refinement aims for, degrees")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 34.0));
+  app.add_option("--curvature-strain", mesh_options.curvature_strain,
+                 "triangle size next to a curved crease of radius R is sqrt(24 x this) R (0: no grading)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.04));
+  app.add_option("--end-size", mesh_options.end_size_ratio,
+                 "triangle size at crease ends inside the sheet and crossings, fraction of the max edge (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--curve-tolerance", pattern_options.curve_tolerance_mm,
                  "largest distance between a curve and its flattened polyline, mm (0: from the size)")
       ->check(CLI::NonNegativeNumber);

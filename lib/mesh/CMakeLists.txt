@@ -3,6 +3,7 @@
 find_package(CGAL REQUIRED)
 add_library(cf_mesh STATIC
   crease_mesh.cpp
+  mesh_size.cpp
   segment_soup.cpp
   sheet_triangulation.cpp)
 target_include_directories(cf_mesh PUBLIC ${PROJECT_SOURCE_DIR}/lib)

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "mesh/mesh_size.h"
 #include "mesh/segment_soup.h"
 #include "mesh/sheet_triangulation.h"
 #include "util/check.h"
@@ -123,6 +124,31 @@ double checked_diagonal(const pattern::CreasePattern& pat) {
   return diagonal;
 }
 
+// One line per kind of repair: how many, and which lines moved onto which.
+std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat,
+                                         const std::vector<Cleaning>& all) {
+  const std::pair<Cleaning::Kind, const char*> kinds[] = {
+      {Cleaning::Kind::Merged, "near-coincident point(s) merged"},
+      {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
+      {Cleaning::Kind::Snapped, "dangling end(s) snapped onto the line they stopped short of"},
+      {Cleaning::Kind::Alongside,
+       "point(s) of a line running alongside another (near-tangent) moved onto it"}};
+  std::vector<std::string> out;
+  for (const auto& [kind, what] : kinds) {
+    int n = 0;
+    std::vector<std::string> pairs;
+    for (const auto& c : all) {
+      if (c.kind != kind) continue;
+      ++n;
+      std::string p = c.line >= 0 ? pat.lines[c.line].source : "?";
+      if (c.onto >= 0 && c.onto != c.line) p += " onto " + pat.lines[c.onto].source;
+      if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
+    }
+    if (n) out.push_back(std::to_string(n) + " " + what + ": " + some_of(pairs));
+  }
+  return out;
+}
+
 // 1. The arrangement and the sheet.
 SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) {
   const bool has_boundary = pat.has_boundary();
@@ -131,10 +157,10 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
     toggles[l] = !has_boundary || pat.lines[l].kind == LineKind::Boundary;
   // Lines meeting at a drawn hub reach as far as dangling ends do; the
   // arrangement's own crossings (below) only by the merge tolerance.
-  SheetPieces pieces =
-      sheet_pieces(cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm,
-                                sum.snap_tolerance_mm, toggles),
-                   toggles, has_boundary);
+  SegmentSoup first = cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm,
+                                   sum.snap_tolerance_mm, toggles);
+  std::vector<Cleaning> cleanings = first.cleanings;
+  SheetPieces pieces = sheet_pieces(first, toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
   // other points or lines (three creases nearly meeting in one point): clean
   // the arrangement's own pieces and build it again until nothing moves.
@@ -145,6 +171,7 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
       for (int l : pieces.lines[p])
         again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
     again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles);
+    cleanings.insert(cleanings.end(), again.cleanings.begin(), again.cleanings.end());
     if (!again.changed) break;
     pieces = sheet_pieces(again, toggles, has_boundary);
   }
@@ -154,6 +181,7 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
     throw Error(pat.file,
                 has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
   sum.sheet_area_mm2 = pieces.area;
+  sum.cleaned = cleaning_report(pat, cleanings);
   return pieces;
 }
 
@@ -244,6 +272,15 @@ Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& op
           ? options.max_vertices
           : static_cast<long>(std::min(2e7, 40 * area / (0.43 * sum.max_edge_mm * sum.max_edge_mm) +
                                                 200.0 * kept.pieces.points.size() + 10000));
+  SizeOptions so;
+  so.max_edge = sum.max_edge_mm;
+  so.curvature_strain = options.curvature_strain;
+  so.end_ratio = options.end_size_ratio;
+  const SizeField field = crease_size_field(kept.pieces, kept.is_crease, so);
+  sum.curvature_strain = options.curvature_strain;
+  sum.size_sources = static_cast<int>(field.sources().size());
+  sum.smallest_size_mm = field.sources().empty() ? sum.max_edge_mm : field.sources().front().size;
+  ro.size = &field;
   Triangulation tri = refined_triangulation(kept.pieces, kept.is_crease, ro);
   sum.crease_pair_splits = tri.crease_pair_splits;
   sum.strip_splits = tri.strip_splits;

@@ -19,6 +19,16 @@ struct MeshOptions {
   /// Curves need no extra bound: their flattened vertices are mesh vertices and
   /// the angle bound grades triangles from those short segments outwards.
   double max_edge_mm = 0;
+  /// Triangle size next to a curved crease: the chord strain a triangle of
+  /// size h across a bend of radius R (the crease's radius of curvature)
+  /// would have, (h / R)² / 24, so h = sqrt(24 × this) · R (0.155 R at the
+  /// default), growing away from the crease by 0.3 mm per mm up to
+  /// max_edge_mm, and never below max_edge_mm / 8. <= 0: no curvature grading.
+  double curvature_strain = 1e-3;
+  /// Triangle size at a crease's end inside the sheet and where creases
+  /// cross or turn sharply (> 30°), as a fraction of max_edge_mm, graded
+  /// the same way. <= 0: none.
+  double end_size_ratio = 0.5;
   /// Smallest triangle angle (degrees) refinement aims for. CGAL guarantees
   /// termination up to about 20.7°; 25° ends in practice, and refinement is
   /// capped anyway (a warning says so). Not met next to input angles smaller
@@ -56,10 +66,15 @@ struct MeshSummary {
   int vertices = 0;
   int triangles = 0;
   double smallest_angle_deg = 0;
-  double max_edge_mm = 0;          ///< the bounds actually used
+  double max_edge_mm = 0;  ///< the bounds actually used
   double min_angle_deg = 0;
   double merge_tolerance_mm = 0;
-  double snap_tolerance_mm = 0;    ///< how far dangling ends reach (10 × merge)
+  double snap_tolerance_mm = 0;  ///< how far dangling ends reach (10 × merge)
+  double curvature_strain = 0;   ///< the curvature grading used (MeshOptions)
+  /// Smallest size the size field asks for (mm): max_edge_mm when no crease
+  /// is curved, ends or crosses inside the sheet.
+  double smallest_size_mm = 0;
+  int size_sources = 0;  ///< crease points that ask for triangles smaller than max_edge_mm
   double sheet_area_mm2 = 0;
   /// Triangles that had two or more crease edges (M, V, U) and were split.
   int crease_pair_splits = 0;
@@ -67,6 +82,9 @@ struct MeshSummary {
   int strip_splits = 0;
   /// Indexed by the letter's position in pattern::kLineKindLetters ("BMVCFU").
   KindTotals kinds[6];
+  /// What cleaning changed in the drawing, one line per kind of repair, with
+  /// the elements involved ("3 dangling end(s) snapped: path7 onto sheet, …").
+  std::vector<std::string> cleaned;
   /// Problems that did not stop meshing (lines outside the sheet, a capped refinement).
   std::vector<std::string> warnings;
   const KindTotals& of(pattern::LineKind k) const;
@@ -74,12 +92,12 @@ struct MeshSummary {
 
 /// The triangulated sheet, 2-D, in mm.
 struct CreaseMesh {
-  Eigen::MatrixX2d V;  ///< #V by 2 vertex positions (mm); cut sides have separate vertices
-  Eigen::MatrixX3i F;  ///< #F by 3 counter-clockwise triangles
-  Eigen::MatrixX2i E;  ///< #E by 2 every edge of F once, (low, high) index, sorted
-  std::string assignment;       ///< #E letters B M V C F U
-  Eigen::VectorXd fold_angle;   ///< #E degrees, FOLD signs (valley +), 0 unless M, V or U
-  std::vector<int> edge_source; ///< #E index into sources, -1 for triangulation edges
+  Eigen::MatrixX2d V;          ///< #V by 2 vertex positions (mm); cut sides have separate vertices
+  Eigen::MatrixX3i F;          ///< #F by 3 counter-clockwise triangles
+  Eigen::MatrixX2i E;          ///< #E by 2 every edge of F once, (low, high) index, sorted
+  std::string assignment;      ///< #E letters B M V C F U
+  Eigen::VectorXd fold_angle;  ///< #E degrees, FOLD signs (valley +), 0 unless M, V or U
+  std::vector<int> edge_source;      ///< #E index into sources, -1 for triangulation edges
   std::vector<std::string> sources;  ///< the pattern's lines' sources, in document order
   /// Per source, its assignment as drawn (a crease on the sheet's outline is
   /// drawn M but its edges are B).

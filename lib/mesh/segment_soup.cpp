@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <unordered_map>
 
@@ -12,6 +13,8 @@ namespace cf::mesh {
 namespace {
 
 constexpr double kAbsurdCoordinate = 1e9;
+// Two segments within 3° of parallel run alongside each other.
+const double kParallelSine = std::sin(3 * std::numbers::pi / 180);
 
 struct UnionFind {
   std::vector<int> parent;
@@ -93,7 +96,7 @@ struct Seg {
 // otherwise chain into one cluster far wider than the tolerance.
 // Returns each point's representative; `changed` is set when one moved.
 std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double tolerance,
-                               bool& changed) {
+                               bool& changed, std::vector<int>& moved_points) {
   UnionFind uf(raw.size());
   Grid grid(tolerance);
   for (size_t i = 0; i < raw.size(); ++i) {
@@ -106,7 +109,7 @@ std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double t
     if (rep < 0) {
       grid.add_box(raw[i], raw[i], static_cast<int>(i));
     } else {
-      changed |= raw[i] != raw[rep];
+      if (raw[i] != raw[rep]) changed = true, moved_points.push_back(static_cast<int>(i));
       uf.parent[i] = rep;  // rep is its own representative: only those enter the grid
     }
   }
@@ -137,6 +140,7 @@ Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2
 // ends move.
 struct Snaps {
   std::vector<std::vector<std::pair<double, int>>> splits;  // per segment: (parameter, point)
+  std::vector<Cleaning> cleanings;
   std::vector<Eigen::Vector2d> moved;
   std::vector<char> moves;
 };
@@ -156,6 +160,18 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
   for (const auto& p : raw) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const Grid grid = segment_grid(segs, pos, std::max(snap * 2, (hi - lo).norm() / 512));
+  std::vector<std::vector<int>> own(raw.size());  // point -> its segments
+  for (size_t s = 0; s < segs.size(); ++s)
+    own[segs[s].a].push_back(static_cast<int>(s)), own[segs[s].b].push_back(static_cast<int>(s));
+  // Whether one of v's own segments runs within kParallel of segment t.
+  auto alongside = [&](size_t v, const Seg& t) {
+    const Eigen::Vector2d d = (pos[t.b] - pos[t.a]).normalized();
+    for (int s : own[v]) {
+      const Eigen::Vector2d e = (pos[segs[s].b] - pos[segs[s].a]).normalized();
+      if (std::abs(d.x() * e.y() - d.y() * e.x()) < kParallelSine) return true;
+    }
+    return false;
+  };
   Snaps out;
   out.splits.resize(segs.size());
   out.moved.resize(raw.size());
@@ -167,9 +183,14 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
     // less than `hub_reach`: a line drawn through a hub that misses it by a
     // hair would otherwise cross the hub's lines in a cluster of points
     // micrometres apart, which no sound triangles can mesh.
+    // A point of a line running alongside another (nearly parallel, within
+    // the snap distance: a crease drawn a hair off the boundary, two curves
+    // leaving a point almost tangentially) moves onto it, so the two share
+    // that stretch instead of enclosing a sliver.
     const double reach = dangling         ? snap
-                         : degree[v] >= 3 ? std::max(tolerance, hub_reach)
-                                          : tolerance;
+                         : degree[v] >= 3 ? std::max({tolerance, hub_reach, snap})
+                                          : snap;
+    const double pass_reach = degree[v] >= 3 ? std::max(tolerance, hub_reach) : tolerance;
     const Eigen::Vector2d p = pos[v];
     std::vector<int> near;
     grid.near(p, reach, [&](int s) { near.push_back(s); });
@@ -195,7 +216,15 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
       if (dist > reach) continue;
       const bool inside = (foot - a).norm() > tolerance && (foot - b).norm() > tolerance;
       if (!dangling) {
-        if (inside) out.splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
+        if (!inside) continue;
+        if (dist <= pass_reach) {
+          out.splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
+          out.cleanings.push_back({Cleaning::Kind::Routed, sg.line, v_line[v]});
+        } else if (degree[v] == 2 && dist < best_d && alongside(v, sg) &&
+                   (sg.line < v_line[v] || boundary_line[sg.line]) &&
+                   !(boundary_line[v_line[v]] && !boundary_line[sg.line])) {
+          best_d = dist, best_seg = s, best_t = t;
+        }
         continue;
       }
       const bool better_kind = outline && target_outline && !best_outline;
@@ -214,10 +243,13 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
     }
     if (best_end >= 0) {
       out.moved[v] = pos[best_end], out.moves[v] = 1;
+      out.cleanings.push_back({Cleaning::Kind::Snapped, v_line[v], v_line[best_end]});
     } else if (best_seg >= 0) {
       const auto& sg = segs[best_seg];
       out.moved[v] = pos[sg.a] + best_t * (pos[sg.b] - pos[sg.a]), out.moves[v] = 1;
       out.splits[best_seg].emplace_back(best_t, static_cast<int>(v));
+      out.cleanings.push_back(
+          {dangling ? Cleaning::Kind::Snapped : Cleaning::Kind::Alongside, v_line[v], sg.line});
     }
   }
   return out;
@@ -259,7 +291,8 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
                          const std::vector<char>& boundary_line) {
   const auto& raw = in.points;
   bool changed = false;
-  const std::vector<int> rep = merged_points(raw, tolerance, changed);
+  std::vector<int> merged;
+  const std::vector<int> rep = merged_points(raw, tolerance, changed, merged);
   std::vector<Eigen::Vector2d> pos(raw.size());
   for (size_t i = 0; i < raw.size(); ++i) pos[i] = raw[rep[i]];
 
@@ -278,6 +311,14 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
 
   SegmentSoup soup = split_soup(segs, pos, sn.splits);
   soup.changed = changed;
+  if (!merged.empty()) {
+    std::vector<int> line_of(raw.size(), -1);
+    for (size_t s = 0; s < in.segments.size(); ++s)
+      line_of[in.segments[s][0]] = line_of[in.segments[s][1]] = in.segment_line[s];
+    for (int i : merged)
+      soup.cleanings.push_back({Cleaning::Kind::Merged, line_of[i], line_of[rep[i]]});
+  }
+  soup.cleanings.insert(soup.cleanings.end(), sn.cleanings.begin(), sn.cleanings.end());
   return soup;
 }
 

@@ -18,6 +18,7 @@
 #include <map>
 #include <numbers>
 
+#include "mesh/mesh_size.h"
 #include "util/check.h"
 
 namespace cf::mesh {
@@ -46,7 +47,62 @@ using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, Fb0>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 using Tr = CGAL::Constrained_triangulation_plus_2<Cdt>;
-using Criteria = CGAL::Delaunay_mesh_size_criteria_2<Tr>;
+using SizeCriteria = CGAL::Delaunay_mesh_size_criteria_2<Tr>;
+
+// CGAL's size criteria with the bound read from a size field at each
+// triangle's centroid instead of one number for the whole mesh.
+class Criteria : public SizeCriteria {
+ public:
+  using Quality = SizeCriteria::Quality;
+  Criteria(double aspect_bound, double size_bound, const SizeField* field)
+      : CGAL::Delaunay_mesh_criteria_2<Tr>(aspect_bound),
+        SizeCriteria(aspect_bound, size_bound),
+        m_field(field) {}
+
+  class Is_bad : public SizeCriteria::Is_bad {
+   public:
+    Is_bad(double aspect_bound, double size_bound, const Geom_traits& traits,
+           const SizeField* field)
+        : SizeCriteria::Is_bad(aspect_bound, size_bound, traits),
+          m_field(field),
+          m_size(size_bound) {}
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
+      return SizeCriteria::Is_bad::operator()(q);
+    }
+    CGAL::Mesh_2::Face_badness operator()(const Tr::Face_handle& fh, Quality& q) const {
+      const auto &pa = fh->vertex(0)->point(), &pb = fh->vertex(1)->point(),
+                 &pc = fh->vertex(2)->point();
+      double l[3] = {CGAL::squared_distance(pb, pc), CGAL::squared_distance(pc, pa),
+                     CGAL::squared_distance(pa, pb)};
+      std::sort(l, l + 3);
+      double size = m_size;
+      if (m_field)
+        size = m_field->size_at(
+            Eigen::Vector2d((pa.x() + pb.x() + pc.x()) / 3, (pa.y() + pb.y() + pc.y()) / 3));
+      q.second = 0;
+      if (size > 0) {
+        q.second = l[2] / (size * size);
+        if (q.size() > 1) {
+          q.first = 1;
+          return CGAL::Mesh_2::IMPERATIVELY_BAD;
+        }
+      }
+      const double area = 2 * CGAL::area(pa, pb, pc);
+      q.first = area * area / (l[2] * l[1]);
+      return q.sine() < this->B ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+
+   private:
+    const SizeField* m_field;
+    double m_size;
+  };
+  Is_bad is_bad_object() const {
+    return Is_bad(this->bound(), this->size_bound(), this->traits, m_field);
+  }
+
+ private:
+  const SizeField* m_field;
+};
 using Mesher = CGAL::Delaunay_mesher_2<Tr, Criteria>;
 }  // namespace ref
 
@@ -254,7 +310,7 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
 
   Triangulation out;
   const double s = std::sin(options.min_angle_deg * std::numbers::pi / 180);
-  Criteria criteria(s * s, options.max_edge);
+  Criteria criteria(s * s, options.max_edge, options.size);
   mark_sheet();
   if (options.refine) {
     Mesher mesher(tr, criteria);

@@ -13,12 +13,28 @@
 
 namespace cf::mesh {
 
+/// One repair cleaning made to the drawing: `line` moved onto `onto` (a
+/// pattern line index, -1 when none).
+struct Cleaning {
+  enum class Kind : char {
+    Merged,     ///< a point merged with a near-coincident one
+    Routed,     ///< a line routed through a point it missed by a hair
+    Snapped,    ///< a dangling end moved onto the point or line it stopped short of
+    Alongside,  ///< a line running within the snap tolerance of another, nearly parallel
+                ///< (near-tangent curve ends too), moved onto it
+  };
+  Kind kind;
+  int line = -1;
+  int onto = -1;
+};
+
 /// Straight segments between shared points, each from one pattern line.
 struct SegmentSoup {
   std::vector<Eigen::Vector2d> points;
   std::vector<std::array<int, 2>> segments;  ///< indices into points
   std::vector<int> segment_line;             ///< per segment, index of its pattern line
   bool changed = false;                      ///< cleaning merged or split something
+  std::vector<Cleaning> cleanings;           ///< what cleaning changed
 };
 
 /// Where a piece lies relative to the sheet.
@@ -30,8 +46,8 @@ struct SheetPieces {
   std::vector<std::array<int, 2>> pieces;  ///< indices into points
   std::vector<std::vector<int>> lines;     ///< pattern lines along each piece, ascending
   std::vector<PieceSide> side;
-  double area = 0;     ///< of the sheet (mm²)
-  int dimension = 2;   ///< < 2 when all points are collinear
+  double area = 0;    ///< of the sheet (mm²)
+  int dimension = 2;  ///< < 2 when all points are collinear
 };
 
 /// toggles_sheet[line]: crossing this line enters or leaves the sheet (the
@@ -40,24 +56,28 @@ struct SheetPieces {
 SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggles_sheet,
                          bool nesting_parity);
 
+class SizeField;
+
 struct RefineOptions {
-  double max_edge = 0;       ///< mm
+  double max_edge = 0;  ///< mm
   double min_angle_deg = 25;
-  long max_vertices = 0;     ///< refinement stops there
-  bool refine = true;        ///< false: the plain constrained Delaunay triangulation
-  bool free_strips = true;   ///< split triangles spanning from one crease to another
+  long max_vertices = 0;    ///< refinement stops there
+  bool refine = true;       ///< false: the plain constrained Delaunay triangulation
+  bool free_strips = true;  ///< split triangles spanning from one crease to another
+  /// Local size bound (mm) replacing max_edge where it is smaller; null: max_edge everywhere.
+  const SizeField* size = nullptr;
 };
 
 /// The refined mesh of the sheet before cuts are opened.
 struct Triangulation {
   std::vector<Eigen::Vector2d> V;
-  std::vector<std::array<int, 3>> F;         ///< CCW, sheet only
-  std::vector<std::array<int, 2>> edges;     ///< constrained edges
-  std::vector<int> edge_piece;               ///< per constrained edge, index into the pieces
+  std::vector<std::array<int, 3>> F;      ///< CCW, sheet only
+  std::vector<std::array<int, 2>> edges;  ///< constrained edges
+  std::vector<int> edge_piece;            ///< per constrained edge, index into the pieces
   int crease_pair_splits = 0;
   int strip_splits = 0;             ///< triangles from one crease to another, split
   std::vector<int> split_vertices;  ///< the vertices all those splits inserted
-  bool capped = false;  ///< refinement hit max_vertices
+  bool capped = false;              ///< refinement hit max_vertices
 };
 
 /// Meshes the kept pieces (side != Outside). is_crease[piece]: M, V or U, for

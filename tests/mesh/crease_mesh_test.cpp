@@ -18,7 +18,8 @@ using pattern::LineKind;
 using testing::expect_mesh_invariants;
 using Vec = Eigen::Vector2d;
 
-Line line(std::vector<Vec> pts, LineKind kind, double angle, std::string source, bool closed = false) {
+Line line(std::vector<Vec> pts, LineKind kind, double angle, std::string source,
+          bool closed = false) {
   Line l;
   l.points = std::move(pts);
   l.kind = kind;
@@ -28,8 +29,10 @@ Line line(std::vector<Vec> pts, LineKind kind, double angle, std::string source,
   return l;
 }
 
-Line square(double x0, double y0, double size, std::string source, LineKind kind = LineKind::Boundary) {
-  return line({{x0, y0}, {x0 + size, y0}, {x0 + size, y0 + size}, {x0, y0 + size}}, kind, 0, std::move(source), true);
+Line square(double x0, double y0, double size, std::string source,
+            LineKind kind = LineKind::Boundary) {
+  return line({{x0, y0}, {x0 + size, y0}, {x0 + size, y0 + size}, {x0, y0 + size}}, kind, 0,
+              std::move(source), true);
 }
 
 std::vector<Vec> arc(Vec c, double r, double a0, double a1, int n) {
@@ -64,7 +67,8 @@ std::string error_of(const CreasePattern& p, const MeshOptions& o = {}) {
 }
 
 TEST(CreaseMesh, SingleStraightValley) {
-  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{0, 0}, {100, 100}}, LineKind::Valley, 90, "crease")});
+  auto p = pattern_of(
+      {square(0, 0, 100, "sheet"), line({{0, 0}, {100, 100}}, LineKind::Valley, 90, "crease")});
   auto m = checked_mesh(p, {}, "diagonal");
   EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 100 * std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4, 1e-6);
@@ -80,8 +84,9 @@ TEST(CreaseMesh, SingleStraightValley) {
 TEST(CreaseMesh, ConcentricArcsAlternate) {
   std::vector<Line> lines{square(-50, -50, 100, "sheet")};
   for (int i = 1; i <= 4; ++i)
-    lines.push_back(line(arc({-50, -50}, 20.0 * i, 0, std::numbers::pi / 2, 40), i % 2 ? LineKind::Mountain : LineKind::Valley,
-                         i % 2 ? -120 : 120, "arc" + std::to_string(i)));
+    lines.push_back(line(arc({-50, -50}, 20.0 * i, 0, std::numbers::pi / 2, 40),
+                         i % 2 ? LineKind::Mountain : LineKind::Valley, i % 2 ? -120 : 120,
+                         "arc" + std::to_string(i)));
   auto p = pattern_of(lines);
   checked_mesh(p, {}, "arcs");
   MeshOptions fine;
@@ -91,12 +96,14 @@ TEST(CreaseMesh, ConcentricArcsAlternate) {
 }
 
 TEST(CreaseMesh, CrossingCreasesSplitAtTheirIntersection) {
-  auto p = pattern_of({square(0, 0, 10, "sheet"), line({{0, 0}, {10, 10}}, LineKind::Mountain, -180, "a"),
+  auto p = pattern_of({square(0, 0, 10, "sheet"),
+                       line({{0, 0}, {10, 10}}, LineKind::Mountain, -180, "a"),
                        line({{0, 10}, {10, 0}}, LineKind::Valley, 180, "b"),
                        line({{0, 3}, {10, 3.0000001}}, LineKind::Unassigned, 0, "c")});
   auto m = checked_mesh(p, {}, "cross");
   bool centre = false;
-  for (int v = 0; v < m.V.rows(); ++v) centre |= (m.V.row(v) - Eigen::RowVector2d(5, 5)).norm() < 1e-12;
+  for (int v = 0; v < m.V.rows(); ++v)
+    centre |= (m.V.row(v) - Eigen::RowVector2d(5, 5)).norm() < 1e-12;
   EXPECT_TRUE(centre);
 }
 
@@ -134,7 +141,8 @@ TEST(CreaseMesh, EmptyCutOutKeepsItsHole) {
 // inner black lines are flat lines of it, with a warning naming them.
 TEST(CreaseMesh, NestedOutlinesCrossedByCreasesKeepEveryStrip) {
   std::vector<Line> lines{square(0, 0, 100, "outer")};
-  for (int i = 1; i <= 4; ++i) lines.push_back(square(10.0 * i, 10.0 * i, 100 - 20.0 * i, "ring" + std::to_string(i)));
+  for (int i = 1; i <= 4; ++i)
+    lines.push_back(square(10.0 * i, 10.0 * i, 100 - 20.0 * i, "ring" + std::to_string(i)));
   lines.push_back(line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "v"));
   auto p = pattern_of(lines);
   auto m = checked_mesh(p, {}, "nested");
@@ -143,7 +151,8 @@ TEST(CreaseMesh, NestedOutlinesCrossedByCreasesKeepEveryStrip) {
   EXPECT_NEAR(m.summary.of(LineKind::Boundary).length_mm, 400, 1e-9);
   bool warned = false;
   for (const auto& w : m.summary.warnings)
-    warned |= w.find("kept as facet lines") != std::string::npos && w.find("ring2") != std::string::npos;
+    warned |=
+        w.find("kept as facet lines") != std::string::npos && w.find("ring2") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -151,20 +160,23 @@ TEST(CreaseMesh, NestedOutlinesCrossedByCreasesKeepEveryStrip) {
 // the second and the third: that ring is sheet too; with the crease in the
 // outer ring instead, the ring nothing but black lines touches is a hole.
 TEST(CreaseMesh, ACreaseEndingInARegionMakesItSheet) {
-  auto p = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"), square(40, 40, 20, "inner"),
+  auto p = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"),
+                       square(40, 40, 20, "inner"),
                        line({{25, 50}, {35, 50}}, LineKind::Mountain, -90, "m")});
   auto m = checked_mesh(p, {}, "ending");
   // mid's ring (level 2) has the crease: sheet; inner (level 3) is sheet by parity.
   EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4, 1e-6);
   EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 10, 1e-9);
-  auto empty = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"), square(40, 40, 20, "inner"),
+  auto empty = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"),
+                           square(40, 40, 20, "inner"),
                            line({{5, 50}, {15, 50}}, LineKind::Mountain, -90, "m")});
   EXPECT_NEAR(checked_mesh(empty, {}, "empty ring").summary.sheet_area_mm2, 1e4 - 3600 + 400, 1e-6);
 }
 
 TEST(CreaseMesh, CutsOpenTheSheet) {
   // A slit inside the sheet and a cut from edge to edge.
-  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{20, 20}, {50, 60}, {80, 20}}, LineKind::Cut, 0, "slit"),
+  auto p = pattern_of({square(0, 0, 100, "sheet"),
+                       line({{20, 20}, {50, 60}, {80, 20}}, LineKind::Cut, 0, "slit"),
                        line({{0, 90}, {100, 90}}, LineKind::Cut, 0, "strip"),
                        line({{10, 10}, {90, 10}}, LineKind::Valley, 90, "v")});
   auto m = checked_mesh(p, {}, "cuts");
@@ -180,7 +192,8 @@ TEST(CreaseMesh, CutsOpenTheSheet) {
 }
 
 TEST(CreaseMesh, OneSegmentCutStillOpens) {
-  auto p = pattern_of({square(0, 0, 10, "sheet"), line({{4, 5}, {6, 5}}, LineKind::Cut, 0, "slit")});
+  auto p =
+      pattern_of({square(0, 0, 10, "sheet"), line({{4, 5}, {6, 5}}, LineKind::Cut, 0, "slit")});
   MeshOptions o;
   o.max_edge_mm = 100;  // no refinement of the slit
   auto m = checked_mesh(p, o, "short slit");
@@ -190,7 +203,8 @@ TEST(CreaseMesh, OneSegmentCutStillOpens) {
 TEST(CreaseMesh, GapsAndDuplicatesWithinToleranceAreClosed) {
   // A crease ending 1 µm short of the boundary, one overshooting it a little,
   // a duplicated crease and endpoints that nearly coincide.
-  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{0.001, 30}, {100, 30}}, LineKind::Valley, 90, "short"),
+  auto p = pattern_of({square(0, 0, 100, "sheet"),
+                       line({{0.001, 30}, {100, 30}}, LineKind::Valley, 90, "short"),
                        line({{-0.002, 60}, {100.002, 60}}, LineKind::Mountain, -90, "long"),
                        line({{50, 0}, {50, 30.0005}}, LineKind::Valley, 90, "dup1"),
                        line({{50, 0}, {50, 30}}, LineKind::Valley, 90, "dup2")});
@@ -203,10 +217,13 @@ TEST(CreaseMesh, GapsAndDuplicatesWithinToleranceAreClosed) {
   // 1 µm): no dangling end, no sliver between it and the boundary.
   int end = 0;
   for (int v = 0; v < m.V.rows(); ++v)
-    if ((m.V.row(v) - Eigen::RowVector2d(0.001, 30)).norm() < (m.V.row(end) - Eigen::RowVector2d(0.001, 30)).norm()) end = v;
+    if ((m.V.row(v) - Eigen::RowVector2d(0.001, 30)).norm() <
+        (m.V.row(end) - Eigen::RowVector2d(0.001, 30)).norm())
+      end = v;
   int boundary = 0, valley = 0;
   for (int e = 0; e < m.E.rows(); ++e)
-    if (m.E(e, 0) == end || m.E(e, 1) == end) boundary += m.assignment[e] == 'B', valley += m.assignment[e] == 'V';
+    if (m.E(e, 0) == end || m.E(e, 1) == end)
+      boundary += m.assignment[e] == 'B', valley += m.assignment[e] == 'V';
   EXPECT_EQ(boundary, 2);
   EXPECT_EQ(valley, 1);
   EXPECT_LT((m.V.row(end) - Eigen::RowVector2d(0.001, 30)).norm(), 0.01);
@@ -226,7 +243,8 @@ TEST(CreaseMesh, LinesMissingAHubByAHairGoThroughIt) {
   auto p = pattern_of(lines);
   auto m = checked_mesh(p, MeshOptions{}, "hub");
   double shortest = INFINITY;
-  for (int e = 0; e < m.E.rows(); ++e) shortest = std::min(shortest, (m.V.row(m.E(e, 0)) - m.V.row(m.E(e, 1))).norm());
+  for (int e = 0; e < m.E.rows(); ++e)
+    shortest = std::min(shortest, (m.V.row(m.E(e, 0)) - m.V.row(m.E(e, 1))).norm());
   EXPECT_GT(shortest, 0.5);
   // The hub is one vertex with eight facet edges: four spokes, and both
   // passing lines on either side.
@@ -246,8 +264,8 @@ TEST(CreaseMesh, NoTriangleOnTwoCreases) {
   const double deg[] = {0, 40, 100, 190};
   for (double d : deg) {
     const double t = d * std::numbers::pi / 180;
-    lines.push_back(line({{25, 25}, {25 + 20 * std::cos(t), 25 + 20 * std::sin(t)}}, LineKind::Mountain, -90,
-                         "ray" + std::to_string(int(d))));
+    lines.push_back(line({{25, 25}, {25 + 20 * std::cos(t), 25 + 20 * std::sin(t)}},
+                         LineKind::Mountain, -90, "ray" + std::to_string(int(d))));
   }
   auto p = pattern_of(lines);
   MeshOptions o;
@@ -260,7 +278,8 @@ TEST(CreaseMesh, NoTriangleOnTwoCreases) {
 TEST(CreaseMesh, SameInputSameBytes) {
   std::vector<Line> lines{square(0, 0, 80, "sheet")};
   for (int i = 1; i <= 3; ++i)
-    lines.push_back(line(arc({40, -40}, 30.0 + 15 * i, 0.6, 2.5, 60), LineKind::Valley, 100, "a" + std::to_string(i)));
+    lines.push_back(line(arc({40, -40}, 30.0 + 15 * i, 0.6, 2.5, 60), LineKind::Valley, 100,
+                         "a" + std::to_string(i)));
   auto p = pattern_of(lines);
   const std::string a = io::fold_text(mesh_fold_document(crease_mesh(p, {}), "t"));
   const std::string b = io::fold_text(mesh_fold_document(crease_mesh(p, {}), "t"));
@@ -286,7 +305,8 @@ TEST(CreaseMesh, BadPatternsAreRefused) {
             "test.svg: the pattern has zero area (all its lines lie on one straight line)");
   EXPECT_EQ(error_of(pattern_of({line({{1, 1}, {1, 1}}, LineKind::Valley, 90, "v")})),
             "test.svg: the pattern has zero area (all its points coincide)");
-  EXPECT_EQ(error_of(pattern_of({square(0, 0, 1, "s"), line({{0, 0}, {NAN, 1}}, LineKind::Valley, 90, "path3")})),
+  EXPECT_EQ(error_of(pattern_of(
+                {square(0, 0, 1, "s"), line({{0, 0}, {NAN, 1}}, LineKind::Valley, 90, "path3")})),
             "test.svg: coordinate is not finite (path3)");
   EXPECT_EQ(error_of(pattern_of({})), "test.svg: no lines to mesh");
 }
@@ -311,6 +331,106 @@ TEST(CreaseMesh, RunawayRefinementIsCappedWithAWarning) {
   // Still a valid mesh of the whole sheet.
   EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4, 1e-6);
   EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 100 * std::sqrt(2.0), 1e-9);
+}
+
+}  // namespace
+}  // namespace cf::mesh
+
+namespace cf::mesh {
+namespace {
+
+// The smallest angle (degrees) between two drawn mesh edges (edges with a
+// source) meeting at a vertex: the sharpest angle the input itself makes.
+double sharpest_input_angle(const CreaseMesh& m) {
+  std::vector<std::vector<double>> dirs(m.V.rows());
+  for (int e = 0; e < m.E.rows(); ++e)
+    if (m.edge_source[e] >= 0) {
+      const Eigen::Vector2d d = (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).transpose();
+      dirs[m.E(e, 0)].push_back(std::atan2(d.y(), d.x()));
+      dirs[m.E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
+    }
+  double sharpest = 180;
+  for (auto& d : dirs) {
+    if (d.size() < 2) continue;
+    std::sort(d.begin(), d.end());
+    for (size_t i = 0; i < d.size(); ++i) {
+      const double gap = (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i];
+      sharpest = std::min(sharpest, gap * 180 / std::numbers::pi);
+    }
+  }
+  return sharpest;
+}
+
+// A curve leaving a straight crease tangentially (an arc of radius 50 mm
+// drawn in 2° chords): its first chord makes 1° with the crease, a sliver.
+// Cleaning moves the arc's points within the snap distance onto the crease,
+// so the two share that stretch, the summary names both, and no triangle is
+// sharper than the angle the cleaned lines make. The arc is a facet line:
+// where two creases meet at a sharp angle, the triangle between them is
+// split (no triangle on two creases), which halves that angle, and a
+// stretch two creases share counts for one of them only.
+TEST(CreaseMesh, NearTangentCurveEndsAreMerged) {
+  std::vector<Vec> arc_pts;
+  for (int i = 0; i <= 45; ++i) {
+    const double t = 2.0 * i * std::numbers::pi / 180;
+    arc_pts.emplace_back(50 + 50 * std::sin(t), 50 + 50 * (1 - std::cos(t)));
+  }
+  auto p = pattern_of({square(0, 0, 100, "sheet"),
+                       line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "straight"),
+                       line(arc_pts, LineKind::Facet, 0, "tangent-arc")});
+  const auto m = checked_mesh(p, {}, "tangent");
+  bool named = false;
+  for (const auto& c : m.summary.cleaned)
+    named |= c.find("tangent-arc onto straight") != std::string::npos;
+  EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned[0]);
+  const double input = sharpest_input_angle(m);
+  EXPECT_GT(input, 2.0);  // the 1° wedge at the tangent point is gone
+  EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6);
+}
+
+// The min-angle rule: every triangle keeps the bound, except next to an
+// input angle smaller than it, and none is sharper than that input angle.
+TEST(CreaseMesh, NoTriangleSharperThanTheBoundOrTheInput) {
+  for (double deg : {10.0, 20.0, 40.0}) {
+    const double t = deg * std::numbers::pi / 180;
+    auto p = pattern_of({square(0, 0, 100, "sheet"),
+                         line({{0, 0}, {100, 100 * std::tan(t)}}, LineKind::Valley, 90, "a"),
+                         line({{0, 0}, {100, 0}}, LineKind::Boundary, 0, "b")});
+    const auto m = checked_mesh(p, {}, "wedge " + std::to_string(deg));
+    const double input = sharpest_input_angle(m);
+    EXPECT_NEAR(input, deg, 1e-6);
+    EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6) << deg;
+  }
+}
+
+// Triangles next to a curved crease are sized by its radius: the chords of
+// the mesh edges along a 10 mm arc are at most sqrt(24 ε) R long, while a
+// 500 mm arc (straighter than the max edge needs) gets the max edge.
+TEST(CreaseMesh, TrianglesNextToATightCurveAreSmaller) {
+  auto p =
+      pattern_of({square(0, 0, 100, "sheet"),
+                  line(arc({50, 0}, 10, 0, std::numbers::pi, 180), LineKind::Valley, 90, "tight"),
+                  line(arc({50, -450}, 500, 1.47, 1.67, 100), LineKind::Mountain, -90, "wide")});
+  MeshOptions o;
+  const auto m = checked_mesh(p, o, "tight");
+  const double h = std::sqrt(24 * o.curvature_strain) * 10;
+  EXPECT_GT(m.summary.size_sources, 0);
+  EXPECT_NEAR(m.summary.smallest_size_mm, std::max(h, m.summary.max_edge_mm / 8), 0.05 * h);
+  // Triangles touching the tight arc: their longest edge within the graded bound.
+  double longest_near = 0;
+  for (int f = 0; f < m.F.rows(); ++f) {
+    const Eigen::RowVector2d c = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3;
+    if (std::abs((c - Eigen::RowVector2d(50, 0)).norm() - 10) > 0.5) continue;
+    for (int k = 0; k < 3; ++k)
+      longest_near =
+          std::max(longest_near, (m.V.row(m.F(f, k)) - m.V.row(m.F(f, (k + 1) % 3))).norm());
+  }
+  EXPECT_GT(longest_near, 0);
+  EXPECT_LE(longest_near, m.summary.smallest_size_mm + 0.3 * 1.0 + 1e-9);
+  MeshOptions off = o;
+  off.curvature_strain = 0;
+  off.end_size_ratio = 0;
+  EXPECT_LT(checked_mesh(p, off, "ungraded").summary.triangles, m.summary.triangles);
 }
 
 }  // namespace
