@@ -1,7 +1,15 @@
-// curvefold-bench-mesh [--max-edge MM] [--rings N]: meshes a large generated
-// curved-crease pattern and reports time and size, against the constrained
-// Delaunay triangulation of the same lines without refinement, measured in
-// the same run. Ends with one JSON line.
+// curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K]: meshes a
+// large generated curved-crease pattern and reports time and size, against the
+// constrained Delaunay triangulation of the same lines without refinement,
+// measured in the same run. Then the discretisation figure: a single circular
+// valley (radius 100 mm, 90 degrees) meshed at the default size and at 1/2
+// and 1/4 of it (max edge, curve tolerance and curvature grading scaled
+// together), each folded to 90 degrees in 30-degree steps with the fold
+// stage's default options, and the max strain of each. Its exact fold is an
+// isometry at a constant fold angle along the crease: both sides become
+// cones with their apex over the circle's centre, the crease a circle of
+// radius R cos(rho/2), so every strain is discretisation (and solver) error.
+// Ends with one JSON line.
 
 #include <cmath>
 #include <cstdio>
@@ -9,6 +17,8 @@
 #include <numbers>
 #include <string>
 
+#include "fold/fold_mesh.h"
+#include "fold/fold_sequence.h"
 #include "mesh/crease_mesh.h"
 #include "util/timer.h"
 
@@ -52,16 +62,70 @@ cf::pattern::CreasePattern big_pattern(int rings) {
   return p;
 }
 
+// A 200 x 120 mm sheet with one valley: an arc of radius 100 mm about
+// (-80, 60), top edge to bottom edge, flattened to chords of sagitta `tol`.
+cf::pattern::CreasePattern arc_pattern(double tol) {
+  cf::pattern::CreasePattern p;
+  p.file = "generated arc";
+  Line sheet;
+  sheet.points = {{0, 0}, {200, 0}, {200, 120}, {0, 120}};
+  sheet.closed = true;
+  sheet.source = "sheet";
+  p.lines.push_back(sheet);
+  Line arc;
+  const double r = 100, half = std::asin(60.0 / r);
+  const int n = std::max(2, static_cast<int>(std::ceil(2 * half / (2 * std::acos(1 - tol / r)))));
+  for (int i = 0; i <= n; ++i) {
+    const double t = -half + 2 * half * i / n;
+    arc.points.emplace_back(-80 + r * std::cos(t), 60 + r * std::sin(t));
+  }
+  arc.kind = LineKind::Valley;
+  arc.fold_angle_deg = 90;
+  arc.source = "arc";
+  p.lines.push_back(arc);
+  return p;
+}
+
+struct FoldFigure {
+  int triangles = 0;
+  double strain_max = 0;
+  double seconds = 0;
+};
+
+// Meshes the arc at `scale` times the default sizes and folds it to 90°.
+FoldFigure folded_arc(double scale) {
+  cf::mesh::MeshOptions o;
+  o.max_edge_mm = scale * std::hypot(200, 120) / 40;
+  o.curvature_strain *= scale * scale;
+  const auto mesh = cf::mesh::crease_mesh(arc_pattern(0.05 * scale * scale), o);
+  const auto fm =
+      cf::fold::fold_mesh_from_document(cf::mesh::mesh_fold_document(mesh, "bench"), "arc");
+  cf::fold::FoldOptions fo;
+  fo.step_deg = 30;
+  cf::Timer t;
+  cf::fold::FoldSequence seq(fm, fo);
+  FoldFigure f;
+  f.triangles = mesh.summary.triangles;
+  for (int k = 1; k <= seq.last_step(); ++k) f.strain_max = seq.solve_step(k).figures.strain_max;
+  f.seconds = t.seconds();
+  return f;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   double max_edge = 1.0;
-  int rings = 40;
+  int rings = 40, fold_levels = 3;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--max-edge")) max_edge = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--rings")) rings = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--max-edge"))
+      max_edge = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--rings"))
+      rings = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--fold-levels"))
+      fold_levels = std::atoi(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: curvefold-bench-mesh [--max-edge MM] [--rings N]\n");
+      std::fprintf(stderr,
+                   "usage: curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K]\n");
       return 2;
     }
   }
@@ -83,13 +147,30 @@ int main(int argc, char** argv) {
   const auto& m = mesh.summary;
   std::printf("pattern: 300 mm square, %d rings of 720 segments, 24 radial creases\n", rings);
   std::printf("unrefined CDT: %d triangles in %.3f s\n", base.summary.triangles, base_s);
-  std::printf("refined (max edge %g mm, min angle %g°): %d vertices, %d triangles, smallest angle %.2f°, %d crease-pair "
-              "and %d strip splits, %.3f s (%.0f triangles/s)\n",
-              m.max_edge_mm, m.min_angle_deg, m.vertices, m.triangles, m.smallest_angle_deg, m.crease_pair_splits,
-              m.strip_splits, s,
-              m.triangles / s);
-  std::printf("{\"bench\":\"mesh\",\"triangles\":%d,\"seconds\":%.4f,\"baseline_cdt_seconds\":%.4f,"
-              "\"baseline_cdt_triangles\":%d,\"over_baseline\":%.3f}\n",
-              m.triangles, s, base_s, base.summary.triangles, s / base_s);
+  std::printf(
+      "refined (max edge %g mm, min angle %g°): %d vertices, %d triangles, smallest angle %.2f°, "
+      "%d crease-pair "
+      "and %d strip splits, %.3f s (%.0f triangles/s)\n",
+      m.max_edge_mm, m.min_angle_deg, m.vertices, m.triangles, m.smallest_angle_deg,
+      m.crease_pair_splits, m.strip_splits, s, m.triangles / s);
+  // The discretisation figure, finest last.
+  std::string strains, ratios;
+  double prev = 0;
+  for (int level = 0; level < fold_levels; ++level) {
+    const double scale = std::pow(0.5, level);
+    const FoldFigure f = folded_arc(scale);
+    std::printf(
+        "arc at %g x the default size: %d triangles, max strain at 90 deg %.4g%% (%.1f s)\n", scale,
+        f.triangles, 100 * f.strain_max, f.seconds);
+    std::fflush(stdout);
+    strains += (level ? "," : "") + std::to_string(f.strain_max);
+    if (level) ratios += (level > 1 ? "," : "") + std::to_string(prev / f.strain_max);
+    prev = f.strain_max;
+  }
+  std::printf(
+      "{\"bench\":\"mesh\",\"triangles\":%d,\"seconds\":%.4f,\"baseline_cdt_seconds\":%.4f,"
+      "\"baseline_cdt_triangles\":%d,\"over_baseline\":%.3f,\"arc_strain_max_by_size\":[%s],"
+      "\"arc_strain_ratio_per_halving\":[%s]}\n",
+      m.triangles, s, base_s, base.summary.triangles, s / base_s, strains.c_str(), ratios.c_str());
   return 0;
 }
