@@ -141,6 +141,7 @@ Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2
 struct Snaps {
   std::vector<std::vector<std::pair<double, int>>> splits;  // per segment: (parameter, point)
   std::vector<Cleaning> cleanings;
+  std::vector<Cleaning> move_notes;  // per point, what its move repairs (when it moves)
   std::vector<Eigen::Vector2d> moved;
   std::vector<char> moves;
 };
@@ -176,6 +177,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
   out.splits.resize(segs.size());
   out.moved.resize(raw.size());
   out.moves.assign(raw.size(), 0);
+  out.move_notes.resize(raw.size(), {Cleaning::Kind::Snapped, -1, -1});
   for (size_t v = 0; v < raw.size(); ++v) {
     if (degree[v] == 0) continue;
     const bool dangling = degree[v] == 1;
@@ -243,13 +245,13 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
     }
     if (best_end >= 0) {
       out.moved[v] = pos[best_end], out.moves[v] = 1;
-      out.cleanings.push_back({Cleaning::Kind::Snapped, v_line[v], v_line[best_end]});
+      out.move_notes[v] = {Cleaning::Kind::Snapped, v_line[v], v_line[best_end]};
     } else if (best_seg >= 0) {
       const auto& sg = segs[best_seg];
       out.moved[v] = pos[sg.a] + best_t * (pos[sg.b] - pos[sg.a]), out.moves[v] = 1;
       out.splits[best_seg].emplace_back(best_t, static_cast<int>(v));
-      out.cleanings.push_back(
-          {dangling ? Cleaning::Kind::Snapped : Cleaning::Kind::Alongside, v_line[v], sg.line});
+      out.move_notes[v] = {dangling ? Cleaning::Kind::Snapped : Cleaning::Kind::Alongside,
+                           v_line[v], sg.line};
     }
   }
   return out;
@@ -307,7 +309,10 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
   // Applied after all decisions, so they do not depend on the order; a point
   // landing on another that moved too is caught by the caller's next round.
   for (size_t v = 0; v < raw.size(); ++v)
-    if (sn.moves[v] && pos[v] != sn.moved[v]) pos[v] = sn.moved[v], changed = true;
+    if (sn.moves[v] && pos[v] != sn.moved[v]) {
+      pos[v] = sn.moved[v], changed = true;
+      sn.cleanings.push_back(sn.move_notes[v]);
+    }
 
   SegmentSoup soup = split_soup(segs, pos, sn.splits);
   soup.changed = changed;
