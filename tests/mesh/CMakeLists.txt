@@ -1,8 +1,11 @@
 cf_add_module_test(mesh
+  arc_fold_strain_test.cpp
   corpus_test.cpp
   crease_mesh_test.cpp
   curvefold_mesh_cli_test.cpp
   mesh_invariants.cpp)
+# The arc test folds a mesh to measure its discretisation strain.
+target_link_libraries(mesh_tests PRIVATE cf_fold)
 # The command-line tests run the tool itself.
 add_dependencies(mesh_tests curvefold-mesh)
 # The independent length check: svgelements measures the SVGs' red and blue
