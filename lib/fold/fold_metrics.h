@@ -6,13 +6,15 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "fold/fold_mesh.h"
+#include "fold/crease_lines.h"
 #include "fold/crease_units.h"
+#include "fold/fold_mesh.h"
 
 namespace cf::fold {
 
 struct StepFigures {
-  double crease_error_max_deg = 0, crease_error_mean_deg = 0;  ///< |measured − target| over driven creases
+  double crease_error_max_deg = 0,
+         crease_error_mean_deg = 0;        ///< |measured − target| over driven creases
   double strain_max = 0, strain_mean = 0;  ///< |l/l0 − 1| over every mesh edge
   int strain_max_edge = -1;                ///< mesh.fold edge index of strain_max
   /// max |l − l0| / max(l0, mean l0): strain with edges shorter than the mean
@@ -21,7 +23,20 @@ struct StepFigures {
   /// What a fold's divergence check uses.
   double guard_strain_max = 0;
   int guard_strain_max_edge = -1;
-  double gap_max = 0;  ///< max distance between two prisms' copies of a shared edge end / edge length
+  double gap_max =
+      0;  ///< max distance between two prisms' copies of a shared edge end / edge length
+  /// Origami Simulator's "average vertex error": per vertex the mean |l/l0 − 1|
+  /// of its edges, averaged over vertices (a fraction, not %).
+  double vertex_error_mean = 0;
+  std::vector<double> crease_angle_deg;  ///< measured signed angle of each units.creases entry
+};
+
+/// One crease line's fold angles at one step (degrees, signed: valley +).
+struct LineFigures {
+  double scheduled_deg = 0;  ///< its scheduled angle (of its longest edge)
+  double mean_deg = 0;       ///< length-weighted mean of the measured angle over its edges
+  double min_deg = 0, max_deg = 0;
+  double within_1deg = 0;  ///< share of its length whose angle is within 1° of its schedule, [0, 1]
 };
 
 /// Signed fold angle in degrees at the edge p→q between face a (holding p→q
@@ -35,6 +50,13 @@ double fold_angle_deg(const Eigen::MatrixX3d& X, int p, int q, int ra, int rb);
 /// entry of units.creases.
 StepFigures step_figures(const FoldMesh& mesh, const CreaseUnits& units, const Eigen::MatrixX3d& X,
                          const Eigen::MatrixX3d& corners, const std::vector<double>& target_deg);
+
+/// Per crease line, from StepFigures::crease_angle_deg and the schedule of
+/// each units.creases entry.
+std::vector<LineFigures> line_figures(const FoldMesh& mesh, const CreaseUnits& units,
+                                      const std::vector<CreaseLine>& lines,
+                                      const std::vector<double>& measured_deg,
+                                      const std::vector<double>& scheduled_deg);
 
 /// The vertex of face f that is neither p nor q.
 int third_vertex(const Eigen::MatrixX3i& F, int f, int p, int q);

@@ -53,12 +53,33 @@ class Object {
   }
 };
 
-std::string min_max(double max, double mean) { return Object().num("max", max).num("mean", mean).text(); }
+std::string min_max(double max, double mean) {
+  return Object().num("max", max).num("mean", mean).text();
+}
+
+std::string lines_json(const StepRecord& s) {
+  std::string out = "[";
+  for (size_t i = 0; i < s.lines.size(); ++i) {
+    const LineFigures& l = s.lines[i];
+    out += (i ? ", " : "") + Object()
+                                 .str("id", i < s.line_ids.size() ? s.line_ids[i] : std::string())
+                                 .num("scheduled_deg", l.scheduled_deg)
+                                 .num("mean_deg", l.mean_deg)
+                                 .num("min_deg", l.min_deg)
+                                 .num("max_deg", l.max_deg)
+                                 .num("within_1deg", l.within_1deg)
+                                 .text();
+  }
+  return out + "]";
+}
 
 }  // namespace
 
-StepRecord step_record(const StepResult& r) {
+StepRecord step_record(const StepResult& r, const std::vector<CreaseLine>& lines) {
   StepRecord s;
+  s.lines = r.lines;
+  for (const CreaseLine& l : lines) s.line_ids.push_back(l.id);
+  s.vertex_error_percent = 100 * r.figures.vertex_error_mean;
   s.step = r.step;
   s.angle_deg = r.angle_deg;
   s.crease_error_max_deg = r.figures.crease_error_max_deg;
@@ -75,8 +96,18 @@ StepRecord step_record(const StepResult& r) {
   return s;
 }
 
+const char* crease_model_name(CreaseModel m) {
+  return m == CreaseModel::kRigid ? "rigid" : "hinged";
+}
+const char* schedule_name(Schedule s) { return s == Schedule::kSame ? "same" : "proportional"; }
+
 std::string options_json(const FoldOptions& o) {
   return Object()
+      .str("creases", crease_model_name(o.creases))
+      .str("drive", o.drive)
+      .str("schedule", schedule_name(o.schedule))
+      .num("crease_weight", o.crease_weight)
+      .num("drive_weight", o.drive_weight)
       .num("step_deg", o.step_deg)
       .num("max_angle_deg", o.max_angle_deg)
       .num("prism_half_height", o.prism_half_height)
@@ -91,30 +122,79 @@ std::string options_json(const FoldOptions& o) {
 std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const FoldOptions& o) {
   const CreaseUnits& u = seq.units();
   std::string anchors = "[";
-  for (size_t i = 0; i < u.anchor_faces.size(); ++i) anchors += (i ? "," : "") + std::to_string(u.anchor_faces[i]);
+  for (size_t i = 0; i < u.anchor_faces.size(); ++i)
+    anchors += (i ? "," : "") + std::to_string(u.anchor_faces[i]);
   anchors += "]";
-  const std::string constraint =
-      Object()
-          .integer("rigid_pairs", u.rigid_pairs)
-          .integer("soft_hinges", u.soft_hinges)
-          .num("soft_hinge_weight", o.stretch_weight)
-          .text();
+  const std::string constraint = Object()
+                                     .integer("rigid_pairs", u.rigid_pairs)
+                                     .integer("soft_hinges", u.soft_hinges)
+                                     .num("soft_hinge_weight", o.stretch_weight)
+                                     .integer("springs", u.springs)
+                                     .num("spring_weight", o.crease_weight)
+                                     .text();
+  std::string lines = "[";
+  for (size_t i = 0; i < seq.lines().size(); ++i) {
+    const CreaseLine& l = seq.lines()[i];
+    lines += (i ? ", " : "") + Object()
+                                   .str("id", l.id)
+                                   .integer("edges", static_cast<long long>(l.edges.size()))
+                                   .num("length_mm", l.length_mm)
+                                   .num("target_deg", l.target_deg)
+                                   .boolean("driving", seq.line_driving()[i])
+                                   .text();
+  }
+  lines += "]";
+  const std::string weights = Object()
+                                  .num("stretch", o.stretch_weight)
+                                  .num("bend", 1)
+                                  .num("spring_crease", o.crease_weight)
+                                  .num("stiff_hinge", o.stretch_weight)
+                                  .text();
   return Object()
-      .str("energy", "PriMo coupled prisms: face (bending) term of weight 1 as regularisation plus the "
-                     "mid-surface edge (stretch) term of weight stretch_weight")
+      .str("crease_model", crease_model_name(o.creases))
+      .str("crease_model_text",
+           o.creases == CreaseModel::kRigid
+               ? "rigid: every M/V crease is held at its scheduled angle (each edge's two faces "
+                 "one rigid unit)"
+               : "hinged: the driving creases are held at their scheduled angle (rigid pairs); "
+                 "every other M/V "
+                 "crease is a spring, the face term across it with its rest dihedral at the "
+                 "crease's scheduled "
+                 "angle and weight spring_crease, weaker than bending (1) and stretch, so its "
+                 "angle settles "
+                 "where the sheet lets it and its sign keeps the mountain/valley branch")
+      .str("schedule",
+           o.schedule == Schedule::kSame
+               ? "same: every crease at sign * min(d, |target|, max_angle), d the driving angle"
+               : "proportional: every crease at target * d / (largest driving |target|), capped at "
+                 "max_angle (Origami Simulator's fold percent), d the driving angle")
+      .raw("weights", weights)
+      .raw("lines", lines)
+      .str("energy",
+           "PriMo coupled prisms: face (bending) term of weight 1 as regularisation plus the "
+           "mid-surface edge (stretch) term of weight stretch_weight")
       .str("creases",
-           "each driven (M/V) crease edge's two faces form one rigid unit, posed at +theta/2 and -theta/2 "
-           "about the edge (valley toward the front normal +z); a unit is one edge's pair only, so the free "
-           "triangles between two nearby creases remain separate prisms coupled elastically and a strip "
-           "between creases bends instead of freezing; a face already in another pair gets a soft hinge "
+           "each driven (M/V) crease edge's two faces form one rigid unit, posed at +theta/2 and "
+           "-theta/2 "
+           "about the edge (valley toward the front normal +z); a unit is one edge's pair only, so "
+           "the free "
+           "triangles between two nearby creases remain separate prisms coupled elastically and a "
+           "strip "
+           "between creases bends instead of freezing; a face already in another pair gets a soft "
+           "hinge "
            "(face term with the rest dihedral at the target, weight soft_hinge_weight) instead")
-      .str("undriven", "U creases are free hinges (no face term across them, edge term kept); cuts are boundaries; "
-                       "facet and other interior edges are ordinary flat edges")
-      .str("step_solve", "each step first moves every unit by the motion it made over the last step (a linear "
-                    "predictor, kept only if it lowers the energy), then iterates from one fresh numeric "
-                    "factorisation, reused while a lagged iteration earns a quarter of the gain of a fresh one, "
-                    "in rounds of 2 iterations until a round gains less than tolerance times the energy that "
-                    "posing the step's angles cost")
+      .str("undriven",
+           "U creases are free hinges (no face term across them, edge term kept); cuts are "
+           "boundaries; "
+           "facet and other interior edges are ordinary flat edges")
+      .str(
+          "step_solve",
+          "each step first moves every unit by the motion it made over the last step (a linear "
+          "predictor, kept only if it lowers the energy), then iterates from one fresh numeric "
+          "factorisation, reused while a lagged iteration earns a quarter of the gain of a fresh "
+          "one, "
+          "in rounds of 2 iterations until a round gains less than tolerance times the energy that "
+          "posing the step's angles cost")
       .raw("constraint", constraint)
       .integer("free_hinges", static_cast<long long>(u.free_hinges.size()))
       .integer("units", u.num_units)
@@ -133,28 +213,34 @@ std::string report_text(const FoldReport& r) {
   out += "  \"options\": " + r.options_json + ",\n";
   out += "  \"model\": " + r.model_json + ",\n";
   out += "  \"status\": " + quoted(r.status) + ",\n";
-  out += "  \"last_complete_step\": " + (r.steps.empty() ? std::string("null") : std::to_string(r.steps.back().step)) + ",\n";
-  out += "  \"stopped_at\": " + (r.stopped_at >= 0 ? std::to_string(r.stopped_at) : std::string("null")) + ",\n";
+  out += "  \"last_complete_step\": " +
+         (r.steps.empty() ? std::string("null") : std::to_string(r.steps.back().step)) + ",\n";
+  out += "  \"stopped_at\": " +
+         (r.stopped_at >= 0 ? std::to_string(r.stopped_at) : std::string("null")) + ",\n";
   if (!r.message.empty()) out += "  \"message\": " + quoted(r.message) + ",\n";
   out += "  \"steps\": [";
   for (size_t i = 0; i < r.steps.size(); ++i) {
     const StepRecord& s = r.steps[i];
     out += i ? ",\n    " : "\n    ";
-    out += Object()
-               .integer("step", s.step)
-               .num("angle_deg", s.angle_deg)
-               .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
-               .raw("strain", min_max(s.strain_max, s.strain_mean))
-               .num("gap_max", s.gap_max)
-               .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text())
-               .integer("iterations", s.iterations)
-               .integer("factorizations", s.factorizations)
-               .boolean("converged", s.converged)
-               .num("seconds", s.seconds)
-               .text();
+    out +=
+        Object()
+            .integer("step", s.step)
+            .num("angle_deg", s.angle_deg)
+            .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
+            .raw("strain", min_max(s.strain_max, s.strain_mean))
+            .num("gap_max", s.gap_max)
+            .num("average_vertex_error_percent", s.vertex_error_percent)
+            .raw("lines", lines_json(s))
+            .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text())
+            .integer("iterations", s.iterations)
+            .integer("factorizations", s.factorizations)
+            .boolean("converged", s.converged)
+            .num("seconds", s.seconds)
+            .text();
   }
   out += r.steps.empty() ? "],\n" : "\n  ],\n";
-  out += "  \"run\": " + Object().integer("threads", r.threads).num("seconds_total", r.seconds_total).text() + "\n";
+  out += "  \"run\": " +
+         Object().integer("threads", r.threads).num("seconds_total", r.seconds_total).text() + "\n";
   out += "}\n";
   return out;
 }
@@ -174,6 +260,17 @@ FoldReport parse_report(const std::string& text, const std::string& name) {
       t.strain_max = s.at("strain").at("max").get<double>();
       t.strain_mean = s.at("strain").at("mean").get<double>();
       t.gap_max = s.at("gap_max").get<double>();
+      t.vertex_error_percent = s.at("average_vertex_error_percent").get<double>();
+      for (const Json& l : s.at("lines")) {
+        LineFigures f;
+        f.scheduled_deg = l.at("scheduled_deg").get<double>();
+        f.mean_deg = l.at("mean_deg").get<double>();
+        f.min_deg = l.at("min_deg").get<double>();
+        f.max_deg = l.at("max_deg").get<double>();
+        f.within_1deg = l.at("within_1deg").get<double>();
+        t.lines.push_back(f);
+        t.line_ids.push_back(l.at("id").get<std::string>());
+      }
       t.energy_edge = s.at("energy").at("edge").get<double>();
       t.energy_face = s.at("energy").at("face").get<double>();
       t.iterations = s.at("iterations").get<int>();

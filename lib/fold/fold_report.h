@@ -18,13 +18,17 @@ struct StepRecord {
   double crease_error_max_deg = 0, crease_error_mean_deg = 0;
   double strain_max = 0, strain_mean = 0;
   double gap_max = 0;
+  double vertex_error_percent = 0;  ///< Origami Simulator's average vertex error, %
+  std::vector<LineFigures> lines;
+  std::vector<std::string> line_ids;  ///< the id of each lines entry
   double energy_edge = 0, energy_face = 0;
   int iterations = 0, factorizations = 0;
   bool converged = false;
   double seconds = 0;
 };
 
-StepRecord step_record(const StepResult& r);
+/// line_ids: the id of each r.lines entry (FoldSequence::lines()).
+StepRecord step_record(const StepResult& r, const std::vector<CreaseLine>& lines);
 
 struct FoldReport {
   std::string input;         ///< the mesh.fold path as given
@@ -43,7 +47,8 @@ struct FoldReport {
 std::string options_json(const FoldOptions& options);
 
 /// How the fold is modelled for this mesh: energies, how creases are held, unit counts.
-std::string model_json(const FoldMesh& mesh, const FoldSequence& sequence, const FoldOptions& options);
+std::string model_json(const FoldMesh& mesh, const FoldSequence& sequence,
+                       const FoldOptions& options);
 
 /// report.json text (numbers in shortest round-trip form, keys in a fixed order).
 std::string report_text(const FoldReport& report);

@@ -5,9 +5,9 @@
 #include <regex>
 #include <system_error>
 
+#include "fold/fold_report.h"
 #include "fold/fold_state.h"
 #include "fold/step_files.h"
-#include "fold/fold_report.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -29,7 +29,8 @@ void remove_earlier_outputs(const fs::path& dir) {
   std::vector<fs::path> doomed;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string n = entry.path().filename().string();
-    if (std::regex_match(n, step_name) || n == "report.json" || n == "folded.fold" || n == "state.json")
+    if (std::regex_match(n, step_name) || n == "report.json" || n == "folded.fold" ||
+        n == "state.json")
       doomed.push_back(entry.path());
   }
   for (const auto& p : doomed) fs::remove(p);
@@ -60,13 +61,16 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
 
   if (o.resume) {
     const fs::path state_path = dir / "state.json";
-    if (!fs::exists(state_path)) throw Error(state_path.string(), "nothing to resume (no state.json)");
+    if (!fs::exists(state_path))
+      throw Error(state_path.string(), "nothing to resume (no state.json)");
     const FoldState old = parse_state(read_file(state_path), state_path.string());
     if (old.input_hash != state.input_hash)
-      throw Error(state_path.string(), "--resume with a different input (" + name + " is not the mesh.fold of that run)");
+      throw Error(state_path.string(), "--resume with a different input (" + name +
+                                           " is not the mesh.fold of that run)");
     if (!same_json(old.options_json, state.options_json))
-      throw Error(state_path.string(), "--resume with different options (that run used " + old.options_json +
-                                           ", this one " + state.options_json + ")");
+      throw Error(state_path.string(), "--resume with different options (that run used " +
+                                           old.options_json + ", this one " + state.options_json +
+                                           ")");
     if (old.step < 0 || old.step > seq.last_step() ||
         static_cast<int>(old.motions.size()) != seq.units().num_units ||
         (!old.previous_motions.empty() && old.previous_motions.size() != old.motions.size()))
@@ -82,8 +86,10 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     for (int k = 0; k <= old.step; ++k) {
       const Eigen::MatrixXd& c = old_folded.frames[static_cast<size_t>(k)].vertices_coords;
       if (c.rows() != mesh.V.rows() || c.cols() != 3)
-        throw Error(folded_path.string(), "frame does not match the mesh", "file_frames[" + std::to_string(k) + "]");
-      if (!fs::exists(dir / step_file_name(k))) throw Error((dir / step_file_name(k)).string(), "missing");
+        throw Error(folded_path.string(), "frame does not match the mesh",
+                    "file_frames[" + std::to_string(k) + "]");
+      if (!fs::exists(dir / step_file_name(k)))
+        throw Error((dir / step_file_name(k)).string(), "missing");
       frames.push_back(c);
       angles.push_back(seq.angle_deg(k));
       report.steps.push_back(old_report.steps[static_cast<size_t>(k)]);
@@ -93,7 +99,8 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     static const std::regex leftover(R"((step_\d{3,}|report|folded|state)\.tmp-.*)");
     std::vector<fs::path> doomed;
     for (const auto& entry : fs::directory_iterator(dir))
-      if (std::regex_match(entry.path().filename().string(), leftover)) doomed.push_back(entry.path());
+      if (std::regex_match(entry.path().filename().string(), leftover))
+        doomed.push_back(entry.path());
     for (const auto& p : doomed) fs::remove(p);
     seq.restore(old.step, old.motions, old.previous_motions);
     first = old.step + 1;
@@ -131,7 +138,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     frames.push_back(r.X);
     angles.push_back(r.angle_deg);
     io::write_fold(dir / "folded.fold", folded_document(mesh, frames, angles));
-    report.steps.push_back(step_record(r));
+    report.steps.push_back(step_record(r, seq.lines()));
     report.seconds_total += wall.seconds();
     if (k == seq.last_step()) report.status = "complete";
     write_file_atomic(dir / "report.json", report_text(report));
@@ -147,7 +154,10 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     report.status = "complete";
     write_file_atomic(dir / "report.json", report_text(report));
   }
-  if (progress) progress->finish(first > seq.last_step() ? "already complete" : step_title(seq.last_step(), seq.angle_deg(seq.last_step())));
+  if (progress)
+    progress->finish(first > seq.last_step()
+                         ? "already complete"
+                         : step_title(seq.last_step(), seq.angle_deg(seq.last_step())));
   result.complete = true;
   return result;
 }

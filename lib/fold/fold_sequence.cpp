@@ -18,14 +18,73 @@ std::string step_name(int step, double angle_deg) {
   return "step " + std::to_string(step) + " (" + format_number(angle_deg) + "°)";
 }
 
+std::string trimmed(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// Per line: does it drive, from FoldOptions::drive. Throws for unknown ids.
+std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
+                                const std::string& drive) {
+  std::vector<bool> d(lines.size(), false);
+  if (drive == "all") {
+    d.assign(lines.size(), true);
+  } else if (drive == "longest") {
+    size_t best = 0;
+    for (size_t i = 1; i < lines.size(); ++i)
+      if (lines[i].length_mm > lines[best].length_mm * (1 + 1e-9)) best = i;
+    if (!lines.empty()) d[best] = true;
+  } else {
+    size_t start = 0;
+    while (start <= drive.size()) {
+      const size_t end = std::min(drive.find(',', start), drive.size());
+      const std::string id = trimmed(drive.substr(start, end - start));
+      start = end + 1;
+      if (id.empty()) continue;
+      bool found = false;
+      for (size_t i = 0; i < lines.size(); ++i)
+        if (lines[i].id == id) d[i] = found = true;
+      if (!found) {
+        std::string known;
+        for (size_t i = 0; i < lines.size() && i < 8; ++i) known += (i ? ", " : "") + lines[i].id;
+        if (lines.size() > 8) known += ", ...";
+        throw Error(mesh.name, "--drive: no crease line \"" + id + "\" (lines: " + known + ")");
+      }
+    }
+    bool any = false;
+    for (bool b : d) any = any || b;
+    if (!any) throw Error(mesh.name, "--drive: names no crease line");
+  }
+  return d;
+}
+
+std::vector<int> line_of_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines) {
+  std::vector<int> l(static_cast<size_t>(mesh.E.rows()), -1);
+  for (size_t i = 0; i < lines.size(); ++i)
+    for (int e : lines[i].edges) l[static_cast<size_t>(e)] = static_cast<int>(i);
+  return l;
+}
+
+std::vector<bool> driving_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
+                                const std::vector<bool>& line_driving, CreaseModel model) {
+  std::vector<bool> d(static_cast<size_t>(mesh.E.rows()), model == CreaseModel::kRigid);
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (line_driving[i])
+      for (int e : lines[i].edges) d[static_cast<size_t>(e)] = true;
+  return d;
+}
+
 }  // namespace
 
 struct FoldSequence::Impl {
   const FoldMesh& mesh;
   FoldOptions options;
+  std::vector<CreaseLine> lines;
+  std::vector<bool> line_driving;
   CreaseUnits units;
   primo::PrimoSolver solver;
-  double final_angle = 0;  // the largest capped target
+  double drive_target = 0;  // the largest |target| of a driving crease
+  double final_angle = 0;   // the last driving angle: drive_target capped at max angle
   int last_step = 0;
   // Unit motions of the last two finished steps (step 0: the flat sheet),
   // for the predictor; `before` is empty until two steps exist.
@@ -51,10 +110,18 @@ struct FoldSequence::Impl {
   }
 
   Impl(const FoldMesh& mesh_, const FoldOptions& o)
-      : mesh(mesh_), options(o), units(crease_units(mesh_)),
+      : mesh(mesh_),
+        options(o),
+        lines(crease_lines(mesh_)),
+        line_driving(driving_lines(mesh_, lines, o.drive)),
+        units(crease_units(mesh_, driving_edges(mesh_, lines, line_driving, o.creases),
+                           line_of_edges(mesh_, lines),
+                           o.creases == CreaseModel::kRigid || o.drive_weight <= 0)),
         solver(mesh_.V, mesh_.F, primo_options(o), units.face_unit) {
     for (const DrivenCrease& c : units.creases)
-      final_angle = std::max(final_angle, std::min(std::abs(c.target_deg), o.max_angle_deg));
+      if (c.line < 0 || line_driving[static_cast<size_t>(c.line)])
+        drive_target = std::max(drive_target, std::abs(c.target_deg));
+    final_angle = std::min(drive_target, o.max_angle_deg);
     // The smallest k with k · step >= final angle; the tiny slack keeps
     // 90 / 0.1 from becoming 901 steps through rounding.
     last_step = static_cast<int>(std::ceil(final_angle / o.step_deg - 1e-9));
@@ -94,26 +161,38 @@ struct FoldSequence::Impl {
   std::vector<double> crease_angles(int step) const {
     std::vector<double> a;
     a.reserve(units.creases.size());
-    const double drive = step * options.step_deg;
+    const double drive = std::min(step * options.step_deg, final_angle);
     for (const DrivenCrease& c : units.creases) {
-      const double mag = std::min({drive, std::abs(c.target_deg), options.max_angle_deg});
+      const double mag =
+          options.schedule == Schedule::kSame
+              ? std::min({drive, std::abs(c.target_deg), options.max_angle_deg})
+              : std::min(std::abs(c.target_deg) * drive / drive_target, options.max_angle_deg);
       a.push_back(c.target_deg < 0 ? -mag : mag);
     }
     return a;
   }
 
-  void pose(int step) {
+  // seed: springs as stiff as driving creases (see solve_step).
+  void pose(int step, bool seed = false) {
     const std::vector<double> angles = crease_angles(step);
+    const double drive_hinge = options.drive_weight > 0 && options.creases == CreaseModel::kHinged
+                                   ? options.drive_weight
+                                   : options.stretch_weight;
     for (size_t i = 0; i < units.creases.size(); ++i) {
       const DrivenCrease& c = units.creases[i];
       if (c.rigid) {
         const auto poses = crease_face_poses(mesh, c, angles[i]);
         solver.set_face_pose(c.face_a, poses[0]);
         solver.set_face_pose(c.face_b, poses[1]);
+      } else if (!c.driving) {
+        // A spring: weaker than bending, so an angle the sheet cannot take
+        // lags or leads instead of stretching the paper.
+        solver.set_hinge(c.face_a, c.face_b, angles[i] * std::numbers::pi / 180.0,
+                         seed ? drive_hinge : options.crease_weight);
       } else {
         // As stiff as stretching: the angle is held about as firmly as the
         // sheet's length.
-        solver.set_hinge(c.face_a, c.face_b, angles[i] * std::numbers::pi / 180.0, options.stretch_weight);
+        solver.set_hinge(c.face_a, c.face_b, angles[i] * std::numbers::pi / 180.0, drive_hinge);
       }
     }
   }
@@ -127,8 +206,12 @@ FoldSequence& FoldSequence::operator=(FoldSequence&&) noexcept = default;
 
 int FoldSequence::last_step() const { return m->last_step; }
 double FoldSequence::angle_deg(int step) const { return m->angle(step); }
-std::vector<double> FoldSequence::crease_angles_deg(int step) const { return m->crease_angles(step); }
+std::vector<double> FoldSequence::crease_angles_deg(int step) const {
+  return m->crease_angles(step);
+}
 const CreaseUnits& FoldSequence::units() const { return m->units; }
+const std::vector<CreaseLine>& FoldSequence::lines() const { return m->lines; }
+const std::vector<bool>& FoldSequence::line_driving() const { return m->line_driving; }
 const primo::PrimoSolver& FoldSequence::solver() const { return m->solver; }
 double FoldSequence::prism_half_height() const { return m->solver.prism_half_height(); }
 
@@ -138,7 +221,14 @@ StepResult FoldSequence::solve_step(int step) {
   r.step = step;
   r.angle_deg = m->angle(step);
   const std::string name = step_name(step, r.angle_deg);
-  m->pose(step);
+  // Leaving the flat sheet is a bifurcation: many rigid modes (a Miura
+  // column staying flat, a vertex folding the other way) start there, and
+  // springs far weaker than bending cannot pick one. The first step is
+  // therefore solved twice: with the springs as stiff as the driving creases
+  // (so every crease starts on its drawn mountain/valley branch), then with
+  // their own weight from that state.
+  const bool seed = step == 1 && m->options.creases == CreaseModel::kHinged && m->units.springs > 0;
+  m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly
   // (measured: 2.9 factorisations and 9 iterations per step instead of 1.1
@@ -149,35 +239,52 @@ StepResult FoldSequence::solve_step(int step) {
   // solution disturbed, before the predictor removes most of it.
   const double E0 = m->solver.energy().total();
   m->predict(E0);
-  try {
-    while (r.iterations < m->options.max_iterations) {
+  const auto iterate = [&](double E_scale, int budget) {
+    bool converged = false;
+    for (int used = 0; used < budget;) {
       const primo::SolveStats stats = m->solver.solve();
       r.factorizations += stats.factorizations;
       r.iterations += static_cast<int>(stats.iterations.size());
-      for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
+      used += std::max(1, static_cast<int>(stats.iterations.size()));
+      for (const primo::IterationStats& it : stats.iterations)
+        r.factorization_seconds += it.factorization_s;
       // Done at the energy floor, when no descent is left, or when a call's
       // iterations gain less than `tolerance` of what posing this step cost.
       if (stats.converged || stats.iterations.empty() ||
-          stats.energy_start - stats.energy_end <= m->options.tolerance * E0) {
-        r.converged = true;
+          stats.energy_start - stats.energy_end <= m->options.tolerance * E_scale) {
+        converged = true;
         break;
       }
+    }
+    return converged;
+  };
+  try {
+    r.converged = iterate(E0, m->options.max_iterations);
+    if (seed) {
+      m->pose(step);
+      m->solver.drop_factorization();
+      r.converged = iterate(m->solver.energy().total(), m->options.max_iterations);
     }
   } catch (const Error& e) {
     throw StepDiverged(step, name + " diverged: " + e.what());
   }
   r.energy = m->solver.energy();
   if (!std::isfinite(r.energy.face) || !std::isfinite(r.energy.edge))
-    throw StepDiverged(step, name + " diverged: energy is not finite (edge " + format_number(r.energy.edge) +
-                                 ", face " + format_number(r.energy.face) + ")");
+    throw StepDiverged(step, name + " diverged: energy is not finite (edge " +
+                                 format_number(r.energy.edge) + ", face " +
+                                 format_number(r.energy.face) + ")");
   r.X = m->solver.vertices();
-  if (!r.X.allFinite()) throw StepDiverged(step, name + " diverged: vertex positions are not finite");
-  r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), m->crease_angles(step));
+  if (!r.X.allFinite())
+    throw StepDiverged(step, name + " diverged: vertex positions are not finite");
+  const std::vector<double> scheduled = m->crease_angles(step);
+  r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), scheduled);
+  r.lines = line_figures(m->mesh, m->units, m->lines, r.figures.crease_angle_deg, scheduled);
   if (!(r.figures.guard_strain_max <= m->options.max_strain)) {
     const int e = r.figures.guard_strain_max_edge;
-    throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +
-                                 std::to_string(m->mesh.E(e, 0)) + "-" + std::to_string(m->mesh.E(e, 1)) +
-                                 ") has strain " + format_number(r.figures.guard_strain_max) + " > limit " +
+    throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) +
+                                 " (vertices " + std::to_string(m->mesh.E(e, 0)) + "-" +
+                                 std::to_string(m->mesh.E(e, 1)) + ") has strain " +
+                                 format_number(r.figures.guard_strain_max) + " > limit " +
                                  format_number(m->options.max_strain));
   }
   m->before = std::move(m->last);
@@ -194,7 +301,8 @@ void FoldSequence::restore(int step, const std::vector<primo::RigidMotion>& moti
   CHECK_EQ(static_cast<int>(motions.size()), m->units.num_units);
   CHECK(previous.empty() || static_cast<int>(previous.size()) == m->units.num_units);
   m->pose(step);
-  for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, motions[static_cast<size_t>(u)]);
+  for (int u = 0; u < m->units.num_units; ++u)
+    m->solver.set_motion(u, motions[static_cast<size_t>(u)]);
   m->last = motions;
   m->before = previous;
 }

@@ -1,7 +1,10 @@
 #pragma once
-// The folding sequence (seed §2.2.2): step k drives every crease to
-// sign · min(k · step, |target|, max angle) and re-solves PriMo from the last
-// solution. Step 0 is the flat sheet. Built once per mesh, then stepped.
+// The folding sequence (seed §2.2.2): step k advances the driving angle by
+// one step, sets every crease's scheduled angle from it and re-solves PriMo
+// from the last solution. Step 0 is the flat sheet. Driving creases are held
+// at their scheduled angle; in the hinged model (the default) every other
+// M/V crease is a spring toward it, weaker than bending and stretch, so its
+// angle settles where the sheet lets it. Built once per mesh, then stepped.
 
 #include <Eigen/Core>
 #include <memory>
@@ -9,15 +12,42 @@
 #include <string>
 #include <vector>
 
-#include "fold/fold_mesh.h"
+#include "fold/crease_lines.h"
 #include "fold/crease_units.h"
+#include "fold/fold_mesh.h"
 #include "fold/fold_metrics.h"
 #include "primo/primo_solver.h"
 #include "primo/rigid_motion.h"
 
 namespace cf::fold {
 
+/// How M/V creases are held.
+enum class CreaseModel {
+  kRigid,   ///< every M/V crease held at its scheduled angle (rigid pairs)
+  kHinged,  ///< driving creases held; the others are springs toward their scheduled angle
+};
+
+/// How a crease's scheduled angle follows the driving angle d.
+enum class Schedule {
+  kSame,          ///< sign · min(d, |target|, max angle)
+  kProportional,  ///< target · d / (largest driving |target|), capped at max angle (a fold percent)
+};
+
+/// The stretch weight of the rigid model (curvefold's model before the hinged one).
+inline constexpr double kRigidStretchWeight = 1000;
+
 struct FoldOptions {
+  CreaseModel creases = CreaseModel::kHinged;
+  /// Which crease lines drive: "all", "longest" (the longest drawn line) or
+  /// a comma-separated list of crease line ids (crease_lines()).
+  std::string drive = "longest";
+  Schedule schedule = Schedule::kProportional;
+  /// Weight of a spring crease's face term (rest dihedral at its scheduled
+  /// angle); a flat edge's face (bend) term has weight 1.
+  double crease_weight = 1e-4;
+  /// Hinged model: > 0 makes every driving crease a hinge of this weight
+  /// toward its scheduled angle instead of rigid pairs.
+  double drive_weight = 10;
   /// Crease angle added per step, degrees (> 0).
   double step_deg = 1;
   /// No crease folds beyond this, degrees (0, 180].
@@ -25,7 +55,8 @@ struct FoldOptions {
   /// Prism half-height, mm; <= 0 lets the solver pick half the mean edge length.
   double prism_half_height = 0;
   /// Weight of the edge (stretch) term; the face (bend) term has weight 1.
-  double stretch_weight = 1000;
+  /// The rigid model was tuned with 1000 (kRigidStretchWeight).
+  double stretch_weight = 1e4;
   /// Newton-type iterations per step at most.
   int max_iterations = 50;
   /// A step stops when a round of (up to 2) iterations lowers the energy by
@@ -57,12 +88,13 @@ struct StepResult {
   int step = 0;
   double angle_deg = 0;  ///< the driving angle min(k · step, largest capped target)
   StepFigures figures;
+  std::vector<LineFigures> lines;  ///< per lines() entry
   primo::PrimoEnergy energy;
   int iterations = 0, factorizations = 0;
   double factorization_seconds = 0;  ///< time spent in numeric factorisations
-  bool converged = false;  ///< the solve stopped on its tolerance, not its iteration cap
-  double seconds = 0;      ///< solve and figures, wall clock
-  Eigen::MatrixX3d X;      ///< #V by 3 vertex positions of this step, mm
+  bool converged = false;            ///< the solve stopped on its tolerance, not its iteration cap
+  double seconds = 0;                ///< solve and figures, wall clock
+  Eigen::MatrixX3d X;                ///< #V by 3 vertex positions of this step, mm
 };
 
 class FoldSequence {
@@ -79,12 +111,13 @@ class FoldSequence {
   int last_step() const;
   /// The driving angle of step k, degrees.
   double angle_deg(int step) const;
-  /// Signed angle of each units().creases entry at step k, degrees.
+  /// Signed scheduled angle of each units().creases entry at step k, degrees.
   std::vector<double> crease_angles_deg(int step) const;
 
   /// Poses every crease for step k, predicts each unit's motion from the
-  /// last two steps (kept only if that lowers the energy) and solves. Throws StepDiverged when the energy or positions become non-finite or
-  /// strain exceeds options.max_strain (the state is then unusable).
+  /// last two steps (kept only if that lowers the energy) and solves. Throws StepDiverged when the
+  /// energy or positions become non-finite or strain exceeds options.max_strain (the state is then
+  /// unusable).
   StepResult solve_step(int step);
 
   /// Rigid motion of every unit after the last finished step (the solver
@@ -95,9 +128,14 @@ class FoldSequence {
   std::vector<primo::RigidMotion> previous_unit_motions() const;
   /// Puts the sequence in the state of a finished step: poses of `step` and
   /// the unit motions unit_motions() and previous_unit_motions() returned then.
-  void restore(int step, const std::vector<primo::RigidMotion>& motions, const std::vector<primo::RigidMotion>& previous);
+  void restore(int step, const std::vector<primo::RigidMotion>& motions,
+               const std::vector<primo::RigidMotion>& previous);
 
   const CreaseUnits& units() const;
+  /// The crease lines; units().creases[i].line indexes them.
+  const std::vector<CreaseLine>& lines() const;
+  /// Per line: does the schedule drive it.
+  const std::vector<bool>& line_driving() const;
   const primo::PrimoSolver& solver() const;
   double prism_half_height() const;
 

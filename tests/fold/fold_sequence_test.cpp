@@ -14,8 +14,23 @@ using testing::arc_crease_sheet;
 using testing::straight_crease_sheet;
 
 FoldMesh straight(char letter, double target) {
-  return fold_mesh_from_document(straight_crease_sheet(6, 4, 60, 40, letter, target), "straight.fold");
+  return fold_mesh_from_document(straight_crease_sheet(6, 4, 60, 40, letter, target),
+                                 "straight.fold");
 }
+
+// Today's exact model (every crease a rigid pair at its angle) or the default.
+FoldOptions model_options(CreaseModel model) {
+  FoldOptions o;
+  o.creases = model;
+  if (model == CreaseModel::kRigid) {
+    o.drive = "all";
+    o.schedule = Schedule::kSame;
+    o.stretch_weight = kRigidStretchWeight;
+  }
+  return o;
+}
+
+const char* model_name(CreaseModel m) { return m == CreaseModel::kRigid ? "rigid" : "hinged"; }
 
 TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
   const FoldMesh m = straight('V', 60);
@@ -45,36 +60,39 @@ TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
 // The first test of the folding model (DESIGN): a single straight crease
 // folds rigidly, the dihedral exact and every edge keeping its length.
 TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
-  for (const char letter : {'V', 'M'}) {
-    const double sign = letter == 'V' ? 1 : -1;
-    const FoldMesh m = straight(letter, sign * 90);
-    FoldOptions o;
-    o.tolerance = 1e-14;  // iterate to the solver's energy floor: the exact fold is reachable
-    FoldSequence seq(m, o);
-    for (int k = 0; k <= seq.last_step(); ++k) {
-      const StepResult r = seq.solve_step(k);
-      ASSERT_LE(r.figures.crease_error_max_deg, 0.01) << letter << " step " << k;
-      ASSERT_LE(r.figures.strain_max, 1e-9) << letter << " step " << k;
-      ASSERT_LE(r.figures.gap_max, 1e-9) << letter << " step " << k;
-      EXPECT_TRUE(r.converged) << letter << " step " << k;
-      // Direction: the anchored half stays at z = 0 (to the solver's energy
-      // floor, well under a micrometre), the other turns to the front (+z)
-      // for a valley and to the back for a mountain.
-      EXPECT_GE(r.X.col(2).minCoeff() * sign, -1e-5) << letter << " step " << k;
-      if (k > 0) {
-        EXPECT_GT(r.X.col(2).maxCoeff() * sign + r.X.col(2).minCoeff() * sign, 0) << letter << " step " << k;
+  for (const CreaseModel model : {CreaseModel::kRigid, CreaseModel::kHinged})
+    for (const char letter : {'V', 'M'}) {
+      SCOPED_TRACE(model_name(model));
+      const double sign = letter == 'V' ? 1 : -1;
+      const FoldMesh m = straight(letter, sign * 90);
+      FoldOptions o = model_options(model);
+      o.tolerance = 1e-14;  // iterate to the solver's energy floor: the exact fold is reachable
+      FoldSequence seq(m, o);
+      for (int k = 0; k <= seq.last_step(); ++k) {
+        const StepResult r = seq.solve_step(k);
+        ASSERT_LE(r.figures.crease_error_max_deg, 0.01) << letter << " step " << k;
+        ASSERT_LE(r.figures.strain_max, 1e-9) << letter << " step " << k;
+        ASSERT_LE(r.figures.gap_max, 1e-9) << letter << " step " << k;
+        EXPECT_TRUE(r.converged) << letter << " step " << k;
+        // Direction: the anchored half stays at z = 0 (to the solver's energy
+        // floor, well under a micrometre), the other turns to the front (+z)
+        // for a valley and to the back for a mountain.
+        EXPECT_GE(r.X.col(2).minCoeff() * sign, -1e-5) << letter << " step " << k;
+        if (k > 0) {
+          EXPECT_GT(r.X.col(2).maxCoeff() * sign + r.X.col(2).minCoeff() * sign, 0)
+              << letter << " step " << k;
+        }
+        // And the signed measured angle agrees with every target.
+        for (const DrivenCrease& c : seq.units().creases) {
+          const double a = fold_angle_deg(r.X, c.p, c.q, third_vertex(m.F, c.face_a, c.p, c.q),
+                                          third_vertex(m.F, c.face_b, c.p, c.q));
+          ASSERT_NEAR(a, sign * k, 0.01) << letter << " step " << k;
+        }
       }
-      // And the signed measured angle agrees with every target.
-      for (const DrivenCrease& c : seq.units().creases) {
-        const double a = fold_angle_deg(r.X, c.p, c.q, third_vertex(m.F, c.face_a, c.p, c.q),
-                                        third_vertex(m.F, c.face_b, c.p, c.q));
-        ASSERT_NEAR(a, sign * k, 0.01) << letter << " step " << k;
-      }
+      // At 90° the far edge x = 60 (or x = 0) stands 30 mm off the sheet.
+      const StepResult last = seq.solve_step(seq.last_step());
+      EXPECT_NEAR(last.X.col(2).cwiseAbs().maxCoeff(), 30, 1e-6);
     }
-    // At 90° the far edge x = 60 (or x = 0) stands 30 mm off the sheet.
-    const StepResult last = seq.solve_step(seq.last_step());
-    EXPECT_NEAR(last.X.col(2).cwiseAbs().maxCoeff(), 30, 1e-6);
-  }
 }
 
 // A rigid fold about a fixed line moves every unit by the same rotation per
@@ -83,7 +101,7 @@ TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
 // the energy posing alone leaves and needs one fresh factorisation at most.
 TEST(FoldSequence, ThePredictorLandsAStraightFoldOnItsNextStep) {
   const FoldMesh m = straight('V', 90);
-  FoldOptions o;
+  FoldOptions o = model_options(CreaseModel::kRigid);
   o.tolerance = 1e-14;
   FoldSequence seq(m, o);
   for (int k = 0; k <= 3; ++k) seq.solve_step(k);
@@ -105,22 +123,27 @@ TEST(FoldSequence, ThePredictorLandsAStraightFoldOnItsNextStep) {
 
 TEST(FoldSequence, ACurvedCreaseFoldsTo90DegreesWithSmallStrain) {
   // One arc (ring 4 of 8) across a 90° annular sector, 384 triangles.
-  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(8, 24, 60, 140, 90, {{4, 'V'}}, 90), "arc.fold");
-  FoldSequence seq(m, FoldOptions{});
-  ASSERT_EQ(seq.last_step(), 90);
-  StepResult r;
-  for (int k = 0; k <= 90; ++k) {
-    r = seq.solve_step(k);
-    ASSERT_LE(r.figures.strain_max, 0.01) << "step " << k;
+  const FoldMesh m =
+      fold_mesh_from_document(arc_crease_sheet(8, 24, 60, 140, 90, {{4, 'V'}}, 90), "arc.fold");
+  for (const CreaseModel model : {CreaseModel::kRigid, CreaseModel::kHinged}) {
+    SCOPED_TRACE(model_name(model));
+    FoldSequence seq(m, model_options(model));
+    ASSERT_EQ(seq.last_step(), 90);
+    StepResult r;
+    for (int k = 0; k <= 90; ++k) {
+      r = seq.solve_step(k);
+      ASSERT_LE(r.figures.strain_max, model == CreaseModel::kRigid ? 0.01 : 0.001) << "step " << k;
+    }
+    EXPECT_LE(r.figures.crease_error_mean_deg, 0.5);
+    EXPECT_LE(r.figures.strain_max, 0.01);
+    // It really folded: the two sides stand at about 90° (far from flat).
+    EXPECT_GT(r.X.col(2).array().abs().maxCoeff(), 20);
   }
-  EXPECT_LE(r.figures.crease_error_mean_deg, 0.5);
-  EXPECT_LE(r.figures.strain_max, 0.01);
-  // It really folded: the two sides stand at about 90° (far from flat).
-  EXPECT_GT(r.X.col(2).array().abs().maxCoeff(), 20);
 }
 
 TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
-  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(
+      arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_angle_deg = 12;
   FoldSequence a(m, o);
@@ -143,7 +166,8 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
 }
 
 TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
-  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'M'}}, 90), "arc.fold");
+  const FoldMesh m =
+      fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'M'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_angle_deg = 8;
   FoldSequence one(m, o);
@@ -157,7 +181,8 @@ TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
 }
 
 TEST(FoldSequence, ExplodingStrainStopsWithTheStepAndTheEdge) {
-  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90), "arc.fold");
+  const FoldMesh m =
+      fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_strain = 1e-7;  // a curved fold strains the sheet more than this at once
   FoldSequence seq(m, o);

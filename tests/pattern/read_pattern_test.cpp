@@ -282,8 +282,8 @@ struct ProjectPattern {
 TEST(ProjectPatterns, LengthsAnglesAndEndsOnTheBoundary) {
   using V = Eigen::Vector2d;
   const double pi = std::acos(-1.0);
-  const double pleat = cubic_length(V(90, 0), V(110, 30), V(110, 40), V(90, 70)) +
-                       cubic_length(V(90, 70), V(70, 100), V(70, 110), V(90, 140));
+  const double pleat = cubic_length(V(90, 0), V(130, 30), V(130, 40), V(90, 70)) +
+                       cubic_length(V(90, 70), V(50, 100), V(50, 110), V(90, 140));
   const double bow = quadratic_length(V(60, 0), V(40, 45), V(60, 90)) * 2;
   const std::vector<ProjectPattern> patterns = {
       {"single-crease.svg", 0, 150, {{90, 1}}},

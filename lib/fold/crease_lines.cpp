@@ -1,0 +1,133 @@
+#include "fold/crease_lines.h"
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "util/error.h"
+
+namespace cf::fold {
+namespace {
+
+double edge_length(const FoldMesh& mesh, int e) {
+  return (mesh.V.row(mesh.E(e, 1)) - mesh.V.row(mesh.E(e, 0))).norm();
+}
+
+// Lines from curvefold-mesh's extras; empty when the document has none.
+std::vector<CreaseLine> source_lines(const FoldMesh& mesh) {
+  const auto es = mesh.source.extra.find("curvefold:edges_source");
+  const auto ns = mesh.source.extra.find("curvefold:sources");
+  if (es == mesh.source.extra.end() || ns == mesh.source.extra.end()) return {};
+  std::vector<int> edge_source;
+  std::vector<std::string> names;
+  try {
+    edge_source = nlohmann::json::parse(es->second).get<std::vector<int>>();
+    names = nlohmann::json::parse(ns->second).get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception&) {
+    throw Error(mesh.name,
+                "curvefold:edges_source or curvefold:sources is not a list of ints / strings",
+                "curvefold:edges_source");
+  }
+  if (static_cast<Eigen::Index>(edge_source.size()) != mesh.E.rows())
+    throw Error(mesh.name,
+                "curvefold:edges_source has " + std::to_string(edge_source.size()) +
+                    " entries for " + std::to_string(mesh.E.rows()) + " edges",
+                "curvefold:edges_source");
+  std::vector<int> line_of(names.size(), -1);
+  std::vector<CreaseLine> lines;
+  for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
+    if (mesh.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
+    const int s = edge_source[static_cast<size_t>(e)];
+    if (s < 0) continue;
+    if (s >= static_cast<int>(names.size()))
+      throw Error(mesh.name, "source index " + std::to_string(s) + " out of range",
+                  "curvefold:edges_source[" + std::to_string(e) + "]");
+    if (line_of[static_cast<size_t>(s)] < 0) line_of[static_cast<size_t>(s)] = 0;
+  }
+  // Source order, then the edges.
+  for (size_t s = 0; s < names.size(); ++s)
+    if (line_of[s] == 0) {
+      line_of[s] = static_cast<int>(lines.size());
+      lines.push_back(CreaseLine{names[s], {}, 0, 0});
+    }
+  for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
+    if (mesh.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
+    const int s = edge_source[static_cast<size_t>(e)];
+    if (s >= 0)
+      lines[static_cast<size_t>(line_of[static_cast<size_t>(s)])].edges.push_back(
+          static_cast<int>(e));
+  }
+  // A driven edge without a source (not written by curvefold-mesh) gets its own line.
+  for (Eigen::Index e = 0; e < mesh.E.rows(); ++e)
+    if (mesh.role[static_cast<size_t>(e)] == EdgeRole::kDriven &&
+        edge_source[static_cast<size_t>(e)] < 0)
+      lines.push_back(
+          CreaseLine{"edges_vertices[" + std::to_string(e) + "]", {static_cast<int>(e)}, 0, 0});
+  return lines;
+}
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[static_cast<size_t>(x)] != x)
+    x = parent[static_cast<size_t>(x)] =
+        parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+  return x;
+}
+
+// Chains of driven edges joined at vertices where exactly two of them meet.
+std::vector<CreaseLine> chain_lines(const FoldMesh& mesh) {
+  const Eigen::Index ne = mesh.E.rows();
+  std::vector<int> degree(static_cast<size_t>(mesh.V.rows()), 0);
+  std::vector<int> first_at(static_cast<size_t>(mesh.V.rows()), -1);
+  std::vector<int> parent(static_cast<size_t>(ne));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (Eigen::Index e = 0; e < ne; ++e)
+    if (mesh.role[static_cast<size_t>(e)] == EdgeRole::kDriven)
+      for (int k = 0; k < 2; ++k) ++degree[static_cast<size_t>(mesh.E(e, k))];
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    if (mesh.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
+    for (int k = 0; k < 2; ++k) {
+      const size_t v = static_cast<size_t>(mesh.E(e, k));
+      if (degree[v] != 2) continue;
+      if (first_at[v] < 0) {
+        first_at[v] = static_cast<int>(e);
+      } else {
+        const int a = find_root(parent, first_at[v]), b = find_root(parent, static_cast<int>(e));
+        if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+  }
+  std::map<int, size_t> line_of_root;
+  std::vector<CreaseLine> lines;
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    if (mesh.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
+    const int r = find_root(parent, static_cast<int>(e));
+    auto it = line_of_root.find(r);
+    if (it == line_of_root.end()) {
+      it = line_of_root.emplace(r, lines.size()).first;
+      lines.push_back(CreaseLine{"chain " + std::to_string(lines.size()), {}, 0, 0});
+    }
+    lines[it->second].edges.push_back(static_cast<int>(e));
+  }
+  return lines;
+}
+
+}  // namespace
+
+std::vector<CreaseLine> crease_lines(const FoldMesh& mesh) {
+  std::vector<CreaseLine> lines = source_lines(mesh);
+  if (lines.empty()) lines = chain_lines(mesh);
+  for (CreaseLine& l : lines) {
+    double longest = -1;
+    for (int e : l.edges) {
+      const double len = edge_length(mesh, e);
+      l.length_mm += len;
+      if (len > longest) {
+        longest = len;
+        l.target_deg = mesh.target_deg(e);
+      }
+    }
+  }
+  return lines;
+}
+
+}  // namespace cf::fold

@@ -1,0 +1,27 @@
+#pragma once
+// The crease lines of a mesh.fold: its driven (M/V) edges grouped by the
+// drawn line they came from (curvefold:edges_source / curvefold:sources), so
+// options and reports can name a crease by its source id. A mesh.fold without
+// those extras gets one line per chain of crease edges (split where other than
+// two crease edges meet), named "chain N".
+
+#include <string>
+#include <vector>
+
+#include "fold/fold_mesh.h"
+
+namespace cf::fold {
+
+struct CreaseLine {
+  std::string id;  ///< the drawn line's source id ("pleat-mountain", "<path> #7", "chain 3")
+  std::vector<int> edges;  ///< its driven mesh.fold edges, ascending
+  double length_mm = 0;    ///< total rest length of those edges
+  double target_deg = 0;   ///< signed target of its longest edge (valley +, mountain −)
+};
+
+/// Every crease line with at least one driven edge, in source order (chains:
+/// in order of their lowest edge). Throws cf::Error naming the mesh when the
+/// source extras are malformed.
+std::vector<CreaseLine> crease_lines(const FoldMesh& mesh);
+
+}  // namespace cf::fold
