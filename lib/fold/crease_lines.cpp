@@ -1,9 +1,9 @@
 #include "fold/crease_lines.h"
 
 #include <map>
-#include <nlohmann/json.hpp>
 #include <numeric>
 
+#include "io/json.h"
 #include "util/error.h"
 
 namespace cf::fold {
@@ -20,14 +20,10 @@ std::vector<CreaseLine> source_lines(const FoldMesh& mesh) {
   if (es == mesh.source.extra.end() || ns == mesh.source.extra.end()) return {};
   std::vector<int> edge_source;
   std::vector<std::string> names;
-  try {
-    edge_source = nlohmann::json::parse(es->second).get<std::vector<int>>();
-    names = nlohmann::json::parse(ns->second).get<std::vector<std::string>>();
-  } catch (const nlohmann::json::exception&) {
-    throw Error(mesh.name,
-                "curvefold:edges_source or curvefold:sources is not a list of ints / strings",
-                "curvefold:edges_source");
-  }
+  for (const io::JsonValue& v : io::parse_json(es->second, mesh.name).elements())
+    edge_source.push_back(static_cast<int>(v.integer(-1, 2147483647)));
+  for (const io::JsonValue& v : io::parse_json(ns->second, mesh.name).elements())
+    names.push_back(v.string());
   if (static_cast<Eigen::Index>(edge_source.size()) != mesh.E.rows())
     throw Error(mesh.name,
                 "curvefold:edges_source has " + std::to_string(edge_source.size()) +
