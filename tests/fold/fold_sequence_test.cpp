@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 
 #include "fold_test_meshes.h"
@@ -139,6 +140,30 @@ TEST(FoldSequence, ACurvedCreaseFoldsTo90DegreesWithSmallStrain) {
     // It really folded: the two sides stand at about 90° (far from flat).
     EXPECT_GT(r.X.col(2).array().abs().maxCoeff(), 20);
   }
+}
+
+// Concentric circular pleats (three arcs, valley, mountain, valley) with the
+// default hinged model: the longest arc drives, the others settle; the sheet
+// stays within 0.1% strain at every step and the pleats really fold.
+TEST(FoldSequence, ConcentricPleatsFoldWithinATenthOfAPercentStrain) {
+  const FoldMesh m = fold_mesh_from_document(
+      arc_crease_sheet(8, 24, 60, 140, 90, {{2, 'V'}, {4, 'M'}, {6, 'V'}}, 90), "arcs.fold");
+  FoldSequence seq(m, FoldOptions{});
+  ASSERT_EQ(seq.lines().size(), 3u);
+  StepResult r;
+  double strain = 0;
+  for (int k = 0; k <= seq.last_step(); ++k) {
+    r = seq.solve_step(k);
+    strain = std::max(strain, r.figures.strain_max);
+  }
+  std::printf("concentric pleats: max strain over the run %.3g; line means", strain);
+  for (const LineFigures& l : r.lines) std::printf(" %.1f", l.mean_deg);
+  std::printf("\n");
+  EXPECT_LE(strain, 0.001);
+  EXPECT_GT(r.X.col(2).array().abs().maxCoeff(), 20);
+  // Every pleat stays on its drawn branch (valley +, mountain −).
+  for (size_t i = 0; i < r.lines.size(); ++i)
+    EXPECT_GT(r.lines[i].mean_deg * seq.lines()[i].target_deg, 0) << seq.lines()[i].id;
 }
 
 TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
