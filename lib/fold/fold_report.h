@@ -27,7 +27,7 @@ struct StepRecord {
   double seconds = 0;
 };
 
-/// line_ids: the id of each r.lines entry (FoldSequence::lines()).
+/// lines: FoldSequence::lines(), whose ids label r.lines.
 StepRecord step_record(const StepResult& r, const std::vector<CreaseLine>& lines);
 
 struct FoldReport {
