@@ -97,7 +97,7 @@ std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double t
       grid.add_box(raw[i], raw[i], static_cast<int>(i));
     } else {
       if (raw[i] != raw[rep]) changed = true, moved_points.push_back(static_cast<int>(i));
-      uf.parent[i] = rep;  // rep is its own representative: only those enter the grid
+      uf.unite(static_cast<int>(i), rep);  // rep < i: only representatives enter the grid
     }
   }
   std::vector<int> rep(raw.size());
