@@ -9,11 +9,11 @@
 
 namespace cf::primo {
 
-// Weighted mean rotation mismatch (radians) between the faces of the
-// couplings without a hinge angle: how far the state is from any smooth
-// rotation field.
-double PrimoSolver::Impl::mean_rotation_mismatch() const {
-  double sum = 0, weight = 0;
+// Rotation mismatch (radians) between the faces of the couplings without a
+// hinge angle: how far the state is from any smooth rotation field. mean:
+// weighted by the couplings' weights; else the largest.
+double PrimoSolver::Impl::rotation_mismatch(bool mean) const {
+  double sum = 0, weight = 0, largest = 0;
   for (const Coupling& c : couplings) {
     if (c.hinge_angle != 0) continue;
     double w = 0;
@@ -23,10 +23,12 @@ double PrimoSolver::Impl::mean_rotation_mismatch() const {
     const InteriorEdge& ie = topo.interior_edges[size_t(c.edge)];
     const Matrix3d Ra = motion[size_t(c.ua)].R * face_pose[size_t(ie.face_a)].R;
     const Matrix3d Rb = motion[size_t(c.ub)].R * face_pose[size_t(ie.face_b)].R;
-    const Matrix3d Rrel = Ra * Rb.transpose();
-    sum += w * Eigen::AngleAxisd(Rrel).angle();
+    const double angle = Eigen::AngleAxisd(Ra * Rb.transpose()).angle();
+    sum += w * angle;
     weight += w;
+    largest = std::max(largest, angle);
   }
+  if (!mean) return largest;
   return weight > 0 ? sum / weight : 0;
 }
 

@@ -26,13 +26,18 @@
 // factored step achieved (not counting the first iteration after a change,
 // which removes the change itself).
 //
-// second_order: Newton rather than Gauss–Newton once a fresh Gauss–Newton
-// step of this solve() overshot (needed a halving): from then on each unit's
-// rotation block also gets the curvature its residuals give along rigid
-// motions, its negative eigenvalues dropped so the system stays SPD. Near a
-// stressed equilibrium (a bent bar) that is what makes full steps succeed;
-// where the residuals vanish at the solution (a rigid fold) Gauss–Newton is
-// already quadratic.
+// second_order (the default): exact Newton on the rigid motions. Each
+// unit's rotation block gets, beyond the Gauss–Newton JᵀJ, the curvature its
+// residuals give along rigid motions (a point turns by ½ ω×(ω×a) beyond the
+// linear step), so the model is the second-order Taylor expansion of E.
+// Gauss–Newton alone converges linearly wherever the residuals stay large at
+// the solution (a bent bar: measured rate ≈ 0.4 per iteration at 2.1k faces,
+// even refactoring every step); the exact Hessian converges quadratically
+// there (Newton decrement 2e-3, 5e-5, 5e-8, 1e-13). Away from a minimum that
+// Hessian can be indefinite: CHOLMOD then stops at a non-positive pivot, and
+// the step is redone with each unit's curvature clamped to its non-negative
+// eigenvalues (SPD again). Where the residuals vanish at the solution (a
+// rigid fold) the curvature vanishes too and the step is Gauss–Newton.
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -45,10 +50,13 @@
 
 namespace cf::primo {
 
-// A solve whose units disagree by more than restart_angle on average starts
-// with the rotation consensus restart, kept if it lowers the energy.
+// A solve where some coupled units disagree by more than restart_angle (a
+// scrambled mesh, a handle just turned a long way) starts with the rotation
+// consensus restart, kept if it lowers the energy: the harmonic rotation
+// field between the fixed units is the shape a large bend or twist heads
+// for, so the Newton iterations only polish it.
 void PrimoSolver::Impl::try_restart(double& E, SolveStats& st, std::vector<RigidMotion>& trial) {
-  if (!(opt.restart_angle > 0 && mean_rotation_mismatch() > opt.restart_angle)) return;
+  if (!(opt.restart_angle > 0 && rotation_mismatch(false) > opt.restart_angle)) return;
   Timer t;
   consensus_restart(trial);
   const double Er = energy_of(trial).total();
@@ -67,7 +75,7 @@ void PrimoSolver::Impl::try_restart(double& E, SolveStats& st, std::vector<Rigid
 void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is,
                                      std::vector<RigidMotion>& trial) {
   bool& far = run.far;
-  if (it == 1 && far) far = mean_rotation_mismatch() > opt.local_sweep_angle;
+  if (it == 1 && far) far = rotation_mismatch(true) > opt.local_sweep_angle;
   if (!far || opt.local_sweeps <= 0) return;
   Timer t;
   trial = motion;
@@ -99,15 +107,29 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
   for (;;) {
     Timer t;
     double damping = o.damping;
-    assemble(!lagged, damping, run.curvature);
+    Curvature curvature = !o.second_order ? Curvature::none
+                          : run.near      ? Curvature::exact
+                          : run.curvature ? Curvature::clamped
+                                          : Curvature::none;
+    assemble(!lagged, damping, curvature);
     is.assembly_s += t.seconds();
     if (!lagged) {
       t.reset();
       chol.factorize(A);
+      // Away from a minimum the exact Hessian can be indefinite (the
+      // factorisation stops at a non-positive pivot): this step drops the
+      // negative curvature of each unit instead.
+      if (chol.info() != Eigen::Success && curvature == Curvature::exact) {
+        ++st.factorizations;
+        ++is.indefinite;
+        curvature = Curvature::clamped;
+        assemble(true, damping, curvature);
+        chol.factorize(A);
+      }
       // Not positive definite to working precision: raise the damping.
       for (int tries = 0; chol.info() != Eigen::Success && tries < 6; ++tries) {
         damping = std::max(damping * 100, 1e-10);
-        assemble(true, damping, run.curvature);
+        assemble(true, damping, curvature);
         chol.factorize(A);
       }
       if (chol.info() != Eigen::Success) {
@@ -179,9 +201,13 @@ bool PrimoSolver::Impl::step_control(double E_before, double E_after, double pre
   const bool gain_rule = o.lag_min_gain > 0;
   const double decrease = E_before - E_after;
   const double rel = decrease / E_before;
+  if (o.second_order && is.refactored && is.halvings > 0) run.curvature = true;
+  // Under lag_min_gain the caller has chosen the linear-convergence policy
+  // (curved folding); the exact Hessian there was measured to cost more
+  // factorisations per fold step (1.75 against 1.35), so it stays off.
+  run.near = !gain_rule && is.halvings == 0 && !run.far;
   // A lagged step that needed a halving or fell short of half its model's
   // promise means the factor is stale.
-  if (o.second_order && is.refactored && is.halvings > 0) run.curvature = true;
   bool good_step;
   if (gain_rule) {
     // Linear convergence (a soft sheet under stiff stretch): a fresh factor

@@ -46,10 +46,11 @@ struct PrimoOptions {
   /// Radians: mean rotation mismatch (or last step's largest rotation) that counts as far from
   /// rest.
   double local_sweep_angle = 0.1;
-  /// Add the residuals' rotational curvature (clamped SPD) once a fresh Gauss–Newton step
-  /// overshoots.
+  /// Exact Newton near a minimum (the residuals' curvature along rigid motions added to each unit's
+  /// block); Gauss–Newton, then clamped curvature, farther away. false: Gauss–Newton.
   bool second_order = true;
-  /// Radians: mean rotation mismatch that triggers the rotation consensus restart; <= 0 disables.
+  /// Radians: largest rotation mismatch of coupled units that triggers the consensus restart; <= 0:
+  /// never.
   double restart_angle = 1.0;
 };
 
@@ -60,6 +61,7 @@ struct IterationStats {
   double lambda = 0;             ///< accepted step size (0 when no step was accepted)
   int halvings = 0;              ///< times λ was halved before the energy dropped
   bool refactored = false;       ///< a numeric factorisation was done this iteration
+  int indefinite = 0;            ///< exact-Hessian factorisations that met a non-positive pivot
   bool lagged_rejected = false;  ///< a step with the lagged factor was tried first and rejected
   int local_sweeps = 0;          ///< local shape-matching sweeps kept before the global step
   double max_rotation = 0;       ///< radians: largest unit rotation of the accepted global step

@@ -114,6 +114,9 @@ struct PrimoSolver::Impl {
     // Gauss–Newton until a fresh step overshoots (needs a halving): then the
     // residuals' curvature matters (a stressed equilibrium) and stays on.
     bool curvature = false;
+    // The last accepted global step was a full one that turned no unit by
+    // more than local_sweep_angle: close enough for the exact Hessian.
+    bool near = false;
     bool far = true;  // run local sweeps before the next global step
   } run;
   // The caller changed the problem (poses, hinges, motions, fixed units):
@@ -158,7 +161,7 @@ struct PrimoSolver::Impl {
   enum class Curvature { none, exact, clamped };
   void unit_block(int u, Block6& H, Vector6& gu, Curvature curvature = Curvature::none) const;
   Block6 pair_block(const PairBlock& b) const;
-  void assemble(bool with_matrix, double damping, bool curvature);
+  void assemble(bool with_matrix, double damping, Curvature curvature);
 
   // primo_local_steps.cpp: rigid projection of a global step, local fits.
   void project(const Eigen::VectorXd& u, double lambda, std::vector<RigidMotion>& out) const;
@@ -166,7 +169,7 @@ struct PrimoSolver::Impl {
   void local_sweep(std::vector<RigidMotion>& mo) const;
 
   // primo_consensus_restart.cpp.
-  double mean_rotation_mismatch() const;
+  double rotation_mismatch(bool mean) const;
   void consensus_restart(std::vector<RigidMotion>& out);
 
   // primo_setup.cpp.

@@ -157,12 +157,12 @@ Block6 PrimoSolver::Impl::pair_block(const PairBlock& b) const {
 // Gradient always; the damped matrix into A's fixed value slots when
 // with_matrix. Fixed units become identity rows with a zero right-hand side
 // (u = 0 exactly), which keeps one sparsity pattern for any fixed set.
-void PrimoSolver::Impl::assemble(bool with_matrix, double damping, bool curvature) {
+void PrimoSolver::Impl::assemble(bool with_matrix, double damping, Curvature curvature) {
   compute_terms();
   const int nu = num_units();
   parallel(nu, [&](int u) {
     Vector6 gu;
-    unit_block(u, diag[size_t(u)], gu, curvature ? Curvature::clamped : Curvature::none);
+    unit_block(u, diag[size_t(u)], gu, curvature);
     if (units[size_t(u)].fixed) gu.setZero();
     g.segment<6>(6 * u) = gu;
   });

@@ -1,12 +1,15 @@
-// curvefold-bench-deform: PriMo against CGAL's Surface_mesh_deformation (ARAP
-// and SRE_ARAP) on the same handle task: a 10 × 1 × 1 bar, the end x <= 0.5
-// fixed, the end x >= 9.5 rotated 90° (and moved) so that the bar between
-// would form a quarter circle. Each method is first run to its own converged
+// curvefold-bench-deform [--task bend|twist] [--max-faces N] [--trace]: PriMo
+// against CGAL's Surface_mesh_deformation (ARAP and SRE_ARAP) on the same
+// handle tasks: a 10 × 1 × 1 bar, the end x <= 0.5 fixed, the end x >= 9.5
+// rotated 90° (and moved) so that the bar between would form a quarter circle
+// (bend), or turned 90° about the bar's axis (twist). Each method is first run to its own converged
 // shape; the figure is the wall time of setup plus the fewest iterations that
 // bring its shape within 1% of the bounding-box diagonal (max vertex
 // distance) of that converged shape (CGAL: found by a scan, then timed in one
 // deform(k) call; PriMo: one iteration per solve(), the check off the clock).
-// Sizes of about 2k, 8k and 32k faces; the last line is the JSON summary at 8k.
+// Sizes of about 2k, 8k and 32k faces; the last line is the JSON summary of
+// every task and size. --trace prints PriMo's reference iterations (energy,
+// Newton decrement, step size, factorisations).
 //
 // A benchmark, not a test: only curvefold's benchmarks may see CGAL outside
 // lib/mesh, and this one does so to measure the baseline in the same run.
@@ -17,6 +20,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -43,9 +47,12 @@ struct Task {
   double diagonal = 0;
 };
 
-Task bend_task(const Eigen::Vector3i& segments) {
+bool g_trace = false;
+
+Task bar_task(const Eigen::Vector3i& segments) {
   Task t;
-  t.mesh = cf::deform::demo_mesh({cf::deform::DemoShape::kBar, Eigen::Vector3d(kLength, 1, 1), 1, segments});
+  t.mesh = cf::deform::demo_mesh(
+      {cf::deform::DemoShape::kBar, Eigen::Vector3d(kLength, 1, 1), 1, segments});
   const auto& V = t.mesh.V;
   t.fixed_vertex.resize(V.rows());
   t.handle_vertex.resize(V.rows());
@@ -53,12 +60,26 @@ Task bend_task(const Eigen::Vector3i& segments) {
     t.fixed_vertex[v] = V(v, 0) <= kEnd;
     t.handle_vertex[v] = V(v, 0) >= kLength - kEnd;
   }
+  t.diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  return t;
+}
+
+Task bend_task(const Eigen::Vector3i& segments) {
+  Task t = bar_task(segments);
   // Quarter circle between x = s0 and x = s1: the section at s1 goes to
   // (s0 + R, 0, R) facing +z. Rotation by -90° about y, then translation.
   const double s0 = kEnd, s1 = kLength - kEnd, R = (s1 - s0) / (M_PI / 2);
-  t.handle = cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -1, 0), M_PI / 2);
+  t.handle = cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -1, 0),
+                                                M_PI / 2);
   t.handle.t = Eigen::Vector3d(s0 + R, 0, R) - t.handle.R * Eigen::Vector3d(s1, 0, 0);
-  t.diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  return t;
+}
+
+// The handle end turned 90° about the bar's axis (y = z = 0).
+Task twist_task(const Eigen::Vector3i& segments) {
+  Task t = bar_task(segments);
+  t.handle = cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0),
+                                                M_PI / 2);
   return t;
 }
 
@@ -105,7 +126,8 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
     // Solved in chunks of ten iterations so a time budget can stop it.
     cf::primo::PrimoSolver s = primo_for(t, o);
     cf::Timer budget;
-    while (!out.reference_converged && out.reference_iterations < 1000 && budget.seconds() < budget_s) {
+    while (!out.reference_converged && out.reference_iterations < 1000 &&
+           budget.seconds() < budget_s) {
       const auto st = s.solve();
       out.reference_iterations += static_cast<int>(st.iterations.size());
       out.reference_converged = st.converged;
@@ -117,6 +139,13 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
       }
       split.iterations += static_cast<int>(st.iterations.size());
       split.factorizations += st.factorizations;
+      if (g_trace)
+        for (const auto& it : st.iterations)
+          std::printf(
+              "    it %3d  E %.6e  lambda %-6g halvings %d  sweeps %d  refactored %d  max rotation "
+              "%.3g\n",
+              split.iterations - static_cast<int>(st.iterations.size()) + it.iteration, it.energy,
+              it.lambda, it.halvings, it.local_sweeps, it.refactored ? 1 : 0, it.max_rotation);
       if (st.iterations.empty()) break;
     }
     reference = s.vertices();
@@ -151,7 +180,8 @@ SurfaceMesh cgal_mesh(const Task& t) {
   for (Eigen::Index v = 0; v < t.mesh.V.rows(); ++v)
     m.add_vertex(Kernel::Point_3(t.mesh.V(v, 0), t.mesh.V(v, 1), t.mesh.V(v, 2)));
   for (Eigen::Index f = 0; f < t.mesh.F.rows(); ++f)
-    m.add_face(VertexIndex(t.mesh.F(f, 0)), VertexIndex(t.mesh.F(f, 1)), VertexIndex(t.mesh.F(f, 2)));
+    m.add_face(VertexIndex(t.mesh.F(f, 0)), VertexIndex(t.mesh.F(f, 1)),
+               VertexIndex(t.mesh.F(f, 2)));
   return m;
 }
 
@@ -236,59 +266,97 @@ Outcome run_cgal(const Task& t, int max_iterations) {
 std::string num(double x) { return std::isfinite(x) ? cf::format_number(x) : "null"; }
 
 void print_outcome(const char* name, const Outcome& o) {
-  std::printf("  %-9s setup %8.4f s  to 1%%: %s s in %d iterations (%.4f s each)  reference %d iterations%s\n", name,
-              o.setup_s, std::isfinite(o.to_within_s) ? cf::format_number(o.to_within_s).c_str() : "never",
-              o.iterations_to_within, o.per_iteration_s, o.reference_iterations,
-              o.reference_converged ? ", converged" : ", NOT converged (iteration cap or time budget)");
+  std::printf(
+      "  %-9s setup %8.4f s  to 1%%: %s s in %d iterations (%.4f s each)  reference %d "
+      "iterations%s\n",
+      name, o.setup_s,
+      std::isfinite(o.to_within_s) ? cf::format_number(o.to_within_s).c_str() : "never",
+      o.iterations_to_within, o.per_iteration_s, o.reference_iterations,
+      o.reference_converged ? ", converged" : ", NOT converged (iteration cap or time budget)");
 }
 
 }  // namespace
 
-int main() {
-  const std::vector<Eigen::Vector3i> sizes = {{50, 5, 5}, {100, 10, 10}, {200, 20, 20}};
-  std::string summary;
-  double last_faces = 0, last_iter = 0;
-  for (const auto& seg : sizes) {
-    const Task t = bend_task(seg);
-    const auto faces = static_cast<long long>(t.mesh.F.rows());
-    std::printf("bar 10x1x1, %lld faces, %lld vertices: bend 90 degrees, one end fixed\n", faces,
-                static_cast<long long>(t.mesh.V.rows()));
-    std::fflush(stdout);
-    PrimoSplit split;
-    const Outcome primo = run_primo(t, split, kReferenceBudgetS);
-    const int n = std::max(1, split.iterations);
-    const double per_iter = (split.assembly + split.factorization + split.solve + split.projection) / n;
-    std::printf("  PriMo per iteration (%d iterations, %d factorisations): assembly %.4f s, factorisation %.4f s "
-                "(%.4f s per factorisation), solve %.4f s, projection %.4f s, total %.4f s",
-                split.iterations, split.factorizations, split.assembly / n, split.factorization / n,
-                split.factorization / std::max(1, split.factorizations), split.solve / n, split.projection / n,
-                per_iter);
-    if (last_faces > 0)
-      std::printf("; grows as faces^%.2f", std::log(per_iter / last_iter) / std::log(faces / last_faces));
-    std::printf("\n");
-    last_faces = static_cast<double>(faces);
-    last_iter = per_iter;
-    print_outcome("PriMo", primo);
-    std::fflush(stdout);
-    const int cap = 3000;
-    const Outcome arap = run_cgal<CGAL::ORIGINAL_ARAP>(t, cap);
-    print_outcome("ARAP", arap);
-    std::fflush(stdout);
-    const Outcome sre = run_cgal<CGAL::SRE_ARAP>(t, cap);
-    print_outcome("SRE_ARAP", sre);
-    const std::string line = "{\"bench\":\"deform\",\"faces\":" + std::to_string(faces) +
-                             ",\"primo_s\":" + num(primo.to_within_s) + ",\"cgal_arap_s\":" + num(arap.to_within_s) +
-                             ",\"cgal_sre_arap_s\":" + num(sre.to_within_s) +
-                             ",\"primo_over_cgal_arap\":" + num(primo.to_within_s / arap.to_within_s) +
-                             ",\"primo_over_cgal_sre_arap\":" + num(primo.to_within_s / sre.to_within_s) +
-                             ",\"primo_iteration_s\":" + num(per_iter) + ",\"primo_assembly_s\":" +
-                             num(split.assembly / n) + ",\"primo_factorization_s\":" + num(split.factorization / n) +
-                             ",\"primo_solve_s\":" + num(split.solve / n) + ",\"primo_projection_s\":" +
-                             num(split.projection / n) + "}";
-    std::printf("%s\n", line.c_str());
-    std::fflush(stdout);
-    if (seg[0] == 100) summary = line;
+int main(int argc, char** argv) {
+  std::vector<std::string> tasks = {"bend", "twist"};
+  long long max_faces = 1LL << 40;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--trace")
+      g_trace = true;
+    else if (arg == "--task" && i + 1 < argc)
+      tasks = {argv[++i]};
+    else if (arg == "--max-faces" && i + 1 < argc)
+      max_faces = std::atoll(argv[++i]);
+    else {
+      std::fprintf(stderr,
+                   "usage: curvefold-bench-deform [--task bend|twist] [--max-faces N] [--trace]\n");
+      return 2;
+    }
   }
-  std::printf("%s\n", summary.c_str());
+  const std::vector<Eigen::Vector3i> sizes = {{50, 5, 5}, {100, 10, 10}, {200, 20, 20}};
+  std::string runs;
+  double worst = 0;
+  bool all_converged = true;
+  for (const std::string& task : tasks) {
+    double last_faces = 0, last_iter = 0;
+    for (const auto& seg : sizes) {
+      const Task t = task == "twist" ? twist_task(seg) : bend_task(seg);
+      const auto faces = static_cast<long long>(t.mesh.F.rows());
+      if (faces > max_faces) continue;
+      std::printf("bar 10x1x1, %lld faces, %lld vertices: %s 90 degrees, one end fixed\n", faces,
+                  static_cast<long long>(t.mesh.V.rows()), task.c_str());
+      std::fflush(stdout);
+      PrimoSplit split;
+      const Outcome primo = run_primo(t, split, kReferenceBudgetS);
+      const int n = std::max(1, split.iterations);
+      const double per_iter =
+          (split.assembly + split.factorization + split.solve + split.projection) / n;
+      std::printf(
+          "  PriMo per iteration (%d iterations, %d factorisations): assembly %.4f s, "
+          "factorisation %.4f s "
+          "(%.4f s per factorisation), solve %.4f s, projection %.4f s, total %.4f s",
+          split.iterations, split.factorizations, split.assembly / n, split.factorization / n,
+          split.factorization / std::max(1, split.factorizations), split.solve / n,
+          split.projection / n, per_iter);
+      if (last_faces > 0)
+        std::printf("; grows as faces^%.2f",
+                    std::log(per_iter / last_iter) / std::log(faces / last_faces));
+      std::printf("\n");
+      last_faces = static_cast<double>(faces);
+      last_iter = per_iter;
+      print_outcome("PriMo", primo);
+      std::fflush(stdout);
+      const int cap = 3000;
+      const Outcome arap = run_cgal<CGAL::ORIGINAL_ARAP>(t, cap);
+      print_outcome("ARAP", arap);
+      std::fflush(stdout);
+      const Outcome sre = run_cgal<CGAL::SRE_ARAP>(t, cap);
+      print_outcome("SRE_ARAP", sre);
+      const std::string line =
+          "{\"task\":\"" + task + "\",\"faces\":" + std::to_string(faces) +
+          ",\"primo_s\":" + num(primo.to_within_s) + ",\"cgal_arap_s\":" + num(arap.to_within_s) +
+          ",\"cgal_sre_arap_s\":" + num(sre.to_within_s) +
+          ",\"primo_over_cgal_arap\":" + num(primo.to_within_s / arap.to_within_s) +
+          ",\"primo_over_cgal_sre_arap\":" + num(primo.to_within_s / sre.to_within_s) +
+          ",\"primo_iteration_s\":" + num(per_iter) +
+          ",\"primo_assembly_s\":" + num(split.assembly / n) +
+          ",\"primo_factorization_s\":" + num(split.factorization / n) +
+          ",\"primo_solve_s\":" + num(split.solve / n) +
+          ",\"primo_projection_s\":" + num(split.projection / n) +
+          ",\"primo_iterations_to_within\":" + std::to_string(primo.iterations_to_within) +
+          ",\"primo_reference_converged\":" + (primo.reference_converged ? "true" : "false") + "}";
+      std::printf("%s\n", line.c_str());
+      std::fflush(stdout);
+      runs += (runs.empty() ? "" : ",") + line;
+      const double ratio = primo.to_within_s / arap.to_within_s;
+      worst = std::isfinite(ratio) ? std::max(worst, ratio) : INFINITY;
+      all_converged = all_converged && primo.reference_converged;
+    }
+  }
+  std::printf(
+      "{\"bench\":\"deform\",\"max_primo_over_cgal_arap\":%s,\"primo_converged_everywhere\":%s,"
+      "\"runs\":[%s]}\n",
+      num(worst).c_str(), all_converged ? "true" : "false", runs.c_str());
   return 0;
 }
