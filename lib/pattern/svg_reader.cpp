@@ -17,6 +17,7 @@
 #include "pattern/svg_transform.h"
 #include "util/error.h"
 #include "util/number_format.h"
+#include "util/text.h"
 
 namespace cf::pattern {
 namespace {
@@ -37,6 +38,22 @@ struct Drawn {
   double opacity = 1;          // opacity product × stroke-opacity × alpha
 };
 
+// A drawn element with the assignment its stroke colour gives.
+struct Classified {
+  const Drawn* drawn;
+  std::optional<LineKind> kind;  // nullopt: off-palette
+  std::string colour;            // "#rrggbb" or the text as written
+};
+
+// Every drawn element classified, and per colour the kind and element count.
+struct Classification {
+  std::vector<Classified> items;
+  std::map<std::string, std::pair<std::optional<LineKind>, size_t>> seen;
+};
+
+// An element that becomes lines, with the kind it is read as.
+using KeptElement = std::pair<Classified, LineKind>;
+
 // Inherited properties while walking the tree.
 struct Inherited {
   std::string stroke = "none";
@@ -49,21 +66,6 @@ std::string local_name(const char* name) {
   std::string n(name);
   if (n.starts_with("svg:")) n = n.substr(4);
   return n;
-}
-
-std::string trim(std::string_view s) {
-  size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return std::string(s.substr(b, e - b));
-}
-
-std::string id_list(const std::vector<std::string>& ids) {
-  std::string out;
-  const size_t shown = std::min<size_t>(ids.size(), 5);
-  for (size_t i = 0; i < shown; ++i) out += (i ? ", " : "") + ids[i];
-  if (ids.size() > shown) out += " and " + std::to_string(ids.size() - shown) + " more";
-  return out;
 }
 
 class SvgReader {
@@ -137,7 +139,7 @@ class SvgReader {
                                    "display", "visibility",     "color"};
     Declarations d;
     for (const char* p : kProps)
-      if (auto a = n.attribute(p)) d[p] = trim(a.value());
+      if (auto a = n.attribute(p)) d[p] = std::string(trim(a.value()));
     std::vector<std::string> classes;
     std::istringstream cls(n.attribute("class").value());
     for (std::string c; cls >> c;) classes.push_back(c);
@@ -148,7 +150,7 @@ class SvgReader {
   }
 
   double opacity_value(const std::string& v, const pugi::xml_node& n, const char* prop) const {
-    std::string s = trim(v);
+    std::string s(trim(v));
     bool pct = !s.empty() && s.back() == '%';
     if (pct) s.pop_back();
     double x;
@@ -161,7 +163,7 @@ class SvgReader {
   double user_length(const pugi::xml_node& n, const char* attr, double fallback) const {
     pugi::xml_attribute a = n.attribute(attr);
     if (!a || trim(a.value()) == "auto") return fallback;  // SVG 2's rx/ry="auto"
-    std::string s = trim(a.value());
+    std::string s(trim(a.value()));
     size_t p = 0;
     double x;
     if (!read_svg_number(s, p, x))
@@ -181,7 +183,7 @@ class SvgReader {
   std::optional<double> viewport_mm(const pugi::xml_node& n, const char* attr) const {
     pugi::xml_attribute a = n.attribute(attr);
     if (!a) return std::nullopt;
-    std::string s = trim(a.value());
+    std::string s(trim(a.value()));
     if (s.empty() || s == "auto" || s.back() == '%') return std::nullopt;
     size_t p = 0;
     double x;
@@ -249,6 +251,15 @@ class SvgReader {
       fail(e.what(), source_of(n));
     }
   }
+
+  pugi::xml_node parsed_root(pugi::xml_document& doc) const;
+  Affine2d root_to_mm(const pugi::xml_node& root) const;
+  void add_reader_warnings(CreasePattern& cp) const;
+  Classification classified(CreasePattern& cp) const;
+  std::vector<KeptElement> kept_elements(const Classification& cls, CreasePattern& cp) const;
+  std::pair<double, double> scale_and_diagonal(const std::vector<KeptElement>& kept) const;
+  void add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal,
+                 CreasePattern& cp) const;
 
   std::vector<Subpath> shape_subpaths(const pugi::xml_node& n, const std::string& tag) const;
   void walk(const pugi::xml_node& n, const Affine2d& ctm, const Inherited& inh, double opacity);
@@ -496,11 +507,31 @@ void SvgReader::walk(const pugi::xml_node& n, const Affine2d& parent_ctm, const 
   if (tag == "text" || tag == "image") m_unsupported.push_back(source_of(n));
 }
 
+// Reading: parse, index ids and styles, walk the tree into m_drawn; then
+// classify by colour, choose what becomes lines, scale and flatten them.
 CreasePattern SvgReader::read() {
-  if (std::all_of(m_text.begin(), m_text.end(),
-                  [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
-    throw Error(m_name, "empty file");
   pugi::xml_document doc;
+  const pugi::xml_node root = parsed_root(doc);
+  number_elements(root);
+  for (pugi::xpath_node x : root.select_nodes("//*[@id]"))
+    m_ids.emplace(x.node().attribute("id").value(), x.node());
+  collect_styles(root);
+  walk(root, root_to_mm(root), Inherited{}, 1.0);
+
+  CreasePattern cp;
+  cp.file = m_name;
+  add_reader_warnings(cp);
+  const Classification classification = classified(cp);
+  const std::vector<KeptElement> kept = kept_elements(classification, cp);
+  const auto [scale, diagonal] = scale_and_diagonal(kept);
+  add_lines(kept, scale, diagonal, cp);
+  return cp;
+}
+
+// The <svg> element of the text; throws for empty or malformed XML and
+// for any other root.
+pugi::xml_node SvgReader::parsed_root(pugi::xml_document& doc) const {
+  if (is_blank(m_text)) throw Error(m_name, "empty file");
   pugi::xml_parse_result r =
       doc.load_buffer(m_text.data(), m_text.size(), pugi::parse_default | pugi::parse_declaration);
   if (!r) {
@@ -514,12 +545,11 @@ CreasePattern SvgReader::read() {
   if (local_name(root.name()) != "svg")
     fail(std::string("root element is <") + root.name() + ">, not <svg>", "");
 
-  number_elements(root);
-  for (pugi::xpath_node x : root.select_nodes("//*[@id]"))
-    m_ids.emplace(x.node().attribute("id").value(), x.node());
-  collect_styles(root);
+  return root;
+}
 
-  // The root viewport in mm; user units are px when there is no viewBox.
+// The root viewport onto mm with y up; user units are px when there is no viewBox.
+Affine2d SvgReader::root_to_mm(const pugi::xml_node& root) const {
   std::optional<double> w = viewport_mm(root, "width"), h = viewport_mm(root, "height");
   std::optional<Eigen::Vector4d> vb = view_box(root);
   Affine2d to_mm = Affine2d::Identity();
@@ -535,31 +565,30 @@ CreasePattern SvgReader::read() {
   // y up: SVG's y runs down the page; flip about the page's bottom edge.
   Affine2d flip = Affine2d::Identity();
   flip.matrix() << 1, 0, 0, 0, -1, h.value_or(0), 0, 0, 1;
-  walk(root, flip * to_mm, Inherited{}, 1.0);
+  return flip * to_mm;
+}
 
-  CreasePattern cp;
-  cp.file = m_name;
+// What the walk skipped: unsupported CSS, elements not read or drawing nothing.
+void SvgReader::add_reader_warnings(CreasePattern& cp) const {
   for (const auto& s : m_sheet.skipped)
     cp.warnings.push_back("CSS selector \"" + s + "\" not supported; rule ignored");
   if (!m_unsupported.empty())
     cp.warnings.push_back("elements not read (text, image, external use): " +
-                          id_list(m_unsupported));
+                          short_list(m_unsupported));
   if (!m_empty_ids.empty())
     cp.warnings.push_back("elements that draw nothing (a bare moveto, zero size) ignored: " +
-                          id_list(m_empty_ids));
+                          short_list(m_empty_ids));
   if (!m_no_stroke_ids.empty())
-    cp.warnings.push_back("elements with no stroke ignored: " + id_list(m_no_stroke_ids));
+    cp.warnings.push_back("elements with no stroke ignored: " + short_list(m_no_stroke_ids));
+}
 
-  // Classify by colour.
-  struct Classified {
-    const Drawn* drawn;
-    std::optional<LineKind> kind;  // nullopt: off-palette
-    std::string colour;            // "#rrggbb" or the text as written
-  };
-  std::vector<Classified> items;
+// Classify by colour; warns for off-palette and approximate colours.
+Classification SvgReader::classified(CreasePattern& cp) const {
+  Classification out;
+  std::vector<Classified>& items = out.items;
+  auto& seen = out.seen;                                                   // colour -> kind, count
   std::map<std::string, std::vector<std::string>> off_palette;             // colour -> ids
   std::map<std::string, std::vector<std::string>> approximate;             // colour -> ids, guessed
-  std::map<std::string, std::pair<std::optional<LineKind>, size_t>> seen;  // colour -> kind, count
   for (const Drawn& d : m_drawn) {
     Classified c{&d, std::nullopt, ""};
     if (d.paint && d.paint->kind == Paint::Kind::Color) {
@@ -579,13 +608,22 @@ CreasePattern SvgReader::read() {
     items.push_back(c);
   }
   for (const auto& [colour, ids] : off_palette)
-    cp.warnings.push_back("stroke " + colour +
-                          " is not one of Origami Simulator's colours; ignored: " + id_list(ids));
+    cp.warnings.push_back(
+        "stroke " + colour +
+        " is not one of Origami Simulator's colours; ignored: " + short_list(ids));
   for (const auto& [colour, ids] : approximate)
     cp.warnings.push_back("stroke " + colour + " is not a pure palette colour; read as " +
                           std::string(1, static_cast<char>(*seen[colour].first)) +
-                          " (the nearest pure colour): " + id_list(ids));
+                          " (the nearest pure colour): " + short_list(ids));
+  return out;
+}
 
+// The elements that become lines. Without creases, either refuse or (when
+// the options say so) read black and off-palette strokes as unassigned.
+std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls,
+                                                  CreasePattern& cp) const {
+  const std::vector<Classified>& items = cls.items;
+  const auto& seen = cls.seen;
   bool any_crease = std::any_of(items.begin(), items.end(), [](const Classified& c) {
     return c.kind && (is_driven(*c.kind) || *c.kind == LineKind::Unassigned);
   });
@@ -593,7 +631,7 @@ CreasePattern SvgReader::read() {
     fail("nothing drawn: no line, polyline, polygon, rect, circle, ellipse or path with a stroke",
          "");
 
-  std::vector<std::pair<Classified, LineKind>> kept;
+  std::vector<KeptElement> kept;
   if (!any_crease) {
     if (!m_options.unassigned_when_no_creases) {
       std::string what;
@@ -644,8 +682,13 @@ CreasePattern SvgReader::read() {
     for (const auto& c : items)
       if (c.kind) kept.emplace_back(c, *c.kind);
   }
+  return kept;
+}
 
-  // Scale to the requested width: the boundary's box if there is one, else everything's.
+// The factor to the requested width (1 without one) and the scaled drawing's
+// diagonal, both measured on the boundary's box if there is one, else everything's.
+std::pair<double, double> SvgReader::scale_and_diagonal(
+    const std::vector<KeptElement>& kept) const {
   bool has_b = std::any_of(kept.begin(), kept.end(),
                            [](const auto& k) { return k.second == LineKind::Boundary; });
   Eigen::AlignedBox2d box;
@@ -667,9 +710,14 @@ CreasePattern SvgReader::read() {
     scale = m_options.width_mm / bw;
   }
   const double diagonal = box.isEmpty() ? 0 : scale * box.diagonal().norm();
+  return {scale, diagonal};
+}
+
+// Flattens the kept elements into cp.lines at the curve tolerance.
+void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal,
+                          CreasePattern& cp) const {
   const double tol = m_options.curve_tolerance_mm > 0 ? m_options.curve_tolerance_mm
                                                       : default_curve_tolerance(diagonal);
-
   std::vector<std::string> degenerate;
   for (const auto& [c, kind] : kept) {
     for (const Subpath& sp0 : c.drawn->subpaths) {
@@ -699,14 +747,14 @@ CreasePattern SvgReader::read() {
     }
   }
   if (!degenerate.empty())
-    cp.warnings.push_back("zero-length lines ignored: " + id_list(degenerate));
+    cp.warnings.push_back("zero-length lines ignored: " + short_list(degenerate));
   std::vector<std::string> flat;
   for (const auto& l : cp.lines)
     if (is_driven(l.kind) && l.fold_angle_deg == 0 && (flat.empty() || flat.back() != l.source))
       flat.push_back(l.source);
   if (!flat.empty())
-    cp.warnings.push_back("creases with a 0° target (opacity 0) will not fold: " + id_list(flat));
-  return cp;
+    cp.warnings.push_back("creases with a 0° target (opacity 0) will not fold: " +
+                          short_list(flat));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -73,7 +74,7 @@ TEST_F(SceneTest, ReadsTheIssueFormAndFramesMeshesAutomatically) {
       ASSERT_TRUE(a.camera.auto_frame);
       const Eigen::Vector3d fwd = (a.camera.target - a.camera.eye).normalized();
       const Eigen::Vector3d right = fwd.cross(a.camera.up).normalized(), up = right.cross(fwd);
-      const double tv = std::tan(a.camera.fov_deg * M_PI / 360), th = tv * a.film.width / a.film.height;
+      const double tv = std::tan(a.camera.fov_deg * std::numbers::pi / 360), th = tv * a.film.width / a.film.height;
       double fill = 0;
       for (Eigen::Index i = 0; i < a.meshes[0].V.rows(); ++i) {
         const Eigen::Vector3d d = a.meshes[0].V.row(i).transpose() - a.camera.eye;
@@ -152,9 +153,9 @@ TEST_F(SceneTest, LightsGroundAndOverrides) {
   ASSERT_EQ(s.suns.size(), 2u);
   EXPECT_NEAR(s.suns[0].direction.z(), 1, 1e-15);
   // E = L π sin²(angle/2) both ways.
-  const double h0 = 5 * M_PI / 180, h1 = 0.5 * M_PI / 180;
-  EXPECT_NEAR(s.suns[0].radiance[0] * M_PI * std::sin(h0) * std::sin(h0), 3, 1e-12);
-  EXPECT_NEAR(s.suns[1].irradiance[0], 100 * M_PI * std::sin(h1) * std::sin(h1), 1e-12);
+  const double h0 = 5 * std::numbers::pi / 180, h1 = 0.5 * std::numbers::pi / 180;
+  EXPECT_NEAR(s.suns[0].radiance[0] * std::numbers::pi * std::sin(h0) * std::sin(h0), 3, 1e-12);
+  EXPECT_NEAR(s.suns[1].irradiance[0], 100 * std::numbers::pi * std::sin(h1) * std::sin(h1), 1e-12);
   // "bounds" space: radii about the bounding-sphere centre (the sphere mesh, radius 2).
   ASSERT_EQ(s.quads.size(), 2u);
   EXPECT_NEAR((s.quads[0].corner - s.bounds_center - Eigen::Vector3d(2, 0, 0)).norm(), 0, 1e-9);
@@ -188,16 +189,16 @@ TEST_F(SceneTest, LibraryErrorsNameFileAndJsonPath) {
   EXPECT_EQ(message(edit(kGood, R"("type": "quad")", R"("type": "spot")")),
             file + ": unknown light type \"spot\" (quad, sun) (lights[0].type)");
   EXPECT_EQ(message(edit(kGood, R"("type": "paper")", R"("type": "paper", "sigma": 3)")),
-            file + ": unknown key (materials.paper.sigma)");
+            file + ": unknown key 'sigma' (materials.paper.sigma)");
   EXPECT_EQ(message(edit(kGood, R"("width": 16)", R"("width": 0)")), file + ": must be at least 1 (film.width)");
   EXPECT_EQ(message(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": 180)")), file + ": must be in (0, 180) (camera.fov_deg)");
   EXPECT_EQ(message(edit(kGood, R"("constant": [1, 1, 1])", R"("constant": [1, 1, 1], "map": "sky.exr")")),
             file + ": give constant or map, not both (environment.map)");
-  EXPECT_EQ(message(edit(kGood, R"("mesh": "sheet.obj", )", "")), file + ": missing key (objects[0].mesh)");
+  EXPECT_EQ(message(edit(kGood, R"("mesh": "sheet.obj", )", "")), file + ": missing key 'mesh' (objects[0])");
   EXPECT_EQ(message(edit(kGood, R"("grey": {"type": "diffuse", "albedo": [0.6, 0.6, 0.6]})",
                          R"("grey": {"type": "diffuse", "front_texture": {"type": "checker", "cells": "8"}})")),
             file + ": expected a number or two numbers (materials.grey.front_texture.cells)");
-  EXPECT_EQ(message("[1, 2]"), file + ": expected an object (root)");
+  EXPECT_EQ(message("[1, 2]"), file + ": expected an object, found array (top level)");
 }
 
 // The command line: exact one-line messages, exit 2, no output file.
@@ -221,15 +222,15 @@ class CliErrorTest : public SceneTest {
 
 TEST_F(CliErrorTest, UnknownKey) {
   expect_rejected(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": 35, "fovy": 20)"), "",
-                  scene_path() + ": unknown key (camera.fovy)");
+                  scene_path() + ": unknown key 'fovy' (camera.fovy)");
   expect_rejected(edit(kGood, R"("seed": 0,)", R"("seed": 0, "samples": 3,)"), "",
-                  scene_path() + ": unknown key (film.samples)");
+                  scene_path() + ": unknown key 'samples' (film.samples)");
 }
 
 TEST_F(CliErrorTest, BadTypes) {
-  expect_rejected(edit(kGood, R"("spp": 2)", R"("spp": "many")"), "", scene_path() + ": expected an integer (film.spp)");
+  expect_rejected(edit(kGood, R"("spp": 2)", R"("spp": "many")"), "", scene_path() + ": expected an integer, found string (film.spp)");
   expect_rejected(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": "wide")"), "",
-                  scene_path() + ": expected a number (camera.fov_deg)");
+                  scene_path() + ": expected a number, found string (camera.fov_deg)");
   expect_rejected(edit(kGood, R"("objects": [{"mesh": "sheet.obj", "material": "grey"}])", R"("objects": {"a": 1})"), "",
                   scene_path() + ": expected a non-empty array (objects)");
 }
@@ -305,8 +306,9 @@ TEST_F(CliErrorTest, MalformedJson) {
   const auto scene = write("scene.json", R"({"camera": {"eye": [0, -4, 2],}})");
   const auto r = run_render("'" + scene.string() + "' -o '" + (dir / "out.exr").string() + "'", dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err.rfind("curvefold-render: " + scene.string() + ": malformed JSON: parse error at line 1", 0), 0u)
+  EXPECT_EQ(r.err.rfind("curvefold-render: " + scene.string() + ": malformed JSON: ", 0), 0u)
       << r.err;
+  EXPECT_NE(r.err.find("(line 1)"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line";
   EXPECT_FALSE(std::filesystem::exists(dir / "out.exr"));
 }
