@@ -91,6 +91,9 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                          const PrimoOptions& options, const Eigen::VectorXi& face_unit)
     : m(std::make_unique<Impl>()) {
   openblas_set_num_threads(1);
+  // An indefinite exact Hessian is expected (the step is then clamped): no
+  // CHOLMOD warning on stderr for it, errors still printed.
+  m->chol.cholmod().print = 1;
   Impl& s = *m;
   s.opt = options;
   if (options.threads < 1) throw Error("PrimoSolver: threads must be at least 1");
