@@ -17,7 +17,24 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Every target links this for its warnings; one place to change them.
 add_library(cf_warnings INTERFACE)
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC PR 105651).
-target_compile_options(cf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-restrict)
+target_compile_options(cf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+# CF_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on everything
+# built (its own build folder, e.g. build-sanitize; .ci/run runs the tests so).
+# CF_FUZZ: the libFuzzer targets in tests/fuzz (clang only, sanitized too;
+# scripts/fuzz builds them in build-fuzz).
+option(CF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CF_FUZZ "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
+if(CF_SANITIZE OR CF_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CF_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -52,10 +69,15 @@ set(CF_MODULES util io pattern mesh primo fold deform render)
 foreach(module ${CF_MODULES})
   add_subdirectory(lib/${module})
 endforeach()
+add_subdirectory(apps/common)
 foreach(tool curvefold-mesh curvefold-fold curvefold-deform curvefold-render curvefold-diff)
   add_subdirectory(apps/${tool})
 endforeach()
 foreach(module ${CF_MODULES})
   add_subdirectory(tests/${module})
 endforeach()
+add_subdirectory(tests/reliability)
 add_subdirectory(tests/bench)
+if(CF_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

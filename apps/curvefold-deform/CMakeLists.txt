@@ -1,2 +1,2 @@
 add_executable(curvefold-deform main.cpp)
-target_link_libraries(curvefold-deform PRIVATE cf_deform CLI11::CLI11 cf_warnings)
+target_link_libraries(curvefold-deform PRIVATE cf_deform cf_app cf_warnings)

@@ -3,74 +3,71 @@
 // step, report.json and folded.fold. Exit 0 when every step was solved, 1 when
 // a step diverged (the steps before it stay), 2 on bad input or options.
 
-#include <CLI/CLI.hpp>
-#include <cmath>
-#include <cstdio>
+#include <string>
 
+#include "common/app_main.h"
+#include "common/option_checks.h"
 #include "fold/fold_run.h"
-#include "util/error.h"
-
-namespace {
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw cf::Error(what);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Fold a mesh.fold from curvefold-mesh step by step; one OBJ per step."};
   cf::fold::FoldRunOptions run;
   cf::fold::FoldOptions& o = run.fold;
   std::string input, dir;
-  app.add_option("MESH", input, "mesh.fold written by curvefold-mesh")->required();
-  app.add_option("-o,--output", dir, "output folder (created if missing)")->required();
-  app.add_option("--step", o.step_deg, "crease angle added per step, degrees")->capture_default_str();
-  app.add_option("--max-angle", o.max_angle_deg, "no crease folds beyond this, degrees")->capture_default_str();
-  app.add_option("--prism-half-height,--prism-height", o.prism_half_height, "prism half-height, mm (0: half the mean edge length)")
-      ->capture_default_str();
-  app.add_option("--stretch-weight", o.stretch_weight, "weight of the stretch term (the bend term has 1)")
-      ->capture_default_str();
-  app.add_option("--iterations", o.max_iterations, "solver iterations per step at most")->capture_default_str();
-  app.add_option("--tolerance", o.tolerance, "a step stops when an iteration gains less than this fraction of its starting energy")->capture_default_str();
-  app.add_option("--max-strain", o.max_strain,
-                 "a step whose largest edge strain exceeds this has diverged (edges shorter than the mean "
-                 "measured against the mean length)")
-      ->capture_default_str();
-  app.add_option("--threads", o.threads, "solver threads (outputs do not depend on it)")->capture_default_str();
+  using namespace cf::app;
+  app.add_option("MESH", input, "mesh.fold written by curvefold-mesh")
+      ->required()
+      ->check(existing_file());
+  app.add_option("-o,--output", dir, "output folder (created if missing)")
+      ->required()
+      ->check(output_folder());
+  app.add_option("--step", o.step_deg, "crease angle added per step, degrees")
+      ->capture_default_str()
+      ->check(number_in_open_closed(0, 180, "degrees"));
+  app.add_option("--max-angle", o.max_angle_deg, "no crease folds beyond this, degrees")
+      ->capture_default_str()
+      ->check(number_in_open_closed(0, 180, "degrees"));
+  app.add_option("--prism-half-height,--prism-height", o.prism_half_height,
+                 "prism half-height, mm (0: half the mean edge length)")
+      ->capture_default_str()
+      ->check(non_negative("mm"));
+  app.add_option("--stretch-weight", o.stretch_weight,
+                 "weight of the stretch term (the bend term has 1)")
+      ->capture_default_str()
+      ->check(positive());
+  app.add_option("--iterations", o.max_iterations, "solver iterations per step at most")
+      ->capture_default_str()
+      ->check(integer_in(1, 100000));
+  app.add_option(
+         "--tolerance", o.tolerance,
+         "a step stops when an iteration gains less than this fraction of its starting energy")
+      ->capture_default_str()
+      ->check(positive());
+  app.add_option(
+         "--max-strain", o.max_strain,
+         "a step whose largest edge strain exceeds this has diverged (edges shorter than the mean "
+         "measured against the mean length)")
+      ->capture_default_str()
+      ->check(positive());
+  app.add_option("--threads", o.threads, "solver threads (outputs do not depend on it)")
+      ->capture_default_str()
+      ->check(integer_in(1, 1024));
   app.add_flag("--resume", run.resume, "continue from the last finished step in the output folder");
-  app.add_option("--stop-after", run.stop_after, "stop after this step (fold in slices; --resume continues)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : cf::kExitBadInput;
-  }
-  try {
-    require(std::isfinite(o.step_deg) && o.step_deg > 0, "--step: must be a positive number of degrees");
-    require(std::isfinite(o.max_angle_deg) && o.max_angle_deg > 0 && o.max_angle_deg <= 180,
-            "--max-angle: must be in (0, 180] degrees");
-    require(std::isfinite(o.prism_half_height) && o.prism_half_height >= 0, "--prism-half-height: must be >= 0 mm");
-    require(std::isfinite(o.stretch_weight) && o.stretch_weight > 0, "--stretch-weight: must be positive");
-    require(o.max_iterations >= 1, "--iterations: must be at least 1");
-    require(std::isfinite(o.tolerance) && o.tolerance > 0, "--tolerance: must be positive");
-    require(std::isfinite(o.max_strain) && o.max_strain > 0, "--max-strain: must be positive");
-    require(o.threads >= 1, "--threads: must be at least 1");
-    require(run.stop_after >= -1, "--stop-after: must be a step number");
+  app.add_option("--stop-after", run.stop_after,
+                 "stop after this step (fold in slices; --resume continues)")
+      ->check(integer_in(-1, 1000000000));
+  return run_app("curvefold-fold", app, argc, argv, [&] {
     run.input = input;
     run.output_dir = dir;
     const cf::fold::FoldRunResult r = cf::fold::fold_to_directory(run);
     if (r.stopped_early) {
-      std::fprintf(stderr, "curvefold-fold: stopped after step %d as asked; --resume continues\n", r.last_complete_step);
+      say("curvefold-fold", "stopped after step " + std::to_string(r.last_complete_step) +
+                                " as asked; --resume continues");
       return 0;
     }
-    if (!r.complete) {
-      std::fprintf(stderr, "curvefold-fold: %s: %s (steps 0-%d kept in %s)\n", input.c_str(), r.message.c_str(),
-                   r.last_complete_step, dir.c_str());
-      return cf::kExitFailed;
-    }
+    if (!r.complete)
+      throw RunFailed(input + ": " + r.message + " (steps 0-" +
+                      std::to_string(r.last_complete_step) + " kept in " + dir + ")");
     return 0;
-  } catch (const cf::Error& e) {
-    std::fprintf(stderr, "curvefold-fold: %s\n", e.what());
-    return cf::kExitBadInput;
-  }
+  });
 }

@@ -1,10 +1,11 @@
 // curvefold-mesh PATTERN -o MESH.fold: a crease pattern (SVG or FOLD) to a
 // quality constrained-Delaunay triangle mesh, written as FOLD (and OBJ).
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 
+#include "common/app_main.h"
+#include "common/option_checks.h"
 #include "io/fold_document.h"
 #include "io/obj_file.h"
 #include "mesh/crease_mesh.h"
@@ -26,20 +27,28 @@ std::string mm(double x) {
 
 void print_summary(const cf::mesh::MeshSummary& s) {
   using cf::pattern::LineKind;
-  std::fprintf(stderr, "curvefold-mesh: %d vertices, %d triangles, smallest angle %.2f° (bound %s°, max edge %s mm)\n",
-               s.vertices, s.triangles, s.smallest_angle_deg, cf::format_number(s.min_angle_deg).c_str(),
+  std::fprintf(stderr,
+               "curvefold-mesh: %d vertices, %d triangles, smallest angle %.2f° (bound %s°, max "
+               "edge %s mm)\n",
+               s.vertices, s.triangles, s.smallest_angle_deg,
+               cf::format_number(s.min_angle_deg).c_str(),
                cf::format_number(s.max_edge_mm).c_str());
-  const std::pair<LineKind, const char*> kinds[] = {{LineKind::Mountain, "mountain"}, {LineKind::Valley, "valley"},
-                                                    {LineKind::Unassigned, "unassigned"}, {LineKind::Cut, "cut"},
-                                                    {LineKind::Facet, "facet"}, {LineKind::Boundary, "boundary"}};
+  const std::pair<LineKind, const char*> kinds[] = {
+      {LineKind::Mountain, "mountain"},     {LineKind::Valley, "valley"},
+      {LineKind::Unassigned, "unassigned"}, {LineKind::Cut, "cut"},
+      {LineKind::Facet, "facet"},           {LineKind::Boundary, "boundary"}};
   std::string line = "curvefold-mesh: edges:";
   for (const auto& [k, name] : kinds) {
     const auto& t = s.of(k);
-    if (t.edges) line += std::string(" ") + name + " " + std::to_string(t.edges) + " (" + mm(t.length_mm) + " mm)";
+    if (t.edges)
+      line +=
+          std::string(" ") + name + " " + std::to_string(t.edges) + " (" + mm(t.length_mm) + " mm)";
   }
   std::fprintf(stderr, "%s\n", line.c_str());
   if (s.crease_pair_splits || s.strip_splits)
-    std::fprintf(stderr, "curvefold-mesh: split %d triangles lying on two creases, %d spanning from one crease to another\n",
+    std::fprintf(stderr,
+                 "curvefold-mesh: split %d triangles lying on two creases, %d spanning from one "
+                 "crease to another\n",
                  s.crease_pair_splits, s.strip_splits);
 }
 
@@ -50,45 +59,47 @@ int main(int argc, char** argv) {
   std::string input, output, obj;
   cf::mesh::MeshOptions mesh_options;
   cf::pattern::PatternOptions pattern_options;
-  app.add_option("PATTERN", input, "crease pattern, .svg or .fold (else told by its content)")->required();
-  app.add_option("-o,--output", output, "mesh to write (FOLD)")->required();
-  app.add_option("--obj", obj, "also write the flat mesh as OBJ");
-  app.add_option("--max-edge", mesh_options.max_edge_mm, "largest triangle edge, mm (0: diagonal / 40)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--min-angle", mesh_options.min_angle_deg, "smallest triangle angle refinement aims for, degrees")
+  using namespace cf::app;
+  app.add_option("PATTERN", input, "crease pattern, .svg or .fold (else told by its content)")
+      ->required()
+      ->check(existing_file());
+  app.add_option("-o,--output", output, "mesh to write (FOLD)")->required()->check(writable_file());
+  app.add_option("--obj", obj, "also write the flat mesh as OBJ")->check(writable_file());
+  app.add_option("--max-edge", mesh_options.max_edge_mm,
+                 "largest triangle edge, mm (0: diagonal / 40)")
+      ->check(non_negative("mm"));
+  app.add_option("--min-angle", mesh_options.min_angle_deg,
+                 "smallest triangle angle refinement aims for, degrees")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 34.0));
-  app.add_option("--curve-tolerance", pattern_options.curve_tolerance_mm,
-                 "largest distance between a curve and its flattened polyline, mm (0: from the size)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--merge-tolerance", mesh_options.merge_tolerance_mm,
-                 "points closer than this are merged, mm; dangling line ends snap to lines 10 times as far "
-                 "(0: 1e-4 of the diagonal)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--width-mm", pattern_options.width_mm, "physical width of the drawing, mm (0: from the file)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_flag("--snap-colors", pattern_options.snap_colors, "off-palette colours snap to the nearest palette colour");
+      ->check(number_in(0, cf::mesh::kMaxMinAngleDeg, "degrees"));
+  app.add_option(
+         "--curve-tolerance", pattern_options.curve_tolerance_mm,
+         "largest distance between a curve and its flattened polyline, mm (0: from the size)")
+      ->check(non_negative("mm"));
+  app.add_option(
+         "--merge-tolerance", mesh_options.merge_tolerance_mm,
+         "points closer than this are merged, mm; dangling line ends snap to lines 10 times as far "
+         "(0: 1e-4 of the diagonal)")
+      ->check(non_negative("mm"));
+  app.add_option("--width-mm", pattern_options.width_mm,
+                 "physical width of the drawing, mm (0: from the file)")
+      ->check(non_negative("mm"));
+  app.add_flag("--snap-colors", pattern_options.snap_colors,
+               "off-palette colours snap to the nearest palette colour");
   app.add_flag("--unassigned-when-no-creases", pattern_options.unassigned_when_no_creases,
                "read an all-black pattern's interior lines as unassigned creases (U)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : cf::kExitBadInput;
-  }
-  try {
+  return run_app("curvefold-mesh", app, argc, argv, [&] {
     const auto pattern = cf::pattern::read_pattern(input, pattern_options);
     const auto mesh = cf::mesh::crease_mesh(pattern, mesh_options);
     // Both files are built before either is written, so bad input leaves neither.
-    const auto doc = cf::mesh::mesh_fold_document(mesh, std::string("curvefold-mesh ") + CF_VERSION);
-    for (const auto& w : pattern.warnings) std::fprintf(stderr, "curvefold-mesh: warning: %s: %s\n", input.c_str(), w.c_str());
+    const auto doc =
+        cf::mesh::mesh_fold_document(mesh, std::string("curvefold-mesh ") + CF_VERSION);
+    for (const auto& w : pattern.warnings) say("curvefold-mesh", "warning: " + input + ": " + w);
     for (const auto& w : mesh.summary.warnings)
-      std::fprintf(stderr, "curvefold-mesh: warning: %s: %s\n", input.c_str(), w.c_str());
+      say("curvefold-mesh", "warning: " + input + ": " + w);
     cf::io::write_fold(output, doc);
     if (!obj.empty()) cf::io::write_obj(obj, cf::mesh::mesh_obj(mesh));
     print_summary(mesh.summary);
     return 0;
-  } catch (const cf::Error& e) {
-    std::fprintf(stderr, "curvefold-mesh: %s\n", e.what());
-    return cf::kExitBadInput;
-  }
+  });
 }

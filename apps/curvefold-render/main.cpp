@@ -2,31 +2,39 @@
 // one fold step with --mesh) to an OpenEXR frame with AOVs, and optionally an
 // sRGB PNG preview. Command-line values override the scene's.
 
-#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <optional>
 #include <string>
 
+#include "common/app_main.h"
+#include "common/option_checks.h"
 #include "render/exr_output.h"
 #include "render/integrator.h"
 #include "render/png_output.h"
 #include "render/scene.h"
-#include "util/error.h"
 
 namespace {
 
-// "WxH" with positive integers.
-void parse_size(const std::string& text, int& w, int& h) {
+// "WxH" with whole numbers in [1, 2^30]; false otherwise.
+bool parse_size(const std::string& text, int& w, int& h) {
   const auto x = text.find('x');
-  auto num = [&](std::string_view s, int& v) {
+  auto num = [](std::string_view s, int& v) {
     const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
+    return r.ec == std::errc() && r.ptr == s.data() + s.size() && v >= 1 && v <= (1 << 30);
   };
-  if (x == std::string::npos || !num(std::string_view(text).substr(0, x), w) ||
-      !num(std::string_view(text).substr(x + 1), h))
-    throw cf::Error("--size", "expected WxH (pixels), got \"" + text + "\"");
-  if (w <= 0 || h <= 0) throw cf::Error("--size", "image has zero area (" + text + ")");
+  return x != std::string::npos && num(std::string_view(text).substr(0, x), w) &&
+         num(std::string_view(text).substr(x + 1), h);
+}
+
+CLI::Validator image_size() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        int w = 0, h = 0;
+        return parse_size(value, w, h) ? "" : "must be WxH in whole pixels, got \"" + value + "\"";
+      },
+      "");
 }
 
 }  // namespace
@@ -39,24 +47,32 @@ int main(int argc, char** argv) {
   double exposure = 0;
   int threads = 0;
   bool half = false;
-  app.add_option("SCENE", scene_file, "scene JSON")->required();
-  app.add_option("-o,--output", exr_file, "OpenEXR frame to write")->required();
-  app.add_option("--mesh", mesh, "OBJ replacing the first object's mesh (e.g. a fold step)");
-  app.add_option("--png", png_file, "also write an sRGB tone-mapped PNG preview");
-  app.add_option("--exposure", exposure, "PNG exposure in stops (EV)")->capture_default_str();
-  app.add_option("--spp", spp, "samples per pixel")->check(CLI::PositiveNumber);
+  using namespace cf::app;
+  app.add_option("SCENE", scene_file, "scene JSON")->required()->check(existing_file());
+  // Outputs are checked before rendering, so a bad path fails in a second, not after the render.
+  app.add_option("-o,--output", exr_file, "OpenEXR frame to write")
+      ->required()
+      ->check(writable_file());
+  app.add_option("--mesh", mesh, "OBJ replacing the first object's mesh (e.g. a fold step)")
+      ->check(existing_file());
+  app.add_option("--png", png_file, "also write an sRGB tone-mapped PNG preview")
+      ->check(writable_file());
+  app.add_option("--exposure", exposure, "PNG exposure in stops (EV)")
+      ->capture_default_str()
+      ->check(number_in(-100, 100, "EV"));
+  app.add_option("--spp", spp, "samples per pixel")->check(integer_in(1, 1 << 30));
   app.add_option("--seed", seed, "random seed");
-  app.add_option("--size", size, "image size WxH in pixels");
-  app.add_option("--crop", crop, "render only pixels X0,Y0,X1,Y1 (X1, Y1 exclusive); the EXR keeps the full display window");
-  app.add_option("--threads", threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--max-depth", max_depth, "scattering events per path")->check(CLI::PositiveNumber);
+  app.add_option("--size", size, "image size WxH in pixels")->check(image_size());
+  app.add_option(
+      "--crop", crop,
+      "render only pixels X0,Y0,X1,Y1 (X1, Y1 exclusive); the EXR keeps the full display window");
+  app.add_option("--threads", threads, "worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(integer_in(0, 1024));
+  app.add_option("--max-depth", max_depth, "scattering events per path")
+      ->check(integer_in(1, 10000));
   app.add_flag("--half", half, "write 16-bit half floats instead of 32-bit floats");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : cf::kExitBadInput;
-  }
-  try {
+  return run_app("curvefold-render", app, argc, argv, [&] {
     cf::render::SceneOverrides ov;
     if (!mesh.empty()) ov.mesh = mesh;
     if (!size.empty()) {
@@ -71,7 +87,8 @@ int main(int argc, char** argv) {
     const cf::render::Scene scene = cf::render::load_scene(scene_file, ov);
     cf::render::RenderOptions options;
     options.threads = threads;
-    if (!crop.empty()) options.crop = cf::render::parse_crop(crop, scene.film.width, scene.film.height, "--crop");
+    if (!crop.empty())
+      options.crop = cf::render::parse_crop(crop, scene.film.width, scene.film.height, "--crop");
 
     const cf::render::Renderer renderer(scene);
     cf::render::RenderStats stats;
@@ -80,11 +97,8 @@ int main(int argc, char** argv) {
     if (!png_file.empty()) cf::render::write_png(png_file, film, {.exposure = exposure});
     const double s = std::max(stats.seconds, 1e-9);
     std::fprintf(stderr, "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s\n",
-                 static_cast<long long>(stats.samples), stats.seconds, static_cast<double>(stats.samples) / s,
-                 static_cast<double>(stats.rays) / s);
+                 static_cast<long long>(stats.samples), stats.seconds,
+                 static_cast<double>(stats.samples) / s, static_cast<double>(stats.rays) / s);
     return 0;
-  } catch (const cf::Error& e) {
-    std::fprintf(stderr, "curvefold-render: %s\n", e.what());
-    return cf::kExitBadInput;
-  }
+  });
 }

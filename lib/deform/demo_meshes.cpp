@@ -1,19 +1,23 @@
 #include "deform/demo_meshes.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "util/error.h"
+#include "util/resource_limit.h"
 
 namespace cf::deform {
 namespace {
 
-constexpr long long kMaxFaces = 4'000'000;
+// Faces a demo mesh may have (the solver's memory grows with them).
+constexpr ResourceLimit kMaxFaces{"CF_MAX_TRIANGLES", 4e6};
 
 int segments_for(int explicit_count, double length, double resolution, int minimum) {
   if (explicit_count > 0) return std::max(explicit_count, minimum);
-  return std::max(minimum, static_cast<int>(std::lround(length * resolution)));
+  // Clamped before the cast, so an absurd resolution reaches check_count as a huge count.
+  return std::max(minimum, static_cast<int>(std::min(std::round(length * resolution), 1e9)));
 }
 
 struct Builder {
@@ -38,11 +42,7 @@ struct Builder {
   }
 };
 
-void check_count(long long faces) {
-  if (faces > kMaxFaces)
-    throw Error("demo mesh would have " + std::to_string(faces) + " faces (at most " + std::to_string(kMaxFaces) +
-                "); lower --resolution or --segments");
-}
+void check_count(long long faces) { check_resource(kMaxFaces, static_cast<double>(faces), "faces", "the demo mesh"); }
 
 TriangleMesh bar(const Eigen::Vector3d& s, const DemoMeshOptions& o) {
   const int n[3] = {segments_for(o.segments[0], s[0], o.resolution, 1),

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "io/obj_file.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace cf::deform {
@@ -177,6 +178,7 @@ TriangleMesh read_triangle_mesh(const std::filesystem::path& path) {
     return mesh;
   }
 
+  check_input_file(path);
   OmMesh om;
   RecordingImporter importer(om);
   OpenMesh::IO::Options opt;

@@ -63,9 +63,9 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     if (!fs::exists(state_path)) throw Error(state_path.string(), "nothing to resume (no state.json)");
     const FoldState old = parse_state(read_file(state_path), state_path.string());
     if (old.input_hash != state.input_hash)
-      throw Error(state_path.string(), "--resume with a different input (" + name + " is not the mesh.fold of that run)");
+      throw Error(state_path.string(), "resuming with a different input (" + name + " is not the mesh.fold of that run)");
     if (!same_json(old.options_json, state.options_json))
-      throw Error(state_path.string(), "--resume with different options (that run used " + old.options_json +
+      throw Error(state_path.string(), "resuming with different options (that run used " + old.options_json +
                                            ", this one " + state.options_json + ")");
     if (old.step < 0 || old.step > seq.last_step() ||
         static_cast<int>(old.motions.size()) != seq.units().num_units ||

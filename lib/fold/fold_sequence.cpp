@@ -6,6 +6,7 @@
 #include "util/check.h"
 #include "util/error.h"
 #include "util/number_format.h"
+#include "util/resource_limit.h"
 #include "util/timer.h"
 
 namespace cf::fold {
@@ -13,6 +14,9 @@ namespace {
 
 constexpr double kFloorTolerance = 1e-9;
 constexpr int kChunk = 2;
+// Steps one fold may take: each is a solve and a rewrite of folded.fold, so
+// ten thousand is hours on a real pattern; more is a mistyped step.
+constexpr ResourceLimit kMaxSteps{"CF_MAX_FOLD_STEPS", 1e4};
 
 std::string step_name(int step, double angle_deg) {
   return "step " + std::to_string(step) + " (" + format_number(angle_deg) + "°)";
@@ -55,6 +59,8 @@ struct FoldSequence::Impl {
         solver(mesh_.V, mesh_.F, primo_options(o), units.face_unit) {
     for (const DrivenCrease& c : units.creases)
       final_angle = std::max(final_angle, std::min(std::abs(c.target_deg), o.max_angle_deg));
+    check_resource(kMaxSteps, final_angle / o.step_deg, "steps",
+                   "folding to " + format_number(final_angle) + "° by " + format_number(o.step_deg) + "° a step");
     // The smallest k with k · step >= final angle; the tiny slack keeps
     // 90 / 0.1 from becoming 901 steps through rounding.
     last_step = static_cast<int>(std::ceil(final_angle / o.step_deg - 1e-9));

@@ -55,9 +55,10 @@ std::vector<std::string_view> split(std::string_view s) {
 
 }  // namespace
 
-ObjMesh read_obj(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
-  LineReader r{path.string(), 0};
+ObjMesh read_obj(const std::filesystem::path& path) { return parse_obj(read_file(path), path.string()); }
+
+ObjMesh parse_obj(const std::string& text, const std::string& name) {
+  LineReader r{name, 0};
   std::vector<Eigen::Vector3d> v, n;
   std::vector<Eigen::Vector2d> t;
   std::vector<Eigen::Vector3i> f, ft, fn;
@@ -111,7 +112,7 @@ ObjMesh read_obj(const std::filesystem::path& path) {
     }
     // Other statements (o, g, s, usemtl, mtllib, l) carry nothing we use.
   }
-  if (f.empty()) throw Error(path.string(), "no faces in OBJ file");
+  if (f.empty()) throw Error(name, "no faces in OBJ file");
   ObjMesh m;
   m.V.resize(static_cast<Eigen::Index>(v.size()), 3);
   for (size_t i = 0; i < v.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = v[i];

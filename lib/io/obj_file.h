@@ -24,6 +24,8 @@ struct ObjMesh {
 /// Throws cf::Error "FILE: what (line N)" for malformed or non-finite numbers,
 /// indices out of range, and a file with no faces.
 ObjMesh read_obj(const std::filesystem::path& path);
+/// read_obj() on text already in memory; `name` is the file named in errors.
+ObjMesh parse_obj(const std::string& text, const std::string& name);
 
 /// OBJ text, numbers in shortest round-trip form (equal meshes, equal bytes).
 /// Faces are written f v/vt/vn with whatever of FT/FN is present.

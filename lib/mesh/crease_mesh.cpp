@@ -10,10 +10,15 @@
 #include "mesh/sheet_triangulation.h"
 #include "util/check.h"
 #include "util/error.h"
+#include "util/resource_limit.h"
 #include "util/number_format.h"
 
 namespace cf::mesh {
 namespace {
+
+// Triangles one mesh may have: a 10^7-triangle mesh takes minutes to refine
+// and gigabytes to fold; more is a mistyped max edge.
+constexpr ResourceLimit kMaxTriangles{"CF_MAX_TRIANGLES", 1e7};
 
 using pattern::LineKind;
 
@@ -117,8 +122,9 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   sum.snap_tolerance_mm = 10 * sum.merge_tolerance_mm;
   sum.max_edge_mm = options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40;
   sum.min_angle_deg = options.min_angle_deg;
-  if (!(sum.min_angle_deg >= 0 && sum.min_angle_deg < 60))
-    throw Error("--min-angle must lie in [0, 60) degrees, not " + format_number(sum.min_angle_deg));
+  if (!(sum.min_angle_deg >= 0 && sum.min_angle_deg <= kMaxMinAngleDeg))
+    throw Error(pat.file, "the smallest-angle bound must lie in [0, " + format_number(kMaxMinAngleDeg) +
+                              "] degrees, not " + format_number(sum.min_angle_deg));
   for (const auto& l : pat.lines) mesh.sources.push_back(l.source), mesh.source_assignment += static_cast<char>(l.kind);
 
   // 1. The arrangement and the sheet.
@@ -202,7 +208,10 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
     sum.warnings.push_back("boundary line(s) inside the sheet kept as facet lines: " + some_of(inner_boundary));
   }
 
-  // 3. Refinement.
+  // 3. Refinement, refused up front when the size bound alone asks for more
+  // triangles than could be built (equilateral ones of the max edge tiling the sheet).
+  check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm), "triangles",
+                 "a largest edge of " + format_number(sum.max_edge_mm) + " mm on this sheet", pat.file);
   RefineOptions ro;
   ro.max_edge = sum.max_edge_mm;
   ro.min_angle_deg = sum.min_angle_deg;

@@ -14,6 +14,12 @@
 
 namespace cf::mesh {
 
+/// The largest smallest-angle bound (degrees) refinement accepts. Delaunay
+/// refinement is proven to end up to about 20.7° and ends in practice up to
+/// about 34° (Shewchuk's Triangle documents 33.8°); beyond, it runs until
+/// the vertex cap on every input.
+inline constexpr double kMaxMinAngleDeg = 34;
+
 struct MeshOptions {
   /// Largest triangle edge (mm). <= 0: the sheet's bounding-box diagonal / 40.
   /// Curves need no extra bound: their flattened vertices are mesh vertices and
@@ -23,6 +29,7 @@ struct MeshOptions {
   /// termination up to about 20.7°; 25° ends in practice, and refinement is
   /// capped anyway (a warning says so). Not met next to input angles smaller
   /// than it (two lines meeting at a sharp angle), where no mesher can.
+  /// At most kMaxMinAngleDeg.
   double min_angle_deg = 25;
   /// Points closer than this (mm) are one vertex, and a line passing this
   /// close to a vertex goes through it. A line's dangling end reaches ten

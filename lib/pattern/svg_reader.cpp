@@ -27,6 +27,46 @@ using Eigen::Vector2d;
 constexpr double kMmPerPx = 25.4 / 96.0;
 // Past this a coordinate is a mistake (a unit slip, a runaway transform), not paper.
 constexpr double kAbsurdMm = 1e7;
+// Deeper element nesting than this is refused before the (recursive) walk: no
+// drawing program nests groups anywhere near it, and 10^5 levels would
+// overflow the stack.
+constexpr int kMaxDepth = 1000;
+
+// Offset of the first byte that is not part of well-formed UTF-8, or npos.
+size_t first_invalid_utf8(const std::string& t) {
+  for (size_t i = 0; i < t.size();) {
+    const auto c = static_cast<unsigned char>(t[i]);
+    const size_t n = c < 0x80           ? 1
+                     : (c >> 5) == 0x6  ? 2
+                     : (c >> 4) == 0xE  ? 3
+                     : (c >> 3) == 0x1E ? 4
+                                        : 0;
+    if (n == 0 || (n == 2 && c < 0xC2) || i + n > t.size()) return i;
+    for (size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(t[i + k]) >> 6) != 0x2) return i;
+    i += n;
+  }
+  return std::string::npos;
+}
+
+// The deepest element nesting below `root` (iteratively, whatever the depth).
+int nesting_depth(const pugi::xml_node& root) {
+  int depth = 0, deepest = 0;
+  for (pugi::xml_node n = root.first_child(); n && n != root;) {
+    if (n.type() == pugi::node_element) deepest = std::max(deepest, depth + 1);
+    if (n.first_child()) {
+      n = n.first_child();
+      ++depth;
+      continue;
+    }
+    while (n != root && !n.next_sibling()) {
+      n = n.parent();
+      --depth;
+    }
+    if (n != root) n = n.next_sibling();
+  }
+  return deepest;
+}
 
 // What a drawn element became before classification and flattening.
 struct Drawn {
@@ -500,6 +540,16 @@ CreasePattern SvgReader::read() {
   if (std::all_of(m_text.begin(), m_text.end(),
                   [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
     throw Error(m_name, "empty file");
+  // UTF-16 and UTF-32 files (with a byte-order mark) are converted by pugixml;
+  // anything else must be UTF-8, the encoding SVG files declare.
+  const bool wide = m_text.size() >= 2 && (static_cast<unsigned char>(m_text[0]) >= 0xFE ||
+                                           m_text[0] == '\0' || m_text[1] == '\0');
+  if (const size_t bad = wide ? std::string::npos : first_invalid_utf8(m_text);
+      bad != std::string::npos)
+    fail("not valid UTF-8",
+         "line " + std::to_string(1 + std::count(m_text.begin(),
+                                                 m_text.begin() + static_cast<std::ptrdiff_t>(bad),
+                                                 '\n')));
   pugi::xml_document doc;
   pugi::xml_parse_result r =
       doc.load_buffer(m_text.data(), m_text.size(), pugi::parse_default | pugi::parse_declaration);
@@ -513,6 +563,8 @@ CreasePattern SvgReader::read() {
   if (!root) throw Error(m_name, "no XML element");
   if (local_name(root.name()) != "svg")
     fail(std::string("root element is <") + root.name() + ">, not <svg>", "");
+  if (nesting_depth(root) > kMaxDepth)
+    fail("elements nested deeper than " + std::to_string(kMaxDepth) + " levels", "<svg>");
 
   number_elements(root);
   for (pugi::xpath_node x : root.select_nodes("//*[@id]"))

@@ -11,9 +11,16 @@
 #include "io/obj_file.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/resource_limit.h"
 
 namespace cf::render {
 namespace {
+
+// A film holds several float channels a pixel (beauty and AOVs): 8192 x 8192
+// is gigabytes already.
+constexpr ResourceLimit kMaxPixels{"CF_MAX_PIXELS", 8192.0 * 8192.0};
+// Samples one render may trace: 1e11 is hours on a workstation.
+constexpr ResourceLimit kMaxSamples{"CF_MAX_SAMPLES", 1e11};
 
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
@@ -62,8 +69,11 @@ class Object {
     const Json* j = get(key);
     if (!j) return fallback;
     if (!j->is_number_integer()) m_c.fail("expected an integer", path(key));
+    if (j->is_number_unsigned() && j->get<unsigned long long>() > (1ull << 30))
+      m_c.fail("must be at most " + std::to_string(1 << 30), path(key));
     const auto v = j->get<long long>();
-    if (v < min || v > 1 << 30) m_c.fail("must be at least " + std::to_string(min), path(key));
+    if (v < min) m_c.fail("must be at least " + std::to_string(min), path(key));
+    if (v > 1 << 30) m_c.fail("must be at most " + std::to_string(1 << 30), path(key));
     return static_cast<int>(v);
   }
   bool boolean(const std::string& key, bool fallback) {
@@ -256,7 +266,7 @@ Eigen::MatrixX2d mapped_uv(const io::ObjMesh& mesh, Object& o) {
   return uv;
 }
 
-// replaceable: --mesh could stand in for this one (the first mesh, no --mesh
+// replaceable: a command-line mesh could stand in for this one (the first mesh, no --mesh
 // given), so the message says so: a scene kept without its mesh (a generated
 // file) still renders any OBJ.
 io::ObjMesh read_mesh(const Context& c, const fs::path& path, const std::string& where, bool from_cli,
@@ -264,7 +274,7 @@ io::ObjMesh read_mesh(const Context& c, const fs::path& path, const std::string&
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     if (from_cli) throw Error(path.string(), "cannot read mesh", where);
-    c.fail("cannot read mesh \"" + path.string() + "\"" + (replaceable ? "; pass --mesh STEP.obj" : ""), where);
+    c.fail("cannot read mesh \"" + path.string() + "\"" + (replaceable ? "; a fold step's OBJ can stand in for it" : ""), where);
   }
   return io::read_obj(path);
 }
@@ -310,6 +320,12 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
   if (s.film.width <= 0 || s.film.height <= 0) c.fail("image has zero area", "film");
   if (s.film.spp <= 0) c.fail("must be positive", "film.spp");
   if (s.film.max_depth <= 0) c.fail("must be positive", "film.max_depth");
+  // Refused before any mesh is loaded or pixel traced.
+  const double pixels = static_cast<double>(s.film.width) * s.film.height;
+  const std::string frame = "a " + std::to_string(s.film.width) + "x" + std::to_string(s.film.height) + " image";
+  check_resource(kMaxPixels, pixels, "pixels", frame, c.file);
+  check_resource(kMaxSamples, pixels * s.film.spp, "samples", frame + " at " + std::to_string(s.film.spp) + " spp",
+                 c.file);
 
   std::map<std::string, int> material_index;
   if (const Json* j = o.get("materials")) {
@@ -357,7 +373,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
       const fs::path path = replace ? *ov.mesh : c.resolve(mesh_key);
       mesh_replaced = mesh_replaced || replace;
       io::ObjMesh mesh =
-          read_mesh(c, path, replace ? "--mesh" : ob.path("mesh"), replace, !ov.mesh && s.meshes.empty());
+          read_mesh(c, path, replace ? "in place of objects[0].mesh" : ob.path("mesh"), replace, !ov.mesh && s.meshes.empty());
       check_finite(mesh, path);
       MeshObject m;
       m.source = path.string();
@@ -507,12 +523,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
 }
 
 Scene load_scene(const fs::path& file, const SceneOverrides& overrides) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string(), "cannot read scene");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw Error(file.string(), "cannot read scene");
-  return parse_scene(ss.str(), file, overrides);
+  return parse_scene(read_file(file), file, overrides);
 }
 
 }  // namespace cf::render

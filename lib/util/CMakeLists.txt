@@ -4,6 +4,7 @@ add_library(cf_util STATIC
   check.cpp
   error.cpp
   number_format.cpp
-  progress.cpp)
+  progress.cpp
+  resource_limit.cpp)
 target_include_directories(cf_util PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_util PRIVATE cf_warnings)

@@ -3,6 +3,7 @@
 // target, rename over it when done. A killed job leaves only "*.tmp-*" files,
 // which never look finished.
 
+#include <cstdint>
 #include <filesystem>
 #include <string_view>
 
@@ -32,7 +33,20 @@ class AtomicPath {
 /// Writes `bytes` to `target` atomically; throws cf::Error on I/O failure.
 void write_file_atomic(const std::filesystem::path& target, std::string_view bytes);
 
-/// Reads a whole file; throws cf::Error ("cannot read") naming it.
+/// Throws cf::Error "target: cannot write: reason" unless a file can be
+/// created beside `target` (its folder exists and takes new files) and
+/// `target` itself is not a folder. Creates and removes a temporary file.
+void check_writable(const std::filesystem::path& target);
+
+/// Reads a whole regular file; throws cf::Error naming it when it cannot be
+/// read, is a folder or device, or is larger than max_input_bytes().
 std::string read_file(const std::filesystem::path& path);
+
+/// Throws what read_file() throws for a folder, a device or an oversized
+/// file, without reading it (for readers that open files themselves).
+void check_input_file(const std::filesystem::path& path);
+
+/// The largest input read_file() accepts, bytes: 1024 MB, or CF_MAX_INPUT_MB.
+std::uintmax_t max_input_bytes();
 
 }  // namespace cf

@@ -49,7 +49,7 @@ void expect_bad(const std::string& args, const std::string& line) {
 
 TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
   const std::string missing = (cf::test::test_dir() / "missing.obj").string();
-  expect_bad(missing, missing + ": cannot read (no such file)");
+  expect_bad(missing, missing + ": cannot read: no such file");
   const fs::path fin = file("fin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n");
   expect_bad(fin.string(), fin.string() + ": non-manifold edge in 3 faces (edge 0-1, faces 0, 1, 2)");
   const fs::path flat = file("flat.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 3\n3 0 2 1\n");
@@ -80,10 +80,10 @@ TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
   expect_bad(quad.string() + " --constraints " + unknown.string(),
              unknown.string() + ": unknown key 'centre' (handles[0].transform.rotate.centre)");
   const std::string nofile = (cf::test::test_dir() / "nofile.json").string();
-  expect_bad(quad.string() + " --constraints " + nofile, nofile + ": cannot read (no such file or no permission)");
+  expect_bad(quad.string() + " --constraints " + nofile, nofile + ": cannot read: no such file");
   expect_bad("", "give a MESH or --generate bar|plane|cylinder|sphere");
   expect_bad(quad.string() + " --generate bar", "give either a MESH or --generate, not both");
-  expect_bad("--generate plane --segments 0", "--segments counts must be at least 1");
+  expect_bad("--generate plane --segments 0", "--segments: must be a whole number in [1, 1000000], got \"0\"");
   {
     SCOPED_TRACE("bad option value");
     const ToolRun r = deform("--generate torus -o " + (cf::test::test_dir() / "t.obj").string());

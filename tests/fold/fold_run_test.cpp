@@ -240,10 +240,11 @@ TEST_F(FoldRun, BadInputIsOneLineAndWritesNothing) {
   const fs::path n = write_mesh("none.fold", none);
   expect_bad(n.string(), n.string(), "nothing to fold");
   const fs::path good = write_mesh("good.fold", straight_crease_sheet(2, 2, 20, 20, 'V', 90));
-  expect_bad(good.string() + " --step 0", "--step", "positive");
+  expect_bad(good.string() + " --step 0", "--step", "must be a number in (0, 180] degrees, got \"0\"");
+  expect_bad(good.string() + " --step nan", "--step", "must be a number in (0, 180] degrees, got \"nan\"");
   expect_bad(good.string() + " --max-angle 200", "--max-angle", "(0, 180]");
   expect_bad(good.string() + " --stretch-weight -1", "--stretch-weight", "positive");
-  expect_bad(good.string() + " --threads 0", "--threads", "at least 1");
+  expect_bad(good.string() + " --threads 0", "--threads", "must be a whole number in [1, 1024]");
 }
 
 }  // namespace

@@ -238,7 +238,7 @@ TEST_F(CliErrorTest, MissingMesh) {
   // The first mesh is the one --mesh replaces, so its message says to pass one.
   expect_rejected(edit(kGood, "sheet.obj", "nope.obj"), "",
                   scene_path() + ": cannot read mesh \"" + (dir / "nope.obj").string() +
-                      "\"; pass --mesh STEP.obj (objects[0].mesh)");
+                      "\"; a fold step's OBJ can stand in for it (objects[0].mesh)");
   // A later mesh is not replaced by --mesh: no such advice, with or without it.
   const std::string two = edit(kGood, R"({"mesh": "sheet.obj", "material": "grey"})",
                                R"({"mesh": "sheet.obj", "material": "grey"}, {"mesh": "nope.obj", "material": "grey"})");
@@ -247,7 +247,7 @@ TEST_F(CliErrorTest, MissingMesh) {
   expect_rejected(two, "", second);
   expect_rejected(two, "--mesh '" + (dir / "sphere.obj").string() + "'", second);
   expect_rejected(kGood, "--mesh '" + (dir / "gone.obj").string() + "'",
-                  (dir / "gone.obj").string() + ": cannot read mesh (--mesh)");
+                  (dir / "gone.obj").string() + ": cannot read: no such file");
 }
 
 // The scenes in scenes/ ship without their default mesh (sheet.obj is made
@@ -270,7 +270,7 @@ TEST_F(CliErrorTest, ShippedScenesNeedAGivenOrGeneratedMesh) {
     auto r = run_render(args, dir);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.err, "curvefold-render: " + scene.string() + ": cannot read mesh \"" + (dir / "sheet.obj").string() +
-                         "\"; pass --mesh STEP.obj (objects[0].mesh)\n");
+                         "\"; a fold step's OBJ can stand in for it (objects[0].mesh)\n");
     EXPECT_FALSE(std::filesystem::exists(out));
 
     r = run_render(args + " --mesh '" + (dir / "step.obj").string() + "'", dir);
@@ -312,8 +312,8 @@ TEST_F(CliErrorTest, MalformedJson) {
 }
 
 TEST_F(CliErrorTest, ZeroAreaImageAndBadCrop) {
-  expect_rejected(kGood, "--size 0x10", "--size: image has zero area (0x10)");
-  expect_rejected(kGood, "--size 20by10", "--size: expected WxH (pixels), got \"20by10\"");
+  expect_rejected(kGood, "--size 0x10", "--size: must be WxH in whole pixels, got \"0x10\"");
+  expect_rejected(kGood, "--size 20by10", "--size: must be WxH in whole pixels, got \"20by10\"");
   expect_rejected(kGood, "--crop 4,4,4,8", "--crop: crop 4,4,4,8 has zero area (X1, Y1 are exclusive)");
   expect_rejected(kGood, "--crop 0,0,17,12", "--crop: crop 0,0,17,12 outside the 16x12 image");
   expect_rejected(kGood, "--crop 1,2,3", "--crop: expected X0,Y0,X1,Y1 (pixels), got \"1,2,3\"");

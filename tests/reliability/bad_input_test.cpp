@@ -1,0 +1,341 @@
+// Every reader through the tool that uses it, on the bad-input corpus in
+// tests/bad_input/READER/ and on cases made here (binary, enormous, deeply
+// nested, a folder where a file belongs, an output folder that takes no
+// files). Each must end in exit 2 and one line "tool: FILE: what (where)"
+// naming the bad file, and leave the folder it ran in exactly as it was.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "pipeline.h"
+
+namespace cf::test {
+namespace {
+
+const fs::path kCorpus = fs::path(CF_SOURCE_DIR) / "tests/bad_input";
+
+const char* const kQuadObj =
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 "
+    "4/4\n";
+const char* const kGoodScene =
+    R"({"camera": {"eye": [0, -4, 2], "target": [0, 0, 0], "up": [0, 0, 1]},
+  "film": {"width": 16, "height": 12, "spp": 1}, "environment": {"constant": [1, 1, 1]},
+  "materials": {"grey": {"type": "diffuse"}}, "objects": [{"mesh": "sheet.obj", "material": "grey"}]})";
+
+// How a reader is reached: the tool's command line with {in} (the bad file)
+// and {dir} (the case's folder), and the good files the command also needs.
+struct Reader {
+  std::string tool, args;
+  std::map<std::string, std::string> support;
+};
+
+const std::map<std::string, Reader>& readers() {
+  static const std::map<std::string, Reader> r = {
+      {"svg", {"curvefold-mesh", "{in} -o {dir}/mesh.fold --obj {dir}/mesh.obj", {}}},
+      {"pattern_fold", {"curvefold-mesh", "{in} -o {dir}/mesh.fold", {}}},
+      {"mesh_fold", {"curvefold-fold", "{in} -o {dir}/out --max-angle 4", {}}},
+      {"obj_render",
+       {"curvefold-render",
+        "{dir}/scene.json --mesh {in} -o {dir}/frame.exr",
+        {{"scene.json", kGoodScene}, {"sheet.obj", kQuadObj}}}},
+      {"obj_deform", {"curvefold-deform", "{in} -o {dir}/out.obj --report {dir}/report.json", {}}},
+      {"obj_diff", {"curvefold-diff", "{in} {dir}/good.obj", {{"good.obj", kQuadObj}}}},
+      {"scene",
+       {"curvefold-render",
+        "{in} -o {dir}/frame.exr --png {dir}/frame.png",
+        {{"sheet.obj", kQuadObj}}}},
+      {"constraints",
+       {"curvefold-deform",
+        "{dir}/quad.obj --constraints {in} -o {dir}/out.obj",
+        {{"quad.obj", kQuadObj}}}},
+  };
+  return r;
+}
+
+std::string expand(std::string s, const fs::path& in, const fs::path& dir) {
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"{in}", q(in)}, {"{dir}", dir.string()}})
+    for (size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
+  return s;
+}
+
+struct Outcome {
+  ToolRun run;
+  std::string line;  // stderr without the "tool: " prefix and the newline
+};
+
+// Runs `reader` on `in` (already in `dir`) and checks what every case must:
+// exit 2, one line, starting with the bad file's path, and `dir` unchanged.
+Outcome expect_refused(const std::string& reader, const fs::path& dir, const fs::path& in,
+                       const fs::path& named = {}) {
+  const Reader& r = readers().at(reader);
+  for (const auto& [name, text] : r.support)
+    if (!fs::exists(dir / name)) write_file_atomic(dir / name, text);
+  const auto before = files_in(dir);
+  Outcome o;
+  o.run = run_tool(tool(r.tool) + " " + expand(r.args, in, dir),
+                   dir.parent_path() / (dir.filename().string() + ".err"));
+  const std::string& err = o.run.err;
+  EXPECT_EQ(o.run.status, 2) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(err.rfind(r.tool + ": ", 0), 0u) << err;
+  o.line = err.substr(std::min(err.size(), r.tool.size() + 2));
+  if (!o.line.empty() && o.line.back() == '\n') o.line.pop_back();
+  const fs::path file = named.empty() ? in : named;
+  EXPECT_EQ(o.line.rfind(file.string() + ": ", 0), 0u) << "names " << file << ": " << err;
+  EXPECT_TRUE(files_in(dir) == before) << "wrote into " << dir << " (" << err << ")";
+  EXPECT_FALSE(fs::exists(dir / "out")) << err;
+  return o;
+}
+
+// One committed corpus file through one reader; `what` is the rest of the
+// line after "FILE: ".
+void corpus_case(const std::string& reader, const std::string& file, const std::string& what) {
+  SCOPED_TRACE(reader + " " + file);
+  const fs::path dir = test_subdir(reader + "-" + fs::path(file).stem().string());
+  const fs::path in = dir / fs::path(file).filename();
+  fs::copy_file(kCorpus / file, in);
+  const Outcome o = expect_refused(reader, dir, in);
+  if (!what.empty()) EXPECT_EQ(o.line.substr(std::min(o.line.size(), in.string().size() + 2)), what) << o.run.err;
+}
+
+TEST(BadInput, Svg) {
+  corpus_case("svg", "svg/empty.svg", "empty file");
+  corpus_case("svg", "svg/truncated.svg", "");
+  corpus_case("svg", "svg/wrong-type.svg", "");
+  corpus_case("svg", "svg/out-of-range.svg", "");
+  corpus_case("svg", "svg/nan.svg", "");
+  corpus_case("svg", "svg/inf.svg", "");
+  corpus_case("svg", "svg/huge-coordinates.svg", "");
+  corpus_case("svg", "svg/wrong-encoding.svg", "");
+  corpus_case("svg", "svg/not-svg.svg", "");
+  corpus_case("svg", "svg/bad-path.svg", "");
+}
+
+TEST(BadInput, FoldPattern) {
+  for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "inf", "nan",
+                        "negative-index", "not-an-object", "wrong-encoding"})
+    corpus_case("pattern_fold", std::string("pattern_fold/") + f + ".fold", "");
+}
+
+TEST(BadInput, MeshFold) {
+  for (const char* f :
+       {"empty", "truncated", "wrong-type", "out-of-range", "inf", "quads", "no-creases"})
+    corpus_case("mesh_fold", std::string("mesh_fold/") + f + ".fold", "");
+}
+
+TEST(BadInput, Obj) {
+  for (const char* reader : {"obj_render", "obj_deform", "obj_diff"})
+    for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "nan", "inf",
+                          "overflow-index", "no-faces", "wrong-encoding"})
+      corpus_case(reader, std::string("obj/") + f + ".obj", "");
+}
+
+TEST(BadInput, Scene) {
+  for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "inf", "huge-image",
+                        "huge-spp", "missing-mesh", "mesh-is-folder", "unknown-key",
+                        "wrong-encoding", "bad-texture", "missing-texture"}) {
+    if (std::string(f) == "bad-texture") {
+      // The texture, not the scene, is the bad file.
+      const fs::path dir = test_subdir("scene-bad-texture");
+      fs::copy_file(kCorpus / "scene/bad-texture.json", dir / "scene.json");
+      fs::copy_file(kCorpus / "scene/bad.png", dir / "bad.png");
+      const Outcome o = expect_refused("scene", dir, dir / "scene.json", dir / "bad.png");
+      continue;
+    }
+    corpus_case("scene", std::string("scene/") + f + ".json", "");
+  }
+}
+
+TEST(BadInput, Constraints) {
+  for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "inf", "huge-substeps",
+                        "not-an-object", "wrong-encoding"})
+    corpus_case("constraints", std::string("constraints/") + f + ".json", "");
+}
+
+// The kinds no committed file should carry, made for every reader here.
+struct Made {
+  std::string reader, ext;
+  bool json;  // nested as JSON arrays, else as SVG groups (OBJ has no nesting)
+};
+const std::vector<Made> kMade = {{"svg", ".svg", false},        {"pattern_fold", ".fold", true},
+                                 {"mesh_fold", ".fold", true},  {"obj_render", ".obj", false},
+                                 {"obj_deform", ".obj", false}, {"scene", ".json", true},
+                                 {"constraints", ".json", true}};
+
+std::string what_of(const Outcome& o, const fs::path& in) {
+  return o.line.substr(std::min(o.line.size(), in.string().size() + 2));
+}
+
+TEST(BadInput, Binary) {
+  std::mt19937 rng(12345);
+  std::string bytes(4096, '\0');
+  for (char& c : bytes) c = static_cast<char>(rng());
+  for (const Made& m : kMade) {
+    SCOPED_TRACE(m.reader);
+    const fs::path dir = test_subdir(m.reader + "-binary");
+    write_file_atomic(dir / ("binary" + m.ext), bytes);
+    (void)expect_refused(m.reader, dir, dir / ("binary" + m.ext));
+  }
+}
+
+TEST(BadInput, EnormousIsRefusedBeforeItIsRead) {
+  for (const Made& m : kMade) {
+    SCOPED_TRACE(m.reader);
+    const fs::path dir = test_subdir(m.reader + "-enormous");
+    const fs::path in = dir / ("enormous" + m.ext);
+    write_file_atomic(in, "");
+    fs::resize_file(in, 3ull << 30);  // sparse: 3 GB that take no disk
+    const auto t0 = std::chrono::steady_clock::now();
+    const Outcome o = expect_refused(m.reader, dir, in);
+    EXPECT_EQ(
+        what_of(o, in),
+        "is 3072 MB, more than the 1024 MB an input may have (raise it with CF_MAX_INPUT_MB=N)");
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20))
+        << "read it all first";
+  }
+}
+
+TEST(BadInput, DeeplyNested) {
+  const int depth = 100000;
+  for (const Made& m : kMade) {
+    if (m.ext == ".obj") continue;
+    SCOPED_TRACE(m.reader);
+    const fs::path dir = test_subdir(m.reader + "-nested");
+    const fs::path in = dir / ("nested" + m.ext);
+    std::string text;
+    if (m.json) {
+      text = "{\"a\": " + std::string(depth, '[') + std::string(depth, ']') + "}";
+    } else {
+      text =
+          R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)";
+      for (int k = 0; k < depth; ++k) text += "<g>";
+      text += R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#0000ff"/>)";
+      for (int k = 0; k < depth; ++k) text += "</g>";
+      text += "</svg>";
+    }
+    write_file_atomic(in, text);
+    (void)expect_refused(m.reader, dir, in);
+  }
+}
+
+TEST(BadInput, AFolderWhereAFileBelongs) {
+  for (const Made& m : kMade) {
+    SCOPED_TRACE(m.reader);
+    const fs::path dir = test_subdir(m.reader + "-folder");
+    const fs::path in = dir / ("folder" + m.ext);
+    fs::create_directory(in);
+    const Outcome o = expect_refused(m.reader, dir, in);
+    EXPECT_EQ(what_of(o, in), "cannot read: is a directory");
+  }
+}
+
+TEST(BadInput, OutputsThatCannotBeWritten) {
+  // An output under a regular file (no folder there) and an output that is a
+  // folder: refused before any work, for every tool that writes.
+  const fs::path dir = test_subdir("outputs");
+  write_file_atomic(dir / "quad.obj", kQuadObj);
+  write_file_atomic(dir / "sheet.obj", kQuadObj);
+  write_file_atomic(dir / "scene.json", kGoodScene);
+  write_file_atomic(dir / "file", "x");
+  fs::create_directory(dir / "folder.exr");
+  const fs::path pattern = fs::path(CF_SOURCE_DIR) / "patterns/single-crease.svg";
+  struct Case {
+    std::string tool, args;
+    fs::path named;
+  };
+  const std::vector<Case> cases = {
+      {"curvefold-mesh", q(pattern) + " -o {dir}/file/mesh.fold", dir / "file/mesh.fold"},
+      {"curvefold-mesh", q(pattern) + " -o {dir}/mesh.fold --obj {dir}/folder.exr",
+       dir / "folder.exr"},
+      {"curvefold-fold", "{dir}/quad.obj -o {dir}/file/out", dir / "file/out"},
+      {"curvefold-fold", "{dir}/quad.obj -o {dir}/file", dir / "file"},
+      {"curvefold-render", "{dir}/scene.json -o {dir}/file/frame.exr", dir / "file/frame.exr"},
+      {"curvefold-render", "{dir}/scene.json -o {dir}/frame.exr --png {dir}/nofolder/frame.png",
+       dir / "nofolder/frame.png"},
+      {"curvefold-render", "{dir}/scene.json -o {dir}/folder.exr", dir / "folder.exr"},
+      {"curvefold-deform", "{dir}/quad.obj -o {dir}/file/out.obj", dir / "file/out.obj"},
+      {"curvefold-deform", "{dir}/quad.obj -o {dir}/out.obj --report {dir}/file/r.json",
+       dir / "file/r.json"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const auto before = files_in(dir);
+    const ToolRun r =
+        run_tool(tool(c.tool) + " " + expand(c.args, "", dir), test_path("outputs.err"));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind(c.tool + ": " + c.named.string() + ": cannot write", 0), 0u) << r.err;
+    EXPECT_TRUE(files_in(dir) == before) << r.err;
+  }
+  if (::geteuid() == 0) {
+    std::printf(
+        "running as root: a read-only folder would still take files, its case is skipped\n");
+    return;
+  }
+  const fs::path locked = test_subdir("locked");
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  const ToolRun r = run_tool(
+      tool("curvefold-render") + " " + q(dir / "scene.json") + " -o " + q(locked / "f.exr"),
+      test_path("locked.err"));
+  fs::permissions(locked, fs::perms::owner_all);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("curvefold-render: " + (locked / "f.exr").string() + ": cannot write", 0),
+            0u)
+      << r.err;
+}
+
+TEST(BadInput, StateJsonOfAResumedFold) {
+  // A real fold stopped after step 1, then its state.json damaged.
+  const fs::path mesh = curved_mesh();
+  const std::string fold = tool("curvefold-fold") + " " + q(mesh) + " --max-angle 4";
+  const struct {
+    std::string name, text, what;
+  } cases[] = {{"empty", "", ""},
+               {"truncated", "{\"step\": 1, \"input", ""},
+               {"wrong-type", "{\"step\": \"one\"}", ""},
+               {"binary", std::string("\x89\0\xff{", 4), ""},
+               {"nested", std::string(100000, '[') + std::string(100000, ']'), ""}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path out = test_subdir("state-" + c.name);
+    ASSERT_EQ(run_tool(fold + " -o " + q(out) + " --stop-after 1", test_path("state.err")).status,
+              0);
+    write_file_atomic(out / "state.json", c.text);
+    const auto before = files_in(out);
+    const ToolRun r = run_tool(fold + " -o " + q(out) + " --resume", test_path("state.err"));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("curvefold-fold: " + (out / "state.json").string() + ": ", 0), 0u)
+        << r.err;
+    EXPECT_TRUE(files_in(out) == before) << r.err;
+  }
+}
+
+TEST(BadInput, Images) {
+  // Textures the scene names: empty, truncated, not an image, a folder.
+  const struct {
+    std::string name, bytes;
+  } cases[] = {{"empty.png", ""},
+               {"truncated.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0", 18)},
+               {"text.png", "not a png"},
+               {"empty.exr", ""},
+               {"truncated.exr", std::string("\x76\x2f\x31\x01\x02\0\0\0channels", 16)}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = test_subdir("image-" + fs::path(c.name).stem().string() +
+                                     fs::path(c.name).extension().string().substr(1));
+    write_file_atomic(dir / c.name, c.bytes);
+    write_file_atomic(dir / "scene.json",
+                      R"({"camera": {"eye": [0, -4, 2], "target": [0, 0, 0], "up": [0, 0, 1]},
+      "film": {"width": 16, "height": 12, "spp": 1}, "environment": {"map": ")" +
+                          c.name + R"("},
+      "materials": {"grey": {"type": "diffuse"}}, "objects": [{"mesh": "sheet.obj", "material": "grey"}]})");
+    (void)expect_refused("scene", dir, dir / "scene.json", dir / c.name);
+  }
+}
+
+}  // namespace
+}  // namespace cf::test
