@@ -229,7 +229,14 @@ JsonValue parse_json(const std::string& text, const std::string& file) {
   auto doc = std::make_shared<JsonValue::Document>();
   doc->file = file;
   try {
-    doc->root = Json::parse(text);
+    // Nesting is bounded while parsing: 10^5 levels parse, but would
+    // overflow the stack of what walks the document afterwards.
+    constexpr int kMaxDepth = 512;
+    doc->root = Json::parse(text, [&](int depth, Json::parse_event_t, Json&) {
+      if (depth > kMaxDepth)
+        throw Error(file, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      return true;
+    });
   } catch (const Json::parse_error& e) {
     // nlohmann says "[json.exception.parse_error.101] parse error at line 2,
     // column 5: REASON": keep its line and its reason.
@@ -241,6 +248,20 @@ JsonValue parse_json(const std::string& text, const std::string& file) {
     if (at_line != std::string::npos)
       line = std::strtol(message.c_str() + at_line + 8, nullptr, 10);
     throw Error(file, "malformed JSON: " + reason, "line " + std::to_string(line));
+  } catch (const Json::exception& e) {
+    // out_of_range.406 "number overflow parsing '1e999'": no position, so
+    // the line is that of the number's first appearance.
+    const std::string message = e.what();
+    const size_t q1 = message.find('\''), q2 = message.rfind('\'');
+    const size_t at = q1 < q2 ? text.find(message.substr(q1 + 1, q2 - q1 - 1)) : std::string::npos;
+    const long line =
+        at == std::string::npos
+            ? 1
+            : 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    const size_t bracket = message.find("] ");
+    throw Error(file,
+                "malformed JSON: " + message.substr(bracket == std::string::npos ? 0 : bracket + 2),
+                "line " + std::to_string(line));
   }
   const void* root = &doc->root;
   return JsonValue(std::move(doc), root, "");

@@ -297,6 +297,11 @@ Scene parse_scene(const std::string& text, const fs::path& file, const SceneOver
     const auto pos = msg.find("] ");
     if (pos != std::string::npos) msg = msg.substr(pos + 2);
     c.fail("malformed JSON: " + msg, "byte " + std::to_string(e.byte));
+  } catch (const Json::exception& e) {  // out_of_range.406: a number beyond a double
+    std::string msg = e.what();
+    const auto pos = msg.find("] ");
+    if (pos != std::string::npos) msg = msg.substr(pos + 2);
+    c.fail("malformed JSON: " + msg, "");
   }
   Scene s;
   s.file = file;

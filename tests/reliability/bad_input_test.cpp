@@ -98,61 +98,122 @@ void corpus_case(const std::string& reader, const std::string& file, const std::
   const fs::path in = dir / fs::path(file).filename();
   fs::copy_file(kCorpus / file, in);
   const Outcome o = expect_refused(reader, dir, in);
-  if (!what.empty()) EXPECT_EQ(o.line.substr(std::min(o.line.size(), in.string().size() + 2)), what) << o.run.err;
+  if (!what.empty())
+    EXPECT_EQ(o.line.substr(std::min(o.line.size(), in.string().size() + 2)), what) << o.run.err;
 }
 
 TEST(BadInput, Svg) {
-  corpus_case("svg", "svg/empty.svg", "empty file");
-  corpus_case("svg", "svg/truncated.svg", "");
-  corpus_case("svg", "svg/wrong-type.svg", "");
-  corpus_case("svg", "svg/out-of-range.svg", "");
-  corpus_case("svg", "svg/nan.svg", "");
-  corpus_case("svg", "svg/inf.svg", "");
-  corpus_case("svg", "svg/huge-coordinates.svg", "");
-  corpus_case("svg", "svg/wrong-encoding.svg", "");
-  corpus_case("svg", "svg/not-svg.svg", "");
-  corpus_case("svg", "svg/bad-path.svg", "");
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty", "empty file"},
+      {"truncated", "malformed XML: Error parsing element attribute (line 1)"},
+      {"wrong-type", "bad x1=\"fifty\" (v)"},
+      {"out-of-range", "width=\"-100mm\" is not positive (<svg> #1)"},
+      {"nan", "bad y1=\"NaN\" (v)"},
+      {"inf", "bad x2=\"1e999\" (v)"},
+      {"huge-coordinates", "coordinate 1e+308 mm is out of range (|x| > 1e7 mm) (v)"},
+      {"wrong-encoding", "not valid UTF-8 (line 2)"},
+      {"not-svg", "root element is <html>, not <svg>"},
+      {"bad-path", "bad path data: expected a number at end of data (offset 8) (v)"}};
+  for (const auto& [f, what] : cases) corpus_case("svg", std::string("svg/") + f + ".svg", what);
 }
 
 TEST(BadInput, FoldPattern) {
-  for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "inf", "nan",
-                        "negative-index", "not-an-object", "wrong-encoding"})
-    corpus_case("pattern_fold", std::string("pattern_fold/") + f + ".fold", "");
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty", "empty file"},
+      {"truncated",
+       "malformed JSON: syntax error while parsing array - unexpected end of input; expected ']' "
+       "(line 1)"},
+      {"wrong-type", "expected an array, found string (edges_assignment)"},
+      {"out-of-range", "fold angle beyond \u00b1180 degrees (edges_foldAngle[4])"},
+      {"inf", "malformed JSON: number overflow parsing '1e999' (line 1)"},
+      {"nan",
+       "malformed JSON: syntax error while parsing value - invalid literal; last read: '1,N' (line "
+       "1)"},
+      {"negative-index", "index -2 out of range (4 vertices) (edges_vertices[4][1])"},
+      {"not-an-object", "expected an object, found array (top level)"},
+      {"wrong-encoding", ""}};  // the message quotes the undecodable byte
+  for (const auto& [f, what] : cases)
+    corpus_case("pattern_fold", std::string("pattern_fold/") + f + ".fold", what);
 }
 
 TEST(BadInput, MeshFold) {
-  for (const char* f :
-       {"empty", "truncated", "wrong-type", "out-of-range", "inf", "quads", "no-creases"})
-    corpus_case("mesh_fold", std::string("mesh_fold/") + f + ".fold", "");
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty", "empty file"},
+      {"truncated",
+       "malformed JSON: syntax error while parsing array - unexpected end of input; expected ']' "
+       "(line 1)"},
+      {"wrong-type", "expected an array, found string (faces_vertices)"},
+      {"out-of-range", "index 9 out of range (4 vertices) (faces_vertices[1][2])"},
+      {"inf", "malformed JSON: number overflow parsing '1e999' (line 1)"},
+      {"quads", "face has 4 vertices; mesh.fold must be triangles (faces_vertices[0])"},
+      {"no-creases",
+       "no mountain or valley crease between two faces: nothing to fold (edges_assignment)"}};
+  for (const auto& [f, what] : cases)
+    corpus_case("mesh_fold", std::string("mesh_fold/") + f + ".fold", what);
 }
 
 TEST(BadInput, Obj) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty", "no faces in OBJ file"},
+      {"truncated", "face needs at least 3 vertices (line 4)"},
+      {"wrong-type", "malformed number \"zero\" (line 2)"},
+      {"out-of-range", "vertex index 9 out of range (3) (line 4)"},
+      {"nan", "number is not finite (line 3)"},
+      {"inf", "number is not finite (line 3)"},
+      {"overflow-index", "malformed vertex index \"99999999999999999999\" (line 4)"},
+      {"no-faces", "no faces in OBJ file"},
+      {"wrong-encoding", "no faces in OBJ file"}};
   for (const char* reader : {"obj_render", "obj_deform", "obj_diff"})
-    for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "nan", "inf",
-                          "overflow-index", "no-faces", "wrong-encoding"})
-      corpus_case(reader, std::string("obj/") + f + ".obj", "");
+    for (const auto& [f, what] : cases)
+      corpus_case(reader, std::string("obj/") + f + ".obj",
+                  std::string(reader) == "obj_diff" ? "" : what);
 }
 
 TEST(BadInput, Scene) {
-  for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "inf", "huge-image",
-                        "huge-spp", "missing-mesh", "mesh-is-folder", "unknown-key",
-                        "wrong-encoding", "bad-texture", "missing-texture"}) {
-    if (std::string(f) == "bad-texture") {
-      // The texture, not the scene, is the bad file.
-      const fs::path dir = test_subdir("scene-bad-texture");
-      fs::copy_file(kCorpus / "scene/bad-texture.json", dir / "scene.json");
-      fs::copy_file(kCorpus / "scene/bad.png", dir / "bad.png");
-      const Outcome o = expect_refused("scene", dir, dir / "scene.json", dir / "bad.png");
-      continue;
-    }
-    corpus_case("scene", std::string("scene/") + f + ".json", "");
-  }
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty", ""},
+      {"truncated", ""},
+      {"wrong-type", "expected an integer (film.width)"},
+      {"out-of-range", "must be in (0, 180) (camera.fov_deg)"},
+      {"inf", "malformed JSON: number overflow parsing '1e999'"},
+      {"huge-image",
+       "a 1000000x1000000 image needs about 1e+12 pixels, more than the limit of 6.71e+07 (raise "
+       "it with "
+       "CF_MAX_PIXELS=N)"},
+      {"huge-spp",
+       "a 640x480 image at 1000000000 spp needs about 3.07e+14 samples, more than the limit of "
+       "1e+11 (raise it "
+       "with CF_MAX_SAMPLES=N)"},
+      {"missing-mesh", ""},
+      {"mesh-is-folder", ""},
+      {"unknown-key", "unknown key (lens)"},
+      {"wrong-encoding", ""}};
+  for (const auto& [f, what] : cases)
+    corpus_case("scene", std::string("scene/") + f + ".json", what);
+  // The texture, not the scene, is the bad file.
+  const fs::path dir = test_subdir("scene-bad-texture");
+  fs::copy_file(kCorpus / "scene/bad-texture.json", dir / "scene.json");
+  fs::copy_file(kCorpus / "scene/bad.png", dir / "bad.png");
+  (void)expect_refused("scene", dir, dir / "scene.json", dir / "bad.png");
+  const fs::path missing = test_subdir("scene-missing-texture");
+  fs::copy_file(kCorpus / "scene/missing-texture.json", missing / "scene.json");
+  (void)expect_refused("scene", missing, missing / "scene.json", missing / "missing.exr");
 }
 
 TEST(BadInput, Constraints) {
-  for (const char* f : {"empty", "truncated", "wrong-type", "out-of-range", "inf", "huge-substeps",
-                        "not-an-object", "wrong-encoding"})
-    corpus_case("constraints", std::string("constraints/") + f + ".json", "");
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty", "empty file"},
+      {"truncated",
+       "malformed JSON: syntax error while parsing array - unexpected end of input; expected ']' "
+       "(line 1)"},
+      {"wrong-type", "expected an array, found string (fixed[0].vertices)"},
+      {"out-of-range", "vertex index 70 out of range (4 vertices) (fixed[0].vertices[2])"},
+      {"inf", "malformed JSON: number overflow parsing '1e999' (line 1)"},
+      {"huge-substeps", "expected an integer from 1 to 10000, found 1e+09 (substeps)"},
+      {"not-an-object", "expected an object, found array (top level)"},
+      {"wrong-encoding", ""}};
+  for (const auto& [f, what] : cases)
+    corpus_case("constraints", std::string("constraints/") + f + ".json", what);
 }
 
 // The kinds no committed file should carry, made for every reader here.

@@ -35,7 +35,11 @@ inline std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 inline std::map<std::string, std::string> files_in(const fs::path& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = read_file(e.path());
+    if (e.is_regular_file())
+      // Huge (sparse) inputs of the bad-input tests by size: they are never written.
+      out[fs::relative(e.path(), dir).string()] = e.file_size() > (64u << 20)
+                                                      ? "size " + std::to_string(e.file_size())
+                                                      : read_file(e.path());
   return out;
 }
 
