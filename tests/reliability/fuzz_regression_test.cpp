@@ -44,7 +44,7 @@ TEST(FuzzRegression, EveryFindingIsReadOrRefusedCleanly) {
   for (const auto& [name, read] : readers()) {
     if (!fs::is_directory(root / name)) continue;
     for (const auto& e : fs::directory_iterator(root / name)) {
-      if (!e.is_regular_file() || e.path().filename() == "README.md") continue;
+      if (!e.is_regular_file()) continue;
       ++files;
       const std::string text = cf::read_file(e.path());
       try {
@@ -57,6 +57,7 @@ TEST(FuzzRegression, EveryFindingIsReadOrRefusedCleanly) {
       }
     }
   }
+  EXPECT_GT(files, 0) << "no regression inputs found under " << root;
   std::printf("%d regression inputs replayed\n", files);
 }
 
