@@ -13,6 +13,7 @@
 
 #include "io/obj_file.h"
 #include "io/triangle_mesh_check.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/text.h"
 
@@ -94,6 +95,7 @@ TriangleMesh read_triangle_mesh(const std::filesystem::path& path) {
     return mesh;
   }
 
+  check_input_file(path);
   OmMesh om;
   RecordingImporter importer(om);
   OpenMesh::IO::Options opt;

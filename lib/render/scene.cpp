@@ -8,11 +8,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-#include <fstream>
-#include <sstream>
 
 #include "render/scene_reader.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/resource_limit.h"
 
 namespace cf::render {
 namespace {
@@ -21,6 +21,12 @@ using scene_reader::Context;
 using scene_reader::Object;
 using scene_reader::positive;
 using scene_reader::unit;
+
+// A film holds several float channels a pixel (beauty and AOVs): 8192 x 8192
+// is gigabytes already.
+constexpr ResourceLimit kMaxPixels{"CF_MAX_PIXELS", 8192.0 * 8192.0};
+// Samples one render may trace: 1e11 is hours on a workstation.
+constexpr ResourceLimit kMaxSamples{"CF_MAX_SAMPLES", 1e11};
 
 void read_film(const Context& c, Object& root, const SceneOverrides& ov, Scene& s) {
   // Film first: its size decides the aspect ratio auto-framing needs.
@@ -41,6 +47,13 @@ void read_film(const Context& c, Object& root, const SceneOverrides& ov, Scene& 
   if (s.film.width <= 0 || s.film.height <= 0) c.fail("image has zero area", "film");
   if (s.film.spp <= 0) c.fail("must be positive", "film.spp");
   if (s.film.max_depth <= 0) c.fail("must be positive", "film.max_depth");
+  // Refused before any mesh is loaded or pixel traced.
+  const double pixels = static_cast<double>(s.film.width) * s.film.height;
+  const std::string frame =
+      "a " + std::to_string(s.film.width) + "x" + std::to_string(s.film.height) + " image";
+  check_resource(kMaxPixels, pixels, "pixels", frame, c.file);
+  check_resource(kMaxSamples, pixels * s.film.spp, "samples",
+                 frame + " at " + std::to_string(s.film.spp) + " spp", c.file);
 }
 
 void read_camera(const Context& c, Object& root, Scene& s) {
@@ -101,12 +114,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file,
 }
 
 Scene load_scene(const std::filesystem::path& file, const SceneOverrides& overrides) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string(), "cannot read scene");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw Error(file.string(), "cannot read scene");
-  return parse_scene(ss.str(), file, overrides);
+  return parse_scene(read_file(file), file, overrides);
 }
 
 }  // namespace cf::render

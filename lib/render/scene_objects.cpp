@@ -86,7 +86,7 @@ io::ObjMesh read_mesh(const Context& c, const std::filesystem::path& path, const
   if (!std::filesystem::is_regular_file(path, ec)) {
     if (from_cli) throw Error(path.string(), "cannot read mesh", where);
     c.fail("cannot read mesh \"" + path.string() + "\"" +
-               (replaceable ? "; pass --mesh STEP.obj" : ""),
+               (replaceable ? "; a fold step's OBJ can stand in for it" : ""),
            where);
   }
   return io::read_obj(path);
@@ -137,7 +137,7 @@ void read_objects(const Context& c, Object& root, const std::map<std::string, in
       const bool replace = ov.mesh && !mesh_replaced;
       const std::filesystem::path path = replace ? *ov.mesh : c.resolve(mesh_key);
       mesh_replaced = mesh_replaced || replace;
-      io::ObjMesh mesh = read_mesh(c, path, replace ? "--mesh" : ob.path("mesh"), replace,
+      io::ObjMesh mesh = read_mesh(c, path, replace ? "in place of objects[0].mesh" : ob.path("mesh"), replace,
                                    !ov.mesh && s.meshes.empty());
       check_finite(mesh, path);
       MeshObject m;
