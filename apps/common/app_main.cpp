@@ -21,8 +21,7 @@ void say(const std::string& tool, const std::string& message) {
   std::fprintf(stderr, "%s: %s\n", tool.c_str(), one_line(message).c_str());
 }
 
-int run_app(const std::string& tool, CLI::App& app, int argc, char** argv,
-            const std::function<int()>& body) {
+int run_app(const std::string& tool, CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -24,8 +24,7 @@ class RunFailed : public std::runtime_error {
 };
 
 /// Parses argv into `app`, then runs `body` and returns the exit status above.
-int run_app(const std::string& tool, CLI::App& app, int argc, char** argv,
-            const std::function<int()>& body);
+int run_app(const std::string& tool, CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
 /// Prints "TOOL: message" on stderr (one line) for a tool's own reports.
 void say(const std::string& tool, const std::string& message);

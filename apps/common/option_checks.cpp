@@ -44,23 +44,19 @@ std::string with_unit(const std::string& text, const std::string& unit) {
 }  // namespace
 
 CLI::Validator number_in(double lo, double hi, const std::string& unit) {
-  return number_check(with_unit("a number in [" + bound(lo) + ", " + bound(hi) + "]", unit), lo, hi,
-                      false);
+  return number_check(with_unit("a number in [" + bound(lo) + ", " + bound(hi) + "]", unit), lo, hi, false);
 }
 
 CLI::Validator number_in_open_closed(double lo, double hi, const std::string& unit) {
-  return number_check(with_unit("a number in (" + bound(lo) + ", " + bound(hi) + "]", unit), lo, hi,
-                      true);
+  return number_check(with_unit("a number in (" + bound(lo) + ", " + bound(hi) + "]", unit), lo, hi, true);
 }
 
 CLI::Validator positive(const std::string& unit) {
-  return number_check(with_unit("a positive number", unit), 0, std::numeric_limits<double>::max(),
-                      true);
+  return number_check(with_unit("a positive number", unit), 0, std::numeric_limits<double>::max(), true);
 }
 
 CLI::Validator non_negative(const std::string& unit) {
-  return number_check(with_unit("a number >= 0", unit), 0, std::numeric_limits<double>::max(),
-                      false);
+  return number_check(with_unit("a number >= 0", unit), 0, std::numeric_limits<double>::max(), false);
 }
 
 CLI::Validator integer_in(long long lo, long long hi) {
@@ -69,8 +65,7 @@ CLI::Validator integer_in(long long lo, long long hi) {
         long long x = 0;
         const auto r = std::from_chars(value.data(), value.data() + value.size(), x);
         if (r.ec != std::errc() || r.ptr != value.data() + value.size() || x < lo || x > hi)
-          return "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                 "]" + got(value);
+          return "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" + got(value);
         return "";
       },
       "");
@@ -105,8 +100,7 @@ CLI::Validator output_folder() {
         if (fs::is_directory(p, ec)) return "";
         if (fs::exists(p, ec)) throw Error(value, "cannot write: is not a folder");
         // The nearest existing ancestor must be a folder (the rest is created).
-        for (p = fs::absolute(p, ec).parent_path(); !p.empty() && !fs::exists(p, ec);
-             p = p.parent_path()) {
+        for (p = fs::absolute(p, ec).parent_path(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
         }
         if (!p.empty() && !fs::is_directory(p, ec))
           throw Error(value, "cannot write: " + p.string() + " is not a folder");

@@ -47,8 +47,7 @@ void add_options(CLI::App& app, Args& a) {
       ->check(existing_file());
   app.add_option("--scramble", a.scramble,
                  "robustness demo: scramble every free prism with this seed, then recover");
-  app.add_option("--iterations", a.options.solver.max_iterations,
-                 "Newton-type iterations per solve at most")
+  app.add_option("--iterations", a.options.solver.max_iterations, "Newton-type iterations per solve at most")
       ->capture_default_str()
       ->check(integer_in(1, 100000));
   app.add_option("--tolerance", a.options.solver.tolerance,
@@ -125,8 +124,8 @@ void write_outputs(const Args& a, const deform::TriangleMesh& mesh, const std::s
 }
 
 // "N faces (F fixed, H handle), S solve(s), I iterations, converged, T s".
-std::string summary(const deform::TriangleMesh& mesh, const deform::DeformResult& result,
-                    bool scrambled, double seconds) {
+std::string summary(const deform::TriangleMesh& mesh, const deform::DeformResult& result, bool scrambled,
+                    double seconds) {
   int iterations = 0;
   bool converged = true;
   for (const auto& s : result.solves) {
@@ -135,13 +134,11 @@ std::string summary(const deform::TriangleMesh& mesh, const deform::DeformResult
   }
   char buf[512];
   std::snprintf(buf, sizeof buf, "%d faces (%d fixed, %d handle), %zu solve(s), %d iterations%s",
-                static_cast<int>(mesh.F.rows()), result.roles.fixed_faces,
-                result.roles.handle_faces, result.solves.size(), iterations,
-                converged ? ", converged" : ", stopped at the iteration cap");
+                static_cast<int>(mesh.F.rows()), result.roles.fixed_faces, result.roles.handle_faces,
+                result.solves.size(), iterations, converged ? ", converged" : ", stopped at the iteration cap");
   std::string line = buf;
   if (scrambled) {
-    std::snprintf(buf, sizeof buf,
-                  ", max deviation after rigid alignment %.3g of the bbox diagonal",
+    std::snprintf(buf, sizeof buf, ", max deviation after rigid alignment %.3g of the bbox diagonal",
                   result.max_deviation_aligned / result.bbox_diagonal);
     line += buf;
   }
@@ -162,8 +159,7 @@ int main(int argc, char** argv) {
     std::string name;
     const deform::TriangleMesh mesh = input_mesh(app, a, name);
     deform::DeformConstraints constraints;
-    if (!a.constraints_path.empty())
-      constraints = deform::read_deform_constraints(a.constraints_path);
+    if (!a.constraints_path.empty()) constraints = deform::read_deform_constraints(a.constraints_path);
     // Validate the constraints against the mesh before any work or output.
     (void)deform::face_roles(constraints, mesh);
     a.options.scramble_seed = a.scramble;

@@ -16,12 +16,10 @@ int main(int argc, char** argv) {
   using cf::app::non_negative;
   app.add_option("A", a, "first output (the golden)")->required();
   app.add_option("B", b, "second output")->required();
-  app.add_option("--tolerance", options.tolerance,
-                 "largest allowed vertex distance (mm, or relative)")
+  app.add_option("--tolerance", options.tolerance, "largest allowed vertex distance (mm, or relative)")
       ->capture_default_str()
       ->check(non_negative());
-  app.add_flag("--relative", options.relative,
-               "tolerance relative to the first file's bounding-box diagonal");
+  app.add_flag("--relative", options.relative, "tolerance relative to the first file's bounding-box diagonal");
   app.add_option("--report-tolerance", options.report_rel_tolerance,
                  "report.json: largest relative difference of a figure")
       ->capture_default_str()
@@ -30,8 +28,7 @@ int main(int argc, char** argv) {
                  "report.json: a figure may also differ by this much")
       ->capture_default_str()
       ->check(non_negative());
-  app.add_option("--pixel-tolerance", options.pixel_tolerance,
-                 "EXR: largest difference of a channel value")
+  app.add_option("--pixel-tolerance", options.pixel_tolerance, "EXR: largest difference of a channel value")
       ->capture_default_str()
       ->check(non_negative());
   app.add_option("--rmse-tolerance", options.pixel_rmse_tolerance, "EXR: largest RMSE of a channel")

@@ -17,17 +17,13 @@ int main(int argc, char** argv) {
   cf::fold::FoldOptions& o = run.fold;
   std::string input, dir;
   using namespace cf::app;
-  app.add_option("MESH", input, "mesh.fold written by curvefold-mesh")
-      ->required()
-      ->check(existing_file());
-  app.add_option("-o,--output", dir, "output folder (created if missing)")
-      ->required()
-      ->check(output_folder());
+  app.add_option("MESH", input, "mesh.fold written by curvefold-mesh")->required()->check(existing_file());
+  app.add_option("-o,--output", dir, "output folder (created if missing)")->required()->check(output_folder());
   std::string creases = "hinged", schedule;
-  const std::map<std::string, cf::fold::CreaseModel> crease_models{
-      {"rigid", cf::fold::CreaseModel::kRigid}, {"hinged", cf::fold::CreaseModel::kHinged}};
-  const std::map<std::string, cf::fold::Schedule> schedules{
-      {"same", cf::fold::Schedule::kSame}, {"proportional", cf::fold::Schedule::kProportional}};
+  const std::map<std::string, cf::fold::CreaseModel> crease_models{{"rigid", cf::fold::CreaseModel::kRigid},
+                                                                   {"hinged", cf::fold::CreaseModel::kHinged}};
+  const std::map<std::string, cf::fold::Schedule> schedules{{"same", cf::fold::Schedule::kSame},
+                                                            {"proportional", cf::fold::Schedule::kProportional}};
   app.add_option("--creases", creases,
                  "hinged: driving creases follow the schedule, every other M/V crease is a spring "
                  "toward it; rigid: every crease held at its schedule (defaults then --drive all "
@@ -68,44 +64,40 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", o.max_iterations, "solver iterations per step at most")
       ->capture_default_str()
       ->check(integer_in(1, 100000));
-  app.add_option(
-         "--tolerance", o.tolerance,
-         "a step stops when an iteration gains less than this fraction of its starting energy")
+  app.add_option("--tolerance", o.tolerance,
+                 "a step stops when an iteration gains less than this fraction of its starting energy")
       ->capture_default_str()
       ->check(positive());
-  app.add_option(
-         "--max-strain", o.max_strain,
-         "a step whose largest edge strain exceeds this has diverged (edges shorter than the mean "
-         "measured against the mean length)")
+  app.add_option("--max-strain", o.max_strain,
+                 "a step whose largest edge strain exceeds this has diverged (edges shorter than the mean "
+                 "measured against the mean length)")
       ->capture_default_str()
       ->check(positive());
   app.add_option("--threads", o.threads, "solver threads (outputs do not depend on it)")
       ->capture_default_str()
       ->check(integer_in(1, 1024));
   app.add_flag("--resume", run.resume, "continue from the last finished step in the output folder");
-  app.add_option("--stop-after", run.stop_after,
-                 "stop after this step (fold in slices; --resume continues)")
+  app.add_option("--stop-after", run.stop_after, "stop after this step (fold in slices; --resume continues)")
       ->check(integer_in(-1, 1000000000));
   return run_app("curvefold-fold", app, argc, argv, [&] {
     o.creases = crease_models.at(creases);
     const bool rigid = o.creases == cf::fold::CreaseModel::kRigid;
     if (rigid && drive_opt->count() == 0) o.drive = "all";
     if (rigid && stretch_opt->count() == 0) o.stretch_weight = cf::fold::kRigidStretchWeight;
-    o.schedule = schedule.empty()
-                     ? (rigid ? cf::fold::Schedule::kSame : cf::fold::Schedule::kProportional)
-                     : schedules.at(schedule);
+    o.schedule = schedule.empty() ? (rigid ? cf::fold::Schedule::kSame : cf::fold::Schedule::kProportional)
+                                  : schedules.at(schedule);
     if (o.drive.empty()) throw cf::Error("--drive: must be all, longest or crease line ids");
     run.input = input;
     run.output_dir = dir;
     const cf::fold::FoldRunResult r = cf::fold::fold_to_directory(run);
     if (r.stopped_early) {
-      say("curvefold-fold", "stopped after step " + std::to_string(r.last_complete_step) +
-                                " as asked; --resume continues");
+      say("curvefold-fold",
+          "stopped after step " + std::to_string(r.last_complete_step) + " as asked; --resume continues");
       return 0;
     }
     if (!r.complete)
-      throw RunFailed(input + ": " + r.message + " (steps 0-" +
-                      std::to_string(r.last_complete_step) + " kept in " + dir + ")");
+      throw RunFailed(input + ": " + r.message + " (steps 0-" + std::to_string(r.last_complete_step) +
+                      " kept in " + dir + ")");
     return 0;
   });
 }

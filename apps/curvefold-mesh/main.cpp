@@ -30,13 +30,11 @@ void print_summary(const cf::mesh::MeshSummary& s) {
   std::fprintf(stderr,
                "curvefold-mesh: %d vertices, %d triangles, smallest angle %.2f° (bound %s°, max "
                "edge %s mm)\n",
-               s.vertices, s.triangles, s.smallest_angle_deg,
-               cf::format_number(s.min_angle_deg).c_str(),
+               s.vertices, s.triangles, s.smallest_angle_deg, cf::format_number(s.min_angle_deg).c_str(),
                cf::format_number(s.max_edge_mm).c_str());
   const std::pair<LineKind, const char*> kinds[] = {
-      {LineKind::Mountain, "mountain"},     {LineKind::Valley, "valley"},
-      {LineKind::Unassigned, "unassigned"}, {LineKind::Cut, "cut"},
-      {LineKind::Facet, "facet"},           {LineKind::Boundary, "boundary"}};
+      {LineKind::Mountain, "mountain"}, {LineKind::Valley, "valley"}, {LineKind::Unassigned, "unassigned"},
+      {LineKind::Cut, "cut"},           {LineKind::Facet, "facet"},   {LineKind::Boundary, "boundary"}};
   for (const auto& c : s.cleaned) std::fprintf(stderr, "curvefold-mesh: cleaned: %s\n", c.c_str());
   if (s.size_sources)
     std::fprintf(stderr,
@@ -46,9 +44,7 @@ void print_summary(const cf::mesh::MeshSummary& s) {
   std::string line = "curvefold-mesh: edges:";
   for (const auto& [k, name] : kinds) {
     const auto& t = s.of(k);
-    if (t.edges)
-      line +=
-          std::string(" ") + name + " " + std::to_string(t.edges) + " (" + mm(t.length_mm) + " mm)";
+    if (t.edges) line += std::string(" ") + name + " " + std::to_string(t.edges) + " (" + mm(t.length_mm) + " mm)";
   }
   std::fprintf(stderr, "%s\n", line.c_str());
   if (s.crease_pair_splits || s.strip_splits)
@@ -71,24 +67,19 @@ int main(int argc, char** argv) {
       ->check(existing_file());
   app.add_option("-o,--output", output, "mesh to write (FOLD)")->required()->check(writable_file());
   app.add_option("--obj", obj, "also write the flat mesh as OBJ")->check(writable_file());
-  app.add_option("--max-edge", mesh_options.max_edge_mm,
-                 "largest triangle edge, mm (0: diagonal / 40)")
+  app.add_option("--max-edge", mesh_options.max_edge_mm, "largest triangle edge, mm (0: diagonal / 40)")
       ->check(non_negative("mm"));
-  app.add_option("--min-angle", mesh_options.min_angle_deg,
-                 "smallest triangle angle refinement aims for, degrees")
+  app.add_option("--min-angle", mesh_options.min_angle_deg, "smallest triangle angle refinement aims for, degrees")
       ->capture_default_str()
       ->check(number_in(0, cf::mesh::kMaxMinAngleDeg, "degrees"));
-  app.add_option(
-         "--curve-tolerance", pattern_options.curve_tolerance_mm,
-         "largest distance between a curve and its flattened polyline, mm (0: from the size)")
+  app.add_option("--curve-tolerance", pattern_options.curve_tolerance_mm,
+                 "largest distance between a curve and its flattened polyline, mm (0: from the size)")
       ->check(non_negative("mm"));
-  app.add_option(
-         "--merge-tolerance", mesh_options.merge_tolerance_mm,
-         "points closer than this are merged, mm; dangling line ends snap to lines 10 times as far "
-         "(0: 1e-4 of the diagonal)")
+  app.add_option("--merge-tolerance", mesh_options.merge_tolerance_mm,
+                 "points closer than this are merged, mm; dangling line ends snap to lines 10 times as far "
+                 "(0: 1e-4 of the diagonal)")
       ->check(non_negative("mm"));
-  app.add_option("--width-mm", pattern_options.width_mm,
-                 "physical width of the drawing, mm (0: from the file)")
+  app.add_option("--width-mm", pattern_options.width_mm, "physical width of the drawing, mm (0: from the file)")
       ->check(non_negative("mm"));
   app.add_flag("--snap-colors", pattern_options.snap_colors,
                "off-palette colours snap to the nearest palette colour");
@@ -98,11 +89,9 @@ int main(int argc, char** argv) {
     const auto pattern = cf::pattern::read_pattern(input, pattern_options);
     const auto mesh = cf::mesh::crease_mesh(pattern, mesh_options);
     // Both files are built before either is written, so bad input leaves neither.
-    const auto doc =
-        cf::mesh::mesh_fold_document(mesh, std::string("curvefold-mesh ") + CF_VERSION);
+    const auto doc = cf::mesh::mesh_fold_document(mesh, std::string("curvefold-mesh ") + CF_VERSION);
     for (const auto& w : pattern.warnings) say("curvefold-mesh", "warning: " + input + ": " + w);
-    for (const auto& w : mesh.summary.warnings)
-      say("curvefold-mesh", "warning: " + input + ": " + w);
+    for (const auto& w : mesh.summary.warnings) say("curvefold-mesh", "warning: " + input + ": " + w);
     cf::io::write_fold(output, doc);
     if (!obj.empty()) cf::io::write_obj(obj, cf::mesh::mesh_obj(mesh));
     print_summary(mesh.summary);

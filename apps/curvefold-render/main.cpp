@@ -50,27 +50,22 @@ int main(int argc, char** argv) {
   using namespace cf::app;
   app.add_option("SCENE", scene_file, "scene JSON")->required()->check(existing_file());
   // Outputs are checked before rendering, so a bad path fails in a second, not after the render.
-  app.add_option("-o,--output", exr_file, "OpenEXR frame to write")
-      ->required()
-      ->check(writable_file());
+  app.add_option("-o,--output", exr_file, "OpenEXR frame to write")->required()->check(writable_file());
   app.add_option("--mesh", mesh, "OBJ replacing the first object's mesh (e.g. a fold step)")
       ->check(existing_file());
-  app.add_option("--png", png_file, "also write an sRGB tone-mapped PNG preview")
-      ->check(writable_file());
+  app.add_option("--png", png_file, "also write an sRGB tone-mapped PNG preview")->check(writable_file());
   app.add_option("--exposure", exposure, "PNG exposure in stops (EV)")
       ->capture_default_str()
       ->check(number_in(-100, 100, "EV"));
   app.add_option("--spp", spp, "samples per pixel")->check(integer_in(1, 1 << 30));
   app.add_option("--seed", seed, "random seed");
   app.add_option("--size", size, "image size WxH in pixels")->check(image_size());
-  app.add_option(
-      "--crop", crop,
-      "render only pixels X0,Y0,X1,Y1 (X1, Y1 exclusive); the EXR keeps the full display window");
+  app.add_option("--crop", crop,
+                 "render only pixels X0,Y0,X1,Y1 (X1, Y1 exclusive); the EXR keeps the full display window");
   app.add_option("--threads", threads, "worker threads (0: all cores)")
       ->capture_default_str()
       ->check(integer_in(0, 1024));
-  app.add_option("--max-depth", max_depth, "scattering events per path")
-      ->check(integer_in(1, 10000));
+  app.add_option("--max-depth", max_depth, "scattering events per path")->check(integer_in(1, 10000));
   app.add_flag("--half", half, "write 16-bit half floats instead of 32-bit floats");
   return run_app("curvefold-render", app, argc, argv, [&] {
     cf::render::SceneOverrides ov;
@@ -87,8 +82,7 @@ int main(int argc, char** argv) {
     const cf::render::Scene scene = cf::render::load_scene(scene_file, ov);
     cf::render::RenderOptions options;
     options.threads = threads;
-    if (!crop.empty())
-      options.crop = cf::render::parse_crop(crop, scene.film.width, scene.film.height, "--crop");
+    if (!crop.empty()) options.crop = cf::render::parse_crop(crop, scene.film.width, scene.film.height, "--crop");
 
     const cf::render::Renderer renderer(scene);
     cf::render::RenderStats stats;
@@ -97,8 +91,8 @@ int main(int argc, char** argv) {
     if (!png_file.empty()) cf::render::write_png(png_file, film, {.exposure = exposure});
     const double s = std::max(stats.seconds, 1e-9);
     std::fprintf(stderr, "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s\n",
-                 static_cast<long long>(stats.samples), stats.seconds,
-                 static_cast<double>(stats.samples) / s, static_cast<double>(stats.rays) / s);
+                 static_cast<long long>(stats.samples), stats.seconds, static_cast<double>(stats.samples) / s,
+                 static_cast<double>(stats.rays) / s);
     return 0;
   });
 }

@@ -26,8 +26,7 @@ std::vector<int> indices(const JsonValue& v) {
 
 void read_region_keys(const JsonValue& j, ConstraintRegion& region) {
   region.where = j.path();
-  const std::optional<JsonValue> vertices = j.find("vertices"), faces = j.find("faces"),
-                                 box = j.find("box");
+  const std::optional<JsonValue> vertices = j.find("vertices"), faces = j.find("faces"), box = j.find("box");
   if (vertices) region.vertices = indices(*vertices);
   if (faces) region.faces = indices(*faces);
   if (box) {
@@ -52,8 +51,7 @@ HandleTransform read_transform(const JsonValue& j) {
     t.angle_deg = angle.number();
     if (const std::optional<JsonValue> center = rotate->find("center")) t.center = vec3(*center);
   }
-  if (const std::optional<JsonValue> translate = j.find("translate"))
-    t.translate = vec3(*translate);
+  if (const std::optional<JsonValue> translate = j.find("translate")) t.translate = vec3(*translate);
   return t;
 }
 
@@ -71,8 +69,7 @@ DeformConstraints parse_deform_constraints(const std::string& text, const std::s
   DeformConstraints c;
   c.file = name;
   if (const std::optional<JsonValue> fixed = j.find("fixed")) {
-    if (!fixed->is_array())
-      fixed->fail("expected an array of regions, found " + fixed->type_name());
+    if (!fixed->is_array()) fixed->fail("expected an array of regions, found " + fixed->type_name());
     for (const JsonValue& f : fixed->elements()) {
       f.allow_keys({"vertices", "faces", "box"});
       ConstraintRegion region;
@@ -81,8 +78,7 @@ DeformConstraints parse_deform_constraints(const std::string& text, const std::s
     }
   }
   if (const std::optional<JsonValue> handles = j.find("handles")) {
-    if (!handles->is_array())
-      handles->fail("expected an array of handles, found " + handles->type_name());
+    if (!handles->is_array()) handles->fail("expected an array of handles, found " + handles->type_name());
     for (const JsonValue& h : handles->elements()) {
       h.allow_keys({"vertices", "faces", "box", "transform"});
       ConstraintHandle handle;
@@ -117,7 +113,8 @@ std::vector<int> region_faces(const ConstraintRegion& region, const TriangleMesh
     for (size_t i = 0; i < region.vertices.size(); ++i) {
       const int v = region.vertices[i];
       if (v >= nv)
-        throw Error(file, "vertex index " + std::to_string(v) + " out of range (" + std::to_string(nv) + " vertices)",
+        throw Error(file,
+                    "vertex index " + std::to_string(v) + " out of range (" + std::to_string(nv) + " vertices)",
                     region.where + ".vertices[" + std::to_string(i) + "]");
       listed[v] = 1;
     }
@@ -153,7 +150,8 @@ FaceRoles face_roles(const DeformConstraints& constraints, const TriangleMesh& m
     const auto& region = constraints.handles[h].region;
     for (int f : region_faces(region, mesh, file)) {
       if (roles.role[f] == FaceRoles::kFixed)
-        throw Error(file, "handle overlaps a fixed region", region.where + " and " + owner[f] + ", face " + std::to_string(f));
+        throw Error(file, "handle overlaps a fixed region",
+                    region.where + " and " + owner[f] + ", face " + std::to_string(f));
       if (roles.role[f] >= 0 && roles.role[f] != static_cast<int>(h))
         throw Error(file, "handles overlap", owner[f] + " and " + region.where + ", face " + std::to_string(f));
       if (roles.role[f] == FaceRoles::kFree) ++roles.handle_faces;

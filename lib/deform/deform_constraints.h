@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "primo/rigid_motion.h"
 #include "deform/triangle_mesh_file.h"
+#include "primo/rigid_motion.h"
 
 namespace cf::deform {
 
@@ -36,9 +36,9 @@ struct ConstraintRegion {
 };
 
 struct HandleTransform {
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< rotation axis (non-zero)
-  double angle_deg = 0;                             ///< right-handed about axis, degrees
-  Eigen::Vector3d center = Eigen::Vector3d::Zero(); ///< a point on the axis
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< rotation axis (non-zero)
+  double angle_deg = 0;                              ///< right-handed about axis, degrees
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< a point on the axis
   Eigen::Vector3d translate = Eigen::Vector3d::Zero();
 
   /// The part `fraction` in [0, 1] of the way: rotation by fraction·angle,

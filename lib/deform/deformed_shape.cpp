@@ -27,7 +27,7 @@ std::vector<int> vertex_roles(const TriangleMesh& mesh, const FaceRoles& roles) 
 }  // namespace
 
 DeformResult deformed_shape(const TriangleMesh& mesh, const DeformConstraints& constraints,
-                             const DeformOptions& options) {
+                            const DeformOptions& options) {
   DeformResult result;
   result.roles = face_roles(constraints, mesh);
   result.bbox_diagonal = bounding_box_diagonal(mesh.V);
@@ -42,7 +42,8 @@ DeformResult deformed_shape(const TriangleMesh& mesh, const DeformConstraints& c
 
   std::vector<primo::RigidMotion> handle_motion(constraints.handles.size());
   auto place_handles = [&](double fraction) {
-    for (size_t h = 0; h < constraints.handles.size(); ++h) handle_motion[h] = constraints.handles[h].transform.motion(fraction);
+    for (size_t h = 0; h < constraints.handles.size(); ++h)
+      handle_motion[h] = constraints.handles[h].transform.motion(fraction);
     for (int f = 0; f < nf; ++f)
       if (role[f] >= 0) solver.set_motion(solver.unit_of_face(f), handle_motion[role[f]]);
   };

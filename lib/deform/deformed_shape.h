@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "deform/deform_constraints.h"
-#include "primo/primo_solver.h"
 #include "deform/triangle_mesh_file.h"
+#include "primo/primo_solver.h"
 
 namespace cf::deform {
 
@@ -40,8 +40,8 @@ struct DeformResult {
   std::vector<DeformSolve> solves;
   FaceRoles roles;
   double prism_half_height = 0;  ///< in mesh units
-  double bbox_diagonal = 0; ///< of the input mesh
-  double setup_s = 0;       ///< building the solver (pattern, symbolic analysis)
+  double bbox_diagonal = 0;      ///< of the input mesh
+  double setup_s = 0;            ///< building the solver (pattern, symbolic analysis)
   /// Scramble only: max |output − input| over vertices after the best rigid
   /// alignment of the output onto the input, and without it, in mesh units.
   double max_deviation_aligned = 0, max_deviation = 0;
@@ -50,6 +50,6 @@ struct DeformResult {
 /// Runs the edit. Throws cf::Error for constraints that do not fit the mesh
 /// (face_roles) and for a solve that turns non-finite.
 DeformResult deformed_shape(const TriangleMesh& mesh, const DeformConstraints& constraints,
-                             const DeformOptions& options);
+                            const DeformOptions& options);
 
 }  // namespace cf::deform

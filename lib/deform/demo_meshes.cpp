@@ -43,7 +43,9 @@ struct Builder {
   }
 };
 
-void check_count(long long faces) { check_resource(kMaxFaces, static_cast<double>(faces), "faces", "the demo mesh"); }
+void check_count(long long faces) {
+  check_resource(kMaxFaces, static_cast<double>(faces), "faces", "the demo mesh");
+}
 
 TriangleMesh bar(const Eigen::Vector3d& s, const DemoMeshOptions& o) {
   const int n[3] = {segments_for(o.segments[0], s[0], o.resolution, 1),
@@ -52,7 +54,9 @@ TriangleMesh bar(const Eigen::Vector3d& s, const DemoMeshOptions& o) {
   check_count(4LL * (1LL * n[0] * n[1] + 1LL * n[1] * n[2] + 1LL * n[0] * n[2]));
   // Surface lattice points, numbered in (i, j, k) order.
   std::vector<int> id(static_cast<size_t>(n[0] + 1) * (n[1] + 1) * (n[2] + 1), -1);
-  auto at = [&](int i, int j, int k) -> int& { return id[(static_cast<size_t>(i) * (n[1] + 1) + j) * (n[2] + 1) + k]; };
+  auto at = [&](int i, int j, int k) -> int& {
+    return id[(static_cast<size_t>(i) * (n[1] + 1) + j) * (n[2] + 1) + k];
+  };
   Builder b;
   for (int i = 0; i <= n[0]; ++i)
     for (int j = 0; j <= n[1]; ++j)
@@ -145,17 +149,21 @@ TriangleMesh demo_mesh(const DemoMeshOptions& o) {
   if ((o.segments.array() < 0).any()) throw Error("demo mesh segment counts must not be negative");
   Eigen::Vector3d s = o.size;
   if (!s.allFinite()) throw Error("demo mesh size must be finite");
-  const Eigen::Vector3d def = o.shape == DemoShape::kBar      ? Eigen::Vector3d(8, 1, 1)
-                              : o.shape == DemoShape::kPlane  ? Eigen::Vector3d(4, 4, 0)
+  const Eigen::Vector3d def = o.shape == DemoShape::kBar        ? Eigen::Vector3d(8, 1, 1)
+                              : o.shape == DemoShape::kPlane    ? Eigen::Vector3d(4, 4, 0)
                               : o.shape == DemoShape::kCylinder ? Eigen::Vector3d(1, 1, 4)
                                                                 : Eigen::Vector3d(2, 2, 2);
   for (int k = 0; k < 3; ++k)
     if (!(s[k] > 0)) s[k] = def[k];
   switch (o.shape) {
-    case DemoShape::kBar: return bar(s, o);
-    case DemoShape::kPlane: return plane(s, o);
-    case DemoShape::kCylinder: return cylinder(s, o);
-    case DemoShape::kSphere: return sphere(s, o);
+    case DemoShape::kBar:
+      return bar(s, o);
+    case DemoShape::kPlane:
+      return plane(s, o);
+    case DemoShape::kCylinder:
+      return cylinder(s, o);
+    case DemoShape::kSphere:
+      return sphere(s, o);
   }
   throw Error("unknown demo shape");
 }
@@ -170,10 +178,14 @@ DemoShape demo_shape_named(const std::string& name) {
 
 std::string demo_shape_name(DemoShape shape) {
   switch (shape) {
-    case DemoShape::kBar: return "bar";
-    case DemoShape::kPlane: return "plane";
-    case DemoShape::kCylinder: return "cylinder";
-    case DemoShape::kSphere: return "sphere";
+    case DemoShape::kBar:
+      return "bar";
+    case DemoShape::kPlane:
+      return "plane";
+    case DemoShape::kCylinder:
+      return "cylinder";
+    case DemoShape::kSphere:
+      return "sphere";
   }
   return "?";
 }

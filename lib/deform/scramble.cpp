@@ -10,7 +10,7 @@
 namespace cf::deform {
 
 std::vector<primo::RigidMotion> scrambled_motions(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                                           const std::vector<bool>& scramble, std::uint64_t seed) {
+                                                  const std::vector<bool>& scramble, std::uint64_t seed) {
   CHECK_EQ(static_cast<Eigen::Index>(scramble.size()), F.rows());
   const Eigen::Vector3d target = 0.5 * (V.colwise().minCoeff() + V.colwise().maxCoeff()).transpose();
   std::mt19937_64 rng(seed);
@@ -20,8 +20,7 @@ std::vector<primo::RigidMotion> scrambled_motions(const Eigen::MatrixX3d& V, con
   std::vector<primo::RigidMotion> out(static_cast<size_t>(F.rows()));
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     if (!scramble[static_cast<size_t>(f)]) continue;
-    const double u1 = uniform(), u2 = 2 * std::numbers::pi * uniform(),
-                 u3 = 2 * std::numbers::pi * uniform();
+    const double u1 = uniform(), u2 = 2 * std::numbers::pi * uniform(), u3 = 2 * std::numbers::pi * uniform();
     const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
     const Eigen::Quaterniond q(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3));
     const Eigen::Vector3d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0;

@@ -18,6 +18,6 @@ namespace cf::deform {
 /// scramble[f] == false get the identity and draw no numbers. V: #V by 3,
 /// F: #F by 3, scramble: #F. Same seed, same motions, bit for bit.
 std::vector<primo::RigidMotion> scrambled_motions(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                                           const std::vector<bool>& scramble, std::uint64_t seed);
+                                                  const std::vector<bool>& scramble, std::uint64_t seed);
 
 }  // namespace cf::deform

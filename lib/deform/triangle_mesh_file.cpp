@@ -109,7 +109,8 @@ TriangleMesh read_triangle_mesh(const std::filesystem::path& path) {
 
   mesh.V.resize(static_cast<Eigen::Index>(importer.points.size()), 3);
   for (size_t v = 0; v < importer.points.size(); ++v)
-    mesh.V.row(static_cast<Eigen::Index>(v)) << importer.points[v][0], importer.points[v][1], importer.points[v][2];
+    mesh.V.row(static_cast<Eigen::Index>(v)) << importer.points[v][0], importer.points[v][1],
+        importer.points[v][2];
   std::vector<std::array<int, 3>> tris;
   for (size_t f = 0; f < importer.faces.size(); ++f) {
     const auto& poly = importer.faces[f];

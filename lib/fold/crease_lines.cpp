@@ -22,12 +22,11 @@ std::vector<CreaseLine> source_lines(const FoldMesh& mesh) {
   std::vector<std::string> names;
   for (const io::JsonValue& v : io::parse_json(es->second, mesh.name).elements())
     edge_source.push_back(static_cast<int>(v.integer(-1, 2147483647)));
-  for (const io::JsonValue& v : io::parse_json(ns->second, mesh.name).elements())
-    names.push_back(v.string());
+  for (const io::JsonValue& v : io::parse_json(ns->second, mesh.name).elements()) names.push_back(v.string());
   if (static_cast<Eigen::Index>(edge_source.size()) != mesh.E.rows())
     throw Error(mesh.name,
-                "curvefold:edges_source has " + std::to_string(edge_source.size()) +
-                    " entries for " + std::to_string(mesh.E.rows()) + " edges",
+                "curvefold:edges_source has " + std::to_string(edge_source.size()) + " entries for " +
+                    std::to_string(mesh.E.rows()) + " edges",
                 "curvefold:edges_source");
   std::vector<int> line_of(names.size(), -1);
   std::vector<CreaseLine> lines;
@@ -49,23 +48,18 @@ std::vector<CreaseLine> source_lines(const FoldMesh& mesh) {
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
     if (mesh.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
     const int s = edge_source[static_cast<size_t>(e)];
-    if (s >= 0)
-      lines[static_cast<size_t>(line_of[static_cast<size_t>(s)])].edges.push_back(
-          static_cast<int>(e));
+    if (s >= 0) lines[static_cast<size_t>(line_of[static_cast<size_t>(s)])].edges.push_back(static_cast<int>(e));
   }
   // A driven edge without a source (not written by curvefold-mesh) gets its own line.
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e)
-    if (mesh.role[static_cast<size_t>(e)] == EdgeRole::kDriven &&
-        edge_source[static_cast<size_t>(e)] < 0)
-      lines.push_back(
-          CreaseLine{"edges_vertices[" + std::to_string(e) + "]", {static_cast<int>(e)}, 0, 0});
+    if (mesh.role[static_cast<size_t>(e)] == EdgeRole::kDriven && edge_source[static_cast<size_t>(e)] < 0)
+      lines.push_back(CreaseLine{"edges_vertices[" + std::to_string(e) + "]", {static_cast<int>(e)}, 0, 0});
   return lines;
 }
 
 int find_root(std::vector<int>& parent, int x) {
   while (parent[static_cast<size_t>(x)] != x)
-    x = parent[static_cast<size_t>(x)] =
-        parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+    x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
   return x;
 }
 

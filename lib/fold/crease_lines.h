@@ -13,7 +13,7 @@
 namespace cf::fold {
 
 struct CreaseLine {
-  std::string id;  ///< the drawn line's source id ("pleat-mountain", "<path> #7", "chain 3")
+  std::string id;          ///< the drawn line's source id ("pleat-mountain", "<path> #7", "chain 3")
   std::vector<int> edges;  ///< its driven mesh.fold edges, ascending
   double length_mm = 0;    ///< total rest length of those edges
   double target_deg = 0;   ///< signed target of its longest edge (valley +, mountain −)

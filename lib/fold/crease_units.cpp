@@ -20,8 +20,7 @@ CreaseUnits crease_units(const FoldMesh& mesh, const std::vector<bool>& driving,
 
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
     const EdgeRole role = mesh.role[static_cast<size_t>(e)];
-    if (role == EdgeRole::kFreeHinge)
-      u.free_hinges.push_back({mesh.edge_faces(e, 0), mesh.edge_faces(e, 1)});
+    if (role == EdgeRole::kFreeHinge) u.free_hinges.push_back({mesh.edge_faces(e, 0), mesh.edge_faces(e, 1)});
     if (role != EdgeRole::kDriven) continue;
     DrivenCrease c;
     c.edge = static_cast<int>(e);
@@ -39,8 +38,8 @@ CreaseUnits crease_units(const FoldMesh& mesh, const std::vector<bool>& driving,
       u.creases.push_back(c);
       continue;
     }
-    c.rigid = pair_driving && pair_of[static_cast<size_t>(c.face_a)] < 0 &&
-              pair_of[static_cast<size_t>(c.face_b)] < 0;
+    c.rigid =
+        pair_driving && pair_of[static_cast<size_t>(c.face_a)] < 0 && pair_of[static_cast<size_t>(c.face_b)] < 0;
     if (c.rigid) {
       pair_of[static_cast<size_t>(c.face_a)] = pair_of[static_cast<size_t>(c.face_b)] =
           static_cast<int>(u.creases.size());
@@ -90,14 +89,12 @@ CreaseUnits crease_units(const FoldMesh& mesh, const std::vector<bool>& driving,
                           c = mesh.flat.row(mesh.F(f, 2));
     centroid.row(f) = (a + b + c) / 3.0;
     area(f) = 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-    piece_sum[static_cast<size_t>(piece[static_cast<size_t>(f)])] +=
-        area(f) * centroid.row(f).transpose();
+    piece_sum[static_cast<size_t>(piece[static_cast<size_t>(f)])] += area(f) * centroid.row(f).transpose();
     piece_area[static_cast<size_t>(piece[static_cast<size_t>(f)])] += area(f);
   }
   // Per piece, best (free first, then distance, then index).
   std::vector<int> best(static_cast<size_t>(num_pieces), -1);
-  std::vector<double> best_d(static_cast<size_t>(num_pieces),
-                             std::numeric_limits<double>::infinity());
+  std::vector<double> best_d(static_cast<size_t>(num_pieces), std::numeric_limits<double>::infinity());
   std::vector<bool> best_free(static_cast<size_t>(num_pieces), false);
   for (Eigen::Index f = 0; f < nf; ++f) {
     const size_t p = static_cast<size_t>(piece[static_cast<size_t>(f)]);
@@ -117,14 +114,13 @@ CreaseUnits crease_units(const FoldMesh& mesh, const std::vector<bool>& driving,
   return u;
 }
 
-std::array<primo::RigidMotion, 2> crease_face_poses(const FoldMesh& mesh,
-                                                    const DrivenCrease& crease, double angle_deg) {
+std::array<primo::RigidMotion, 2> crease_face_poses(const FoldMesh& mesh, const DrivenCrease& crease,
+                                                    double angle_deg) {
   const Eigen::Vector3d p = mesh.V.row(crease.p), q = mesh.V.row(crease.q);
   const double half = 0.5 * angle_deg * std::numbers::pi / 180.0;
   // Face a lies left of p→q: rotating it by +φ about p→q turns its inward
   // direction ẑ×d toward +z (d×(ẑ×d) = ẑ); face b, on the right, by −φ.
-  return {primo::RigidMotion::about_axis(p, q - p, half),
-          primo::RigidMotion::about_axis(p, q - p, -half)};
+  return {primo::RigidMotion::about_axis(p, q - p, half), primo::RigidMotion::about_axis(p, q - p, -half)};
 }
 
 }  // namespace cf::fold

@@ -59,7 +59,7 @@ CreaseUnits crease_units(const FoldMesh& mesh, const std::vector<bool>& driving 
 /// angle `angle_deg`: rotations by +θ/2 (face_a) and −θ/2 (face_b) about the
 /// crease line p→q of the rest mesh, so a valley (+) lifts both faces toward
 /// the front normal +z and a mountain (−) lowers them.
-std::array<primo::RigidMotion, 2> crease_face_poses(const FoldMesh& mesh,
-                                                    const DrivenCrease& crease, double angle_deg);
+std::array<primo::RigidMotion, 2> crease_face_poses(const FoldMesh& mesh, const DrivenCrease& crease,
+                                                    double angle_deg);
 
 }  // namespace cf::fold

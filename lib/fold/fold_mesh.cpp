@@ -33,7 +33,8 @@ FoldMesh fold_mesh_from_document(const io::FoldDocument& doc, const std::string&
 
   const Eigen::Index nv = doc.vertices_coords.rows();
   if (nv == 0) fail("no vertices_coords", "vertices_coords");
-  if (doc.faces_vertices.empty()) fail("no faces_vertices (a mesh.fold from curvefold-mesh has triangles)", "faces_vertices");
+  if (doc.faces_vertices.empty())
+    fail("no faces_vertices (a mesh.fold from curvefold-mesh has triangles)", "faces_vertices");
   if (doc.edges_vertices.rows() == 0) fail("no edges_vertices", "edges_vertices");
   if (doc.edges_assignment.empty()) fail("no edges_assignment", "edges_assignment");
 
@@ -53,7 +54,8 @@ FoldMesh fold_mesh_from_document(const io::FoldDocument& doc, const std::string&
   for (Eigen::Index f = 0; f < nf; ++f) {
     const auto& face = doc.faces_vertices[static_cast<size_t>(f)];
     if (face.size() != 3)
-      fail("face has " + std::to_string(face.size()) + " vertices; mesh.fold must be triangles", at("faces_vertices", f));
+      fail("face has " + std::to_string(face.size()) + " vertices; mesh.fold must be triangles",
+           at("faces_vertices", f));
     for (int k = 0; k < 3; ++k) m.F(f, k) = face[static_cast<size_t>(k)];
     if (m.F(f, 0) == m.F(f, 1) || m.F(f, 1) == m.F(f, 2) || m.F(f, 0) == m.F(f, 2))
       fail("face repeats a vertex", at("faces_vertices", f));
@@ -62,7 +64,8 @@ FoldMesh fold_mesh_from_document(const io::FoldDocument& doc, const std::string&
     const double area2 = u.x() * w.y() - u.y() * w.x();
     const double scale = std::max({u.squaredNorm(), w.squaredNorm(), (c - b).squaredNorm()});
     if (!(area2 > 1e-12 * scale)) {
-      if (area2 < -1e-12 * scale) fail("face is clockwise; mesh.fold triangles are counter-clockwise", at("faces_vertices", f));
+      if (area2 < -1e-12 * scale)
+        fail("face is clockwise; mesh.fold triangles are counter-clockwise", at("faces_vertices", f));
       fail("face is degenerate (zero area)", at("faces_vertices", f));
     }
   }

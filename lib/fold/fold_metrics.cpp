@@ -48,8 +48,7 @@ StepFigures step_figures(const FoldMesh& mesh, const CreaseUnits& units, const E
     raise_max(s.crease_error_max_deg, err);
     sum += err;
   }
-  s.crease_error_mean_deg =
-      units.creases.empty() ? 0 : sum / static_cast<double>(units.creases.size());
+  s.crease_error_mean_deg = units.creases.empty() ? 0 : sum / static_cast<double>(units.creases.size());
 
   double mean_l0 = 0;
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e)
@@ -103,8 +102,7 @@ std::vector<LineFigures> line_figures(const FoldMesh& mesh, const CreaseUnits& u
   CHECK_EQ(measured_deg.size(), units.creases.size());
   CHECK_EQ(scheduled_deg.size(), units.creases.size());
   std::vector<LineFigures> out(lines.size());
-  std::vector<double> weight(lines.size(), 0.0), within(lines.size(), 0.0),
-      longest(lines.size(), -1.0);
+  std::vector<double> weight(lines.size(), 0.0), within(lines.size(), 0.0), longest(lines.size(), -1.0);
   std::vector<bool> seen(lines.size(), false);
   for (size_t i = 0; i < units.creases.size(); ++i) {
     const DrivenCrease& c = units.creases[i];

@@ -23,8 +23,7 @@ struct StepFigures {
   /// What a fold's divergence check uses.
   double guard_strain_max = 0;
   int guard_strain_max_edge = -1;
-  double gap_max =
-      0;  ///< max distance between two prisms' copies of a shared edge end / edge length
+  double gap_max = 0;  ///< max distance between two prisms' copies of a shared edge end / edge length
   /// Origami Simulator's "average vertex error": per vertex the mean |l/l0 − 1|
   /// of its edges, averaged over vertices (a fraction, not %).
   double vertex_error_mean = 0;

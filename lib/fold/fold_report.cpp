@@ -53,9 +53,7 @@ class Object {
   }
 };
 
-std::string min_max(double max, double mean) {
-  return Object().num("max", max).num("mean", mean).text();
-}
+std::string min_max(double max, double mean) { return Object().num("max", max).num("mean", mean).text(); }
 
 std::string lines_json(const StepRecord& s) {
   std::string out = "[";
@@ -96,9 +94,7 @@ StepRecord step_record(const StepResult& r, const std::vector<CreaseLine>& lines
   return s;
 }
 
-const char* crease_model_name(CreaseModel m) {
-  return m == CreaseModel::kRigid ? "rigid" : "hinged";
-}
+const char* crease_model_name(CreaseModel m) { return m == CreaseModel::kRigid ? "rigid" : "hinged"; }
 const char* schedule_name(Schedule s) { return s == Schedule::kSame ? "same" : "proportional"; }
 
 std::string options_json(const FoldOptions& o) {
@@ -122,8 +118,7 @@ std::string options_json(const FoldOptions& o) {
 std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const FoldOptions& o) {
   const CreaseUnits& u = seq.units();
   std::string anchors = "[";
-  for (size_t i = 0; i < u.anchor_faces.size(); ++i)
-    anchors += (i ? "," : "") + std::to_string(u.anchor_faces[i]);
+  for (size_t i = 0; i < u.anchor_faces.size(); ++i) anchors += (i ? "," : "") + std::to_string(u.anchor_faces[i]);
   anchors += "]";
   const std::string constraint = Object()
                                      .integer("rigid_pairs", u.rigid_pairs)
@@ -163,11 +158,10 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                  "angle and weight spring_crease, weaker than bending (1) and stretch, so its "
                  "angle settles "
                  "where the sheet lets it and its sign keeps the mountain/valley branch")
-      .str("schedule",
-           o.schedule == Schedule::kSame
-               ? "same: every crease at sign * min(d, |target|, max_angle), d the driving angle"
-               : "proportional: every crease at target * d / (largest driving |target|), capped at "
-                 "max_angle (Origami Simulator's fold percent), d the driving angle")
+      .str("schedule", o.schedule == Schedule::kSame
+                           ? "same: every crease at sign * min(d, |target|, max_angle), d the driving angle"
+                           : "proportional: every crease at target * d / (largest driving |target|), capped at "
+                             "max_angle (Origami Simulator's fold percent), d the driving angle")
       .raw("weights", weights)
       .raw("lines", lines)
       .str("energy",
@@ -187,14 +181,13 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
            "U creases are free hinges (no face term across them, edge term kept); cuts are "
            "boundaries; "
            "facet and other interior edges are ordinary flat edges")
-      .str(
-          "step_solve",
-          "each step first moves every unit by the motion it made over the last step (a linear "
-          "predictor, kept only if it lowers the energy), then iterates from one fresh numeric "
-          "factorisation, reused while a lagged iteration earns a quarter of the gain of a fresh "
-          "one, "
-          "in rounds of 2 iterations until a round gains less than tolerance times the energy that "
-          "posing the step's angles cost")
+      .str("step_solve",
+           "each step first moves every unit by the motion it made over the last step (a linear "
+           "predictor, kept only if it lowers the energy), then iterates from one fresh numeric "
+           "factorisation, reused while a lagged iteration earns a quarter of the gain of a fresh "
+           "one, "
+           "in rounds of 2 iterations until a round gains less than tolerance times the energy that "
+           "posing the step's angles cost")
       .raw("constraint", constraint)
       .integer("free_hinges", static_cast<long long>(u.free_hinges.size()))
       .integer("units", u.num_units)
@@ -215,32 +208,30 @@ std::string report_text(const FoldReport& r) {
   out += "  \"status\": " + quoted(r.status) + ",\n";
   out += "  \"last_complete_step\": " +
          (r.steps.empty() ? std::string("null") : std::to_string(r.steps.back().step)) + ",\n";
-  out += "  \"stopped_at\": " +
-         (r.stopped_at >= 0 ? std::to_string(r.stopped_at) : std::string("null")) + ",\n";
+  out += "  \"stopped_at\": " + (r.stopped_at >= 0 ? std::to_string(r.stopped_at) : std::string("null")) + ",\n";
   if (!r.message.empty()) out += "  \"message\": " + quoted(r.message) + ",\n";
   out += "  \"steps\": [";
   for (size_t i = 0; i < r.steps.size(); ++i) {
     const StepRecord& s = r.steps[i];
     out += i ? ",\n    " : "\n    ";
-    out +=
-        Object()
-            .integer("step", s.step)
-            .num("angle_deg", s.angle_deg)
-            .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
-            .raw("strain", min_max(s.strain_max, s.strain_mean))
-            .num("gap_max", s.gap_max)
-            .num("average_vertex_error_percent", s.vertex_error_percent)
-            .raw("lines", lines_json(s))
-            .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text())
-            .integer("iterations", s.iterations)
-            .integer("factorizations", s.factorizations)
-            .boolean("converged", s.converged)
-            .num("seconds", s.seconds)
-            .text();
+    out += Object()
+               .integer("step", s.step)
+               .num("angle_deg", s.angle_deg)
+               .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
+               .raw("strain", min_max(s.strain_max, s.strain_mean))
+               .num("gap_max", s.gap_max)
+               .num("average_vertex_error_percent", s.vertex_error_percent)
+               .raw("lines", lines_json(s))
+               .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text())
+               .integer("iterations", s.iterations)
+               .integer("factorizations", s.factorizations)
+               .boolean("converged", s.converged)
+               .num("seconds", s.seconds)
+               .text();
   }
   out += r.steps.empty() ? "],\n" : "\n  ],\n";
-  out += "  \"run\": " +
-         Object().integer("threads", r.threads).num("seconds_total", r.seconds_total).text() + "\n";
+  out +=
+      "  \"run\": " + Object().integer("threads", r.threads).num("seconds_total", r.seconds_total).text() + "\n";
   out += "}\n";
   return out;
 }

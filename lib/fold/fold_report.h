@@ -47,8 +47,7 @@ struct FoldReport {
 std::string options_json(const FoldOptions& options);
 
 /// How the fold is modelled for this mesh: energies, how creases are held, unit counts.
-std::string model_json(const FoldMesh& mesh, const FoldSequence& sequence,
-                       const FoldOptions& options);
+std::string model_json(const FoldMesh& mesh, const FoldSequence& sequence, const FoldOptions& options);
 
 /// report.json text (numbers in shortest round-trip form, keys in a fixed order).
 std::string report_text(const FoldReport& report);

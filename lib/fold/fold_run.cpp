@@ -30,8 +30,7 @@ void remove_earlier_outputs(const fs::path& dir) {
   std::vector<fs::path> doomed;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string n = entry.path().filename().string();
-    if (std::regex_match(n, step_name) || n == "report.json" || n == "folded.fold" ||
-        n == "state.json")
+    if (std::regex_match(n, step_name) || n == "report.json" || n == "folded.fold" || n == "state.json")
       doomed.push_back(entry.path());
   }
   for (const auto& p : doomed) fs::remove(p);
@@ -62,11 +61,11 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
 
   if (o.resume) {
     const fs::path state_path = dir / "state.json";
-    if (!fs::exists(state_path))
-      throw Error(state_path.string(), "nothing to resume (no state.json)");
+    if (!fs::exists(state_path)) throw Error(state_path.string(), "nothing to resume (no state.json)");
     const FoldState old = parse_state(read_file(state_path), state_path.string());
     if (old.input_hash != state.input_hash)
-      throw Error(state_path.string(), "resuming with a different input (" + name + " is not the mesh.fold of that run)");
+      throw Error(state_path.string(),
+                  "resuming with a different input (" + name + " is not the mesh.fold of that run)");
     if (!same_json(old.options_json, state.options_json))
       throw Error(state_path.string(), "resuming with different options (that run used " + old.options_json +
                                            ", this one " + state.options_json + ")");
@@ -87,8 +86,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
       if (c.rows() != mesh.V.rows() || c.cols() != 3)
         throw Error(folded_path.string(), "frame does not match the mesh",
                     "file_frames[" + std::to_string(k) + "]");
-      if (!fs::exists(dir / step_file_name(k)))
-        throw Error((dir / step_file_name(k)).string(), "missing");
+      if (!fs::exists(dir / step_file_name(k))) throw Error((dir / step_file_name(k)).string(), "missing");
       frames.push_back(c);
       angles.push_back(seq.angle_deg(k));
       report.steps.push_back(old_report.steps[static_cast<size_t>(k)]);
@@ -98,8 +96,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     static const std::regex leftover(R"((step_\d{3,}|report|folded|state)\.tmp-.*)");
     std::vector<fs::path> doomed;
     for (const auto& entry : fs::directory_iterator(dir))
-      if (std::regex_match(entry.path().filename().string(), leftover))
-        doomed.push_back(entry.path());
+      if (std::regex_match(entry.path().filename().string(), leftover)) doomed.push_back(entry.path());
     for (const auto& p : doomed) fs::remove(p);
     seq.restore(old.step, old.motions, old.previous_motions);
     first = old.step + 1;
@@ -154,9 +151,8 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     write_file_atomic(dir / "report.json", report_text(report));
   }
   if (progress)
-    progress->finish(first > seq.last_step()
-                         ? "already complete"
-                         : step_title(seq.last_step(), seq.angle_deg(seq.last_step())));
+    progress->finish(first > seq.last_step() ? "already complete"
+                                             : step_title(seq.last_step(), seq.angle_deg(seq.last_step())));
   result.complete = true;
   return result;
 }

@@ -25,12 +25,12 @@ struct FoldRunOptions {
 };
 
 struct FoldRunResult {
-  bool complete = false;      ///< every step solved
-  bool stopped_early = false; ///< stop_after ended the run before the last step
+  bool complete = false;       ///< every step solved
+  bool stopped_early = false;  ///< stop_after ended the run before the last step
   int last_complete_step = -1;
-  int stopped_at = -1;        ///< the step that diverged, -1 when none
-  std::string message;        ///< what diverged
-  int resumed_from = -1;      ///< first step solved by this run when resuming
+  int stopped_at = -1;    ///< the step that diverged, -1 when none
+  std::string message;    ///< what diverged
+  int resumed_from = -1;  ///< first step solved by this run when resuming
 };
 
 /// Runs the fold. Throws cf::Error for bad input or a resume that does not

@@ -119,8 +119,7 @@ struct FoldSequence::Impl {
         lines(crease_lines(mesh_)),
         line_driving(driving_lines(mesh_, lines, o.drive)),
         units(crease_units(mesh_, driving_edges(mesh_, lines, line_driving, o.creases),
-                           line_of_edges(mesh_, lines),
-                           o.creases == CreaseModel::kRigid || o.drive_weight <= 0)),
+                           line_of_edges(mesh_, lines), o.creases == CreaseModel::kRigid || o.drive_weight <= 0)),
         solver(mesh_.V, mesh_.F, primo_options(o), units.face_unit) {
     for (const DrivenCrease& c : units.creases)
       if (c.line < 0 || line_driving[static_cast<size_t>(c.line)])
@@ -169,10 +168,9 @@ struct FoldSequence::Impl {
     a.reserve(units.creases.size());
     const double drive = std::min(step * options.step_deg, final_angle);
     for (const DrivenCrease& c : units.creases) {
-      const double mag =
-          options.schedule == Schedule::kSame
-              ? std::min({drive, std::abs(c.target_deg), options.max_angle_deg})
-              : std::min(std::abs(c.target_deg) * drive / drive_target, options.max_angle_deg);
+      const double mag = options.schedule == Schedule::kSame
+                             ? std::min({drive, std::abs(c.target_deg), options.max_angle_deg})
+                             : std::min(std::abs(c.target_deg) * drive / drive_target, options.max_angle_deg);
       a.push_back(c.target_deg < 0 ? -mag : mag);
     }
     return a;
@@ -212,9 +210,7 @@ FoldSequence& FoldSequence::operator=(FoldSequence&&) noexcept = default;
 
 int FoldSequence::last_step() const { return m->last_step; }
 double FoldSequence::angle_deg(int step) const { return m->angle(step); }
-std::vector<double> FoldSequence::crease_angles_deg(int step) const {
-  return m->crease_angles(step);
-}
+std::vector<double> FoldSequence::crease_angles_deg(int step) const { return m->crease_angles(step); }
 const CreaseUnits& FoldSequence::units() const { return m->units; }
 const std::vector<CreaseLine>& FoldSequence::lines() const { return m->lines; }
 const std::vector<bool>& FoldSequence::line_driving() const { return m->line_driving; }
@@ -252,8 +248,7 @@ StepResult FoldSequence::solve_step(int step) {
       r.factorizations += stats.factorizations;
       r.iterations += static_cast<int>(stats.iterations.size());
       used += std::max(1, static_cast<int>(stats.iterations.size()));
-      for (const primo::IterationStats& it : stats.iterations)
-        r.factorization_seconds += it.factorization_s;
+      for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
       // Done at the energy floor, when no descent is left, or when a call's
       // iterations gain less than `tolerance` of what posing this step cost.
       if (stats.converged || stats.iterations.empty() ||
@@ -276,21 +271,18 @@ StepResult FoldSequence::solve_step(int step) {
   }
   r.energy = m->solver.energy();
   if (!std::isfinite(r.energy.face) || !std::isfinite(r.energy.edge))
-    throw StepDiverged(step, name + " diverged: energy is not finite (edge " +
-                                 format_number(r.energy.edge) + ", face " +
-                                 format_number(r.energy.face) + ")");
+    throw StepDiverged(step, name + " diverged: energy is not finite (edge " + format_number(r.energy.edge) +
+                                 ", face " + format_number(r.energy.face) + ")");
   r.X = m->solver.vertices();
-  if (!r.X.allFinite())
-    throw StepDiverged(step, name + " diverged: vertex positions are not finite");
+  if (!r.X.allFinite()) throw StepDiverged(step, name + " diverged: vertex positions are not finite");
   const std::vector<double> scheduled = m->crease_angles(step);
   r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), scheduled);
   r.lines = line_figures(m->mesh, m->units, m->lines, r.figures.crease_angle_deg, scheduled);
   if (!(r.figures.guard_strain_max <= m->options.max_strain)) {
     const int e = r.figures.guard_strain_max_edge;
-    throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) +
-                                 " (vertices " + std::to_string(m->mesh.E(e, 0)) + "-" +
-                                 std::to_string(m->mesh.E(e, 1)) + ") has strain " +
-                                 format_number(r.figures.guard_strain_max) + " > limit " +
+    throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +
+                                 std::to_string(m->mesh.E(e, 0)) + "-" + std::to_string(m->mesh.E(e, 1)) +
+                                 ") has strain " + format_number(r.figures.guard_strain_max) + " > limit " +
                                  format_number(m->options.max_strain));
   }
   m->before = std::move(m->last);
@@ -307,8 +299,7 @@ void FoldSequence::restore(int step, const std::vector<primo::RigidMotion>& moti
   CHECK_EQ(static_cast<int>(motions.size()), m->units.num_units);
   CHECK(previous.empty() || static_cast<int>(previous.size()) == m->units.num_units);
   m->pose(step);
-  for (int u = 0; u < m->units.num_units; ++u)
-    m->solver.set_motion(u, motions[static_cast<size_t>(u)]);
+  for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, motions[static_cast<size_t>(u)]);
   m->last = motions;
   m->before = previous;
 }

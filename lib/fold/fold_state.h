@@ -13,9 +13,9 @@ namespace cf::fold {
 /// The state after a finished step, enough to continue exactly.
 struct FoldState {
   int step = 0;
-  std::string input_hash;    ///< input_hash() of mesh.fold's bytes
-  std::string options_json;  ///< options_json() of the run
-  std::vector<primo::RigidMotion> motions;  ///< per unit
+  std::string input_hash;                            ///< input_hash() of mesh.fold's bytes
+  std::string options_json;                          ///< options_json() of the run
+  std::vector<primo::RigidMotion> motions;           ///< per unit
   std::vector<primo::RigidMotion> previous_motions;  ///< per unit at step − 1 (empty at step 0)
 };
 

@@ -10,8 +10,8 @@ namespace cf::io::detail {
 namespace {
 
 std::string window_text(const ExrWindow& w) {
-  return "[" + std::to_string(w.x0) + "," + std::to_string(w.y0) + "]-[" + std::to_string(w.x1) +
-         "," + std::to_string(w.y1) + ")";
+  return "[" + std::to_string(w.x0) + "," + std::to_string(w.y0) + "]-[" + std::to_string(w.x1) + "," +
+         std::to_string(w.y1) + ")";
 }
 
 }  // namespace
@@ -24,11 +24,9 @@ void diff_exr(const std::filesystem::path& a, const std::filesystem::path& b, co
     r.findings.push_back(name + ": " + what);
   };
   if (!(A.display_window == B.display_window))
-    differ("display window " + window_text(A.display_window) + " vs " +
-           window_text(B.display_window));
+    differ("display window " + window_text(A.display_window) + " vs " + window_text(B.display_window));
   if (!(A.data_window == B.data_window))
-    return differ("data window " + window_text(A.data_window) + " vs " +
-                  window_text(B.data_window));
+    return differ("data window " + window_text(A.data_window) + " vs " + window_text(B.data_window));
   const int w = A.data_window.width();
   for (const ExrChannel& ca : A.channels) {
     const ExrChannel* cb = nullptr;
@@ -61,13 +59,11 @@ void diff_exr(const std::filesystem::path& a, const std::filesystem::path& b, co
     const double rmse = std::sqrt(sum2 / static_cast<double>(ca.values.size()));
     const int x = A.data_window.x0 + static_cast<int>(worst % w),
               y = A.data_window.y0 + static_cast<int>(worst / w);
-    const std::string at =
-        "channel " + ca.name + " pixel " + std::to_string(x) + "," + std::to_string(y);
+    const std::string at = "channel " + ca.name + " pixel " + std::to_string(x) + "," + std::to_string(y);
     r.pixel.offer(max, name + " " + at);
     if (!(max <= o.pixel_tolerance) || !(rmse <= o.pixel_rmse_tolerance))
-      differ(at + " differs by " + format_number(max) + ", RMSE " + format_number(rmse) +
-             " (tolerances " + format_number(o.pixel_tolerance) + ", RMSE " +
-             format_number(o.pixel_rmse_tolerance) + ")");
+      differ(at + " differs by " + format_number(max) + ", RMSE " + format_number(rmse) + " (tolerances " +
+             format_number(o.pixel_tolerance) + ", RMSE " + format_number(o.pixel_rmse_tolerance) + ")");
   }
   for (const ExrChannel& cb : B.channels) {
     bool found = false;

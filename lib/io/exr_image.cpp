@@ -17,18 +17,14 @@ namespace {
 
 ExrWindow window_of(const Imath::Box2i& b) { return {b.min.x, b.min.y, b.max.x + 1, b.max.y + 1}; }
 
-Imath::Box2i box_of(const ExrWindow& w) {
-  return {Imath::V2i(w.x0, w.y0), Imath::V2i(w.x1 - 1, w.y1 - 1)};
-}
+Imath::Box2i box_of(const ExrWindow& w) { return {Imath::V2i(w.x0, w.y0), Imath::V2i(w.x1 - 1, w.y1 - 1)}; }
 
 // OpenEXR slices address absolute pixel (x, y) as base + x*xs + y*ys, so the
 // base points before the buffer by the data window's origin.
 template <typename T>
 Imf::Slice slice(Imf::PixelType type, std::vector<T>& values, const ExrWindow& w) {
-  const std::ptrdiff_t origin =
-      static_cast<std::ptrdiff_t>(w.x0) + static_cast<std::ptrdiff_t>(w.y0) * w.width();
-  char* base =
-      reinterpret_cast<char*>(values.data()) - origin * static_cast<std::ptrdiff_t>(sizeof(T));
+  const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(w.x0) + static_cast<std::ptrdiff_t>(w.y0) * w.width();
+  char* base = reinterpret_cast<char*>(values.data()) - origin * static_cast<std::ptrdiff_t>(sizeof(T));
   return Imf::Slice(type, base, sizeof(T), sizeof(T) * static_cast<size_t>(w.width()));
 }
 
@@ -45,8 +41,7 @@ ExrImage read_exr(const std::filesystem::path& path) {
     const ExrWindow& w = image.data_window;
     const size_t n = static_cast<size_t>(w.width()) * static_cast<size_t>(w.height());
     for (auto c = header.channels().begin(); c != header.channels().end(); ++c) {
-      if (c.channel().type == Imf::UINT)
-        throw Error(path.string(), "unsigned-integer channel", c.name());
+      if (c.channel().type == Imf::UINT) throw Error(path.string(), "unsigned-integer channel", c.name());
       if (c.channel().xSampling != 1 || c.channel().ySampling != 1)
         throw Error(path.string(), "subsampled channel", c.name());
       image.channels.push_back({c.name(), c.channel().type == Imf::HALF, std::vector<float>(n)});
@@ -77,8 +72,7 @@ void write_exr(const std::filesystem::path& path, const ExrImage& image) {
   for (const ExrChannel& c : image.channels) {
     header.channels().insert(c.name, Imf::Channel(c.half ? Imf::HALF : Imf::FLOAT));
     if (c.half) {
-      auto& h =
-          halves.emplace_back(c.values.begin(), c.values.end());  // exact for values read from half
+      auto& h = halves.emplace_back(c.values.begin(), c.values.end());  // exact for values read from half
       fb.insert(c.name, slice(Imf::HALF, h, w));
     } else {
       fb.insert(c.name, slice(Imf::FLOAT, floats.emplace_back(c.values), w));

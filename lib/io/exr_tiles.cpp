@@ -21,20 +21,16 @@ ExrImage assemble_tiles(const std::vector<ExrImage>& tiles) {
   }
   const ExrWindow& w = out.data_window;
   const size_t n = static_cast<size_t>(w.width()) * static_cast<size_t>(w.height());
-  for (const ExrChannel& c : first.channels)
-    out.channels.push_back({c.name, c.half, std::vector<float>(n)});
+  for (const ExrChannel& c : first.channels) out.channels.push_back({c.name, c.half, std::vector<float>(n)});
   std::vector<int> covered(n, 0);
   size_t area = 0;
   for (size_t k = 0; k < tiles.size(); ++k) {
     const ExrImage& t = tiles[k];
     const std::string tile = "tile " + std::to_string(k);
-    if (!(t.display_window == first.display_window))
-      throw Error(tile + ": display window differs from tile 0's");
-    if (t.channels.size() != first.channels.size())
-      throw Error(tile + ": channels differ from tile 0's");
+    if (!(t.display_window == first.display_window)) throw Error(tile + ": display window differs from tile 0's");
+    if (t.channels.size() != first.channels.size()) throw Error(tile + ": channels differ from tile 0's");
     for (size_t c = 0; c < t.channels.size(); ++c)
-      if (t.channels[c].name != first.channels[c].name ||
-          t.channels[c].half != first.channels[c].half)
+      if (t.channels[c].name != first.channels[c].name || t.channels[c].half != first.channels[c].half)
         throw Error(tile + ": channel " + t.channels[c].name + " differs from tile 0's");
     const ExrWindow& tw = t.data_window;
     for (int y = tw.y0; y < tw.y1; ++y) {

@@ -16,8 +16,7 @@ Eigen::MatrixXd coords(const JsonValue& v) {
   const std::vector<JsonValue> rows = v.elements();
   if (rows.empty()) return Eigen::MatrixXd(0, 2);
   const size_t dim = rows[0].size();
-  if (dim != 2 && dim != 3)
-    rows[0].fail("expected 2 or 3 coordinates, found " + std::to_string(dim));
+  if (dim != 2 && dim != 3) rows[0].fail("expected 2 or 3 coordinates, found " + std::to_string(dim));
   Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(dim));
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::vector<JsonValue> row = rows[i].elements();
@@ -26,8 +25,7 @@ Eigen::MatrixXd coords(const JsonValue& v) {
                    std::to_string(row.size()));
     for (size_t k = 0; k < dim; ++k) {
       const double x = row[k].number();
-      if (std::abs(x) > kAbsurdCoordinate)
-        row[k].fail("coordinate " + format_number(x) + " is absurdly large");
+      if (std::abs(x) > kAbsurdCoordinate) row[k].fail("coordinate " + format_number(x) + " is absurdly large");
       m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = x;
     }
   }
@@ -88,13 +86,10 @@ FoldDocument parse_fold(const std::string& text, const std::string& name) {
     doc.edges_vertices.resize(static_cast<Eigen::Index>(edges.size()), 2);
     for (size_t e = 0; e < edges.size(); ++e) {
       const std::vector<JsonValue> pair = edges[e].elements();
-      if (pair.size() != 2)
-        edges[e].fail("expected 2 vertex indices, found " + std::to_string(pair.size()));
+      if (pair.size() != 2) edges[e].fail("expected 2 vertex indices, found " + std::to_string(pair.size()));
       const auto row = static_cast<Eigen::Index>(e);
-      for (int k = 0; k < 2; ++k)
-        doc.edges_vertices(row, k) = pair[static_cast<size_t>(k)].index(nv, "vertices");
-      if (doc.edges_vertices(row, 0) == doc.edges_vertices(row, 1))
-        edges[e].fail("edge joins a vertex to itself");
+      for (int k = 0; k < 2; ++k) doc.edges_vertices(row, k) = pair[static_cast<size_t>(k)].index(nv, "vertices");
+      if (doc.edges_vertices(row, 0) == doc.edges_vertices(row, 1)) edges[e].fail("edge joins a vertex to itself");
     }
   }
   const size_t ne = static_cast<size_t>(doc.edges_vertices.rows());
@@ -152,9 +147,7 @@ FoldDocument parse_fold(const std::string& text, const std::string& name) {
   return doc;
 }
 
-FoldDocument read_fold(const std::filesystem::path& path) {
-  return parse_fold(read_file(path), path.string());
-}
+FoldDocument read_fold(const std::filesystem::path& path) { return parse_fold(read_file(path), path.string()); }
 
 namespace {
 

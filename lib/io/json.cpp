@@ -83,9 +83,7 @@ JsonValue::JsonValue(std::shared_ptr<const Document> doc, const void* node, std:
 
 const std::string& JsonValue::file() const { return m_doc->file; }
 
-std::string JsonValue::where() const {
-  return m_path.empty() ? std::string(kJsonTopLevel) : m_path;
-}
+std::string JsonValue::where() const { return m_path.empty() ? std::string(kJsonTopLevel) : m_path; }
 
 void JsonValue::fail(const std::string& what) const { throw Error(file(), what, where()); }
 
@@ -113,8 +111,7 @@ double JsonValue::number() const {
 }
 
 long long JsonValue::integer(long long min, long long max) const {
-  const std::string expected =
-      "an integer from " + std::to_string(min) + " to " + std::to_string(max);
+  const std::string expected = "an integer from " + std::to_string(min) + " to " + std::to_string(max);
   expect(is_number(), expected);
   const double x = node_of(m_node).get<double>();
   if (!(x == std::floor(x) && x >= static_cast<double>(min) && x <= static_cast<double>(max)))
@@ -149,14 +146,12 @@ std::vector<JsonValue> JsonValue::elements() const {
   const Json& j = node_of(m_node);
   std::vector<JsonValue> out;
   out.reserve(j.size());
-  for (size_t i = 0; i < j.size(); ++i)
-    out.push_back(JsonValue(m_doc, &j[i], json_path(m_path, i)));
+  for (size_t i = 0; i < j.size(); ++i) out.push_back(JsonValue(m_doc, &j[i], json_path(m_path, i)));
   return out;
 }
 
 std::vector<double> JsonValue::numbers(size_t count) const {
-  if (!is_array() || size() != count)
-    fail("expected an array of " + std::to_string(count) + " numbers");
+  if (!is_array() || size() != count) fail("expected an array of " + std::to_string(count) + " numbers");
   std::vector<double> out;
   for (const JsonValue& v : elements()) out.push_back(v.number());
   return out;
@@ -234,8 +229,7 @@ JsonValue parse_json(const std::string& text, const std::string& file) {
     // overflow the stack of what walks the document afterwards.
     constexpr int kMaxDepth = 512;
     doc->root = Json::parse(text, [&](int depth, Json::parse_event_t, Json&) {
-      if (depth > kMaxDepth)
-        throw Error(file, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      if (depth > kMaxDepth) throw Error(file, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
       return true;
     });
   } catch (const Json::parse_error& e) {
@@ -246,8 +240,7 @@ JsonValue parse_json(const std::string& text, const std::string& file) {
     const size_t colon = message.find(": ", at_line == std::string::npos ? 0 : at_line);
     const std::string reason = colon == std::string::npos ? message : message.substr(colon + 2);
     long line = 1;
-    if (at_line != std::string::npos)
-      line = std::strtol(message.c_str() + at_line + 8, nullptr, 10);
+    if (at_line != std::string::npos) line = std::strtol(message.c_str() + at_line + 8, nullptr, 10);
     throw Error(file, "malformed JSON: " + reason, "line " + std::to_string(line));
   } catch (const Json::exception& e) {
     // out_of_range.406 "number overflow parsing '1e999'": no position, so
@@ -256,21 +249,16 @@ JsonValue parse_json(const std::string& text, const std::string& file) {
     const size_t q1 = message.find('\''), q2 = message.rfind('\'');
     const size_t at = q1 < q2 ? text.find(message.substr(q1 + 1, q2 - q1 - 1)) : std::string::npos;
     const long line =
-        at == std::string::npos
-            ? 1
-            : 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+        at == std::string::npos ? 1 : 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
     const size_t bracket = message.find("] ");
-    throw Error(file,
-                "malformed JSON: " + message.substr(bracket == std::string::npos ? 0 : bracket + 2),
+    throw Error(file, "malformed JSON: " + message.substr(bracket == std::string::npos ? 0 : bracket + 2),
                 "line " + std::to_string(line));
   }
   const void* root = &doc->root;
   return JsonValue(std::move(doc), root, "");
 }
 
-JsonValue read_json(const std::filesystem::path& path) {
-  return parse_json(read_file(path), path.string());
-}
+JsonValue read_json(const std::filesystem::path& path) { return parse_json(read_file(path), path.string()); }
 
 // --- writing -----------------------------------------------------------------
 
@@ -314,8 +302,7 @@ std::string json_quoted(std::string_view s) {
 }
 
 bool JsonWriter::inline_here() const {
-  return std::any_of(m_levels.begin(), m_levels.end(),
-                     [](const Level& l) { return l.layout == Layout::kInline; });
+  return std::any_of(m_levels.begin(), m_levels.end(), [](const Level& l) { return l.layout == Layout::kInline; });
 }
 
 // Separator and indentation before a member (key) or an array element.

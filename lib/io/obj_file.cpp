@@ -97,10 +97,14 @@ ObjMesh parse_obj(const std::string& text, const std::string& name) {
         std::string_view rest = c.substr(s1 + 1);
         const auto s2 = rest.find('/');
         const std::string_view ts = rest.substr(0, s2);
-        if (ts.empty()) any_ft = false;
-        else ct.push_back(resolve(r, ts, static_cast<Eigen::Index>(t.size()), "texture"));
-        if (s2 == std::string_view::npos) any_fn = false;
-        else cn.push_back(resolve(r, rest.substr(s2 + 1), static_cast<Eigen::Index>(n.size()), "normal"));
+        if (ts.empty())
+          any_ft = false;
+        else
+          ct.push_back(resolve(r, ts, static_cast<Eigen::Index>(t.size()), "texture"));
+        if (s2 == std::string_view::npos)
+          any_fn = false;
+        else
+          cn.push_back(resolve(r, rest.substr(s2 + 1), static_cast<Eigen::Index>(n.size()), "normal"));
       }
       for (size_t k = 1; k + 1 < cv.size(); ++k) {
         f.emplace_back(cv[0], cv[k], cv[k + 1]);
@@ -171,8 +175,6 @@ std::string obj_text(const ObjMesh& m) {
   return o;
 }
 
-void write_obj(const std::filesystem::path& path, const ObjMesh& mesh) {
-  write_file_atomic(path, obj_text(mesh));
-}
+void write_obj(const std::filesystem::path& path, const ObjMesh& mesh) { write_file_atomic(path, obj_text(mesh)); }
 
 }  // namespace cf::io

@@ -20,13 +20,12 @@ double diagonal(const Eigen::MatrixXd& V) {
 }
 
 // Compares two coordinate matrices row by row; records the worst offender.
-void compare_coords(const std::string& what, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                    double tol, DiffResult& r) {
+void compare_coords(const std::string& what, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double tol,
+                    DiffResult& r) {
   if (A.rows() != B.rows() || A.cols() != B.cols()) {
     r.equal = false;
-    r.findings.push_back(what + ": " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) +
-                         " vs " + std::to_string(B.rows()) + "x" + std::to_string(B.cols()) +
-                         " coordinates");
+    r.findings.push_back(what + ": " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) + " vs " +
+                         std::to_string(B.rows()) + "x" + std::to_string(B.cols()) + " coordinates");
     return;
   }
   if (A.rows() == 0) return;
@@ -37,8 +36,8 @@ void compare_coords(const std::string& what, const Eigen::MatrixXd& A, const Eig
   r.coordinate.offer(m, what + " vertex " + std::to_string(worst));
   if (!(m <= tol)) {  // NaN counts as a difference
     r.equal = false;
-    r.findings.push_back(what + ": vertex " + std::to_string(worst) + " differs by " +
-                         format_number(m) + " (tolerance " + format_number(tol) + ")");
+    r.findings.push_back(what + ": vertex " + std::to_string(worst) + " differs by " + format_number(m) +
+                         " (tolerance " + format_number(tol) + ")");
   }
 }
 
@@ -50,8 +49,7 @@ void compare_exact(const std::string& what, const M& a, const M& b, DiffResult& 
   }
 }
 
-void diff_obj(const fs::path& a, const fs::path& b, const DiffOptions& o, const std::string& name,
-              DiffResult& r) {
+void diff_obj(const fs::path& a, const fs::path& b, const DiffOptions& o, const std::string& name, DiffResult& r) {
   const ObjMesh A = read_obj(a), B = read_obj(b);
   const double tol = o.relative ? o.tolerance * diagonal(A.V) : o.tolerance;
   compare_exact(name + ": faces", A.F, B.F, r);
@@ -70,8 +68,7 @@ void diff_fold(const fs::path& a, const fs::path& b, const DiffOptions& o, const
     r.findings.push_back(name + ": edges_assignment differ");
   }
   if (A.edges_foldAngle.size() != B.edges_foldAngle.size() ||
-      (A.edges_foldAngle.size() &&
-       (A.edges_foldAngle - B.edges_foldAngle).cwiseAbs().maxCoeff() > 1e-9)) {
+      (A.edges_foldAngle.size() && (A.edges_foldAngle - B.edges_foldAngle).cwiseAbs().maxCoeff() > 1e-9)) {
     r.equal = false;
     r.findings.push_back(name + ": edges_foldAngle differ");
   }
@@ -81,13 +78,13 @@ void diff_fold(const fs::path& a, const fs::path& b, const DiffOptions& o, const
   }
   if (A.frames.size() != B.frames.size()) {
     r.equal = false;
-    r.findings.push_back(name + ": " + std::to_string(A.frames.size()) + " vs " +
-                         std::to_string(B.frames.size()) + " frames");
+    r.findings.push_back(name + ": " + std::to_string(A.frames.size()) + " vs " + std::to_string(B.frames.size()) +
+                         " frames");
     return;
   }
   for (size_t f = 0; f < A.frames.size(); ++f)
-    compare_coords(name + ": frame " + std::to_string(f), A.frames[f].vertices_coords,
-                   B.frames[f].vertices_coords, tol, r);
+    compare_coords(name + ": frame " + std::to_string(f), A.frames[f].vertices_coords, B.frames[f].vertices_coords,
+                   tol, r);
 }
 
 void diff_file(const fs::path& a, const fs::path& b, const DiffOptions& o, const std::string& name,
@@ -102,8 +99,7 @@ void diff_file(const fs::path& a, const fs::path& b, const DiffOptions& o, const
   else if (ext == ".json")
     detail::diff_report(a, b, o, name, r);
   else
-    throw Error(a.string(),
-                "cannot compare files of this kind (expected .obj, .fold, .exr or report.json)");
+    throw Error(a.string(), "cannot compare files of this kind (expected .obj, .fold, .exr or report.json)");
 }
 
 // The kinds a folder comparison takes: meshes, frames and fold reports.
@@ -125,8 +121,8 @@ std::string diff_summary(const DiffResult& r) {
   std::string line = r.equal ? "equal" : "different";
   auto part = [&](const char* what, const LargestDiff& d) {
     if (d.where.empty()) return;
-    line += std::string(line.find(':') == std::string::npos ? ": " : "; ") + what + " " +
-            format_number(d.value) + (d.value > 0 ? " at " + d.where : "");
+    line += std::string(line.find(':') == std::string::npos ? ": " : "; ") + what + " " + format_number(d.value) +
+            (d.value > 0 ? " at " + d.where : "");
   };
   part("max vertex difference", r.coordinate);
   part("max report figure difference (relative)", r.figure);

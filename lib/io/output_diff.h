@@ -35,13 +35,12 @@ struct LargestDiff {
 };
 
 struct DiffResult {
-  bool equal = true;               ///< within tolerance and same structure
-  double max_coordinate_diff = 0;  ///< largest vertex distance found
-  std::vector<std::string>
-      findings;            ///< one line per difference ("step_012.obj: vertex 7 moved 0.02")
-  LargestDiff coordinate;  ///< largest vertex distance (mm) and where
-  LargestDiff figure;      ///< largest report.json figure difference, relative to the larger value
-  LargestDiff pixel;       ///< largest EXR channel-value difference and where
+  bool equal = true;                  ///< within tolerance and same structure
+  double max_coordinate_diff = 0;     ///< largest vertex distance found
+  std::vector<std::string> findings;  ///< one line per difference ("step_012.obj: vertex 7 moved 0.02")
+  LargestDiff coordinate;             ///< largest vertex distance (mm) and where
+  LargestDiff figure;                 ///< largest report.json figure difference, relative to the larger value
+  LargestDiff pixel;                  ///< largest EXR channel-value difference and where
 };
 
 /// One line for the end of a comparison: "equal" or "different", then the

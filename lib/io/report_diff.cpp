@@ -46,8 +46,7 @@ struct Walk {
     }
     if (a.is_array()) {
       if (a.size() != b.size())
-        return differ(path,
-                      std::to_string(a.size()) + " vs " + std::to_string(b.size()) + " entries");
+        return differ(path, std::to_string(a.size()) + " vs " + std::to_string(b.size()) + " entries");
       for (size_t i = 0; i < a.size(); ++i) (*this)(a[i], b[i]);
       return;
     }
@@ -57,8 +56,8 @@ struct Walk {
 
 }  // namespace
 
-void diff_report(const std::filesystem::path& a, const std::filesystem::path& b,
-                 const DiffOptions& o, const std::string& name, DiffResult& r) {
+void diff_report(const std::filesystem::path& a, const std::filesystem::path& b, const DiffOptions& o,
+                 const std::string& name, DiffResult& r) {
   Walk{o, name, r}(read_json(a), read_json(b));
 }
 

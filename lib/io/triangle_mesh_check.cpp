@@ -21,29 +21,26 @@ std::string vertex_list(std::initializer_list<int> vs) {
 
 }  // namespace
 
-void check_triangle_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                         const std::string& name) {
+void check_triangle_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const std::string& name) {
   const int nv = static_cast<int>(V.rows());
   const int nf = static_cast<int>(F.rows());
   if (nf == 0) throw Error(name, "mesh has no faces");
   for (int v = 0; v < nv; ++v)
-    if (!V.row(v).allFinite())
-      throw Error(name, "coordinate is not finite", "vertex " + std::to_string(v));
+    if (!V.row(v).allFinite()) throw Error(name, "coordinate is not finite", "vertex " + std::to_string(v));
 
   for (int f = 0; f < nf; ++f) {
     const std::string where = "face " + std::to_string(f);
     for (int k = 0; k < 3; ++k)
       if (F(f, k) < 0 || F(f, k) >= nv)
-        throw Error(name,
-                    "vertex index " + std::to_string(F(f, k)) + " out of range (" +
-                        std::to_string(nv) + " vertices)",
-                    where);
+        throw Error(
+            name,
+            "vertex index " + std::to_string(F(f, k)) + " out of range (" + std::to_string(nv) + " vertices)",
+            where);
     const int a = F(f, 0), b = F(f, 1), c = F(f, 2);
     if (a == b || b == c || a == c)
       throw Error(name, "degenerate face: repeated vertex (" + vertex_list({a, b, c}) + ")", where);
     const Eigen::Vector3d pa = V.row(a), pb = V.row(b), pc = V.row(c);
-    const double longest =
-        std::max({(pb - pa).squaredNorm(), (pc - pb).squaredNorm(), (pa - pc).squaredNorm()});
+    const double longest = std::max({(pb - pa).squaredNorm(), (pc - pb).squaredNorm(), (pa - pc).squaredNorm()});
     // Twice the area against the longest edge squared: the sine of the
     // largest angle's supplement, scale-free; 1e-12 is collinear to rounding.
     if (!((pb - pa).cross(pc - pa).norm() > 1e-12 * longest))

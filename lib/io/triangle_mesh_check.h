@@ -12,7 +12,6 @@ namespace cf::io {
 /// or zero area relative to its longest edge), every edge in at most two
 /// faces running it opposite ways, every vertex a single fan of faces.
 /// Throws cf::Error(name, what, "face 3" / "vertex 7" / "edge 0-1, faces 2, 5").
-void check_triangle_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                         const std::string& name);
+void check_triangle_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const std::string& name);
 
 }  // namespace cf::io

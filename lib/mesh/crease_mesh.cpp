@@ -13,8 +13,8 @@
 #include "mesh/sheet_triangulation.h"
 #include "util/check.h"
 #include "util/error.h"
-#include "util/resource_limit.h"
 #include "util/number_format.h"
+#include "util/resource_limit.h"
 #include "util/text.h"
 
 namespace cf::mesh {
@@ -26,9 +26,7 @@ constexpr ResourceLimit kMaxTriangles{"CF_MAX_TRIANGLES", 1e7};
 
 using pattern::LineKind;
 
-int kind_slot(LineKind k) {
-  return static_cast<int>(pattern::kLineKindLetters.find(static_cast<char>(k)));
-}
+int kind_slot(LineKind k) { return static_cast<int>(pattern::kLineKindLetters.find(static_cast<char>(k))); }
 
 // What a piece of the arrangement becomes in the mesh.
 struct PieceRole {
@@ -41,8 +39,7 @@ struct PieceRole {
 // on the boundary). On the outline it is boundary; inside, a cut wins (the
 // sheet is split whatever else is drawn there), then the driven creases, then
 // undriven ones, then facet lines; the first drawn breaks ties.
-PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& lines,
-                     PieceSide side) {
+PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& lines, PieceSide side) {
   auto rank = [](LineKind k) {
     switch (k) {
       case LineKind::Cut:
@@ -82,8 +79,7 @@ PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& 
   return r;
 }
 
-double triangle_min_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                              const Eigen::Vector2d& c) {
+double triangle_min_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   auto angle = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
     const Eigen::Vector2d u = q - p, v = r - p;
     return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
@@ -108,14 +104,12 @@ double checked_diagonal(const pattern::CreasePattern& pat) {
 }
 
 // One line per kind of repair: how many, and which lines moved onto which.
-std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat,
-                                         const std::vector<Cleaning>& all) {
+std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all) {
   const std::pair<Cleaning::Kind, const char*> kinds[] = {
       {Cleaning::Kind::Merged, "near-coincident point(s) merged"},
       {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
       {Cleaning::Kind::Snapped, "dangling end(s) snapped onto the line they stopped short of"},
-      {Cleaning::Kind::Alongside,
-       "point(s) of a line running alongside another (near-tangent) moved onto it"}};
+      {Cleaning::Kind::Alongside, "point(s) of a line running alongside another (near-tangent) moved onto it"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -151,8 +145,7 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
     SegmentSoup again;
     again.points = pieces.points;
     for (size_t p = 0; p < pieces.pieces.size(); ++p)
-      for (int l : pieces.lines[p])
-        again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
+      for (int l : pieces.lines[p]) again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
     again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles);
     cleanings.insert(cleanings.end(), again.cleanings.begin(), again.cleanings.end());
     if (!again.changed) break;
@@ -161,8 +154,7 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
   if (pieces.dimension < 2)
     throw Error(pat.file, "the pattern has zero area (all its lines lie on one straight line)");
   if (!(pieces.area > 0))
-    throw Error(pat.file,
-                has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
+    throw Error(pat.file, has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
   sum.sheet_area_mm2 = pieces.area;
   sum.cleaned = cleaning_report(pat, cleanings);
   return pieces;
@@ -172,10 +164,8 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
 void warn_outside(const pattern::CreasePattern& pat, const SheetPieces& pieces, MeshSummary& sum) {
   std::vector<double> inside(pat.lines.size(), 0), outside(pat.lines.size(), 0);
   for (size_t p = 0; p < pieces.pieces.size(); ++p) {
-    const double len =
-        (pieces.points[pieces.pieces[p][0]] - pieces.points[pieces.pieces[p][1]]).norm();
-    for (int l : pieces.lines[p])
-      (pieces.side[p] == PieceSide::Outside ? outside : inside)[l] += len;
+    const double len = (pieces.points[pieces.pieces[p][0]] - pieces.points[pieces.pieces[p][1]]).norm();
+    for (int l : pieces.lines[p]) (pieces.side[p] == PieceSide::Outside ? outside : inside)[l] += len;
   }
   std::vector<std::string> dropped, clipped;
   for (size_t l = 0; l < pat.lines.size(); ++l) {
@@ -202,8 +192,7 @@ struct KeptPieces {
 
 // 2. Roles of the kept pieces; interior cuts get a midpoint so that even a
 // one-segment cut has a vertex to open.
-KeptPieces kept_pieces(const pattern::CreasePattern& pat, const SheetPieces& pieces,
-                       MeshSummary& sum) {
+KeptPieces kept_pieces(const pattern::CreasePattern& pat, const SheetPieces& pieces, MeshSummary& sum) {
   KeptPieces out;
   SheetPieces& kept = out.pieces;
   kept.points = pieces.points;
@@ -232,17 +221,14 @@ KeptPieces kept_pieces(const pattern::CreasePattern& pat, const SheetPieces& pie
   }
   if (!inner_boundary.empty()) {
     std::sort(inner_boundary.begin(), inner_boundary.end());
-    inner_boundary.erase(std::unique(inner_boundary.begin(), inner_boundary.end()),
-                         inner_boundary.end());
-    sum.warnings.push_back("boundary line(s) inside the sheet kept as facet lines: " +
-                           short_list(inner_boundary));
+    inner_boundary.erase(std::unique(inner_boundary.begin(), inner_boundary.end()), inner_boundary.end());
+    sum.warnings.push_back("boundary line(s) inside the sheet kept as facet lines: " + short_list(inner_boundary));
   }
   return out;
 }
 
 // 3. Refinement.
-Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& options,
-                      MeshSummary& sum) {
+Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& options, MeshSummary& sum) {
   RefineOptions ro;
   ro.max_edge = sum.max_edge_mm;
   ro.min_angle_deg = sum.min_angle_deg;
@@ -250,11 +236,10 @@ Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& op
   ro.free_strips = options.free_strips;
   // Enough for any mesh the bounds ask for (equilateral triangles of the max
   // edge, with ample room for grading towards short input segments).
-  ro.max_vertices =
-      options.max_vertices > 0
-          ? options.max_vertices
-          : static_cast<long>(std::min(2e7, 40 * area / (0.43 * sum.max_edge_mm * sum.max_edge_mm) +
-                                                200.0 * kept.pieces.points.size() + 10000));
+  ro.max_vertices = options.max_vertices > 0
+                        ? options.max_vertices
+                        : static_cast<long>(std::min(2e7, 40 * area / (0.43 * sum.max_edge_mm * sum.max_edge_mm) +
+                                                              200.0 * kept.pieces.points.size() + 10000));
   SizeOptions so;
   so.max_edge = sum.max_edge_mm;
   so.curvature_strain = options.curvature_strain;
@@ -338,8 +323,7 @@ Opened opened_cuts(const Numbered& n, const KeptPieces& kept) {
     bool touches_cut = false;
     for (int f : fs)
       for (int k = 0; k < 3; ++k)
-        if (F[f][k] == v && (is_cut(v, F[f][(k + 1) % 3]) || is_cut(v, F[f][(k + 2) % 3])))
-          touches_cut = true;
+        if (F[f][k] == v && (is_cut(v, F[f][(k + 1) % 3]) || is_cut(v, F[f][(k + 2) % 3]))) touches_cut = true;
     std::vector<int> comp(fs.size());
     std::iota(comp.begin(), comp.end(), 0);
     if (touches_cut) {
@@ -348,9 +332,7 @@ Opened opened_cuts(const Numbered& n, const KeptPieces& kept) {
       for (size_t i = 0; i < fs.size(); ++i)
         for (int w : F[fs[i]])
           if (w != v) by_other[w].push_back(static_cast<int>(i));
-      std::function<int(int)> find = [&](int i) {
-        return comp[i] == i ? i : comp[i] = find(comp[i]);
-      };
+      std::function<int(int)> find = [&](int i) { return comp[i] == i ? i : comp[i] = find(comp[i]); };
       for (const auto& [w, loc] : by_other)
         if (!is_cut(v, w))
           for (size_t j = 1; j < loc.size(); ++j) {
@@ -444,10 +426,9 @@ void fill_mesh(const Triangulation& tri, const Numbered& n, const Opened& o, con
   sum.triangles = static_cast<int>(G.size());
   sum.smallest_angle_deg = 180;
   for (const auto& f : G)
-    sum.smallest_angle_deg =
-        std::min(sum.smallest_angle_deg,
-                 triangle_min_angle_deg(mesh.V.row(f[0]).transpose(), mesh.V.row(f[1]).transpose(),
-                                        mesh.V.row(f[2]).transpose()));
+    sum.smallest_angle_deg = std::min(
+        sum.smallest_angle_deg, triangle_min_angle_deg(mesh.V.row(f[0]).transpose(), mesh.V.row(f[1]).transpose(),
+                                                       mesh.V.row(f[2]).transpose()));
 }
 
 }  // namespace
@@ -458,15 +439,13 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   const double diagonal = checked_diagonal(pat);
   CreaseMesh mesh;
   MeshSummary& sum = mesh.summary;
-  sum.merge_tolerance_mm =
-      options.merge_tolerance_mm > 0 ? options.merge_tolerance_mm : 1e-4 * diagonal;
+  sum.merge_tolerance_mm = options.merge_tolerance_mm > 0 ? options.merge_tolerance_mm : 1e-4 * diagonal;
   sum.snap_tolerance_mm = 10 * sum.merge_tolerance_mm;
   sum.max_edge_mm = options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40;
   sum.min_angle_deg = options.min_angle_deg;
   if (!(sum.min_angle_deg >= 0 && sum.min_angle_deg <= kMaxMinAngleDeg))
-    throw Error(pat.file, "the smallest-angle bound must lie in [0, " +
-                              format_number(kMaxMinAngleDeg) + "] degrees, not " +
-                              format_number(sum.min_angle_deg));
+    throw Error(pat.file, "the smallest-angle bound must lie in [0, " + format_number(kMaxMinAngleDeg) +
+                              "] degrees, not " + format_number(sum.min_angle_deg));
   for (const auto& l : pat.lines)
     mesh.sources.push_back(l.source), mesh.source_assignment += static_cast<char>(l.kind);
 
@@ -475,9 +454,8 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   const KeptPieces kept = kept_pieces(pat, pieces, sum);
   // Refused before refinement when the size bound alone asks for more
   // triangles than could be built (equilateral ones of the max edge tiling the sheet).
-  check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm),
-                 "triangles", "a largest edge of " + format_number(sum.max_edge_mm) + " mm on this sheet",
-                 pat.file);
+  check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm), "triangles",
+                 "a largest edge of " + format_number(sum.max_edge_mm) + " mm on this sheet", pat.file);
   const Triangulation tri = refined(kept, pieces.area, options, sum);
   const Numbered n = numbered(tri);
   const Opened o = opened_cuts(n, kept);
@@ -499,12 +477,10 @@ io::FoldDocument mesh_fold_document(const CreaseMesh& mesh, const std::string& c
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
     doc.faces_vertices.push_back({mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)});
   std::string src = "[";
-  for (size_t i = 0; i < mesh.edge_source.size(); ++i)
-    src += (i ? "," : "") + std::to_string(mesh.edge_source[i]);
+  for (size_t i = 0; i < mesh.edge_source.size(); ++i) src += (i ? "," : "") + std::to_string(mesh.edge_source[i]);
   doc.extra["curvefold:edges_source"] = src + "]";
   std::string names = "[";
-  for (size_t i = 0; i < mesh.sources.size(); ++i)
-    names += (i ? "," : "") + io::json_quoted(mesh.sources[i]);
+  for (size_t i = 0; i < mesh.sources.size(); ++i) names += (i ? "," : "") + io::json_quoted(mesh.sources[i]);
   doc.extra["curvefold:sources"] = names + "]";
   std::string kinds = "[";
   for (size_t i = 0; i < mesh.source_assignment.size(); ++i)

@@ -99,11 +99,11 @@ struct MeshSummary {
 
 /// The triangulated sheet, 2-D, in mm.
 struct CreaseMesh {
-  Eigen::MatrixX2d V;          ///< #V by 2 vertex positions (mm); cut sides have separate vertices
-  Eigen::MatrixX3i F;          ///< #F by 3 counter-clockwise triangles
-  Eigen::MatrixX2i E;          ///< #E by 2 every edge of F once, (low, high) index, sorted
-  std::string assignment;      ///< #E letters B M V C F U
-  Eigen::VectorXd fold_angle;  ///< #E degrees, FOLD signs (valley +), 0 unless M, V or U
+  Eigen::MatrixX2d V;                ///< #V by 2 vertex positions (mm); cut sides have separate vertices
+  Eigen::MatrixX3i F;                ///< #F by 3 counter-clockwise triangles
+  Eigen::MatrixX2i E;                ///< #E by 2 every edge of F once, (low, high) index, sorted
+  std::string assignment;            ///< #E letters B M V C F U
+  Eigen::VectorXd fold_angle;        ///< #E degrees, FOLD signs (valley +), 0 unless M, V or U
   std::vector<int> edge_source;      ///< #E index into sources, -1 for triangulation edges
   std::vector<std::string> sources;  ///< the pattern's lines' sources, in document order
   /// Per source, its assignment as drawn (a crease on the sheet's outline is

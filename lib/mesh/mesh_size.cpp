@@ -74,8 +74,7 @@ SizeField crease_size_field(const SheetPieces& pieces, const std::vector<char>& 
     if (c.empty()) continue;
     const Eigen::Vector2d x = pieces.points[v];
     auto other = [&](int p) {
-      return pieces.points[pieces.pieces[p][0] == static_cast<int>(v) ? pieces.pieces[p][1]
-                                                                      : pieces.pieces[p][0]];
+      return pieces.points[pieces.pieces[p][0] == static_cast<int>(v) ? pieces.pieces[p][1] : pieces.pieces[p][0]];
     };
     bool corner = c.size() >= 3 || (c.size() == 1 && !on_outline[v]);
     if (c.size() == 2) {
@@ -88,8 +87,7 @@ SizeField crease_size_field(const SheetPieces& pieces, const std::vector<char>& 
         sources.push_back({x, std::max(ratio * radius, options.min_ratio * options.max_edge)});
       }
     }
-    if (corner && end_size > 0)
-      sources.push_back({x, std::max(end_size, options.min_ratio * options.max_edge)});
+    if (corner && end_size > 0) sources.push_back({x, std::max(end_size, options.min_ratio * options.max_edge)});
   }
   return SizeField(std::move(sources), options.max_edge, options.grading);
 }

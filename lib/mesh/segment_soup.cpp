@@ -58,8 +58,7 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern) {
         throw Error(pattern.file, "coordinate is not finite", line.source);
       if (std::abs(p.x()) > kAbsurdCoordinate || std::abs(p.y()) > kAbsurdCoordinate)
         throw Error(pattern.file,
-                    "absurd coordinate " +
-                        format_number(std::max(std::abs(p.x()), std::abs(p.y()))) + " mm",
+                    "absurd coordinate " + format_number(std::max(std::abs(p.x()), std::abs(p.y()))) + " mm",
                     line.source);
       soup.points.push_back(p);
     }
@@ -82,8 +81,8 @@ struct Seg {
 // document order. Not transitively: creases converging on a spine would
 // otherwise chain into one cluster far wider than the tolerance.
 // Returns each point's representative; `changed` is set when one moved.
-std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double tolerance,
-                               bool& changed, std::vector<int>& moved_points) {
+std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double tolerance, bool& changed,
+                               std::vector<int>& moved_points) {
   DisjointSets uf(raw.size());  // representatives: the earliest point
   Grid grid(tolerance);
   for (size_t i = 0; i < raw.size(); ++i) {
@@ -108,8 +107,7 @@ std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double t
 // Segments go into the cells along them (with their neighbours, so that a
 // query within one cell of the segment finds it), not into their bounding
 // boxes, which for a long diagonal would be millions of cells.
-Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
-                  double cell) {
+Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos, double cell) {
   Grid grid(cell);
   for (size_t s = 0; s < segs.size(); ++s) {
     const Eigen::Vector2d p = pos[segs[s].a], q = pos[segs[s].b];
@@ -141,8 +139,8 @@ struct Snaps {
 // moves onto the foot of the perpendicular (or onto the point), and the line
 // it lands on is split there.
 Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& raw,
-            const std::vector<Eigen::Vector2d>& pos, double tolerance, double snap,
-            double hub_reach, const std::vector<char>& boundary_line, bool& changed) {
+            const std::vector<Eigen::Vector2d>& pos, double tolerance, double snap, double hub_reach,
+            const std::vector<char>& boundary_line, bool& changed) {
   std::vector<int> degree(raw.size(), 0), v_line(raw.size(), 0);
   for (const auto& s : segs) ++degree[s.a], ++degree[s.b], v_line[s.a] = v_line[s.b] = s.line;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
@@ -176,9 +174,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
     // the snap distance: a crease drawn a hair off the boundary, two curves
     // leaving a point almost tangentially) moves onto it, so the two share
     // that stretch instead of enclosing a sliver.
-    const double reach = dangling         ? snap
-                         : degree[v] >= 3 ? std::max({tolerance, hub_reach, snap})
-                                          : snap;
+    const double reach = dangling ? snap : degree[v] >= 3 ? std::max({tolerance, hub_reach, snap}) : snap;
     const double pass_reach = degree[v] >= 3 ? std::max(tolerance, hub_reach) : tolerance;
     const Eigen::Vector2d p = pos[v];
     std::vector<int> near;
@@ -237,8 +233,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
       const auto& sg = segs[best_seg];
       out.moved[v] = pos[sg.a] + best_t * (pos[sg.b] - pos[sg.a]), out.moves[v] = 1;
       out.splits[best_seg].emplace_back(best_t, static_cast<int>(v));
-      out.move_notes[v] = {dangling ? Cleaning::Kind::Snapped : Cleaning::Kind::Alongside,
-                           v_line[v], sg.line};
+      out.move_notes[v] = {dangling ? Cleaning::Kind::Snapped : Cleaning::Kind::Alongside, v_line[v], sg.line};
     }
   }
   return out;
@@ -263,13 +258,11 @@ SegmentSoup split_soup(const std::vector<Seg>& segs, const std::vector<Eigen::Ve
     int prev = point(segs[s].a);
     for (const auto& [t, v] : sp) {
       int next = point(v);
-      if (next != prev)
-        soup.segments.push_back({prev, next}), soup.segment_line.push_back(segs[s].line);
+      if (next != prev) soup.segments.push_back({prev, next}), soup.segment_line.push_back(segs[s].line);
       prev = next;
     }
     int last = point(segs[s].b);
-    if (last != prev)
-      soup.segments.push_back({prev, last}), soup.segment_line.push_back(segs[s].line);
+    if (last != prev) soup.segments.push_back({prev, last}), soup.segment_line.push_back(segs[s].line);
   }
   return soup;
 }
@@ -307,8 +300,7 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
     std::vector<int> line_of(raw.size(), -1);
     for (size_t s = 0; s < in.segments.size(); ++s)
       line_of[in.segments[s][0]] = line_of[in.segments[s][1]] = in.segment_line[s];
-    for (int i : merged)
-      soup.cleanings.push_back({Cleaning::Kind::Merged, line_of[i], line_of[rep[i]]});
+    for (int i : merged) soup.cleanings.push_back({Cleaning::Kind::Merged, line_of[i], line_of[rep[i]]});
   }
   soup.cleanings.insert(soup.cleanings.end(), sn.cleanings.begin(), sn.cleanings.end());
   return soup;

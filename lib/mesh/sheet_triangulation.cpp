@@ -55,30 +55,21 @@ class Criteria : public SizeCriteria {
  public:
   using Quality = SizeCriteria::Quality;
   Criteria(double aspect_bound, double size_bound, const SizeField* field)
-      : CGAL::Delaunay_mesh_criteria_2<Tr>(aspect_bound),
-        SizeCriteria(aspect_bound, size_bound),
-        m_field(field) {}
+      : CGAL::Delaunay_mesh_criteria_2<Tr>(aspect_bound), SizeCriteria(aspect_bound, size_bound), m_field(field) {}
 
   class Is_bad : public SizeCriteria::Is_bad {
    public:
-    Is_bad(double aspect_bound, double size_bound, const Geom_traits& traits,
-           const SizeField* field)
-        : SizeCriteria::Is_bad(aspect_bound, size_bound, traits),
-          m_field(field),
-          m_size(size_bound) {}
-    CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
-      return SizeCriteria::Is_bad::operator()(q);
-    }
+    Is_bad(double aspect_bound, double size_bound, const Geom_traits& traits, const SizeField* field)
+        : SizeCriteria::Is_bad(aspect_bound, size_bound, traits), m_field(field), m_size(size_bound) {}
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const { return SizeCriteria::Is_bad::operator()(q); }
     CGAL::Mesh_2::Face_badness operator()(const Tr::Face_handle& fh, Quality& q) const {
-      const auto &pa = fh->vertex(0)->point(), &pb = fh->vertex(1)->point(),
-                 &pc = fh->vertex(2)->point();
+      const auto &pa = fh->vertex(0)->point(), &pb = fh->vertex(1)->point(), &pc = fh->vertex(2)->point();
       double l[3] = {CGAL::squared_distance(pb, pc), CGAL::squared_distance(pc, pa),
                      CGAL::squared_distance(pa, pb)};
       std::sort(l, l + 3);
       double size = m_size;
       if (m_field)
-        size = m_field->size_at(
-            Eigen::Vector2d((pa.x() + pb.x() + pc.x()) / 3, (pa.y() + pb.y() + pc.y()) / 3));
+        size = m_field->size_at(Eigen::Vector2d((pa.x() + pb.x() + pc.x()) / 3, (pa.y() + pb.y() + pc.y()) / 3));
       q.second = 0;
       if (size > 0) {
         q.second = l[2] / (size * size);
@@ -96,9 +87,7 @@ class Criteria : public SizeCriteria {
     const SizeField* m_field;
     double m_size;
   };
-  Is_bad is_bad_object() const {
-    return Is_bad(this->bound(), this->size_bound(), this->traits, m_field);
-  }
+  Is_bad is_bad_object() const { return Is_bad(this->bound(), this->size_bound(), this->traits, m_field); }
 
  private:
   const SizeField* m_field;
@@ -174,8 +163,7 @@ bool lex_less(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 }  // namespace
 
-SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggles_sheet,
-                         bool nesting_parity) {
+SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggles_sheet, bool nesting_parity) {
   using namespace arr;
   SheetPieces out;
   Tr tr;
@@ -227,10 +215,8 @@ SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggl
   // storage order.
   std::vector<std::pair<Eigen::Vector2d, Tr::Vertex_handle>> verts;
   for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
-    verts.emplace_back(
-        Eigen::Vector2d(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y())), v);
-  std::sort(verts.begin(), verts.end(),
-            [](const auto& a, const auto& b) { return lex_less(a.first, b.first); });
+    verts.emplace_back(Eigen::Vector2d(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y())), v);
+  std::sort(verts.begin(), verts.end(), [](const auto& a, const auto& b) { return lex_less(a.first, b.first); });
   for (size_t i = 0; i < verts.size(); ++i) {
     verts[i].second->info() = static_cast<int>(i);
     out.points.push_back(verts[i].first);
@@ -250,8 +236,7 @@ SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggl
     if (ia > ib) std::swap(ia, ib);
     pieces.push_back({{ia, ib}, lines_of(a, b), static_cast<PieceSide>(inside)});
   }
-  std::sort(pieces.begin(), pieces.end(),
-            [](const Piece& x, const Piece& y) { return x.ends < y.ends; });
+  std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.ends < y.ends; });
   for (auto& p : pieces) {
     out.pieces.push_back(p.ends);
     out.lines.push_back(std::move(p.lines));
@@ -317,8 +302,7 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
     mesher.init(true);
     int stalled = 0;
     while (!mesher.is_refinement_done()) {
-      if (options.max_vertices > 0 &&
-          static_cast<long>(tr.number_of_vertices()) >= options.max_vertices) {
+      if (options.max_vertices > 0 && static_cast<long>(tr.number_of_vertices()) >= options.max_vertices) {
         out.capped = true;
         break;
       }
@@ -347,12 +331,10 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
     for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
       if (!f->is_in_domain() || crease_edges(f) < 2) continue;
       const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-      const double la = std::sqrt(CGAL::squared_distance(b, c)),
-                   lb = std::sqrt(CGAL::squared_distance(c, a)),
+      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
                    lc = std::sqrt(CGAL::squared_distance(a, b));
       const double w = la + lb + lc;
-      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w,
-                           (la * a.y() + lb * b.y() + lc * c.y()) / w);
+      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
     }
     if (centres.empty()) break;
     out.crease_pair_splits += static_cast<int>(centres.size());
@@ -383,12 +365,10 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
       while (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) ++i;
       if (!on_crease(f->vertex(i))) continue;
       const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-      const double la = std::sqrt(CGAL::squared_distance(b, c)),
-                   lb = std::sqrt(CGAL::squared_distance(c, a)),
+      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
                    lc = std::sqrt(CGAL::squared_distance(a, b));
       const double w = la + lb + lc;
-      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w,
-                           (la * a.y() + lb * b.y() + lc * c.y()) / w);
+      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
     }
     out.strip_splits = static_cast<int>(centres.size());
     for (const auto& c : centres) splits.push_back(tr.insert(c));

@@ -53,8 +53,7 @@ struct SheetPieces {
 /// toggles_sheet[line]: crossing this line enters or leaves the sheet (the
 /// boundary lines; every line when no boundary is drawn, with nesting then
 /// ignored: every bounded face is sheet).
-SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggles_sheet,
-                         bool nesting_parity);
+SheetPieces sheet_pieces(const SegmentSoup& soup, const std::vector<char>& toggles_sheet, bool nesting_parity);
 
 class SizeField;
 

@@ -23,8 +23,8 @@ double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b)
 // points are within tol of the chord the whole curve is, and (being a path
 // from one end of the chord to the other inside that band) it passes within
 // tol of every chord point too.
-void flatten_cubic(const Vector2d& p0, const Vector2d& p1, const Vector2d& p2, const Vector2d& p3,
-                   double tol, int depth, std::vector<Vector2d>& out) {
+void flatten_cubic(const Vector2d& p0, const Vector2d& p1, const Vector2d& p2, const Vector2d& p3, double tol,
+                   int depth, std::vector<Vector2d>& out) {
   if (depth == 0 || std::max(segment_distance(p1, p0, p3), segment_distance(p2, p0, p3)) <= tol) {
     out.push_back(p3);
     return;
@@ -38,8 +38,7 @@ void flatten_cubic(const Vector2d& p0, const Vector2d& p1, const Vector2d& p2, c
 
 }  // namespace
 
-void append_flattened(const Vector2d& start, const PathSegment& s, double tolerance,
-                      std::vector<Vector2d>& out) {
+void append_flattened(const Vector2d& start, const PathSegment& s, double tolerance, std::vector<Vector2d>& out) {
   CHECK_GT(tolerance, 0.0);
   switch (s.kind) {
     case PathSegment::Kind::Line:

@@ -30,9 +30,8 @@ double polygon_area(const std::vector<Vector2d>& p) {
 }
 
 double convex_hull_area(std::vector<Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const Vector2d& a, const Vector2d& b) {
-    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
-  });
+  std::sort(p.begin(), p.end(),
+            [](const Vector2d& a, const Vector2d& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
   if (p.size() < 3) return 0;
   auto cross = [](const Vector2d& o, const Vector2d& a, const Vector2d& b) {
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
@@ -64,8 +63,7 @@ const std::string kFolded = "is a folded state, not a crease pattern";
 
 // The vertices X (#V by 2 or 3, in the file's unit) on the sheet's plane, in
 // mm. Refuses 3-D vertices that leave their best-fit plane.
-std::vector<Vector2d> sheet_points(const Eigen::MatrixXd& X, double to_mm,
-                                   const std::string& name) {
+std::vector<Vector2d> sheet_points(const Eigen::MatrixXd& X, double to_mm, const std::string& name) {
   const Eigen::Index nv = X.rows();
   std::vector<Vector2d> P(static_cast<size_t>(nv));
   if (X.cols() == 2) {
@@ -82,16 +80,14 @@ std::vector<Vector2d> sheet_points(const Eigen::MatrixXd& X, double to_mm,
     if (off > 1e-6 * std::max(extent, 1e-300)) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.3g", off * to_mm);
-      throw Error(name,
-                  kFolded + ": its vertices leave their best-fit plane by up to " + buf + " mm",
+      throw Error(name, kFolded + ": its vertices leave their best-fit plane by up to " + buf + " mm",
                   "vertices_coords");
     }
     Vector3d u, v;
     int axis = -1;
     n.cwiseAbs().maxCoeff(&axis);
-    bool axis_plane =
-        std::abs(n(axis)) > 1 - 1e-12 ||
-        (X.col(axis).maxCoeff() - X.col(axis).minCoeff()) <= 1e-12 * std::max(extent, 1e-300);
+    bool axis_plane = std::abs(n(axis)) > 1 - 1e-12 ||
+                      (X.col(axis).maxCoeff() - X.col(axis).minCoeff()) <= 1e-12 * std::max(extent, 1e-300);
     if (axis_plane && axis == 2) {
       u = Vector3d::UnitX(), v = Vector3d::UnitY();
     } else if (axis_plane && axis == 1) {
@@ -149,13 +145,11 @@ void refuse_folded(const io::FoldDocument& doc, bool labelled_folded, const std:
       for (auto& p : P) p.y() = -p.y();
   } else if (labelled_folded) {
     std::vector<Vector2d> sorted = P;
-    std::sort(sorted.begin(), sorted.end(), [](const Vector2d& a, const Vector2d& b) {
-      return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
-    });
+    std::sort(sorted.begin(), sorted.end(),
+              [](const Vector2d& a, const Vector2d& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
     for (size_t i = 1; i < sorted.size(); ++i)
       if ((sorted[i] - sorted[i - 1]).norm() <= 1e-12 * (1 + sorted[i].norm()))
-        throw Error(name, kFolded + ": labelled foldedForm and vertices lie on one another",
-                    "vertices_coords");
+        throw Error(name, kFolded + ": labelled foldedForm and vertices lie on one another", "vertices_coords");
   }
 }
 
@@ -165,26 +159,22 @@ struct EdgeLines {
   bool any_crease = false;  // a driven or unassigned edge
 };
 
-EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P,
-                     const std::string& name, std::vector<std::string>& warnings) {
+EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P, const std::string& name,
+                     std::vector<std::string>& warnings) {
   const Eigen::Index ne = doc.edges_vertices.rows();
   EdgeLines out;
   const bool has_assignment = !doc.edges_assignment.empty();
   if (!has_assignment) warnings.push_back("no edges_assignment: every edge read as unassigned (U)");
   std::vector<std::string> sign_mismatch;
   for (Eigen::Index e = 0; e < ne; ++e) {
-    char a =
-        has_assignment
-            ? static_cast<char>(std::toupper(static_cast<unsigned char>(doc.edges_assignment[e])))
-            : 'U';
+    char a = has_assignment ? static_cast<char>(std::toupper(static_cast<unsigned char>(doc.edges_assignment[e])))
+                            : 'U';
     if (a == 'J') continue;  // join edges only split faces for rendering
     const std::string where = io::json_path("edges_vertices", static_cast<size_t>(e));
     const int i = doc.edges_vertices(e, 0), j = doc.edges_vertices(e, 1);
     if (i == j || P[static_cast<size_t>(i)] == P[static_cast<size_t>(j)])
-      throw Error(
-          name,
-          "edge of zero length (vertices " + std::to_string(i) + " and " + std::to_string(j) + ")",
-          where);
+      throw Error(name, "edge of zero length (vertices " + std::to_string(i) + " and " + std::to_string(j) + ")",
+                  where);
     Line l;
     l.points = {P[static_cast<size_t>(i)], P[static_cast<size_t>(j)]};
     l.source = where;
@@ -209,10 +199,9 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
     out.lines.push_back(std::move(l));
   }
   if (!sign_mismatch.empty())
-    warnings.push_back(
-        "edges_foldAngle sign disagrees with the assignment (valley +, mountain -) on " +
-        std::to_string(sign_mismatch.size()) + " edges (first: edges_foldAngle[" +
-        sign_mismatch.front() + "]); the assignment was kept");
+    warnings.push_back("edges_foldAngle sign disagrees with the assignment (valley +, mountain -) on " +
+                       std::to_string(sign_mismatch.size()) + " edges (first: edges_foldAngle[" +
+                       sign_mismatch.front() + "]); the assignment was kept");
   return out;
 }
 
@@ -232,16 +221,15 @@ void scale_to_width(CreasePattern& cp, double width_mm, const std::string& name)
 
 }  // namespace
 
-CreasePattern read_fold_pattern(const std::string& text, const std::string& name,
-                                const PatternOptions& options) {
+CreasePattern read_fold_pattern(const std::string& text, const std::string& name, const PatternOptions& options) {
   const io::FoldDocument doc = io::parse_fold(text, name);
   const Eigen::MatrixXd& X = doc.vertices_coords;
   const Eigen::Index nv = X.rows(), ne = doc.edges_vertices.rows();
   if (nv == 0) throw Error(name, "no vertices", "vertices_coords");
   if (ne == 0) throw Error(name, "no edges", "edges_vertices");
   const double to_mm = unit_mm(doc.frame_unit, name);
-  const bool labelled_folded = std::find(doc.frame_classes.begin(), doc.frame_classes.end(),
-                                         "foldedForm") != doc.frame_classes.end();
+  const bool labelled_folded =
+      std::find(doc.frame_classes.begin(), doc.frame_classes.end(), "foldedForm") != doc.frame_classes.end();
 
   std::vector<Vector2d> P = sheet_points(X, to_mm, name);
   refuse_folded(doc, labelled_folded, name, P);

@@ -12,7 +12,6 @@ namespace cf::pattern {
 
 /// Reads FOLD text; `name` is the file named in errors. Throws cf::Error
 /// "name: what (JSON path)" for malformed files and for folded states.
-CreasePattern read_fold_pattern(const std::string& text, const std::string& name,
-                                const PatternOptions& options);
+CreasePattern read_fold_pattern(const std::string& text, const std::string& name, const PatternOptions& options);
 
 }  // namespace cf::pattern

@@ -19,9 +19,7 @@ CreasePattern read_pattern(const std::filesystem::path& path, const PatternOptio
   if (content.empty()) throw Error(name, "empty file");
   if (content.front() == '<') return read_svg(text, name, options);
   if (content.front() == '{') return read_fold_pattern(text, name, options);
-  throw Error(
-      name,
-      "neither SVG nor FOLD (expected a .svg or .fold file, or content starting with '<' or '{')");
+  throw Error(name, "neither SVG nor FOLD (expected a .svg or .fold file, or content starting with '<' or '{')");
 }
 
 }  // namespace cf::pattern

@@ -75,9 +75,7 @@ constexpr NamedColor kNames[] = {
 };
 // clang-format on
 
-Rgb from_hex24(unsigned v) {
-  return {((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0};
-}
+Rgb from_hex24(unsigned v) { return {((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0, (v & 0xff) / 255.0}; }
 
 int hex_digit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -131,8 +129,7 @@ std::optional<Paint> parse_rgb_function(const std::string& args) {
   Paint paint;
   paint.kind = Paint::Kind::Color;
   paint.rgb = {channel(v[0]), channel(v[1]), channel(v[2])};
-  if (v.size() == 4)
-    paint.alpha = std::clamp(v[3].second ? v[3].first / 100 : v[3].first, 0.0, 1.0);
+  if (v.size() == 4) paint.alpha = std::clamp(v[3].second ? v[3].first / 100 : v[3].first, 0.0, 1.0);
   return paint;
 }
 
@@ -152,11 +149,9 @@ std::optional<Paint> parse_paint(std::string_view text) {
     size_t open = s.find('(');
     return parse_rgb_function(s.substr(open + 1, s.size() - open - 2));
   }
-  auto it = std::lower_bound(
-      std::begin(kNames), std::end(kNames), s,
-      [](const NamedColor& n, const std::string& k) { return k.compare(n.name) > 0; });
-  if (it != std::end(kNames) && s == it->name)
-    return Paint{Paint::Kind::Color, from_hex24(it->rgb), 1};
+  auto it = std::lower_bound(std::begin(kNames), std::end(kNames), s,
+                             [](const NamedColor& n, const std::string& k) { return k.compare(n.name) > 0; });
+  if (it != std::end(kNames) && s == it->name) return Paint{Paint::Kind::Color, from_hex24(it->rgb), 1};
   return std::nullopt;
 }
 
@@ -198,8 +193,7 @@ LineKind nearest_palette_kind(const Rgb& c) {
   LineKind best = LineKind::Boundary;
   double best_d = 1e300;
   for (const auto& [rgb, kind] : palette) {
-    const double d = (rgb.r - c.r) * (rgb.r - c.r) + (rgb.g - c.g) * (rgb.g - c.g) +
-                     (rgb.b - c.b) * (rgb.b - c.b);
+    const double d = (rgb.r - c.r) * (rgb.r - c.r) + (rgb.g - c.g) * (rgb.g - c.g) + (rgb.b - c.b) * (rgb.b - c.b);
     if (d < best_d) best_d = d, best = kind;  // strict: ties keep palette order
   }
   return best;

@@ -6,9 +6,7 @@
 
 namespace cf::pattern {
 namespace {
-bool digit(std::string_view s, size_t p) {
-  return p < s.size() && std::isdigit(static_cast<unsigned char>(s[p]));
-}
+bool digit(std::string_view s, size_t p) { return p < s.size() && std::isdigit(static_cast<unsigned char>(s[p])); }
 bool space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 }  // namespace
 

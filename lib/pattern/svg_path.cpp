@@ -83,9 +83,7 @@ class Scanner {
     throw PathDataError(what + " at " + token + " (offset " + std::to_string(m_pos) + ")");
   }
 
-  static bool is_space(char c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f';
-  }
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 
  private:
   std::string_view m_s;
@@ -98,8 +96,8 @@ double vector_angle(const Vector2d& u, const Vector2d& v) {
 
 }  // namespace
 
-bool arc_segment(const Vector2d& from, double rx, double ry, double rotation_deg, bool large_arc,
-                 bool sweep, const Vector2d& to, PathSegment& out) {
+bool arc_segment(const Vector2d& from, double rx, double ry, double rotation_deg, bool large_arc, bool sweep,
+                 const Vector2d& to, PathSegment& out) {
   if (from == to) return false;  // F.6.2: the arc is omitted
   rx = std::abs(rx);
   ry = std::abs(ry);

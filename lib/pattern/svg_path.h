@@ -48,8 +48,8 @@ std::vector<Subpath> parse_path_data(std::string_view d);
 /// user units, x-axis rotation in degrees); out-of-range radii are scaled up as
 /// F.6.6 says. A zero radius gives a Line segment; equal endpoints give none
 /// (returns false).
-bool arc_segment(const Eigen::Vector2d& from, double rx, double ry, double rotation_deg,
-                 bool large_arc, bool sweep, const Eigen::Vector2d& to, PathSegment& out);
+bool arc_segment(const Eigen::Vector2d& from, double rx, double ry, double rotation_deg, bool large_arc,
+                 bool sweep, const Eigen::Vector2d& to, PathSegment& out);
 
 /// The point of a segment at parameter u in [0, 1] (arcs by angle), given its start.
 Eigen::Vector2d segment_point(const Eigen::Vector2d& start, const PathSegment& s, double u);

@@ -37,11 +37,7 @@ constexpr int kMaxDepth = 1000;
 size_t first_invalid_utf8(const std::string& t) {
   for (size_t i = 0; i < t.size();) {
     const auto c = static_cast<unsigned char>(t[i]);
-    const size_t n = c < 0x80           ? 1
-                     : (c >> 5) == 0x6  ? 2
-                     : (c >> 4) == 0xE  ? 3
-                     : (c >> 3) == 0x1E ? 4
-                                        : 0;
+    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
     if (n == 0 || (n == 2 && c < 0xC2) || i + n > t.size()) return i;
     for (size_t k = 1; k < n; ++k)
       if ((static_cast<unsigned char>(t[i + k]) >> 6) != 0x2) return i;
@@ -128,7 +124,7 @@ class SvgReader {
   std::map<std::string, pugi::xml_node> m_ids;  // for <use href="#id">
   std::vector<const void*> m_active_uses;       // to refuse reference cycles
   std::string m_use_prefix;                     // "use3 > " while drawing a <use>
-  std::vector<std::string> m_empty_ids;  // shapes that draw nothing  // <use>, <text>, ... ids
+  std::vector<std::string> m_empty_ids;         // shapes that draw nothing  // <use>, <text>, ... ids
 
   [[noreturn]] void fail(const std::string& what, const std::string& where) const {
     throw Error(m_name, what, where);
@@ -175,16 +171,14 @@ class SvgReader {
 
   // Cascade: presentation attribute < <style> rules < inline style.
   Declarations declarations_of(const pugi::xml_node& n) const {
-    static const char* kProps[] = {"stroke",  "stroke-opacity", "opacity",
-                                   "display", "visibility",     "color"};
+    static const char* kProps[] = {"stroke", "stroke-opacity", "opacity", "display", "visibility", "color"};
     Declarations d;
     for (const char* p : kProps)
       if (auto a = n.attribute(p)) d[p] = std::string(trim(a.value()));
     std::vector<std::string> classes;
     std::istringstream cls(n.attribute("class").value());
     for (std::string c; cls >> c;) classes.push_back(c);
-    for (auto& [k, v] : m_sheet.matching(local_name(n.name()), n.attribute("id").value(), classes))
-      d[k] = v;
+    for (auto& [k, v] : m_sheet.matching(local_name(n.name()), n.attribute("id").value(), classes)) d[k] = v;
     for (auto& [k, v] : parse_declarations(n.attribute("style").value())) d[k] = v;
     return d;
   }
@@ -206,16 +200,13 @@ class SvgReader {
     std::string s(trim(a.value()));
     size_t p = 0;
     double x;
-    if (!read_svg_number(s, p, x))
-      fail(std::string("bad ") + attr + "=\"" + a.value() + "\"", source_of(n));
+    if (!read_svg_number(s, p, x)) fail(std::string("bad ") + attr + "=\"" + a.value() + "\"", source_of(n));
     std::string unit = s.substr(p);
     static const std::map<std::string, double> kUnits = {
-        {"", 1},    {"px", 1},         {"mm", 96 / 25.4}, {"cm", 96 / 2.54},
-        {"in", 96}, {"pt", 96.0 / 72}, {"pc", 16}};
+        {"", 1}, {"px", 1}, {"mm", 96 / 25.4}, {"cm", 96 / 2.54}, {"in", 96}, {"pt", 96.0 / 72}, {"pc", 16}};
     auto it = kUnits.find(unit);
     if (it == kUnits.end())
-      fail(std::string("unsupported unit \"") + unit + "\" in " + attr + "=\"" + a.value() + "\"",
-           source_of(n));
+      fail(std::string("unsupported unit \"") + unit + "\" in " + attr + "=\"" + a.value() + "\"", source_of(n));
     return x * it->second;
   }
 
@@ -227,16 +218,14 @@ class SvgReader {
     if (s.empty() || s == "auto" || s.back() == '%') return std::nullopt;
     size_t p = 0;
     double x;
-    if (!read_svg_number(s, p, x))
-      fail(std::string("bad ") + attr + "=\"" + a.value() + "\"", source_of(n));
+    if (!read_svg_number(s, p, x)) fail(std::string("bad ") + attr + "=\"" + a.value() + "\"", source_of(n));
     std::string unit = s.substr(p);
-    static const std::map<std::string, double> kMm = {
-        {"", kMmPerPx}, {"px", kMmPerPx},  {"mm", 1},        {"cm", 10},
-        {"in", 25.4},   {"pt", 25.4 / 72}, {"pc", 25.4 / 6}, {"m", 1000}};
+    static const std::map<std::string, double> kMm = {{"", kMmPerPx},   {"px", kMmPerPx}, {"mm", 1},
+                                                      {"cm", 10},       {"in", 25.4},     {"pt", 25.4 / 72},
+                                                      {"pc", 25.4 / 6}, {"m", 1000}};
     auto it = kMm.find(unit);
     if (it == kMm.end())
-      fail(std::string("unknown unit \"") + unit + "\" in " + attr + "=\"" + a.value() + "\"",
-           source_of(n));
+      fail(std::string("unknown unit \"") + unit + "\" in " + attr + "=\"" + a.value() + "\"", source_of(n));
     if (!(x > 0)) fail(std::string(attr) + "=\"" + a.value() + "\" is not positive", source_of(n));
     return x * it->second;
   }
@@ -260,8 +249,7 @@ class SvgReader {
   }
 
   // The viewBox onto a w × h viewport as preserveAspectRatio says.
-  Affine2d view_box_map(const pugi::xml_node& n, const Eigen::Vector4d& vb, double w,
-                        double h) const {
+  Affine2d view_box_map(const pugi::xml_node& n, const Eigen::Vector4d& vb, double w, double h) const {
     std::istringstream par(n.attribute("preserveAspectRatio").value());
     std::string align = "xMidYMid", mode = "meet";
     par >> align;
@@ -298,21 +286,18 @@ class SvgReader {
   Classification classified(CreasePattern& cp) const;
   std::vector<KeptElement> kept_elements(const Classification& cls, CreasePattern& cp) const;
   std::pair<double, double> scale_and_diagonal(const std::vector<KeptElement>& kept) const;
-  void add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal,
-                 CreasePattern& cp) const;
+  void add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal, CreasePattern& cp) const;
 
   std::vector<Subpath> shape_subpaths(const pugi::xml_node& n, const std::string& tag) const;
   void walk(const pugi::xml_node& n, const Affine2d& ctm, const Inherited& inh, double opacity);
-  void add_drawn(const pugi::xml_node& n, const std::string& tag, const Affine2d& ctm,
-                 const Inherited& style, double opacity);
-  void draw_use(const pugi::xml_node& n, const Affine2d& ctm, const Inherited& style,
-                double opacity);
+  void add_drawn(const pugi::xml_node& n, const std::string& tag, const Affine2d& ctm, const Inherited& style,
+                 double opacity);
+  void draw_use(const pugi::xml_node& n, const Affine2d& ctm, const Inherited& style, double opacity);
 };
 
 // <use>: the referenced element drawn as a child of the use, shifted by x, y
 // (SVG 1.1 section 5.6). A <symbol> draws its children.
-void SvgReader::draw_use(const pugi::xml_node& n, const Affine2d& ctm, const Inherited& style,
-                         double opacity) {
+void SvgReader::draw_use(const pugi::xml_node& n, const Affine2d& ctm, const Inherited& style, double opacity) {
   std::string href = n.attribute("href").value();
   if (href.empty()) href = n.attribute("xlink:href").value();
   if (!href.starts_with("#")) {
@@ -320,15 +305,12 @@ void SvgReader::draw_use(const pugi::xml_node& n, const Affine2d& ctm, const Inh
     return;
   }
   auto it = m_ids.find(href.substr(1));
-  if (it == m_ids.end())
-    fail("<use> refers to " + href + ", which is not in the file", source_of(n));
+  if (it == m_ids.end()) fail("<use> refers to " + href + ", which is not in the file", source_of(n));
   const pugi::xml_node target = it->second;
-  if (std::find(m_active_uses.begin(), m_active_uses.end(), n.internal_object()) !=
-          m_active_uses.end() ||
+  if (std::find(m_active_uses.begin(), m_active_uses.end(), n.internal_object()) != m_active_uses.end() ||
       m_active_uses.size() > 32)
     fail("<use> refers to itself through " + href, source_of(n));
-  const Affine2d shifted =
-      ctm * Eigen::Translation2d(user_length(n, "x", 0), user_length(n, "y", 0));
+  const Affine2d shifted = ctm * Eigen::Translation2d(user_length(n, "x", 0), user_length(n, "y", 0));
   const std::string saved = m_use_prefix;
   m_use_prefix = source_of(n) + " > ";
   m_active_uses.push_back(n.internal_object());
@@ -342,8 +324,7 @@ void SvgReader::draw_use(const pugi::xml_node& n, const Affine2d& ctm, const Inh
   m_use_prefix = saved;
 }
 
-std::vector<Subpath> SvgReader::shape_subpaths(const pugi::xml_node& n,
-                                               const std::string& tag) const {
+std::vector<Subpath> SvgReader::shape_subpaths(const pugi::xml_node& n, const std::string& tag) const {
   auto len = [&](const char* a, double fallback = 0) { return user_length(n, a, fallback); };
   auto line = [](const Vector2d& to) {
     PathSegment s;
@@ -382,8 +363,7 @@ std::vector<Subpath> SvgReader::shape_subpaths(const pugi::xml_node& n,
       if (p >= s.size()) break;
       double x;
       if (!read_svg_number(s, p, x)) {
-        fail("bad points: expected a number at \"" + s.substr(p, 12) + "\" (offset " +
-                 std::to_string(p) + ")",
+        fail("bad points: expected a number at \"" + s.substr(p, 12) + "\" (offset " + std::to_string(p) + ")",
              source_of(n));
       }
       v.push_back(x);
@@ -465,8 +445,7 @@ void SvgReader::add_drawn(const pugi::xml_node& n, const std::string& tag, const
     d.paint_text = style.color;
     if (d.paint && d.paint->kind != Paint::Kind::Color) d.paint.reset();
   }
-  d.opacity = opacity * opacity_value(style.stroke_opacity, n, "stroke-opacity") *
-              (d.paint ? d.paint->alpha : 1);
+  d.opacity = opacity * opacity_value(style.stroke_opacity, n, "stroke-opacity") * (d.paint ? d.paint->alpha : 1);
   for (Subpath& sp : subpaths) {
     Subpath t = transformed(sp, ctm);
     auto check = [&](const Vector2d& p) {
@@ -479,8 +458,7 @@ void SvgReader::add_drawn(const pugi::xml_node& n, const std::string& tag, const
     for (const auto& s : t.segments) {
       check(s.end);
       if (s.kind == PathSegment::Kind::Cubic) check(s.c1), check(s.c2);
-      if (s.kind == PathSegment::Kind::Arc)
-        check(s.centre), check(s.centre + s.a), check(s.centre + s.b);
+      if (s.kind == PathSegment::Kind::Arc) check(s.centre), check(s.centre + s.a), check(s.centre + s.b);
     }
     d.subpaths.push_back(std::move(t));
   }
@@ -490,14 +468,12 @@ void SvgReader::add_drawn(const pugi::xml_node& n, const std::string& tag, const
 void SvgReader::walk(const pugi::xml_node& n, const Affine2d& parent_ctm, const Inherited& parent,
                      double parent_opacity) {
   const std::string tag = local_name(n.name());
-  static const char* kSkipped[] = {"defs",           "clipPath", "mask",         "symbol",
-                                   "marker",         "pattern",  "style",        "script",
-                                   "metadata",       "title",    "desc",         "linearGradient",
-                                   "radialGradient", "filter",   "foreignObject"};
+  static const char* kSkipped[] = {"defs",    "clipPath",       "mask",           "symbol",   "marker",
+                                   "pattern", "style",          "script",         "metadata", "title",
+                                   "desc",    "linearGradient", "radialGradient", "filter",   "foreignObject"};
   for (const char* s : kSkipped)
     if (tag == s) return;
-  if (std::string(n.name()).find(':') != std::string::npos &&
-      !std::string(n.name()).starts_with("svg:"))
+  if (std::string(n.name()).find(':') != std::string::npos && !std::string(n.name()).starts_with("svg:"))
     return;  // sodipodi:namedview and other editors' data
 
   Declarations d = declarations_of(n);
@@ -532,8 +508,7 @@ void SvgReader::walk(const pugi::xml_node& n, const Affine2d& parent_ctm, const 
       if (c.type() == pugi::node_element) walk(c, ctm, style, opacity);
     return;
   }
-  static const char* kShapes[] = {"line",   "polyline", "polygon", "rect",
-                                  "circle", "ellipse",  "path"};
+  static const char* kShapes[] = {"line", "polyline", "polygon", "rect", "circle", "ellipse", "path"};
   for (const char* s : kShapes) {
     if (tag == s) {
       if (style.visible) add_drawn(n, tag, ctm, style, opacity);
@@ -574,26 +549,22 @@ pugi::xml_node SvgReader::parsed_root(pugi::xml_document& doc) const {
   if (is_blank(m_text)) throw Error(m_name, "empty file");
   // UTF-16 and UTF-32 files (with a byte-order mark) are converted by pugixml;
   // anything else must be UTF-8, the encoding SVG files declare.
-  const bool wide = m_text.size() >= 2 && (static_cast<unsigned char>(m_text[0]) >= 0xFE ||
-                                           m_text[0] == '\0' || m_text[1] == '\0');
-  if (const size_t bad = wide ? std::string::npos : first_invalid_utf8(m_text);
-      bad != std::string::npos)
+  const bool wide = m_text.size() >= 2 &&
+                    (static_cast<unsigned char>(m_text[0]) >= 0xFE || m_text[0] == '\0' || m_text[1] == '\0');
+  if (const size_t bad = wide ? std::string::npos : first_invalid_utf8(m_text); bad != std::string::npos)
     fail("not valid UTF-8",
-         "line " + std::to_string(1 + std::count(m_text.begin(),
-                                                 m_text.begin() + static_cast<std::ptrdiff_t>(bad),
-                                                 '\n')));
+         "line " + std::to_string(
+                       1 + std::count(m_text.begin(), m_text.begin() + static_cast<std::ptrdiff_t>(bad), '\n')));
   pugi::xml_parse_result r =
       doc.load_buffer(m_text.data(), m_text.size(), pugi::parse_default | pugi::parse_declaration);
   if (!r) {
     const auto offset = static_cast<size_t>(std::max<std::ptrdiff_t>(0, r.offset));
-    const long line =
-        1 + std::count(m_text.begin(), m_text.begin() + std::min(offset, m_text.size()), '\n');
+    const long line = 1 + std::count(m_text.begin(), m_text.begin() + std::min(offset, m_text.size()), '\n');
     fail(std::string("malformed XML: ") + r.description(), "line " + std::to_string(line));
   }
   pugi::xml_node root = doc.document_element();
   if (!root) throw Error(m_name, "no XML element");
-  if (local_name(root.name()) != "svg")
-    fail(std::string("root element is <") + root.name() + ">, not <svg>", "");
+  if (local_name(root.name()) != "svg") fail(std::string("root element is <") + root.name() + ">, not <svg>", "");
   if (nesting_depth(root) > kMaxDepth)
     fail("elements nested deeper than " + std::to_string(kMaxDepth) + " levels", "<svg>");
 
@@ -625,8 +596,7 @@ void SvgReader::add_reader_warnings(CreasePattern& cp) const {
   for (const auto& s : m_sheet.skipped)
     cp.warnings.push_back("CSS selector \"" + s + "\" not supported; rule ignored");
   if (!m_unsupported.empty())
-    cp.warnings.push_back("elements not read (text, image, external use): " +
-                          short_list(m_unsupported));
+    cp.warnings.push_back("elements not read (text, image, external use): " + short_list(m_unsupported));
   if (!m_empty_ids.empty())
     cp.warnings.push_back("elements that draw nothing (a bare moveto, zero size) ignored: " +
                           short_list(m_empty_ids));
@@ -638,9 +608,9 @@ void SvgReader::add_reader_warnings(CreasePattern& cp) const {
 Classification SvgReader::classified(CreasePattern& cp) const {
   Classification out;
   std::vector<Classified>& items = out.items;
-  auto& seen = out.seen;                                                   // colour -> kind, count
-  std::map<std::string, std::vector<std::string>> off_palette;             // colour -> ids
-  std::map<std::string, std::vector<std::string>> approximate;             // colour -> ids, guessed
+  auto& seen = out.seen;                                        // colour -> kind, count
+  std::map<std::string, std::vector<std::string>> off_palette;  // colour -> ids
+  std::map<std::string, std::vector<std::string>> approximate;  // colour -> ids, guessed
   for (const Drawn& d : m_drawn) {
     Classified c{&d, std::nullopt, ""};
     if (d.paint && d.paint->kind == Paint::Kind::Color) {
@@ -660,9 +630,8 @@ Classification SvgReader::classified(CreasePattern& cp) const {
     items.push_back(c);
   }
   for (const auto& [colour, ids] : off_palette)
-    cp.warnings.push_back(
-        "stroke " + colour +
-        " is not one of Origami Simulator's colours; ignored: " + short_list(ids));
+    cp.warnings.push_back("stroke " + colour +
+                          " is not one of Origami Simulator's colours; ignored: " + short_list(ids));
   for (const auto& [colour, ids] : approximate)
     cp.warnings.push_back("stroke " + colour + " is not a pure palette colour; read as " +
                           std::string(1, static_cast<char>(*seen[colour].first)) +
@@ -672,16 +641,14 @@ Classification SvgReader::classified(CreasePattern& cp) const {
 
 // The elements that become lines. Without creases, either refuse or (when
 // the options say so) read black and off-palette strokes as unassigned.
-std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls,
-                                                  CreasePattern& cp) const {
+std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls, CreasePattern& cp) const {
   const std::vector<Classified>& items = cls.items;
   const auto& seen = cls.seen;
   bool any_crease = std::any_of(items.begin(), items.end(), [](const Classified& c) {
     return c.kind && (is_driven(*c.kind) || *c.kind == LineKind::Unassigned);
   });
   if (items.empty())
-    fail("nothing drawn: no line, polyline, polygon, rect, circle, ellipse or path with a stroke",
-         "");
+    fail("nothing drawn: no line, polyline, polygon, rect, circle, ellipse or path with a stroke", "");
 
   std::vector<KeptElement> kept;
   if (!any_crease) {
@@ -694,8 +661,7 @@ std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls,
         size_t i = 0;
         for (const auto& [colour, s] : seen) {
           what += std::string(i++ ? "," : "") + " " + colour + " (";
-          what +=
-              s.first ? std::string(1, static_cast<char>(*s.first)) : std::string("off-palette");
+          what += s.first ? std::string(1, static_cast<char>(*s.first)) : std::string("off-palette");
           what += ", " + std::to_string(s.second) + (s.second == 1 ? " element)" : " elements)");
         }
       }
@@ -719,9 +685,8 @@ std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls,
         for (const auto& sp : c.drawn->subpaths) {
           Eigen::AlignedBox2d b;
           for (const auto& p : flattened(sp, 1e-2)) b.extend(p);
-          if (sp.closed && b.min().x() <= all.min().x() + slack &&
-              b.min().y() <= all.min().y() + slack && b.max().x() >= all.max().x() - slack &&
-              b.max().y() >= all.max().y() - slack)
+          if (sp.closed && b.min().x() <= all.min().x() + slack && b.min().y() <= all.min().y() + slack &&
+              b.max().x() >= all.max().x() - slack && b.max().y() >= all.max().y() - slack)
             outline = true;
         }
       }
@@ -739,10 +704,8 @@ std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls,
 
 // The factor to the requested width (1 without one) and the scaled drawing's
 // diagonal, both measured on the boundary's box if there is one, else everything's.
-std::pair<double, double> SvgReader::scale_and_diagonal(
-    const std::vector<KeptElement>& kept) const {
-  bool has_b = std::any_of(kept.begin(), kept.end(),
-                           [](const auto& k) { return k.second == LineKind::Boundary; });
+std::pair<double, double> SvgReader::scale_and_diagonal(const std::vector<KeptElement>& kept) const {
+  bool has_b = std::any_of(kept.begin(), kept.end(), [](const auto& k) { return k.second == LineKind::Boundary; });
   Eigen::AlignedBox2d box;
   for (const auto& [c, kind] : kept) {
     if (has_b && kind != LineKind::Boundary) continue;
@@ -751,8 +714,7 @@ std::pair<double, double> SvgReader::scale_and_diagonal(
       Eigen::AlignedBox2d cb;
       for (const auto& s : sp.segments) cb.extend(s.end);
       cb.extend(sp.start);
-      for (const auto& p : flattened(sp, std::max(1e-3 * cb.diagonal().norm(), 1e-9)))
-        box.extend(p);
+      for (const auto& p : flattened(sp, std::max(1e-3 * cb.diagonal().norm(), 1e-9))) box.extend(p);
     }
   }
   double scale = 1;
@@ -768,8 +730,8 @@ std::pair<double, double> SvgReader::scale_and_diagonal(
 // Flattens the kept elements into cp.lines at the curve tolerance.
 void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal,
                           CreasePattern& cp) const {
-  const double tol = m_options.curve_tolerance_mm > 0 ? m_options.curve_tolerance_mm
-                                                      : default_curve_tolerance(diagonal);
+  const double tol =
+      m_options.curve_tolerance_mm > 0 ? m_options.curve_tolerance_mm : default_curve_tolerance(diagonal);
   std::vector<std::string> degenerate;
   for (const auto& [c, kind] : kept) {
     for (const Subpath& sp0 : c.drawn->subpaths) {
@@ -781,8 +743,7 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
       for (const auto& p : pts)
         if (clean.empty() || (p - clean.back()).norm() > eps) clean.push_back(p);
       bool closed = sp.closed;
-      if (closed && clean.size() > 1 && (clean.front() - clean.back()).norm() <= eps)
-        clean.pop_back();
+      if (closed && clean.size() > 1 && (clean.front() - clean.back()).norm() <= eps) clean.pop_back();
       if (clean.size() < 2) {
         degenerate.push_back(c.drawn->source);
         continue;
@@ -793,20 +754,17 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
       l.closed = closed;
       l.kind = kind;
       l.source = c.drawn->source;
-      if (is_driven(kind))
-        l.fold_angle_deg = (kind == LineKind::Valley ? 180.0 : -180.0) * c.drawn->opacity;
+      if (is_driven(kind)) l.fold_angle_deg = (kind == LineKind::Valley ? 180.0 : -180.0) * c.drawn->opacity;
       cp.lines.push_back(std::move(l));
     }
   }
-  if (!degenerate.empty())
-    cp.warnings.push_back("zero-length lines ignored: " + short_list(degenerate));
+  if (!degenerate.empty()) cp.warnings.push_back("zero-length lines ignored: " + short_list(degenerate));
   std::vector<std::string> flat;
   for (const auto& l : cp.lines)
     if (is_driven(l.kind) && l.fold_angle_deg == 0 && (flat.empty() || flat.back() != l.source))
       flat.push_back(l.source);
   if (!flat.empty())
-    cp.warnings.push_back("creases with a 0° target (opacity 0) will not fold: " +
-                          short_list(flat));
+    cp.warnings.push_back("creases with a 0° target (opacity 0) will not fold: " + short_list(flat));
 }
 
 }  // namespace
@@ -815,8 +773,7 @@ double default_curve_tolerance(double bbox_diagonal_mm) {
   return std::clamp(2.5e-4 * bbox_diagonal_mm, 0.005, 0.25);
 }
 
-CreasePattern read_svg(const std::string& text, const std::string& name,
-                       const PatternOptions& options) {
+CreasePattern read_svg(const std::string& text, const std::string& name, const PatternOptions& options) {
   return SvgReader(text, name, options).read();
 }
 

@@ -12,8 +12,7 @@ namespace cf::pattern {
 
 /// Reads SVG text; `name` is the file named in errors and stored in the
 /// result. Throws cf::Error "name: what (element)" for bad input.
-CreasePattern read_svg(const std::string& text, const std::string& name,
-                       const PatternOptions& options);
+CreasePattern read_svg(const std::string& text, const std::string& name, const PatternOptions& options);
 
 /// Curve tolerance (mm) used when the options give none: 2.5e-4 of the
 /// diagonal of the drawing's bounding box, clamped to [0.005, 0.25] mm.

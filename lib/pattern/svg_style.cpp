@@ -56,8 +56,7 @@ bool parse_selector(const std::string& sel, StyleRule& rule) {
     else
       return false;
   }
-  rule.specificity =
-      ids * 10000 + static_cast<int>(rule.classes.size()) * 100 + (rule.type.empty() ? 0 : 1);
+  rule.specificity = ids * 10000 + static_cast<int>(rule.classes.size()) * 100 + (rule.type.empty() ? 0 : 1);
   return true;
 }
 

@@ -37,8 +37,7 @@ struct StyleSheet {
   void add(std::string_view css);
   /// The declarations of matching rules, lowest priority first applied, so
   /// the result holds the winner for each property.
-  Declarations matching(std::string_view type, std::string_view id,
-                        const std::vector<std::string>& classes) const;
+  Declarations matching(std::string_view type, std::string_view id, const std::vector<std::string>& classes) const;
 };
 
 }  // namespace cf::pattern

@@ -11,9 +11,7 @@
 namespace cf::pattern {
 namespace {
 
-bool space_or_comma(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == ',';
-}
+bool space_or_comma(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == ','; }
 
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
@@ -74,8 +72,7 @@ Eigen::Affine2d parse_transform(std::string_view s) {
       const double c = std::cos(radians(args[0])), si = std::sin(radians(args[0]));
       m = from_matrix(c, si, -si, c, 0, 0);
       if (n == 3)  // rotate(a, cx, cy) = translate(cx, cy) rotate(a) translate(-cx, -cy)
-        m = from_matrix(1, 0, 0, 1, args[1], args[2]) * m *
-            from_matrix(1, 0, 0, 1, -args[1], -args[2]);
+        m = from_matrix(1, 0, 0, 1, args[1], args[2]) * m * from_matrix(1, 0, 0, 1, -args[1], -args[2]);
     } else if (name == "skewX") {
       want({1});
       m = from_matrix(1, 0, std::tan(radians(args[0])), 1, 0, 0);

@@ -51,16 +51,14 @@ void PrimoSolver::Impl::consensus_restart(std::vector<RigidMotion>& out) {
     L.makeCompressed();
     const auto offset_of = [&](int row, int col) {
       const int* inner = L.innerIndexPtr();
-      const int* it =
-          std::lower_bound(inner + L.outerIndexPtr()[col], inner + L.outerIndexPtr()[col + 1], row);
+      const int* it = std::lower_bound(inner + L.outerIndexPtr()[col], inner + L.outerIndexPtr()[col + 1], row);
       CHECK(*it == row);
       return int(it - inner);
     };
     L_diag_offset.resize(size_t(nu));
     for (int u = 0; u < nu; ++u) L_diag_offset[size_t(u)] = offset_of(u, u);
     L_block_offset.resize(blocks.size());
-    for (size_t bi = 0; bi < blocks.size(); ++bi)
-      L_block_offset[bi] = offset_of(blocks[bi].q, blocks[bi].p);
+    for (size_t bi = 0; bi < blocks.size(); ++bi) L_block_offset[bi] = offset_of(blocks[bi].q, blocks[bi].p);
     L_chol.analyzePattern(L);
     L_analysed = true;
   }
@@ -112,8 +110,7 @@ void PrimoSolver::Impl::consensus_restart(std::vector<RigidMotion>& out) {
   for (const Coupling& c : couplings) {
     Vector3d e = Vector3d::Zero();  // Σ α (R_a p − R_b q)
     for (int q = 0; q < kPoints; ++q)
-      e += c.alpha[size_t(q)] *
-           (out[size_t(c.ua)].R * c.pa[size_t(q)] - out[size_t(c.ub)].R * c.pb[size_t(q)]);
+      e += c.alpha[size_t(q)] * (out[size_t(c.ua)].R * c.pa[size_t(q)] - out[size_t(c.ub)].R * c.pb[size_t(q)]);
     if (!is_held(c.ua)) trhs.row(c.ua) -= e.transpose();
     if (!is_held(c.ub)) trhs.row(c.ub) += e.transpose();
   }

@@ -14,8 +14,7 @@ namespace cf::primo {
 // (I + λ[ω]×)(x − c) is affine, so the fit's cross-covariance over the
 // unit's points is S = C (I + λ[ω]×)ᵀ with C their covariance: exact, and
 // independent of how many faces the unit has.
-void PrimoSolver::Impl::project(const Eigen::VectorXd& u, double lambda,
-                                std::vector<RigidMotion>& out) const {
+void PrimoSolver::Impl::project(const Eigen::VectorXd& u, double lambda, std::vector<RigidMotion>& out) const {
   parallel(num_units(), [&](int k) {
     const Unit& un = units[size_t(k)];
     const RigidMotion& m = motion[size_t(k)];
@@ -72,8 +71,8 @@ RigidMotion PrimoSolver::Impl::local_fit(int k, const std::vector<RigidMotion>& 
   W += beta * w_points;
   sp += beta * w_points * cl;
   sy += beta * w_points * cur.apply(cl);
-  Spy += beta * ((un.cov_local + w_points * cl * cl.transpose()) * cur.R.transpose() +
-                 w_points * cl * cur.t.transpose());
+  Spy += beta *
+         ((un.cov_local + w_points * cl * cl.transpose()) * cur.R.transpose() + w_points * cl * cur.t.transpose());
   const Vector3d cp = sp / W, cy = sy / W;
   RigidMotion fit;
   fit.R = horn_rotation(Spy - W * cp * cy.transpose());

@@ -19,8 +19,7 @@ void PrimoSolver::Impl::build_coupling_points(Coupling& c) const {
     // Soft hinge: a's offsets turn by −θ/2, b's by +θ/2 about a's edge
     // direction, so they meet on the bisector once b is folded by θ toward
     // a's normal (a rotation by −θ about that axis).
-    const Matrix3d turn =
-        Eigen::AngleAxisd((side == 0 ? -0.5 : 0.5) * c.hinge_angle, axis).toRotationMatrix();
+    const Matrix3d turn = Eigen::AngleAxisd((side == 0 ? -0.5 : 0.5) * c.hinge_angle, axis).toRotationMatrix();
     const RigidMotion& pose = face_pose[size_t(f)];
     std::array<std::array<Vector3d, 2>, 2> P;  // [k along edge][l: 0 bottom, 1 top]
     std::array<Vector3d, 2> M;
@@ -36,8 +35,8 @@ void PrimoSolver::Impl::build_coupling_points(Coupling& c) const {
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) {
         const double s = kGauss2[size_t(i)], t = kGauss2[size_t(j)];
-        out[size_t(2 * i + j)] = (1 - s) * (1 - t) * P[0][0] + s * (1 - t) * P[1][0] +
-                                 (1 - s) * t * P[0][1] + s * t * P[1][1];
+        out[size_t(2 * i + j)] =
+            (1 - s) * (1 - t) * P[0][0] + s * (1 - t) * P[1][0] + (1 - s) * t * P[0][1] + s * t * P[1][1];
       }
     for (int i = 0; i < 2; ++i) {
       const double s = kGauss2[size_t(i)];

@@ -28,8 +28,7 @@ void PrimoSolver::Impl::build_pattern() {
     PairBlock b;
     b.p = pairs[i][0];
     b.q = pairs[i][1];
-    for (; i < pairs.size() && pairs[i][0] == b.p && pairs[i][1] == b.q; ++i)
-      b.couplings.push_back(pairs[i][2]);
+    for (; i < pairs.size() && pairs[i][0] == b.p && pairs[i][1] == b.q; ++i) b.couplings.push_back(pairs[i][2]);
     blocks.push_back(std::move(b));
   }
   // Greedy colouring in unit order (deterministic).
@@ -43,8 +42,7 @@ void PrimoSolver::Impl::build_pattern() {
     for (int u = 0; u < nu; ++u) {
       std::vector<char> used(neighbours[size_t(u)].size() + 1, 0);
       for (const int v : neighbours[size_t(u)])
-        if (colour[size_t(v)] >= 0 && colour[size_t(v)] < int(used.size()))
-          used[size_t(colour[size_t(v)])] = 1;
+        if (colour[size_t(v)] >= 0 && colour[size_t(v)] < int(used.size())) used[size_t(colour[size_t(v)])] = 1;
       int c = 0;
       while (used[size_t(c)]) ++c;
       colour[size_t(u)] = c;
@@ -87,8 +85,8 @@ void PrimoSolver::Impl::build_pattern() {
   CHECK(chol.info() == Eigen::Success);
 }
 
-PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                         const PrimoOptions& options, const Eigen::VectorXi& face_unit)
+PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const PrimoOptions& options,
+                         const Eigen::VectorXi& face_unit)
     : m(std::make_unique<Impl>()) {
   openblas_set_num_threads(1);
   // An indefinite exact Hessian is expected (the step is then clamped): no
@@ -103,8 +101,7 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
     throw Error("PrimoSolver: face_weight and edge_weight are both zero");
   if (!(options.damping >= 0) || !(options.tolerance >= 0) || options.max_halvings < 0 ||
       options.max_iterations < 0)
-    throw Error(
-        "PrimoSolver: damping, tolerance, max_halvings and max_iterations must be non-negative");
+    throw Error("PrimoSolver: damping, tolerance, max_halvings and max_iterations must be non-negative");
   s.V = V;
   s.F = F;
   s.topo = mesh_topology(V, F);
@@ -119,13 +116,12 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
     std::iota(s.face_unit.begin(), s.face_unit.end(), 0);
   } else {
     if (face_unit.size() != nf)
-      throw Error("", "face_unit has " + std::to_string(face_unit.size()) + " entries for " +
-                          std::to_string(nf) + " faces");
+      throw Error("", "face_unit has " + std::to_string(face_unit.size()) + " entries for " + std::to_string(nf) +
+                          " faces");
     nu = 0;
     for (int f = 0; f < nf; ++f) {
       if (face_unit(f) < 0 || face_unit(f) >= nf)
-        throw Error("", "unit id " + std::to_string(face_unit(f)) + " out of range",
-                    "face " + std::to_string(f));
+        throw Error("", "unit id " + std::to_string(face_unit(f)) + " out of range", "face " + std::to_string(f));
       s.face_unit[size_t(f)] = face_unit(f);
       nu = std::max(nu, face_unit(f) + 1);
     }
@@ -134,8 +130,8 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
   for (int f = 0; f < nf; ++f) s.units[size_t(s.face_unit[size_t(f)])].faces.push_back(f);
   for (int u = 0; u < nu; ++u)
     if (s.units[size_t(u)].faces.empty())
-      throw Error("", "unit " + std::to_string(u) + " has no faces (ids must be 0.." +
-                          std::to_string(nu - 1) + ")");
+      throw Error("",
+                  "unit " + std::to_string(u) + " has no faces (ids must be 0.." + std::to_string(nu - 1) + ")");
   // Units must be edge-connected: union-find over the edges inside units.
   {
     DisjointSets sets(static_cast<size_t>(nf));
@@ -147,8 +143,7 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
       const int r0 = root(faces[0]);
       for (const int f : faces)
         if (root(f) != r0)
-          throw Error("", "unit " + std::to_string(u) + " is not edge-connected",
-                      "face " + std::to_string(f));
+          throw Error("", "unit " + std::to_string(u) + " is not edge-connected", "face " + std::to_string(f));
     }
   }
 
@@ -162,8 +157,7 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
     const InteriorEdge& e = s.topo.interior_edges[size_t(ei)];
     s.edges_of_face[size_t(e.face_a)].push_back(ei);
     s.edges_of_face[size_t(e.face_b)].push_back(ei);
-    if (s.face_unit[size_t(e.face_a)] == s.face_unit[size_t(e.face_b)])
-      continue;  // inside a rigid unit
+    if (s.face_unit[size_t(e.face_a)] == s.face_unit[size_t(e.face_b)]) continue;  // inside a rigid unit
     Coupling c;
     c.ua = s.face_unit[size_t(e.face_a)];
     c.ub = s.face_unit[size_t(e.face_b)];

@@ -72,8 +72,7 @@ void PrimoSolver::Impl::try_restart(double& E, SolveStats& st, std::vector<Rigid
 // whose neighbouring units disagree by more than local_sweep_angle on
 // average, or after a global step that turned some unit that far. A sweep is
 // kept only if the energy drops.
-void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is,
-                                     std::vector<RigidMotion>& trial) {
+void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial) {
   bool& far = run.far;
   if (it == 1 && far) far = rotation_mismatch(true) > opt.local_sweep_angle;
   if (!far || opt.local_sweeps <= 0) return;
@@ -82,8 +81,7 @@ void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is,
   for (int sweep = 0; sweep < opt.local_sweeps; ++sweep) {
     local_sweep(trial);
     const double Es = energy_of(trial).total();
-    if (!std::isfinite(Es))
-      throw Error("solver diverged: non-finite energy at iteration " + std::to_string(it));
+    if (!std::isfinite(Es)) throw Error("solver diverged: non-finite energy at iteration " + std::to_string(it));
     if (!(Es < E)) break;
     E = Es;
     motion = trial;
@@ -96,8 +94,7 @@ void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is,
 // one; then the line search. Returns whether a step lowered the energy (to
 // E1, state in trial); predicted is −gᵀu of the factor used.
 bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveStats& st,
-                                    std::vector<RigidMotion>& trial,
-                                    std::vector<RigidMotion>& trial2, double& E1,
+                                    std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1,
                                     double& predicted) {
   const PrimoOptions& o = opt;
   const bool gain_rule = o.lag_min_gain > 0;
@@ -144,8 +141,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     t.reset();
     u = chol.solve(-g);
     is.solve_s += t.seconds();
-    if (!u.allFinite())
-      throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
+    if (!u.allFinite()) throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
     predicted = -g.dot(u);  // decrease the quadratic model of this factor promises
     // The Newton decrement falls fast under a fresh factor; when a lagged
     // one no longer halves it per iteration, convergence has slowed to a
@@ -162,8 +158,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     for (;; ++halvings) {
       project(u, lambda, trial);
       E1 = energy_of(trial).total();
-      if (!std::isfinite(E1))
-        throw Error("solver diverged: non-finite energy at iteration " + std::to_string(it));
+      if (!std::isfinite(E1)) throw Error("solver diverged: non-finite energy at iteration " + std::to_string(it));
       if (E1 < E) {
         accepted = true;
         break;
@@ -195,8 +190,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
 
 // After an accepted step from E_before to E_after: decides whether the next
 // iteration may reuse the factor, and returns whether solve() has converged.
-bool PrimoSolver::Impl::step_control(double E_before, double E_after, double predicted,
-                                     const IterationStats& is) {
+bool PrimoSolver::Impl::step_control(double E_before, double E_after, double predicted, const IterationStats& is) {
   const PrimoOptions& o = opt;
   const bool gain_rule = o.lag_min_gain > 0;
   const double decrease = E_before - E_after;
@@ -229,8 +223,7 @@ bool PrimoSolver::Impl::step_control(double E_before, double E_after, double pre
   // Under lag_min_gain only a fresh factor may declare convergence: a
   // stale one's tiny steps would fake it, so it hands over to a fresh one.
   if (gain_rule && !is.refactored && rel < o.tolerance) run.need_refactor = true;
-  return E_after <= energy_floor ||
-         (rel < o.tolerance && (is.refactored || (!gain_rule && good_step)));
+  return E_after <= energy_floor || (rel < o.tolerance && (is.refactored || (!gain_rule && good_step)));
 }
 
 SolveStats PrimoSolver::solve() {
@@ -262,8 +255,7 @@ SolveStats PrimoSolver::solve() {
     for (int k = 0; k < s.num_units(); ++k)
       if (!s.units[size_t(k)].fixed)
         is.max_rotation = std::max(
-            is.max_rotation,
-            Eigen::AngleAxisd(trial[size_t(k)].R * s.motion[size_t(k)].R.transpose()).angle());
+            is.max_rotation, Eigen::AngleAxisd(trial[size_t(k)].R * s.motion[size_t(k)].R.transpose()).angle());
     s.run.far = is.max_rotation > s.opt.local_sweep_angle;
     std::swap(s.motion, trial);
     const double E_before = E;

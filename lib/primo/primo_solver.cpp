@@ -73,8 +73,7 @@ void PrimoSolver::set_hinge(int face_a, int face_b, double angle_rad, double wei
                 "faces " + std::to_string(face_a) + ", " + std::to_string(face_b));
   for (const int ei : s.edges_of_face[size_t(face_a)]) {
     const InteriorEdge& e = s.topo.interior_edges[size_t(ei)];
-    if (!((e.face_a == face_a && e.face_b == face_b) || (e.face_a == face_b && e.face_b == face_a)))
-      continue;
+    if (!((e.face_a == face_a && e.face_b == face_b) || (e.face_a == face_b && e.face_b == face_a))) continue;
     const int ci = s.coupling_of_edge[size_t(ei)];
     if (ci < 0)
       throw Error("", "hinge between faces of the same rigid unit",
@@ -137,8 +136,7 @@ Eigen::MatrixX3d PrimoSolver::face_corners() const {
   return out;
 }
 
-void PrimoSolver::quadratic_model(Eigen::SparseMatrix<double>& H, Eigen::VectorXd& g,
-                                  bool rigid) const {
+void PrimoSolver::quadratic_model(Eigen::SparseMatrix<double>& H, Eigen::VectorXd& g, bool rigid) const {
   Impl& s = *m;
   s.compute_terms();
   const int nu = s.num_units();
@@ -175,8 +173,7 @@ double PrimoSolver::linearized_energy(const Eigen::VectorXd& u) const {
   double e = 0;
   for (const Coupling& c : s.couplings)
     for (int q = 0; q < kPoints; ++q)
-      e += c.alpha[size_t(q)] *
-           (moved(c.ua, c.pa[size_t(q)]) - moved(c.ub, c.pb[size_t(q)])).squaredNorm();
+      e += c.alpha[size_t(q)] * (moved(c.ua, c.pa[size_t(q)]) - moved(c.ub, c.pb[size_t(q)])).squaredNorm();
   return e;
 }
 

@@ -73,8 +73,7 @@ struct SolveStats {
   std::vector<IterationStats> iterations;
   double energy_start = 0, energy_end = 0;
   int factorizations = 0;  ///< numeric factorisations in this solve()
-  bool converged =
-      false;  ///< stopped on the tolerance, the floor or a stalled step (not on the cap)
+  bool converged = false;  ///< stopped on the tolerance, the floor or a stalled step (not on the cap)
   bool restarted = false;  ///< the rotation consensus restart was kept (see restart_angle)
   double restart_s = 0;    ///< seconds in the restart
 };
@@ -92,8 +91,8 @@ class PrimoSolver {
   /// into rigid units that move as one body (each unit edge-connected), or
   /// empty for one unit per face. Throws cf::Error for degenerate faces,
   /// non-manifold edges or bad unit ids.
-  PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-              const PrimoOptions& options = {}, const Eigen::VectorXi& face_unit = {});
+  PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const PrimoOptions& options = {},
+              const Eigen::VectorXi& face_unit = {});
   ~PrimoSolver();
   PrimoSolver(PrimoSolver&&) noexcept;
   PrimoSolver& operator=(PrimoSolver&&) noexcept;
@@ -147,8 +146,7 @@ class PrimoSolver {
   /// through the centroid, then v), the second-order Taylor model of E along
   /// them. H: full symmetric 6U by 6U, no damping, fixed units not
   /// eliminated. For tests and diagnostics.
-  void quadratic_model(Eigen::SparseMatrix<double>& H, Eigen::VectorXd& g,
-                       bool rigid = false) const;
+  void quadratic_model(Eigen::SparseMatrix<double>& H, Eigen::VectorXd& g, bool rigid = false) const;
   /// Energy after moving every prism corner linearly, x + J(x) u (no
   /// projection to rigid motions); u as in quadratic_model(). For tests.
   double linearized_energy(const Eigen::VectorXd& u) const;

@@ -84,8 +84,8 @@ struct PrimoSolver::Impl {
   std::vector<Unit> units;
   std::vector<RigidMotion> face_pose, motion;
   std::vector<Coupling> couplings;
-  std::vector<int> coupling_of_edge;            // per interior edge, -1 inside a unit
-  std::vector<std::vector<int>> edges_of_face;  // interior edges around each face
+  std::vector<int> coupling_of_edge;                             // per interior edge, -1 inside a unit
+  std::vector<std::vector<int>> edges_of_face;                   // interior edges around each face
   std::vector<std::vector<std::pair<int, int>>> unit_couplings;  // (coupling, side 0 = a, 1 = b)
   std::vector<PairBlock> blocks;
   std::vector<std::array<int, 6>> diag_offset;  // per unit: offset of (6u+j, 6u+j)
@@ -106,11 +106,10 @@ struct PrimoSolver::Impl {
 
   // Step-control state carried across solve() calls (see solve()).
   struct RunState {
-    bool need_refactor = false;  // the lagged factor proved stale
+    bool need_refactor = false;                                       // the lagged factor proved stale
     double prev_decrement = std::numeric_limits<double>::infinity();  // last Newton decrement −gᵀu
-    double fresh_gain =
-        0;  // relative energy decrease of the last freshly factored step (lag_min_gain)
-    int iterations = 0;  // accepted iterations since the change (lag_min_gain)
+    double fresh_gain = 0;  // relative energy decrease of the last freshly factored step (lag_min_gain)
+    int iterations = 0;     // accepted iterations since the change (lag_min_gain)
     // Gauss–Newton until a fresh step overshoots (needs a halving): then the
     // residuals' curvature matters (a stressed equilibrium) and stays on.
     bool curvature = false;
@@ -178,9 +177,8 @@ struct PrimoSolver::Impl {
   // primo_solve.cpp: the stages of one solve() iteration.
   void try_restart(double& E, SolveStats& st, std::vector<RigidMotion>& trial);
   void local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial);
-  bool global_step(int it, double E, IterationStats& is, SolveStats& st,
-                   std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1,
-                   double& predicted);
+  bool global_step(int it, double E, IterationStats& is, SolveStats& st, std::vector<RigidMotion>& trial,
+                   std::vector<RigidMotion>& trial2, double& E1, double& predicted);
   bool step_control(double E_before, double E_after, double predicted, const IterationStats& is);
 };
 

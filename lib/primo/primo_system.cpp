@@ -46,8 +46,7 @@ Block6 coupling_block(const CouplingTerms& t) {
 
 // ---- energy --------------------------------------------------------------
 
-void PrimoSolver::Impl::coupling_energy(int ci, const std::vector<RigidMotion>& mo, double& ef,
-                                        double& ee) const {
+void PrimoSolver::Impl::coupling_energy(int ci, const std::vector<RigidMotion>& mo, double& ef, double& ee) const {
   const Coupling& c = couplings[size_t(ci)];
   const RigidMotion &ma = mo[size_t(c.ua)], &mb = mo[size_t(c.ub)];
   ef = ee = 0;
@@ -135,8 +134,7 @@ void PrimoSolver::Impl::unit_block(int u, Block6& H, Vector6& gu, Curvature curv
   } else if (curvature == Curvature::clamped) {
     Eigen::SelfAdjointEigenSolver<Matrix3d> eig(K);
     const Vector3d lam = eig.eigenvalues().cwiseMax(0.0);
-    H.topLeftCorner<3, 3>() +=
-        eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+    H.topLeftCorner<3, 3>() += eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
   }
 }
 

@@ -18,8 +18,7 @@ struct RigidMotion {
 
   /// Rotation by `angle_rad` (right-handed) about the line through `point`
   /// along `axis` (need not be unit length, must be non-zero).
-  static RigidMotion about_axis(const Eigen::Vector3d& point, const Eigen::Vector3d& axis,
-                                double angle_rad) {
+  static RigidMotion about_axis(const Eigen::Vector3d& point, const Eigen::Vector3d& axis, double angle_rad) {
     RigidMotion m;
     m.R = Eigen::AngleAxisd(angle_rad, axis.normalized()).toRotationMatrix();
     m.t = point - m.R * point;

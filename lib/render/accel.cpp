@@ -43,7 +43,8 @@ void set_ray(RTCRay& r, const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
 
 Accel::Accel() : m(std::make_unique<Impl>()) {
   m->device = rtcNewDevice("verbose=0");
-  if (!m->device) throw Error("cannot create the Embree device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  if (!m->device)
+    throw Error("cannot create the Embree device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
   rtcSetDeviceErrorFunction(m->device, device_error, nullptr);
   m->scene = rtcNewScene(m->device);
   rtcSetSceneBuildQuality(m->scene, RTC_BUILD_QUALITY_HIGH);

@@ -10,8 +10,8 @@
 namespace cf::render {
 
 struct RayHit {
-  double t = 0;      ///< distance along the (unit) direction
-  int geometry = -1; ///< index returned by add_triangles()
+  double t = 0;       ///< distance along the (unit) direction
+  int geometry = -1;  ///< index returned by add_triangles()
   int primitive = -1;
   double u = 0, v = 0;  ///< barycentrics of vertices 1 and 2
 };

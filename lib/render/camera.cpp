@@ -8,8 +8,7 @@
 
 namespace cf::render {
 
-Camera::Camera(const CameraDesc& d, int width, int height)
-    : m_eye(d.eye), m_width(width), m_height(height) {
+Camera::Camera(const CameraDesc& d, int width, int height) : m_eye(d.eye), m_width(width), m_height(height) {
   m_forward = (d.target - d.eye).normalized();
   m_right = m_forward.cross(d.up).normalized();
   m_up = m_right.cross(m_forward);

@@ -15,8 +15,7 @@ double DiffuseBsdf::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) co
   return std::abs(wi.z()) * std::numbers::inv_pi;
 }
 
-std::optional<BsdfSample> DiffuseBsdf::sample(const Eigen::Vector3d& wo, double,
-                                              const Eigen::Vector2d& u) const {
+std::optional<BsdfSample> DiffuseBsdf::sample(const Eigen::Vector3d& wo, double, const Eigen::Vector2d& u) const {
   if (wo.z() == 0) return std::nullopt;
   // Cosine-weighted hemisphere (Malley), on wo's side of the sheet.
   const double r = std::sqrt(u.x());

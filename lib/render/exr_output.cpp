@@ -28,8 +28,8 @@ void write_exr(const std::filesystem::path& path, const Film& film, const ExrOpt
     int stride, offset;
   };
   const Plane planes[] = {
-      {"R", &film.rgb, 3, 0},        {"G", &film.rgb, 3, 1},        {"B", &film.rgb, 3, 2},
-      {"A", &film.alpha, 1, 0},      {"albedo.R", &film.albedo, 3, 0}, {"albedo.G", &film.albedo, 3, 1},
+      {"R", &film.rgb, 3, 0},           {"G", &film.rgb, 3, 1},           {"B", &film.rgb, 3, 2},
+      {"A", &film.alpha, 1, 0},         {"albedo.R", &film.albedo, 3, 0}, {"albedo.G", &film.albedo, 3, 1},
       {"albedo.B", &film.albedo, 3, 2}, {"normal.X", &film.normal, 3, 0}, {"normal.Y", &film.normal, 3, 1},
       {"normal.Z", &film.normal, 3, 2}, {"depth.Z", &film.depth, 1, 0},
   };
@@ -49,7 +49,8 @@ void write_exr(const std::filesystem::path& path, const Film& film, const ExrOpt
       auto& buf = floats.emplace_back(n);
       for (size_t i = 0; i < n; ++i) buf[i] = (*p.source)[i * p.stride + p.offset];
       char* base = reinterpret_cast<char*>(buf.data()) - origin * static_cast<std::ptrdiff_t>(sizeof(float));
-      fb.insert(p.name, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<size_t>(w.width())));
+      fb.insert(p.name,
+                Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<size_t>(w.width())));
     }
   }
   AtomicPath out(path);

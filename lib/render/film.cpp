@@ -23,7 +23,8 @@ PixelRect parse_crop(const std::string& text, int width, int height, const std::
   if (p != end) throw Error(what, "expected X0,Y0,X1,Y1 (pixels), got \"" + text + "\"");
   const PixelRect r{v[0], v[1], v[2], v[3]};
   if (r.x0 < 0 || r.y0 < 0 || r.x1 > width || r.y1 > height)
-    throw Error(what, "crop " + text + " outside the " + std::to_string(width) + "x" + std::to_string(height) + " image");
+    throw Error(
+        what, "crop " + text + " outside the " + std::to_string(width) + "x" + std::to_string(height) + " image");
   if (r.x1 <= r.x0 || r.y1 <= r.y0) throw Error(what, "crop " + text + " has zero area (X1, Y1 are exclusive)");
   return r;
 }

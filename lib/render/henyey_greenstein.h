@@ -24,8 +24,7 @@ inline double henyey_greenstein_two_lobe(double cos_theta, double g_forward, dou
 
 /// Mean cosine of the two-lobe mixture, the g of the similarity relation
 /// σs' = σs (1 - g) used by diffusion.
-inline double henyey_greenstein_two_lobe_mean(double g_forward, double g_backward,
-                                              double forward_weight) {
+inline double henyey_greenstein_two_lobe_mean(double g_forward, double g_backward, double forward_weight) {
   return forward_weight * g_forward + (1 - forward_weight) * g_backward;
 }
 

@@ -34,8 +34,8 @@ struct GeometryInfo {
 // A triangle list for a ground plane: a square of side 400 radii centred
 // under the meshes; far enough that it reads as infinite, small enough that
 // single-precision intersection stays accurate.
-void plane_triangles(const PlaneDesc& p, const Eigen::Vector3d& center, double radius,
-                     Eigen::MatrixX3d& V, Eigen::MatrixX3i& F) {
+void plane_triangles(const PlaneDesc& p, const Eigen::Vector3d& center, double radius, Eigen::MatrixX3d& V,
+                     Eigen::MatrixX3i& F) {
   Eigen::Vector3d s, t;
   orthonormal_basis(p.normal, s, t);
   const Eigen::Vector3d c = center - (center.dot(p.normal) - p.height) * p.normal;
@@ -60,12 +60,8 @@ double power_heuristic(double a, double b) {
 struct Frame {
   Eigen::Vector3d s, t, n;
   explicit Frame(const Eigen::Vector3d& normal) : n(normal) { orthonormal_basis(n, s, t); }
-  Eigen::Vector3d to_local(const Eigen::Vector3d& w) const {
-    return {w.dot(s), w.dot(t), w.dot(n)};
-  }
-  Eigen::Vector3d to_world(const Eigen::Vector3d& w) const {
-    return w.x() * s + w.y() * t + w.z() * n;
-  }
+  Eigen::Vector3d to_local(const Eigen::Vector3d& w) const { return {w.dot(s), w.dot(t), w.dot(n)}; }
+  Eigen::Vector3d to_world(const Eigen::Vector3d& w) const { return w.x() * s + w.y() * t + w.z() * n; }
 };
 
 // The BSDF at one hit, built in place (no allocation per hit).
@@ -132,9 +128,7 @@ std::vector<CornerNormals> corner_normals(const Eigen::MatrixX3d& N) {
   return out;
 }
 
-bool textured(const MaterialDesc& m) {
-  return m.front_texture || m.back_texture || m.thickness_texture;
-}
+bool textured(const MaterialDesc& m) { return m.front_texture || m.back_texture || m.thickness_texture; }
 
 struct Renderer::Impl {
   const Scene& scene;
@@ -152,8 +146,7 @@ struct Renderer::Impl {
   Impl(const Scene& s, LightChoice light_choice)
       : scene(s), lights(s, light_choice), camera(s.camera, s.film.width, s.film.height) {
     for (size_t i = 0; i < s.meshes.size(); ++i) {
-      CHECK_EQ(accel.add_triangles(s.meshes[i].V, s.meshes[i].F),
-               static_cast<int>(geometry.size()));
+      CHECK_EQ(accel.add_triangles(s.meshes[i].V, s.meshes[i].F), static_cast<int>(geometry.size()));
       geometry.push_back({GeometryInfo::Kind::kMesh, static_cast<int>(i)});
       tris.push_back(triangles(s.meshes[i].V, s.meshes[i].F));
       normals.push_back(corner_normals(s.meshes[i].N));
@@ -194,8 +187,7 @@ struct Renderer::Impl {
 
   // Ray origin moved off the surface at p (geometric normal n) to the side
   // direction d leaves on, by a margin above single-precision hit error.
-  Eigen::Vector3d offset(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
-                         const Eigen::Vector3d& d) const {
+  Eigen::Vector3d offset(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& d) const {
     const double eps = 2e-5 * (p.cwiseAbs().maxCoeff() + 1e-3 * offset_scale);
     return p + (d.dot(n) > 0 ? eps : -eps) * n;
   }
@@ -218,9 +210,8 @@ struct Renderer::Impl {
   // pushes it down), the lifts blended barycentrically. sign: +1 for rays
   // leaving on the normals' side, -1 for the other side (then the corners'
   // planes face the other way and lift only where that side is convex).
-  static Eigen::Vector3d shading_point(const Triangle& t, const CornerNormals& cn, double b0,
-                                       double b1, double b2, const Eigen::Vector3d& p,
-                                       double sign) {
+  static Eigen::Vector3d shading_point(const Triangle& t, const CornerNormals& cn, double b0, double b1, double b2,
+                                       const Eigen::Vector3d& p, double sign) {
     auto lifted = [&](const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
       const Eigen::Vector3d d = p - v;
       const double below = std::min(0.0, sign * d.dot(n));
@@ -238,8 +229,7 @@ struct Renderer::Impl {
       const auto& m = scene.meshes[static_cast<size_t>(geometry[g].index)];
       if (m.UV.rows() > 0) {
         const Eigen::Index c = static_cast<Eigen::Index>(h.primitive) * 3;
-        sf.uv = ((1 - h.u - h.v) * m.UV.row(c) + h.u * m.UV.row(c + 1) + h.v * m.UV.row(c + 2))
-                    .transpose();
+        sf.uv = ((1 - h.u - h.v) * m.UV.row(c) + h.u * m.UV.row(c + 1) + h.v * m.UV.row(c + 2)).transpose();
         sf.has_uv = true;
       }
     }
@@ -298,8 +288,8 @@ struct Renderer::Impl {
   };
 
   // bsdf: scratch space for the BSDF at each hit, reused across paths.
-  Color trace(PixelSampler& rng, Eigen::Vector3d o, Eigen::Vector3d d, const RenderOptions& opt,
-              Aov& aov, PathStats& st, std::vector<RawRay>* record, HitBsdf& bsdf) const {
+  Color trace(PixelSampler& rng, Eigen::Vector3d o, Eigen::Vector3d d, const RenderOptions& opt, Aov& aov,
+              PathStats& st, std::vector<RawRay>* record, HitBsdf& bsdf) const {
     Color L = Color::Zero(), beta = Color::Ones();
     double prev_pdf = 0;
     const bool nee = opt.next_event && lights.count() > 0;
@@ -307,20 +297,17 @@ struct Renderer::Impl {
       RayHit h;
       ++st.rays;
       if (record)
-        record->push_back(
-            {{static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z())},
-             {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())},
-             0.f,
-             INFINITY});
+        record->push_back({{static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z())},
+                           {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())},
+                           0.f,
+                           INFINITY});
       const bool mis = nee && bounce > 0;
       if (!accel.intersect(o, d, 0, INFINITY, h)) {
         const Color env = lights.environment(d);
-        if ((env > 0).any())
-          L += beta * env * (mis ? power_heuristic(prev_pdf, lights.environment_pdf(d)) : 1.0);
+        if ((env > 0).any()) L += beta * env * (mis ? power_heuristic(prev_pdf, lights.environment_pdf(d)) : 1.0);
         for (int i = 0; i < lights.sun_count(); ++i) {
           const Color ls = lights.sun(i, d);
-          if ((ls > 0).any())
-            L += beta * ls * (mis ? power_heuristic(prev_pdf, lights.sun_pdf(i, d)) : 1.0);
+          if ((ls > 0).any()) L += beta * ls * (mis ? power_heuristic(prev_pdf, lights.sun_pdf(i, d)) : 1.0);
         }
         break;
       }
@@ -332,8 +319,7 @@ struct Renderer::Impl {
       if (g.kind == GeometryInfo::Kind::kLight) {
         const Color le = lights.quad_radiance(g.index, d);
         if ((le > 0).any())
-          L +=
-              beta * le * (mis ? power_heuristic(prev_pdf, lights.quad_pdf(g.index, d, h.t)) : 1.0);
+          L += beta * le * (mis ? power_heuristic(prev_pdf, lights.quad_pdf(g.index, d, h.t)) : 1.0);
         if (bounce == 0) aov.normal = -d;
         break;  // emitters do not reflect
       }
@@ -367,8 +353,8 @@ struct Renderer::Impl {
         const Eigen::Vector2d ul = rng.next2();
         if (const auto ls = lights.sample(sf.p, uc, ul)) {
           const Eigen::Vector3d wi = frame.to_local(ls->wi);
-          const Color f = consistent(ls->wi, wi) ? Color(bsdf.get().eval(wo, wi) * std::abs(wi.z()))
-                                                 : Color::Zero();
+          const Color f =
+              consistent(ls->wi, wi) ? Color(bsdf.get().eval(wo, wi) * std::abs(wi.z())) : Color::Zero();
           if ((f > 0).any()) {
             // Aimed at the sampled light point itself from the moved origin:
             // stopping short along ls->wi instead can overshoot the light's
@@ -420,8 +406,7 @@ const Accel& Renderer::accel() const { return m->accel; }
 Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   const Scene& scene = m->scene;
   const PixelRect window = opt.crop.value_or(PixelRect{0, 0, scene.film.width, scene.film.height});
-  CHECK(window.x0 >= 0 && window.y0 >= 0 && window.x1 <= scene.film.width &&
-        window.y1 <= scene.film.height);
+  CHECK(window.x0 >= 0 && window.y0 >= 0 && window.x1 <= scene.film.width && window.y1 <= scene.film.height);
   Film film(scene.film.width, scene.film.height, window);
   const int ts = std::max(1, opt.tile_size);
   const int tiles_x = (window.width() + ts - 1) / ts, tiles_y = (window.height() + ts - 1) / ts;
@@ -472,8 +457,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
         if (hits > 0) {
           const double len = normal.norm();
           if (len > 0)
-            for (int c = 0; c < 3; ++c)
-              film.normal[3 * i + c] = static_cast<float>(normal[c] / len);
+            for (int c = 0; c < 3; ++c) film.normal[3 * i + c] = static_cast<float>(normal[c] / len);
           film.depth[i] = static_cast<float>(depth / hits);
         }
       }
@@ -487,9 +471,8 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
     if (progress) progress->update(n);
   };
 
-  const int threads = opt.threads > 0
-                          ? opt.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads =
+      opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
@@ -501,8 +484,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   const std::int64_t samples = static_cast<std::int64_t>(film.pixel_count()) * spp;
   if (progress) {
     char note[160];
-    std::snprintf(note, sizeof note, "%.3g samples/s, %.3g rays/s",
-                  samples / std::max(seconds, 1e-9),
+    std::snprintf(note, sizeof note, "%.3g samples/s, %.3g rays/s", samples / std::max(seconds, 1e-9),
                   static_cast<double>(rays.load()) / std::max(seconds, 1e-9));
     progress->finish(note);
   }

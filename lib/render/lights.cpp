@@ -31,8 +31,7 @@ struct Lights::Distribution2D {
       total += c[w];
     }
     density.resize(weight.size());
-    for (size_t i = 0; i < weight.size(); ++i)
-      density[i] = weight[i] / total * static_cast<double>(w) * h;
+    for (size_t i = 0; i < weight.size(); ++i) density[i] = weight[i] / total * static_cast<double>(w) * h;
   }
 
   // Index i with cdf[i] <= x < cdf[i+1] among n cells, and the position in it.
@@ -64,8 +63,7 @@ struct Lights::Distribution2D {
 Lights::~Lights() = default;
 Lights::Lights(Lights&&) noexcept = default;
 
-Lights::Lights(const Scene& scene, LightChoice choice)
-    : m_quads(scene.quads), m_env(scene.environment) {
+Lights::Lights(const Scene& scene, LightChoice choice) : m_quads(scene.quads), m_env(scene.environment) {
   for (size_t i = 0; i < m_quads.size(); ++i) {
     const Eigen::Vector3d n = m_quads[i].u.cross(m_quads[i].v);
     m_quad_area.push_back(n.norm());
@@ -80,8 +78,7 @@ Lights::Lights(const Scene& scene, LightChoice choice)
     sun.irradiance = s.irradiance;
     sun.cos_max = std::cos(s.angle_deg * std::numbers::pi / 360);
     m_suns.push_back(sun);
-    if ((s.irradiance > 0).any())
-      m_entries.push_back({Kind::kSun, static_cast<int>(m_suns.size() - 1)});
+    if ((s.irradiance > 0).any()) m_entries.push_back({Kind::kSun, static_cast<int>(m_suns.size() - 1)});
   }
   const double rot = m_env.rotation_deg * std::numbers::pi / 180;
   m_cos_rot = std::cos(rot);
@@ -143,8 +140,7 @@ Lights::Lights(const Scene& scene, LightChoice choice)
   m_choice_cdf.assign(1, 0);
   for (size_t i = 0; i < m_entries.size(); ++i) {
     Entry& e = m_entries[i];
-    e.probability = choice == LightChoice::kPower ? power[i] / total
-                                                  : 1.0 / static_cast<double>(m_entries.size());
+    e.probability = choice == LightChoice::kPower ? power[i] / total : 1.0 / static_cast<double>(m_entries.size());
     m_choice_cdf.push_back(m_choice_cdf.back() + e.probability);
     switch (e.kind) {
       case Kind::kQuad:
@@ -239,10 +235,9 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
                                           const Eigen::Vector2d& u) const {
   if (m_entries.empty()) return std::nullopt;
   const size_t n = m_entries.size();
-  const size_t k =
-      static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
-                          m_choice_cdf.begin()) -
-      1;
+  const size_t k = static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
+                                       m_choice_cdf.begin()) -
+                   1;
   const Entry& e = m_entries[std::min(n - 1, k)];
   LightSample ls;
   switch (e.kind) {
@@ -273,8 +268,7 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       const double cos_t = 1 - u.x() * (1 - s.cos_max);
       const double sin_t = std::sqrt(std::max(0.0, 1 - cos_t * cos_t));
       const double phi = 2 * std::numbers::pi * u.y();
-      ls.wi = (s.dir * cos_t + s.s * (sin_t * std::cos(phi)) + s.t * (sin_t * std::sin(phi)))
-                  .normalized();
+      ls.wi = (s.dir * cos_t + s.s * (sin_t * std::cos(phi)) + s.t * (sin_t * std::sin(phi))).normalized();
       ls.radiance = s.radiance;
       ls.pdf = 1 / (2 * std::numbers::pi * (1 - s.cos_max)) * e.probability;
       return ls;

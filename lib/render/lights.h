@@ -20,8 +20,8 @@ struct LightSample {
   Eigen::Vector3d wi;   ///< unit, from the shaded point towards the light
   double distance = 0;  ///< to the light point; infinity for distant lights
   Color radiance;       ///< emitted radiance (irradiance for a delta sun)
-  double pdf = 0;  ///< solid-angle density incl. the light choice (choice probability when delta)
-  bool delta = false;  ///< no BSDF sample can find it (no MIS)
+  double pdf = 0;       ///< solid-angle density incl. the light choice (choice probability when delta)
+  bool delta = false;   ///< no BSDF sample can find it (no MIS)
 };
 
 /// How next-event estimation picks one light.
@@ -41,8 +41,7 @@ class Lights {
   /// Probability that sample() picks light entry i (in [0, count())).
   double choice_probability(int i) const { return m_entries[static_cast<size_t>(i)].probability; }
   /// A light sample for shading point p; empty when nothing can be sampled.
-  std::optional<LightSample> sample(const Eigen::Vector3d& p, double u_choice,
-                                    const Eigen::Vector2d& u) const;
+  std::optional<LightSample> sample(const Eigen::Vector3d& p, double u_choice, const Eigen::Vector2d& u) const;
 
   /// Radiance of the environment alone along a direction that escaped the scene.
   Color environment(const Eigen::Vector3d& dir) const;

@@ -10,8 +10,7 @@
 
 namespace cf::render {
 
-GgxReflection::GgxReflection(double alpha, double eta)
-    : m_alpha(std::clamp(alpha, 1e-3, 1.0)), m_eta(eta) {}
+GgxReflection::GgxReflection(double alpha, double eta) : m_alpha(std::clamp(alpha, 1e-3, 1.0)), m_eta(eta) {}
 
 double GgxReflection::distribution(const Eigen::Vector3d& h) const {
   const double c2 = h.z() * h.z();
@@ -47,8 +46,7 @@ double GgxReflection::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) 
   return G1 * distribution(h) / (4 * wo.z());
 }
 
-Eigen::Vector3d GgxReflection::visible_normal(const Eigen::Vector3d& wo,
-                                              const Eigen::Vector2d& u) const {
+Eigen::Vector3d GgxReflection::visible_normal(const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const {
   // Stretch to the hemisphere configuration, sample the projected disk, unstretch.
   const Eigen::Vector3d vh = Eigen::Vector3d(m_alpha * wo.x(), m_alpha * wo.y(), wo.z()).normalized();
   const double len2 = vh.x() * vh.x() + vh.y() * vh.y();
@@ -65,8 +63,7 @@ Eigen::Vector3d GgxReflection::visible_normal(const Eigen::Vector3d& wo,
   return Eigen::Vector3d(m_alpha * nh.x(), m_alpha * nh.y(), std::max(1e-12, nh.z())).normalized();
 }
 
-std::optional<Eigen::Vector3d> GgxReflection::sample(const Eigen::Vector3d& wo,
-                                                     const Eigen::Vector2d& u) const {
+std::optional<Eigen::Vector3d> GgxReflection::sample(const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const {
   if (wo.z() <= 0) return std::nullopt;
   const Eigen::Vector3d h = visible_normal(wo, u);
   const Eigen::Vector3d wi = 2 * wo.dot(h) * h - wo;

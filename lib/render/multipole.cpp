@@ -31,8 +31,7 @@ Geometry geometry(const MultipoleSlab& s) {
 // cosh(x) sinh(a) / sinh(b) for x, a >= 0 and x + a <= b, written with
 // exponentials of non-positive arguments only (no overflow for thick slabs).
 double cosh_sinh_over_sinh(double x, double a, double b) {
-  return std::exp(x + a - b) * (1 + std::exp(-2 * x)) * std::expm1(-2 * a) /
-         (2 * std::expm1(-2 * b));
+  return std::exp(x + a - b) * (1 + std::exp(-2 * x)) * std::expm1(-2 * a) / (2 * std::expm1(-2 * b));
 }
 
 }  // namespace
@@ -64,7 +63,7 @@ MultipoleTotals multipole_slab_totals_summed(const MultipoleSlab& slab, int n) {
   };
   MultipoleTotals t;
   for (int i = -n; i <= n; ++i) {
-    const double zr = g.zr + i * g.period;                // real source
+    const double zr = g.zr + i * g.period;                  // real source
     const double zv = -2 * g.zb_lit - g.zr + i * g.period;  // its negative image
     t.reflectance += source(zr) - source(zv);
     t.transmittance += source(g.d - zr) - source(g.d - zv);

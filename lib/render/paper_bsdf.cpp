@@ -134,10 +134,8 @@ PaperBsdf::PaperBsdf(const PaperParams& p) : m_p(p) {
   // uses the smaller so that it can be reciprocal, and each side's
   // reflection keeps the rest of its multiple-scattering total.
   m_ms_t = std::min(front.transmittance, back.transmittance);
-  const double total[2] = {front.reflectance + front.transmittance,
-                           back.reflectance + back.transmittance};
-  for (int s = 0; s < 2; ++s)
-    m_ms_r[s] = m_k_max > 0 ? total[s] - m_ms_t * m_k[1 - s] / m_k_max : 0;
+  const double total[2] = {front.reflectance + front.transmittance, back.reflectance + back.transmittance};
+  for (int s = 0; s < 2; ++s) m_ms_r[s] = m_k_max > 0 ? total[s] - m_ms_t * m_k[1 - s] / m_k_max : 0;
   m_tint_t = (p.tint_front * p.tint_back).sqrt();
 }
 
@@ -152,9 +150,7 @@ double PaperBsdf::table_value(const std::vector<double>& values, double mu) cons
   return (1 - m_tau_frac) * v0 + m_tau_frac * v1;
 }
 
-double PaperBsdf::multiple_in(int side, double mu) const {
-  return table_value(m_table->k_in[side], mu);
-}
+double PaperBsdf::multiple_in(int side, double mu) const { return table_value(m_table->k_in[side], mu); }
 
 Color PaperBsdf::eval_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
   if (wo.z() == 0 || wi.z() == 0) return Color::Zero();
@@ -166,8 +162,7 @@ Color PaperBsdf::eval_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Ve
     case kSpecularBack: {
       const int s = lobe == kSpecularFront ? 0 : 1;
       if (so != s || si != s) return Color::Zero();
-      return Color::Constant(
-          GgxReflection(o.alpha[s], o.eta[s]).eval(to_face(wo, s), to_face(wi, s)));
+      return Color::Constant(GgxReflection(o.alpha[s], o.eta[s]).eval(to_face(wo, s), to_face(wi, s)));
     }
     case kSingleReflect: {
       if (so != si) return Color::Zero();
@@ -177,14 +172,13 @@ Color PaperBsdf::eval_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Ve
     }
     case kSingleTransmit: {
       if (so == si) return Color::Zero();
-      return m_tint_t * single_transmission(o, m_tau, wo, wi,
-                                            m_table->transmittance(so, std::abs(wo.z())),
+      return m_tint_t * single_transmission(o, m_tau, wo, wi, m_table->transmittance(so, std::abs(wo.z())),
                                             m_table->transmittance(si, std::abs(wi.z())));
     }
     case kDiffuseReflect: {
       if (so != si || !(m_k[so] > 0)) return Color::Zero();
-      return tint * (m_ms_r[so] * multiple_in(so, std::abs(wo.z())) *
-                     multiple_in(so, std::abs(wi.z())) / (kPi * m_k[so]));
+      return tint * (m_ms_r[so] * multiple_in(so, std::abs(wo.z())) * multiple_in(so, std::abs(wi.z())) /
+                     (kPi * m_k[so]));
     }
     case kDiffuseTransmit: {
       if (so == si) return Color::Zero();
@@ -192,8 +186,7 @@ Color PaperBsdf::eval_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Ve
       double f = 0;
       if (m_k_max > 0) f += m_ms_t * multiple_in(so, mo) * multiple_in(si, mi) / (kPi * m_k_max);
       if (m_u_max > 0)
-        f += table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) /
-             (kPi * m_u_max);
+        f += table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) / (kPi * m_u_max);
       return m_tint_t * f;
     }
     default:
@@ -258,14 +251,12 @@ std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_albedos(const Eigen::V
   a[kSingleTransmit] = table_value(m_table->ss_t[s], mu);
   const double k = multiple_in(s, mu);
   a[kDiffuseReflect] = m_ms_r[s] * k;
-  a[kDiffuseTransmit] =
-      (m_k_max > 0 ? m_ms_t * k * m_k[1 - s] / m_k_max : 0) +
-      (m_u_max > 0 ? table_value(m_table->u_in[s], mu) * m_u[1 - s] / m_u_max : 0);
+  a[kDiffuseTransmit] = (m_k_max > 0 ? m_ms_t * k * m_k[1 - s] / m_k_max : 0) +
+                        (m_u_max > 0 ? table_value(m_table->u_in[s], mu) * m_u[1 - s] / m_u_max : 0);
   return a;
 }
 
-std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_probabilities(
-    const Eigen::Vector3d& wo) const {
+std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_probabilities(const Eigen::Vector3d& wo) const {
   auto p = lobe_albedos(wo);
   if (wo.z() == 0) return p;
   const int s = side_of(wo);
@@ -300,8 +291,7 @@ Color PaperBsdf::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) cons
   double sub = single_transmission(o, m_tau, wo, wi, to, ti);
   if (m_k_max > 0) sub += m_ms_t * ko * ki / (kPi * m_k_max);
   if (m_u_max > 0)
-    sub +=
-        table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) / (kPi * m_u_max);
+    sub += table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) / (kPi * m_u_max);
   return m_tint_t * sub;
 }
 
@@ -343,8 +333,7 @@ Color PaperBsdf::albedo(const Eigen::Vector3d& wo) const {
   const auto a = lobe_albedos(wo);
   if (wo.z() == 0) return Color::Zero();
   const Color& tint = side_of(wo) == 0 ? m_p.tint_front : m_p.tint_back;
-  return Color::Constant(a[kSpecularFront] + a[kSpecularBack]) +
-         tint * (a[kSingleReflect] + a[kDiffuseReflect]) +
+  return Color::Constant(a[kSpecularFront] + a[kSpecularBack]) + tint * (a[kSingleReflect] + a[kDiffuseReflect]) +
          m_tint_t * (a[kSingleTransmit] + a[kDiffuseTransmit]);
 }
 

@@ -31,8 +31,7 @@ struct PaperParams {         // defaults from the Atrc renderer's paper material
   double ior_front = 1.29, ior_back = 1.55;
   double roughness_front = 0.419, roughness_back = 0.892;
   Color tint_front = Color::Ones(),
-        tint_back =
-            Color::Ones();  // colour texture multipliers (albedo of the fibres seen from each side)
+        tint_back = Color::Ones();  // colour texture multipliers (albedo of the fibres seen from each side)
 };
 
 /// The paper BSDF at one hit point. Built per hit (textures vary thickness and
@@ -65,8 +64,7 @@ class PaperBsdf final : public Bsdf {
   /// Density of sampling wi with one lobe's own strategy (given that lobe).
   double pdf_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const;
   /// Samples wi from one lobe's own strategy; empty when it fails.
-  std::optional<Eigen::Vector3d> sample_lobe(Lobe lobe, const Eigen::Vector3d& wo,
-                                             const Eigen::Vector2d& u) const;
+  std::optional<Eigen::Vector3d> sample_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const;
   /// Probabilities with which sample(wo, ·) picks each lobe (sum 1, or all 0).
   std::array<double, kLobeCount> lobe_probabilities(const Eigen::Vector3d& wo) const;
   /// Directional albedo ∫ f_lobe |cos θi| dωi of each lobe at wo, untinted, from

@@ -44,17 +44,15 @@ double single_reflection(const Optics& o, int side, double tau, const Eigen::Vec
 // Single scattering through the sheet, wi and wo on opposite sides (global
 // frame). With different face indices the Jacobian 1/η² becomes 1/(η_i η_o),
 // the symmetric choice (exact when the indices agree).
-double single_transmission(const Optics& o, double tau, const Eigen::Vector3d& wo,
-                           const Eigen::Vector3d& wi, double to, double ti) {
+double single_transmission(const Optics& o, double tau, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi,
+                           double to, double ti) {
   const int so = side_of(wo), si = side_of(wi);
   const double eo = o.eta[so], ei = o.eta[si];
-  const double mo = refracted_cosine(std::abs(wo.z()), eo),
-               mi = refracted_cosine(std::abs(wi.z()), ei);
+  const double mo = refracted_cosine(std::abs(wo.z()), eo), mi = refracted_cosine(std::abs(wi.z()), ei);
   const double zi = wi.z() > 0 ? 1.0 : -1.0, zo = -zi;
   const Eigen::Vector3d t_in(-wi.x() / ei, -wi.y() / ei, -zi * mi);
   const Eigen::Vector3d t_out(wo.x() / eo, wo.y() / eo, zo * mo);
-  return o.albedo * ti * to * phase(o, t_in.dot(t_out)) * transmission_attenuation(tau, mi, mo) /
-         (ei * eo);
+  return o.albedo * ti * to * phase(o, t_in.dot(t_out)) * transmission_attenuation(tau, mi, mo) / (ei * eo);
 }
 
 }  // namespace cf::render::detail

@@ -27,7 +27,7 @@ inline Eigen::Vector3d to_face(const Eigen::Vector3d& w, int side) {
 double single_reflection(const Optics& o, int side, double tau, const Eigen::Vector3d& wo,
                          const Eigen::Vector3d& wi, double to, double ti);
 /// f of single scattering through the sheet, wo and wi on opposite sides (global frame).
-double single_transmission(const Optics& o, double tau, const Eigen::Vector3d& wo,
-                           const Eigen::Vector3d& wi, double to, double ti);
+double single_transmission(const Optics& o, double tau, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi,
+                           double to, double ti);
 
 }  // namespace cf::render::detail

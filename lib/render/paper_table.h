@@ -52,9 +52,7 @@ struct PaperTable {
     mu_cell(mu, m, f);
     return (1 - f) * spec[side][m] + f * spec[side][m + 1];
   }
-  double transmittance(int side, double mu) const {
-    return std::max(0.0, 1 - specular_albedo(side, mu));
-  }
+  double transmittance(int side, double mu) const { return std::max(0.0, 1 - specular_albedo(side, mu)); }
   // A [tau][mu] table at row t (exact τ node), interpolated in μ as PaperBsdf does.
   static double row_at(const std::vector<double>& v, int t, double mu) {
     int m;

@@ -11,9 +11,7 @@
 
 namespace cf::render {
 namespace {
-double linear_to_srgb(double c) {
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
-}
+double linear_to_srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; }
 }  // namespace
 
 void write_png(const std::filesystem::path& path, const Film& film, const PngOptions& options) {

@@ -49,11 +49,10 @@ void read_film(const Context& c, Object& root, const SceneOverrides& ov, Scene& 
   if (s.film.max_depth <= 0) c.fail("must be positive", "film.max_depth");
   // Refused before any mesh is loaded or pixel traced.
   const double pixels = static_cast<double>(s.film.width) * s.film.height;
-  const std::string frame =
-      "a " + std::to_string(s.film.width) + "x" + std::to_string(s.film.height) + " image";
+  const std::string frame = "a " + std::to_string(s.film.width) + "x" + std::to_string(s.film.height) + " image";
   check_resource(kMaxPixels, pixels, "pixels", frame, c.file);
-  check_resource(kMaxSamples, pixels * s.film.spp, "samples",
-                 frame + " at " + std::to_string(s.film.spp) + " spp", c.file);
+  check_resource(kMaxSamples, pixels * s.film.spp, "samples", frame + " at " + std::to_string(s.film.spp) + " spp",
+                 c.file);
 }
 
 void read_camera(const Context& c, Object& root, Scene& s) {
@@ -96,8 +95,7 @@ void read_camera(const Context& c, Object& root, Scene& s) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::filesystem::path& file,
-                  const SceneOverrides& ov) {
+Scene parse_scene(const std::string& text, const std::filesystem::path& file, const SceneOverrides& ov) {
   const Context c{file.string(), file.parent_path()};
   Object root(c, io::parse_json(text, c.file));
   Scene s;

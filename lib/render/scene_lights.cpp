@@ -3,8 +3,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 #include <memory>
+#include <numbers>
 
 #include "render/scene_reader.h"
 
@@ -57,11 +57,9 @@ void read_lights(const Context& c, const io::JsonValue& j, Scene& s) {
         SunLightDesc sun;
         sun.direction = unit(c, l.vec3("direction"), l.path("direction"));
         sun.angle_deg = l.number("angle_deg", 0);
-        if (!(sun.angle_deg >= 0 && sun.angle_deg < 90))
-          c.fail("must be in [0, 90)", l.path("angle_deg"));
+        if (!(sun.angle_deg >= 0 && sun.angle_deg < 90)) c.fail("must be in [0, 90)", l.path("angle_deg"));
         const bool has_rad = l.has("radiance"), has_irr = l.has("irradiance");
-        if (has_rad == has_irr)
-          c.fail("give radiance or irradiance", l.path(has_rad ? "irradiance" : "radiance"));
+        if (has_rad == has_irr) c.fail("give radiance or irradiance", l.path(has_rad ? "irradiance" : "radiance"));
         const double half = sun.angle_deg * std::numbers::pi / 360;
         const double solid_factor = std::numbers::pi * std::sin(half) * std::sin(half);  // E = L π sin²θ
         if (has_rad) {

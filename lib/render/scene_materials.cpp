@@ -33,8 +33,7 @@ std::shared_ptr<const Texture> texture(const Context& c, const io::JsonValue& j)
       if (n->is_number()) {
         cells.setConstant(positive(c, n->number(), o.path("cells")));
       } else if (n->is_array() && n->size() == 2) {
-        for (int i = 0; i < 2; ++i)
-          cells[i] = positive(c, (*n)[static_cast<size_t>(i)].number(), o.path("cells"));
+        for (int i = 0; i < 2; ++i) cells[i] = positive(c, (*n)[static_cast<size_t>(i)].number(), o.path("cells"));
       } else {
         c.fail("expected a number or two numbers", o.path("cells"));
       }
@@ -55,8 +54,7 @@ std::shared_ptr<const Texture> texture(const Context& c, const io::JsonValue& j)
     values(a, b);
     tex = std::make_shared<NoiseTexture>(freq, octaves, static_cast<std::uint64_t>(seed), a, b);
   } else {
-    c.fail("unknown texture type \"" + type + "\" (image, checker, stripes, noise)",
-           o.path("type"));
+    c.fail("unknown texture type \"" + type + "\" (image, checker, stripes, noise)", o.path("type"));
   }
   o.finish();
   return tex;
@@ -72,8 +70,7 @@ void paper(Object& o, PaperParams& p) {
   auto in_range = [&](const char* key, double& v, double lo, double hi) {
     v = o.number(key, v);
     if (!(v >= lo && v <= hi))
-      c.fail("must be in [" + std::to_string(lo).substr(0, 4) + ", " +
-                 std::to_string(hi).substr(0, 4) + "]",
+      c.fail("must be in [" + std::to_string(lo).substr(0, 4) + ", " + std::to_string(hi).substr(0, 4) + "]",
              o.path(key));
   };
   pos("thickness", p.thickness);

@@ -55,14 +55,12 @@ Eigen::MatrixX2d mapped_uv(const io::ObjMesh& mesh, Object& o) {
 Eigen::MatrixX3d corner_normals(const io::ObjMesh& mesh, Object& o) {
   const bool smooth = o.boolean("smooth", true);
   const double crease = o.number("smooth_angle_deg", 30);
-  if (!(crease >= 0 && crease <= 90))
-    o.context().fail("must be in [0, 90]", o.path("smooth_angle_deg"));
+  if (!(crease >= 0 && crease <= 90)) o.context().fail("must be in [0, 90]", o.path("smooth_angle_deg"));
   if (!smooth || mesh.N.rows() == 0 || mesh.FN.rows() != mesh.F.rows()) return {};
   const double cos_crease = std::cos(crease * std::numbers::pi / 180);
   Eigen::MatrixX3d N(mesh.F.rows() * 3, 3);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
-                          c = mesh.V.row(mesh.F(f, 2));
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
     Eigen::Vector3d ng = (b - a).cross(c - a);
     ng = ng.norm() > 0 ? Eigen::Vector3d(ng.normalized()) : Eigen::Vector3d(0, 0, 1);
     for (int k = 0; k < 3; ++k) {
@@ -80,8 +78,8 @@ Eigen::MatrixX3d corner_normals(const io::ObjMesh& mesh, Object& o) {
 // replaceable: --mesh could stand in for this one (the first mesh, no --mesh
 // given), so the message says so: a scene kept without its mesh (a generated
 // file) still renders any OBJ.
-io::ObjMesh read_mesh(const Context& c, const std::filesystem::path& path, const std::string& where,
-                      bool from_cli, bool replaceable) {
+io::ObjMesh read_mesh(const Context& c, const std::filesystem::path& path, const std::string& where, bool from_cli,
+                      bool replaceable) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     if (from_cli) throw Error(path.string(), "cannot read mesh", where);
@@ -105,8 +103,7 @@ void read_objects(const Context& c, Object& root, const std::map<std::string, in
   auto material_of = [&](Object& obj) {
     const std::string name = obj.string("material");
     const auto it = material_index.find(name);
-    if (it == material_index.end())
-      c.fail("unknown material \"" + name + "\"", obj.path("material"));
+    if (it == material_index.end()) c.fail("unknown material \"" + name + "\"", obj.path("material"));
     return it->second;
   };
   // Objects: meshes and planes. Plane heights may default to the meshes'
@@ -147,8 +144,7 @@ void read_objects(const Context& c, Object& root, const std::map<std::string, in
       m.N = corner_normals(mesh, ob);
       const MaterialDesc& mat = s.materials[static_cast<size_t>(m.material)];
       if ((mat.front_texture || mat.back_texture || mat.thickness_texture) && m.UV.rows() == 0)
-        c.fail("textured material \"" + mat.name + "\" needs texture coordinates (vt) in " +
-                   path.string(),
+        c.fail("textured material \"" + mat.name + "\" needs texture coordinates (vt) in " + path.string(),
                ob.path("material"));
       m.V = std::move(mesh.V);
       m.F = std::move(mesh.F);

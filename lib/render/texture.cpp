@@ -16,9 +16,7 @@
 namespace cf::render {
 namespace {
 
-double srgb_to_linear(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
+double srgb_to_linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
 Image read_png(const std::filesystem::path& path, bool linear) {
   png_image img{};
@@ -36,8 +34,7 @@ Image read_png(const std::filesystem::path& path, bool linear) {
   out.width = static_cast<int>(img.width);
   out.height = static_cast<int>(img.height);
   float table[256];
-  for (int i = 0; i < 256; ++i)
-    table[i] = static_cast<float>(linear ? i / 255.0 : srgb_to_linear(i / 255.0));
+  for (int i = 0; i < 256; ++i) table[i] = static_cast<float>(linear ? i / 255.0 : srgb_to_linear(i / 255.0));
   out.rgb.resize(bytes.size());
   for (size_t i = 0; i < bytes.size(); ++i) out.rgb[i] = table[bytes[i]];
   return out;
@@ -105,8 +102,8 @@ Color ImageTexture::eval(const Eigen::Vector2d& uv) const {
   auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
   const int x0 = wrap(static_cast<int>(fx), w), x1 = wrap(static_cast<int>(fx) + 1, w);
   const int y0 = wrap(static_cast<int>(fy), h), y1 = wrap(static_cast<int>(fy) + 1, h);
-  return lerp(lerp(m_image.at(x0, y0), m_image.at(x1, y0), tx),
-              lerp(m_image.at(x0, y1), m_image.at(x1, y1), tx), ty);
+  return lerp(lerp(m_image.at(x0, y0), m_image.at(x1, y0), tx), lerp(m_image.at(x0, y1), m_image.at(x1, y1), tx),
+              ty);
 }
 
 Color CheckerTexture::eval(const Eigen::Vector2d& uv) const {
@@ -128,8 +125,9 @@ Color StripesTexture::eval(const Eigen::Vector2d& uv) const {
 
 Color NoiseTexture::eval(const Eigen::Vector2d& uv) const {
   auto lattice = [this](long i, long j, int octave) {
-    const std::uint64_t h = mix64(m_seed ^ mix64(static_cast<std::uint64_t>(i) * 0x9E3779B1ull ^
-                                                  mix64(static_cast<std::uint64_t>(j) + 0x632BE5ABull * (octave + 1))));
+    const std::uint64_t h =
+        mix64(m_seed ^ mix64(static_cast<std::uint64_t>(i) * 0x9E3779B1ull ^
+                             mix64(static_cast<std::uint64_t>(j) + 0x632BE5ABull * (octave + 1))));
     return static_cast<double>(h >> 11) * 0x1.0p-53;
   };
   auto smooth = [](double t) { return t * t * (3 - 2 * t); };

@@ -53,8 +53,7 @@ void write_file_atomic(const std::filesystem::path& target, std::string_view byt
 
 void check_writable(const std::filesystem::path& target) {
   std::error_code ec;
-  if (std::filesystem::is_directory(target, ec))
-    throw Error(target.string(), "cannot write: is a folder");
+  if (std::filesystem::is_directory(target, ec)) throw Error(target.string(), "cannot write: is a folder");
   const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
   if (!std::filesystem::is_directory(folder, ec))
     throw Error(target.string(), "cannot write: no folder " + folder.string());

@@ -17,15 +17,14 @@ std::string check_operands(const char* expr, const A& a, const B& b) {
 }
 }  // namespace cf::detail
 
-#define CHECK(cond) \
-  ((cond) ? (void)0 : ::cf::detail::check_failed(__FILE__, __LINE__, #cond))
+#define CHECK(cond) ((cond) ? (void)0 : ::cf::detail::check_failed(__FILE__, __LINE__, #cond))
 
-#define CF_CHECK_OP(a, op, b)                                                           \
-  do {                                                                                  \
-    const auto& cf_a_ = (a);                                                            \
-    const auto& cf_b_ = (b);                                                            \
-    if (!(cf_a_ op cf_b_))                                                              \
-      ::cf::detail::check_failed(__FILE__, __LINE__,                                    \
+#define CF_CHECK_OP(a, op, b)                                                                    \
+  do {                                                                                           \
+    const auto& cf_a_ = (a);                                                                     \
+    const auto& cf_b_ = (b);                                                                     \
+    if (!(cf_a_ op cf_b_))                                                                       \
+      ::cf::detail::check_failed(__FILE__, __LINE__,                                             \
                                  ::cf::detail::check_operands(#a " " #op " " #b, cf_a_, cf_b_)); \
   } while (0)
 

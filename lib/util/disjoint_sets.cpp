@@ -5,9 +5,7 @@
 
 namespace cf {
 
-DisjointSets::DisjointSets(size_t n) : m_parent(n) {
-  std::iota(m_parent.begin(), m_parent.end(), 0);
-}
+DisjointSets::DisjointSets(size_t n) : m_parent(n) { std::iota(m_parent.begin(), m_parent.end(), 0); }
 
 int DisjointSets::find(int x) {
   // Path halving: every other node on the way up skips to its grandparent.

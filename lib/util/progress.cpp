@@ -49,9 +49,8 @@ void Progress::print(std::int64_t done, const std::string& note, bool final) {
     std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs %s\033[K%s", m_label.c_str(), bar.c_str(),
                  static_cast<int>(frac * 100 + 0.5), elapsed, note.c_str(), final ? "\n" : "");
   } else {
-    std::fprintf(stderr, "%s: %lld/%lld (%d%%) %.1fs %s\n", m_label.c_str(),
-                 static_cast<long long>(done), static_cast<long long>(m_total),
-                 static_cast<int>(frac * 100 + 0.5), elapsed, note.c_str());
+    std::fprintf(stderr, "%s: %lld/%lld (%d%%) %.1fs %s\n", m_label.c_str(), static_cast<long long>(done),
+                 static_cast<long long>(m_total), static_cast<int>(frac * 100 + 0.5), elapsed, note.c_str());
   }
   std::fflush(stderr);
 }

@@ -28,13 +28,12 @@ double ResourceLimit::value() const {
   return fallback;
 }
 
-void check_resource(const ResourceLimit& limit, double need, const std::string& unit,
-                    const std::string& request, const std::string& file) {
+void check_resource(const ResourceLimit& limit, double need, const std::string& unit, const std::string& request,
+                    const std::string& file) {
   const double bound = limit.value();
   if (need <= bound) return;  // false for NaN
-  const std::string what = request + " needs about " + count(need) + " " + unit +
-                           ", more than the limit of " + count(bound) + " (raise it with " +
-                           limit.env + "=N)";
+  const std::string what = request + " needs about " + count(need) + " " + unit + ", more than the limit of " +
+                           count(bound) + " (raise it with " + limit.env + "=N)";
   if (file.empty()) throw Error(what);
   throw Error(file, what);
 }

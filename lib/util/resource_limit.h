@@ -20,7 +20,7 @@ struct ResourceLimit {
 /// Throws cf::Error "file: REQUEST needs about NEED UNIT, more than the limit
 /// of LIMIT (raise it with ENV=N)" when `need` exceeds the limit (or is not
 /// finite). `file` may be empty when no file is at fault.
-void check_resource(const ResourceLimit& limit, double need, const std::string& unit,
-                    const std::string& request, const std::string& file = "");
+void check_resource(const ResourceLimit& limit, double need, const std::string& unit, const std::string& request,
+                    const std::string& file = "");
 
 }  // namespace cf

@@ -52,8 +52,7 @@ bool g_trace = false;
 
 Task bar_task(const Eigen::Vector3i& segments) {
   Task t;
-  t.mesh = cf::deform::demo_mesh(
-      {cf::deform::DemoShape::kBar, Eigen::Vector3d(kLength, 1, 1), 1, segments});
+  t.mesh = cf::deform::demo_mesh({cf::deform::DemoShape::kBar, Eigen::Vector3d(kLength, 1, 1), 1, segments});
   const auto& V = t.mesh.V;
   t.fixed_vertex.resize(V.rows());
   t.handle_vertex.resize(V.rows());
@@ -70,8 +69,8 @@ Task bend_task(const Eigen::Vector3i& segments) {
   // Quarter circle between x = s0 and x = s1: the section at s1 goes to
   // (s0 + R, 0, R) facing +z. Rotation by -90° about y, then translation.
   const double s0 = kEnd, s1 = kLength - kEnd, R = (s1 - s0) / (std::numbers::pi / 2);
-  t.handle = cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -1, 0),
-                                                std::numbers::pi / 2);
+  t.handle =
+      cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -1, 0), std::numbers::pi / 2);
   t.handle.t = Eigen::Vector3d(s0 + R, 0, R) - t.handle.R * Eigen::Vector3d(s1, 0, 0);
   return t;
 }
@@ -79,8 +78,8 @@ Task bend_task(const Eigen::Vector3i& segments) {
 // The handle end turned 90° about the bar's axis (y = z = 0).
 Task twist_task(const Eigen::Vector3i& segments) {
   Task t = bar_task(segments);
-  t.handle = cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0),
-                                                std::numbers::pi / 2);
+  t.handle =
+      cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0), std::numbers::pi / 2);
   return t;
 }
 
@@ -127,8 +126,7 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
     // Solved in chunks of ten iterations so a time budget can stop it.
     cf::primo::PrimoSolver s = primo_for(t, o);
     cf::Timer budget;
-    while (!out.reference_converged && out.reference_iterations < 1000 &&
-           budget.seconds() < budget_s) {
+    while (!out.reference_converged && out.reference_iterations < 1000 && budget.seconds() < budget_s) {
       const auto st = s.solve();
       out.reference_iterations += static_cast<int>(st.iterations.size());
       out.reference_converged = st.converged;
@@ -145,8 +143,8 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
           std::printf(
               "    it %3d  E %.6e  lambda %-6g halvings %d  sweeps %d  refactored %d  max rotation "
               "%.3g\n",
-              split.iterations - static_cast<int>(st.iterations.size()) + it.iteration, it.energy,
-              it.lambda, it.halvings, it.local_sweeps, it.refactored ? 1 : 0, it.max_rotation);
+              split.iterations - static_cast<int>(st.iterations.size()) + it.iteration, it.energy, it.lambda,
+              it.halvings, it.local_sweeps, it.refactored ? 1 : 0, it.max_rotation);
       if (st.iterations.empty()) break;
     }
     reference = s.vertices();
@@ -181,8 +179,7 @@ SurfaceMesh cgal_mesh(const Task& t) {
   for (Eigen::Index v = 0; v < t.mesh.V.rows(); ++v)
     m.add_vertex(Kernel::Point_3(t.mesh.V(v, 0), t.mesh.V(v, 1), t.mesh.V(v, 2)));
   for (Eigen::Index f = 0; f < t.mesh.F.rows(); ++f)
-    m.add_face(VertexIndex(t.mesh.F(f, 0)), VertexIndex(t.mesh.F(f, 1)),
-               VertexIndex(t.mesh.F(f, 2)));
+    m.add_face(VertexIndex(t.mesh.F(f, 0)), VertexIndex(t.mesh.F(f, 1)), VertexIndex(t.mesh.F(f, 2)));
   return m;
 }
 
@@ -270,8 +267,7 @@ void print_outcome(const char* name, const Outcome& o) {
   std::printf(
       "  %-9s setup %8.4f s  to 1%%: %s s in %d iterations (%.4f s each)  reference %d "
       "iterations%s\n",
-      name, o.setup_s,
-      std::isfinite(o.to_within_s) ? cf::format_number(o.to_within_s).c_str() : "never",
+      name, o.setup_s, std::isfinite(o.to_within_s) ? cf::format_number(o.to_within_s).c_str() : "never",
       o.iterations_to_within, o.per_iteration_s, o.reference_iterations,
       o.reference_converged ? ", converged" : ", NOT converged (iteration cap or time budget)");
 }
@@ -290,8 +286,7 @@ int main(int argc, char** argv) {
     else if (arg == "--max-faces" && i + 1 < argc)
       max_faces = std::atoll(argv[++i]);
     else {
-      std::fprintf(stderr,
-                   "usage: curvefold-bench-deform [--task bend|twist] [--max-faces N] [--trace]\n");
+      std::fprintf(stderr, "usage: curvefold-bench-deform [--task bend|twist] [--max-faces N] [--trace]\n");
       return 2;
     }
   }
@@ -311,18 +306,16 @@ int main(int argc, char** argv) {
       PrimoSplit split;
       const Outcome primo = run_primo(t, split, kReferenceBudgetS);
       const int n = std::max(1, split.iterations);
-      const double per_iter =
-          (split.assembly + split.factorization + split.solve + split.projection) / n;
+      const double per_iter = (split.assembly + split.factorization + split.solve + split.projection) / n;
       std::printf(
           "  PriMo per iteration (%d iterations, %d factorisations): assembly %.4f s, "
           "factorisation %.4f s "
           "(%.4f s per factorisation), solve %.4f s, projection %.4f s, total %.4f s",
           split.iterations, split.factorizations, split.assembly / n, split.factorization / n,
-          split.factorization / std::max(1, split.factorizations), split.solve / n,
-          split.projection / n, per_iter);
+          split.factorization / std::max(1, split.factorizations), split.solve / n, split.projection / n,
+          per_iter);
       if (last_faces > 0)
-        std::printf("; grows as faces^%.2f",
-                    std::log(per_iter / last_iter) / std::log(faces / last_faces));
+        std::printf("; grows as faces^%.2f", std::log(per_iter / last_iter) / std::log(faces / last_faces));
       std::printf("\n");
       last_faces = static_cast<double>(faces);
       last_iter = per_iter;
@@ -340,11 +333,9 @@ int main(int argc, char** argv) {
           ",\"cgal_sre_arap_s\":" + num(sre.to_within_s) +
           ",\"primo_over_cgal_arap\":" + num(primo.to_within_s / arap.to_within_s) +
           ",\"primo_over_cgal_sre_arap\":" + num(primo.to_within_s / sre.to_within_s) +
-          ",\"primo_iteration_s\":" + num(per_iter) +
-          ",\"primo_assembly_s\":" + num(split.assembly / n) +
+          ",\"primo_iteration_s\":" + num(per_iter) + ",\"primo_assembly_s\":" + num(split.assembly / n) +
           ",\"primo_factorization_s\":" + num(split.factorization / n) +
-          ",\"primo_solve_s\":" + num(split.solve / n) +
-          ",\"primo_projection_s\":" + num(split.projection / n) +
+          ",\"primo_solve_s\":" + num(split.solve / n) + ",\"primo_projection_s\":" + num(split.projection / n) +
           ",\"primo_iterations_to_within\":" + std::to_string(primo.iterations_to_within) +
           ",\"primo_reference_converged\":" + (primo.reference_converged ? "true" : "false") + "}";
       std::printf("%s\n", line.c_str());

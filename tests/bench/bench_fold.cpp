@@ -53,12 +53,12 @@ Figures fold(int target_faces, int steps) {
   f.iterations_per_step = static_cast<double>(iterations) / f.steps;
   f.factorizations_per_step = static_cast<double>(facts) / f.steps;
   f.ms_per_factorization = facts ? 1e3 * fact_s / static_cast<double>(facts) : 0;
-  std::printf("%6d faces  %3d steps  %9.1f ms/step  %5.1f iterations/step  %4.2f factorisations/step  "
-              "%7.2f ms/factorisation  step = %5.1f factorisations  last step: strain max %.2g, "
-              "crease error mean %.2g deg\n",
-              f.faces, f.steps, f.ms_per_step, f.iterations_per_step, f.factorizations_per_step,
-              f.ms_per_factorization, f.ms_per_step / f.ms_per_factorization, f.final_strain_max,
-              f.final_error_mean);
+  std::printf(
+      "%6d faces  %3d steps  %9.1f ms/step  %5.1f iterations/step  %4.2f factorisations/step  "
+      "%7.2f ms/factorisation  step = %5.1f factorisations  last step: strain max %.2g, "
+      "crease error mean %.2g deg\n",
+      f.faces, f.steps, f.ms_per_step, f.iterations_per_step, f.factorizations_per_step, f.ms_per_factorization,
+      f.ms_per_step / f.ms_per_factorization, f.final_strain_max, f.final_error_mean);
   std::fflush(stdout);
   return f;
 }
@@ -68,8 +68,10 @@ Figures fold(int target_faces, int steps) {
 int main(int argc, char** argv) {
   int steps = 90, big_steps = 10;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--big-steps")) big_steps = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--big-steps"))
+      big_steps = std::atoi(argv[i + 1]);
   }
   std::printf("fold benchmark: curved pleat, default options (1 deg steps, stretch weight 1000)\n");
   const Figures small = fold(2500, steps), mid = fold(10000, steps), big = fold(40000, big_steps);
@@ -83,14 +85,16 @@ int main(int argc, char** argv) {
     sxx += (xs[i] - mx) * (xs[i] - mx);
   }
   const double exponent = sxy / sxx;
-  std::printf("target: a 1 deg step costs at most 2 numeric factorisations: %s (%.2f factorisations/step, "
-              "step time = %.1f factorisations)\n",
-              mid.factorizations_per_step <= 2 ? "met" : "not met", mid.factorizations_per_step,
-              mid.ms_per_step / mid.ms_per_factorization);
-  std::printf("{\"bench\":\"fold\",\"faces\":%d,\"steps\":%d,\"ms_per_step\":%s,\"factorizations_per_step\":%s,"
-              "\"step_over_factorization\":%s,\"scaling_exponent\":%s}\n",
-              mid.faces, mid.steps, cf::format_number(std::round(mid.ms_per_step * 10) / 10).c_str(),
-              cf::format_number(std::round(mid.factorizations_per_step * 100) / 100).c_str(),
-              cf::format_number(std::round(mid.ms_per_step / mid.ms_per_factorization * 100) / 100).c_str(),
-              cf::format_number(std::round(exponent * 100) / 100).c_str());
+  std::printf(
+      "target: a 1 deg step costs at most 2 numeric factorisations: %s (%.2f factorisations/step, "
+      "step time = %.1f factorisations)\n",
+      mid.factorizations_per_step <= 2 ? "met" : "not met", mid.factorizations_per_step,
+      mid.ms_per_step / mid.ms_per_factorization);
+  std::printf(
+      "{\"bench\":\"fold\",\"faces\":%d,\"steps\":%d,\"ms_per_step\":%s,\"factorizations_per_step\":%s,"
+      "\"step_over_factorization\":%s,\"scaling_exponent\":%s}\n",
+      mid.faces, mid.steps, cf::format_number(std::round(mid.ms_per_step * 10) / 10).c_str(),
+      cf::format_number(std::round(mid.factorizations_per_step * 100) / 100).c_str(),
+      cf::format_number(std::round(mid.ms_per_step / mid.ms_per_factorization * 100) / 100).c_str(),
+      cf::format_number(std::round(exponent * 100) / 100).c_str());
 }

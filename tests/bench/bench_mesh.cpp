@@ -98,8 +98,7 @@ FoldFigure folded_arc(double scale) {
   o.max_edge_mm = scale * std::hypot(200, 120) / 40;
   o.curvature_strain *= scale * scale;
   const auto mesh = cf::mesh::crease_mesh(arc_pattern(0.05 * scale * scale), o);
-  const auto fm =
-      cf::fold::fold_mesh_from_document(cf::mesh::mesh_fold_document(mesh, "bench"), "arc");
+  const auto fm = cf::fold::fold_mesh_from_document(cf::mesh::mesh_fold_document(mesh, "bench"), "arc");
   cf::fold::FoldOptions fo;
   fo.step_deg = 30;
   cf::Timer t;
@@ -124,8 +123,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--fold-levels"))
       fold_levels = std::atoi(argv[i + 1]);
     else {
-      std::fprintf(stderr,
-                   "usage: curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K]\n");
+      std::fprintf(stderr, "usage: curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K]\n");
       return 2;
     }
   }
@@ -151,17 +149,16 @@ int main(int argc, char** argv) {
       "refined (max edge %g mm, min angle %g°): %d vertices, %d triangles, smallest angle %.2f°, "
       "%d crease-pair "
       "and %d strip splits, %.3f s (%.0f triangles/s)\n",
-      m.max_edge_mm, m.min_angle_deg, m.vertices, m.triangles, m.smallest_angle_deg,
-      m.crease_pair_splits, m.strip_splits, s, m.triangles / s);
+      m.max_edge_mm, m.min_angle_deg, m.vertices, m.triangles, m.smallest_angle_deg, m.crease_pair_splits,
+      m.strip_splits, s, m.triangles / s);
   // The discretisation figure, finest last.
   std::string strains, ratios;
   double prev = 0;
   for (int level = 0; level < fold_levels; ++level) {
     const double scale = std::pow(0.5, level);
     const FoldFigure f = folded_arc(scale);
-    std::printf(
-        "arc at %g x the default size: %d triangles, max strain at 90 deg %.4g%% (%.1f s)\n", scale,
-        f.triangles, 100 * f.strain_max, f.seconds);
+    std::printf("arc at %g x the default size: %d triangles, max strain at 90 deg %.4g%% (%.1f s)\n", scale,
+                f.triangles, 100 * f.strain_max, f.seconds);
     std::fflush(stdout);
     strains += (level ? "," : "") + std::to_string(f.strain_max);
     if (level) ratios += (level > 1 ? "," : "") + std::to_string(prev / f.strain_max);

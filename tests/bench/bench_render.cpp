@@ -47,15 +47,17 @@ int main(int argc, char** argv) {
   const int width = argc > 1 ? std::atoi(argv[1]) : 320, height = width * 3 / 4;
   const int spp = argc > 2 ? std::atoi(argv[2]) : 8;
   // A fresh scratch folder of this run, removed at the end.
-  const auto dir = std::filesystem::temp_directory_path() / ("curvefold-bench-render-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("curvefold-bench-render-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const cf::io::ObjMesh sheet = testing::folded_sheet_mesh(100, 100, 6, 50);
   cf::io::write_obj(dir / "sheet.obj", sheet);
   const std::string json = R"({
     "camera": {"auto": true, "direction": [0.55, -1, 0.75], "fov_deg": 32, "margin": 0.9},
-    "film": {"width": )" + std::to_string(width) + R"(, "height": )" + std::to_string(height) +
-                           R"(, "spp": )" + std::to_string(spp) + R"(, "max_depth": 8},
+    "film": {"width": )" + std::to_string(width) +
+                           R"(, "height": )" + std::to_string(height) + R"(, "spp": )" + std::to_string(spp) +
+                           R"(, "max_depth": 8},
     "environment": {"constant": [0.16, 0.18, 0.21]},
     "lights": [
       {"type": "quad", "space": "bounds", "corner": [-2.6, -2.2, 2.2], "u": [0, 1.2, 0.9], "v": [1.6, 0, 0],
@@ -96,10 +98,13 @@ int main(int argc, char** argv) {
       std::int64_t hits = 0;
       raw[k] = std::max(raw[k], raw_rays_per_s(renderer.accel(), recorded, counts[k], hits));
     }
-    std::printf("threads %d: path tracer %.4g rays/s (%.4g camera+bounce rays/s), rtcIntersect1 alone %.4g rays/s, ratio %.3f\n",
-                counts[k], pt[k], pt_isect[k], raw[k], pt[k] / raw[k]);
+    std::printf(
+        "threads %d: path tracer %.4g rays/s (%.4g camera+bounce rays/s), rtcIntersect1 alone %.4g rays/s, ratio "
+        "%.3f\n",
+        counts[k], pt[k], pt_isect[k], raw[k], pt[k] / raw[k]);
   }
-  std::printf("scaling 1 -> %d threads: path tracer %.2fx, raw Embree %.2fx\n", all, pt[1] / pt[0], raw[1] / raw[0]);
+  std::printf("scaling 1 -> %d threads: path tracer %.2fx, raw Embree %.2fx\n", all, pt[1] / pt[0],
+              raw[1] / raw[0]);
 
   // Diagnostic: the same scene with a Lambertian sheet, so the integrator's
   // own overhead shows apart from the paper BSDF's cost.
@@ -122,8 +127,8 @@ int main(int argc, char** argv) {
     std::int64_t hits = 0;
     raw_diffuse = std::max(raw_diffuse, raw_rays_per_s(diffuse_renderer.accel(), diffuse_rays, all, hits));
   }
-  std::printf("diffuse sheet, %d threads: path tracer %.4g rays/s, rtcIntersect1 alone %.4g rays/s, ratio %.3f\n", all,
-              pt_diffuse, raw_diffuse, pt_diffuse / raw_diffuse);
+  std::printf("diffuse sheet, %d threads: path tracer %.4g rays/s, rtcIntersect1 alone %.4g rays/s, ratio %.3f\n",
+              all, pt_diffuse, raw_diffuse, pt_diffuse / raw_diffuse);
   std::filesystem::remove_all(dir);
   std::printf(
       "{\"bench\":\"render\",\"rays_per_s\":%.6g,\"embree_raw_rays_per_s\":%.6g,\"over_embree_raw\":%.4f,"

@@ -6,16 +6,15 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "test_dir.h"
 #include "tool_run.h"
 #include "util/atomic_file.h"
-#include "test_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 using cf::ToolRun;
-
 
 ToolRun deform(const std::string& args) {
   const fs::path err = cf::test::test_path("stderr.txt");
@@ -50,7 +49,8 @@ void expect_bad(const std::string& args, const std::string& line) {
 TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
   const std::string missing = (cf::test::test_dir() / "missing.obj").string();
   expect_bad(missing, missing + ": cannot read: no such file");
-  const fs::path fin = file("fin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n");
+  const fs::path fin =
+      file("fin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n");
   expect_bad(fin.string(), fin.string() + ": non-manifold edge in 3 faces (edge 0-1, faces 0, 1, 2)");
   const fs::path flat = file("flat.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 3\n3 0 2 1\n");
   expect_bad(flat.string(), flat.string() + ": degenerate face: zero area (0, 2, 1) (face 1)");
@@ -69,17 +69,18 @@ TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
   const fs::path malformed = file("malformed.json", "{\"fixed\": [}");
   {
     SCOPED_TRACE("malformed");
-    const ToolRun r = deform(quad.string() + " --constraints " + malformed.string() + " -o " + (cf::test::test_dir() / "m.obj").string());
+    const ToolRun r = deform(quad.string() + " --constraints " + malformed.string() + " -o " +
+                             (cf::test::test_dir() / "m.obj").string());
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.err.rfind(
-                  "curvefold-deform: " + malformed.string() + ": malformed JSON: syntax error", 0),
-              0u)
+    EXPECT_EQ(r.err.rfind("curvefold-deform: " + malformed.string() + ": malformed JSON: syntax error", 0), 0u)
         << r.err;
     EXPECT_NE(r.err.find(" (line 1)\n"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
     EXPECT_FALSE(fs::exists(cf::test::test_dir() / "m.obj"));
   }
-  const fs::path unknown = file("unknown.json", R"({"handles": [{"faces": [0], "transform": {"rotate": {"axis": [0,0,1], "angle_deg": 5, "centre": [0,0,0]}}}]})");
+  const fs::path unknown = file(
+      "unknown.json",
+      R"({"handles": [{"faces": [0], "transform": {"rotate": {"axis": [0,0,1], "angle_deg": 5, "centre": [0,0,0]}}}]})");
   expect_bad(quad.string() + " --constraints " + unknown.string(),
              unknown.string() + ": unknown key 'centre' (handles[0].transform.rotate.centre)");
   const std::string nofile = (cf::test::test_dir() / "nofile.json").string();
@@ -98,7 +99,8 @@ TEST(DeformCli, BadInputOneLineExit2NothingWritten) {
 
 TEST(DeformCli, ScrambleSameSeedSameBytesAnyThreads) {
   const std::string base = "--generate sphere --segments 24,12 --scramble 11 --iterations 20";
-  const fs::path a = cf::test::test_dir() / "a.obj", b = cf::test::test_dir() / "b.obj", c = cf::test::test_dir() / "c.obj", in = cf::test::test_dir() / "in.obj",
+  const fs::path a = cf::test::test_dir() / "a.obj", b = cf::test::test_dir() / "b.obj",
+                 c = cf::test::test_dir() / "c.obj", in = cf::test::test_dir() / "in.obj",
                  report = cf::test::test_dir() / "scramble.json";
   ASSERT_EQ(deform(base + " --threads 1 -o " + a.string() + " --write-input " + in.string() + " --report " +
                    report.string())
@@ -120,8 +122,8 @@ TEST(DeformCli, ScrambleSameSeedSameBytesAnyThreads) {
   const auto& its = j["solves"][0]["iterations"];
   ASSERT_GE(its.size(), 1u);
   for (const auto& it : its)
-    for (const char* k : {"iteration", "energy", "lambda", "halvings", "refactored", "assembly_s", "factorization_s",
-                          "solve_s", "projection_s"})
+    for (const char* k : {"iteration", "energy", "lambda", "halvings", "refactored", "assembly_s",
+                          "factorization_s", "solve_s", "projection_s"})
       EXPECT_TRUE(it.contains(k)) << k;
   EXPECT_EQ(j["scramble"]["seed"], 11);
   // The shape came back (ShapeEdit tests the 3,000-face case), and the
@@ -135,7 +137,7 @@ TEST(DeformCli, ScrambleSameSeedSameBytesAnyThreads) {
 TEST(DeformCli, BendDemoFromTheReadme) {
   const fs::path out = cf::test::test_dir() / "bend.obj";
   const ToolRun r = deform("--generate bar --constraints " + std::string(CF_SOURCE_DIR) +
-                       "/scenes/deform/bend-bar.json -o " + out.string());
+                           "/scenes/deform/bend-bar.json -o " + out.string());
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(out));
   EXPECT_NE(r.err.find("converged"), std::string::npos) << r.err;

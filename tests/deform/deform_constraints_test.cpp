@@ -38,7 +38,7 @@ TEST(DeformConstraints, ParsesRegionsTransformsAndSubsteps) {
     "handles": [{"faces": [3, 4], "transform": {"rotate": {"axis": [0, 0, 2], "angle_deg": 90,
                  "center": [1, 0, 0]}, "translate": [0, 0, 1]}}],
     "substeps": 4})",
-                                                                 "c.json");
+                                                                   "c.json");
   ASSERT_EQ(c.fixed.size(), 2u);
   ASSERT_EQ(c.fixed[0].boxes.size(), 1u);
   EXPECT_EQ(c.fixed[0].boxes[0].max, Eigen::Vector3d(0.5, 1, 1));
@@ -67,25 +67,26 @@ TEST(DeformConstraints, ErrorsNameTheJsonPath) {
   EXPECT_EQ(parse_error(R"({"fixed": [], "handle": []})"), "c.json: unknown key 'handle' (handle)");
   EXPECT_EQ(parse_error(R"({"fixed": [{"box": {"min": [0,0,0], "max": [1,1,1], "mid": 1}}]})"),
             "c.json: unknown key 'mid' (fixed[0].box.mid)");
-  EXPECT_EQ(parse_error(R"({"handles": [{"faces": [1], "transform": {"rotate": {"axis": [0,0,1], "angle": 9}}}]})"),
-            "c.json: unknown key 'angle' (handles[0].transform.rotate.angle)");
-  EXPECT_EQ(parse_error(R"({"handles": [{"faces": [1], "transform": {"rotate": {"axis": [0,0,0], "angle_deg": 9}}}]})"),
-            "c.json: rotation axis is zero (handles[0].transform.rotate.axis)");
+  EXPECT_EQ(
+      parse_error(R"({"handles": [{"faces": [1], "transform": {"rotate": {"axis": [0,0,1], "angle": 9}}}]})"),
+      "c.json: unknown key 'angle' (handles[0].transform.rotate.angle)");
+  EXPECT_EQ(
+      parse_error(R"({"handles": [{"faces": [1], "transform": {"rotate": {"axis": [0,0,0], "angle_deg": 9}}}]})"),
+      "c.json: rotation axis is zero (handles[0].transform.rotate.axis)");
   EXPECT_EQ(parse_error(R"({"handles": [{"faces": [1]}]})"), "c.json: missing key 'transform' (handles[0])");
   EXPECT_EQ(parse_error(R"({"handles": [{"transform": {}}]})"),
             "c.json: region needs 'vertices', 'faces' or 'box' (handles[0])");
-  EXPECT_EQ(parse_error(R"({"fixed": [{"vertices": [1, -2]}]})"), "c.json: index -2 out of range (fixed[0].vertices[1])");
+  EXPECT_EQ(parse_error(R"({"fixed": [{"vertices": [1, -2]}]})"),
+            "c.json: index -2 out of range (fixed[0].vertices[1])");
   EXPECT_EQ(parse_error(R"({"fixed": [{"vertices": [1, 2.5]}]})"),
             "c.json: expected an index, found 2.5 (fixed[0].vertices[1])");
   EXPECT_EQ(parse_error(R"({"fixed": [{"box": {"min": [0,0], "max": [1,1,1]}}]})"),
             "c.json: expected an array of 3 numbers (fixed[0].box.min)");
   EXPECT_EQ(parse_error(R"({"fixed": [{"box": {"min": [2,0,0], "max": [1,1,1]}}]})"),
             "c.json: box min exceeds max (fixed[0].box)");
-  EXPECT_EQ(
-      parse_error(R"({"handles": [{"faces": [0], "transform": {"translate": [0, "a", 0]}}]})"),
-      "c.json: expected a number, found string (handles[0].transform.translate[1])");
-  EXPECT_EQ(parse_error(R"({"substeps": 0})"),
-            "c.json: expected an integer from 1 to 10000, found 0 (substeps)");
+  EXPECT_EQ(parse_error(R"({"handles": [{"faces": [0], "transform": {"translate": [0, "a", 0]}}]})"),
+            "c.json: expected a number, found string (handles[0].transform.translate[1])");
+  EXPECT_EQ(parse_error(R"({"substeps": 0})"), "c.json: expected an integer from 1 to 10000, found 0 (substeps)");
   EXPECT_EQ(parse_error(R"([1, 2])"), "c.json: expected an object, found array (top level)");
   EXPECT_EQ(parse_error(R"({"fixed": {"faces": [1]}})"),
             "c.json: expected an array of regions, found object (fixed)");
@@ -105,8 +106,7 @@ TEST(DeformConstraints, FaceMembershipRules) {
   EXPECT_EQ(roles.role[0], FaceRoles::kFixed);
   for (Eigen::Index f = 0; f < bar.F.rows(); ++f) {
     int listed = 0;
-    for (int k = 0; k < 3; ++k)
-      listed += std::count(first_face.begin(), first_face.end(), bar.F(f, k)) > 0;
+    for (int k = 0; k < 3; ++k) listed += std::count(first_face.begin(), first_face.end(), bar.F(f, k)) > 0;
     EXPECT_EQ(roles.role[f] == FaceRoles::kFixed, listed == 3) << "face " << f;
   }
   // Box: by centroid, inclusive.

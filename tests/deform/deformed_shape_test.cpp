@@ -12,8 +12,8 @@
 #include "util/atomic_file.h"
 
 using cf::deform::DeformConstraints;
-using cf::deform::FaceRoles;
 using cf::deform::DeformOptions;
+using cf::deform::FaceRoles;
 using cf::deform::TriangleMesh;
 
 namespace {
@@ -25,13 +25,13 @@ DeformConstraints scene(const std::string& name) {
 }
 
 TriangleMesh demo_bar(int per_unit) {
-  return cf::deform::demo_mesh(
-      {cf::deform::DemoShape::kBar, Eigen::Vector3d(8, 1, 1), static_cast<double>(per_unit), Eigen::Vector3i::Zero()});
+  return cf::deform::demo_mesh({cf::deform::DemoShape::kBar, Eigen::Vector3d(8, 1, 1),
+                                static_cast<double>(per_unit), Eigen::Vector3i::Zero()});
 }
 
 struct EdgeFigures {
-  double max_strain = 0;         // max |l/l0 - 1| over edges
-  double max_normal_turn = 0;    // max change of the angle between neighbouring face normals, radians
+  double max_strain = 0;       // max |l/l0 - 1| over edges
+  double max_normal_turn = 0;  // max change of the angle between neighbouring face normals, radians
 };
 
 EdgeFigures edge_figures(const TriangleMesh& rest, const Eigen::MatrixX3d& V) {
@@ -51,7 +51,8 @@ EdgeFigures edge_figures(const TriangleMesh& rest, const Eigen::MatrixX3d& V) {
     const double l = (V.row(e.first) - V.row(e.second)).norm();
     out.max_strain = std::max(out.max_strain, std::abs(l / l0 - 1));
     if (fs.size() == 2) {
-      const double a0 = std::acos(std::clamp(normal(rest.V, rest.F, fs[0]).dot(normal(rest.V, rest.F, fs[1])), -1.0, 1.0));
+      const double a0 =
+          std::acos(std::clamp(normal(rest.V, rest.F, fs[0]).dot(normal(rest.V, rest.F, fs[1])), -1.0, 1.0));
       const double a = std::acos(std::clamp(normal(V, rest.F, fs[0]).dot(normal(V, rest.F, fs[1])), -1.0, 1.0));
       out.max_normal_turn = std::max(out.max_normal_turn, std::abs(a - a0));
     }

@@ -25,7 +25,9 @@ std::map<std::pair<int, int>, int> edge_use(const cf::deform::TriangleMesh& m) {
 double signed_volume(const cf::deform::TriangleMesh& m) {
   double v = 0;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    v += Eigen::Vector3d(m.V.row(m.F(f, 0))).dot(Eigen::Vector3d(m.V.row(m.F(f, 1))).cross(Eigen::Vector3d(m.V.row(m.F(f, 2))))) / 6;
+    v += Eigen::Vector3d(m.V.row(m.F(f, 0)))
+             .dot(Eigen::Vector3d(m.V.row(m.F(f, 1))).cross(Eigen::Vector3d(m.V.row(m.F(f, 2))))) /
+         6;
   return v;
 }
 }  // namespace
@@ -44,8 +46,12 @@ TEST(DemoMeshes, ValidClosedWhereClaimedAndOutward) {
       // Euler characteristic: sphere-like 2, disc 1, tube 0.
       const long long chi = m.V.rows() - static_cast<long long>(use.size()) + m.F.rows();
       EXPECT_EQ(chi, closed ? 2 : shape == DemoShape::kPlane ? 1 : 0);
-      if (closed) { EXPECT_GT(signed_volume(m), 0); }
-      if (shape == DemoShape::kBar) { EXPECT_NEAR(signed_volume(m), 8.0, 1e-9); }
+      if (closed) {
+        EXPECT_GT(signed_volume(m), 0);
+      }
+      if (shape == DemoShape::kBar) {
+        EXPECT_NEAR(signed_volume(m), 8.0, 1e-9);
+      }
     }
 }
 

@@ -9,7 +9,8 @@
 #include "deform/rigid_alignment.h"
 
 TEST(Scramble, SeededRotationsAllOntoOnePoint) {
-  const auto m = cf::deform::demo_mesh({cf::deform::DemoShape::kSphere, Eigen::Vector3d::Zero(), 2, Eigen::Vector3i::Zero()});
+  const auto m =
+      cf::deform::demo_mesh({cf::deform::DemoShape::kSphere, Eigen::Vector3d::Zero(), 2, Eigen::Vector3i::Zero()});
   std::vector<bool> which(static_cast<size_t>(m.F.rows()), true);
   which[3] = false;
   const auto a = cf::deform::scrambled_motions(m.V, m.F, which, 42);
@@ -29,7 +30,8 @@ TEST(Scramble, SeededRotationsAllOntoOnePoint) {
     EXPECT_NE(a[f].R, c[f].R);
     EXPECT_LT((a[f].R.transpose() * a[f].R - Eigen::Matrix3d::Identity()).norm(), 1e-14);
     EXPECT_NEAR(a[f].R.determinant(), 1, 1e-14);
-    const Eigen::Vector3d centroid = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))).transpose() / 3;
+    const Eigen::Vector3d centroid =
+        (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))).transpose() / 3;
     EXPECT_LT((a[f].apply(centroid) - centre).norm(), 1e-14);
     mean_axis += a[f].R.col(0);
   }
@@ -43,8 +45,7 @@ TEST(RigidAlignment, RecoversRandomMotionsIncludingHalfTurns) {
   Eigen::MatrixX3d P(40, 3);
   for (int i = 0; i < 40; ++i) P.row(i) << u(rng), u(rng), u(rng);
   for (int trial = 0; trial < 50; ++trial) {
-    const double angle =
-        trial < 10 ? std::numbers::pi - 1e-9 * trial : std::numbers::pi * (u(rng) + 1) / 2;
+    const double angle = trial < 10 ? std::numbers::pi - 1e-9 * trial : std::numbers::pi * (u(rng) + 1) / 2;
     const Eigen::Vector3d axis(u(rng), u(rng), u(rng));
     cf::primo::RigidMotion m = cf::primo::RigidMotion::about_axis({u(rng), u(rng), u(rng)}, axis, angle);
     m.t += Eigen::Vector3d(u(rng), u(rng), u(rng));

@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "deform/demo_meshes.h"
+#include "test_dir.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
-#include "test_dir.h"
 
 namespace fs = std::filesystem;
 using cf::deform::TriangleMesh;
@@ -39,8 +39,8 @@ TEST(TriangleMeshFile, ObjOffPlyKeepFileOrder) {
       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0.25\n0 1 1e-12\n"
       "3 0 1 2\n3 0 2 3\n";
-  for (const auto& [name, text] : {std::pair{"a.obj", std::string(kTwoTriangles)}, std::pair{"a.off", off},
-                                   std::pair{"a.ply", ply}}) {
+  for (const auto& [name, text] :
+       {std::pair{"a.obj", std::string(kTwoTriangles)}, std::pair{"a.off", off}, std::pair{"a.ply", ply}}) {
     SCOPED_TRACE(name);
     const TriangleMesh m = cf::deform::read_triangle_mesh(scratch(name, text));
     ASSERT_EQ(m.V.rows(), 4);
@@ -63,7 +63,8 @@ TEST(TriangleMeshFile, PolygonsFanTriangulatedAndIsolatedVertexKept) {
 }
 
 TEST(TriangleMeshFile, ObjKeepsDoublePrecisionAndRoundTripsBytes) {
-  const TriangleMesh demo = cf::deform::demo_mesh({cf::deform::DemoShape::kSphere, {2, 2, 2}, 3, Eigen::Vector3i::Zero()});
+  const TriangleMesh demo =
+      cf::deform::demo_mesh({cf::deform::DemoShape::kSphere, {2, 2, 2}, 3, Eigen::Vector3i::Zero()});
   const fs::path p = cf::test::test_path("sphere.obj");
   cf::deform::write_triangle_mesh_obj(p, demo);
   const TriangleMesh back = cf::deform::read_triangle_mesh(p);
@@ -88,13 +89,15 @@ TEST(TriangleMeshFile, BadInputNamesFileAndItem) {
             "degenerate face: repeated vertex (0, 1, 1) (face 1)");
   EXPECT_EQ(read_error(scratch("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 4\nf 1 3 2\n")),
             "degenerate face: zero area (0, 2, 1) (face 1)");
-  EXPECT_EQ(read_error(scratch("fin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
-                                          "f 1 2 3\nf 2 1 4\nf 1 2 5\n")),
+  EXPECT_EQ(read_error(scratch("fin.obj",
+                               "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
+                               "f 1 2 3\nf 2 1 4\nf 1 2 5\n")),
             "non-manifold edge in 3 faces (edge 0-1, faces 0, 1, 2)");
   EXPECT_EQ(read_error(scratch("flip.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 4 3\n")),
             "inconsistently oriented faces (edge 0-2, faces 0, 1)");
-  EXPECT_EQ(read_error(scratch("bowtie.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n")),
-            "non-manifold vertex (faces around it form more than one fan) (vertex 0)");
+  EXPECT_EQ(
+      read_error(scratch("bowtie.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n")),
+      "non-manifold vertex (faces around it form more than one fan) (vertex 0)");
 }
 
 TEST(TriangleMeshFile, CheckCatchesIndicesAndNonFinite) {

@@ -53,8 +53,8 @@ TEST(CreaseUnits, EachCreaseEdgePairsItsTwoFacesAndNothingElse) {
 
 TEST(CreaseUnits, NarrowStripBetweenTwoCreasesKeepsItsOwnFreeFaces) {
   // Concentric arcs on rings 2 and 3: the strip between them is one quad wide.
-  const FoldMesh m = fold_mesh_from_document(
-      arc_crease_sheet(5, 12, 40, 80, 60, {{2, 'V'}, {3, 'M'}}, 60), "m.fold");
+  const FoldMesh m =
+      fold_mesh_from_document(arc_crease_sheet(5, 12, 40, 80, 60, {{2, 'V'}, {3, 'M'}}, 60), "m.fold");
   const CreaseUnits u = crease_units(m);
   EXPECT_EQ(u.rigid_pairs, 24);
   EXPECT_EQ(u.soft_hinges, 0);
@@ -136,7 +136,8 @@ TEST(CreaseUnits, AnchorsOnePerPieceNearItsCentroid) {
     a.faces_vertices.push_back(f);
   }
   testing::add_edges(a, [&](int p, int q) {
-    const bool on = std::abs(a.vertices_coords(p, 0) - 20) < 1e-9 || std::abs(a.vertices_coords(p, 0) - 120) < 1e-9;
+    const bool on =
+        std::abs(a.vertices_coords(p, 0) - 20) < 1e-9 || std::abs(a.vertices_coords(p, 0) - 120) < 1e-9;
     const bool on_q = a.vertices_coords(q, 0) == a.vertices_coords(p, 0);
     return on && on_q ? std::make_pair('V', 90.0) : std::make_pair('F', 0.0);
   });

@@ -33,21 +33,19 @@ class DrawnPattern : public ::testing::TestWithParam<Drawn> {};
 
 TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
   const Drawn d = GetParam();
-  const fs::path svg =
-      d.corpus ? fs::path(CF_CORPUS_DIR) / d.path : fs::path(CF_SOURCE_DIR) / d.path;
+  const fs::path svg = d.corpus ? fs::path(CF_CORPUS_DIR) / d.path : fs::path(CF_SOURCE_DIR) / d.path;
   if (!fs::exists(svg)) GTEST_SKIP() << svg << " is absent (the shared corpus is not here)";
   for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
     if (!fs::exists(kBin / tool)) GTEST_SKIP() << tool << " is not built";
   const fs::path dir = cf::test::test_path(svg.stem().string());
   fs::create_directories(dir);
-  const cf::ToolRun mesh = cf::run_tool((kBin / "curvefold-mesh").string() + " " + svg.string() +
-                                            " -o " + (dir / "mesh.fold").string(),
-                                        dir / "mesh.log");
+  const cf::ToolRun mesh =
+      cf::run_tool((kBin / "curvefold-mesh").string() + " " + svg.string() + " -o " + (dir / "mesh.fold").string(),
+                   dir / "mesh.log");
   ASSERT_EQ(mesh.status, 0) << mesh.err;
-  const cf::ToolRun fold =
-      cf::run_tool((kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() +
-                       " -o " + (dir / "out").string(),
-                   dir / "fold.log");
+  const cf::ToolRun fold = cf::run_tool(
+      (kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() + " -o " + (dir / "out").string(),
+      dir / "fold.log");
   ASSERT_EQ(fold.status, 0) << fold.err;
   const nlohmann::json r = nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"));
   EXPECT_EQ(r["status"], "complete");
@@ -63,9 +61,7 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
   ASSERT_FALSE(driving.empty());
   for (const auto& l : last["lines"])
     if (l["id"] == driving)
-      EXPECT_NEAR(std::abs(l["mean_deg"].get<double>()), std::abs(l["scheduled_deg"].get<double>()),
-                  5)
-          << driving;
+      EXPECT_NEAR(std::abs(l["mean_deg"].get<double>()), std::abs(l["scheduled_deg"].get<double>()), 5) << driving;
   // It really folded: some vertex stands well off the sheet's plane.
   double lift = 0;
   const nlohmann::json doc = nlohmann::json::parse(cf::read_file(dir / "out" / "folded.fold"));
@@ -77,8 +73,7 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
 
 INSTANTIATE_TEST_SUITE_P(Patterns, DrawnPattern,
                          ::testing::Values(Drawn{"origami-simulator/curved/wavy_pleats.svg", true},
-                                           Drawn{"origami-simulator/curved/curvedPleatSimple.svg",
-                                                 true},
+                                           Drawn{"origami-simulator/curved/curvedPleatSimple.svg", true},
                                            Drawn{"patterns/curved-pleat.svg", false}),
                          [](const ::testing::TestParamInfo<Drawn>& p) {
                            std::string n = fs::path(p.param.path).stem().string();

@@ -26,17 +26,15 @@ double deg(double rad) { return rad * 180 / std::numbers::pi; }
 
 // Meshes patterns/NAME.svg coarsely (the rigid mode does not need a fine
 // mesh; it keeps the test fast) and folds it with default options.
-nlohmann::json folded_report(const std::string& name, const fs::path& dir,
-                             const std::string& fold_args = "") {
+nlohmann::json folded_report(const std::string& name, const fs::path& dir, const std::string& fold_args = "") {
   const fs::path svg = fs::path(CF_SOURCE_DIR) / "patterns" / (name + ".svg");
   const cf::ToolRun mesh = cf::run_tool((kBin / "curvefold-mesh").string() + " " + svg.string() +
                                             " --max-edge 20 -o " + (dir / "mesh.fold").string(),
                                         dir / "mesh.log");
   EXPECT_EQ(mesh.status, 0) << mesh.err;
-  const cf::ToolRun fold =
-      cf::run_tool((kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() +
-                       " -o " + (dir / "out").string() + " " + fold_args,
-                   dir / "fold.log");
+  const cf::ToolRun fold = cf::run_tool((kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() +
+                                            " -o " + (dir / "out").string() + " " + fold_args,
+                                        dir / "fold.log");
   EXPECT_EQ(fold.status, 0) << fold.err;
   return nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"));
 }
@@ -122,10 +120,8 @@ TEST(Fidelity, MiuraOriPatchFollowsItsKinematicsAtEveryStep) {
     // Angle between the two triangles' normals.
     auto normal = [&](int c) {
       const auto A = p(a), B = p(b), C = p(c);
-      const double u[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]},
-                   w[3] = {C[0] - A[0], C[1] - A[1], C[2] - A[2]};
-      std::array<double, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-                              u[0] * w[1] - u[1] * w[0]};
+      const double u[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]}, w[3] = {C[0] - A[0], C[1] - A[1], C[2] - A[2]};
+      std::array<double, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
       const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       for (double& x : n) x /= l;
       return n;
@@ -143,13 +139,12 @@ TEST(Fidelity, MiuraOriPatchFollowsItsKinematicsAtEveryStep) {
 // held at the driving angle (all four at 90° at the last step), which the
 // vertex cannot take rigidly, so the sheet strains.
 TEST(Fidelity, RigidCreasesHoldEveryCreaseAtTheDrivingAngle) {
-  const nlohmann::json r = folded_report("degree4-vertex", cf::test::test_subdir("rigid"),
-                                         "--creases rigid --max-angle 20");
+  const nlohmann::json r =
+      folded_report("degree4-vertex", cf::test::test_subdir("rigid"), "--creases rigid --max-angle 20");
   ASSERT_EQ(r["status"], "complete");
   EXPECT_EQ(r["model"]["crease_model"], "rigid");
   const auto last = lines_of(r["steps"].back());
-  for (const auto& [id, l] : last)
-    EXPECT_NEAR(std::abs(l["mean_deg"].get<double>()), 20, 0.5) << id;
+  for (const auto& [id, l] : last) EXPECT_NEAR(std::abs(l["mean_deg"].get<double>()), 20, 0.5) << id;
   EXPECT_GT(r["steps"].back()["strain"]["max"].get<double>(), 1e-4);
 }
 

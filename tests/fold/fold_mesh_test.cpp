@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "fold_test_meshes.h"
-#include "util/error.h"
 #include "test_dir.h"
+#include "util/error.h"
 
 namespace cf::fold {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <numbers>
 
-#include "primo/rigid_motion.h"
 #include "fold_test_meshes.h"
+#include "primo/rigid_motion.h"
 
 namespace cf::fold {
 namespace {
@@ -13,8 +13,8 @@ namespace {
 TEST(FoldMetrics, FoldAngleIsSignedAndInvariantToRigidMotion) {
   // Faces a = (p, q, ra) CCW and b = (q, p, rb) in the plane; fold b about p→q.
   Eigen::MatrixX3d X(4, 3);
-  X << 0, 0, 0,  // p
-      0, 1, 0,   // q
+  X << 0, 0, 0,    // p
+      0, 1, 0,     // q
       -1, 0.5, 0,  // ra (left of p→q)
       1, 0.3, 0;   // rb (right)
   EXPECT_NEAR(fold_angle_deg(X, 0, 1, 2, 3), 0, 1e-12);
@@ -22,7 +22,8 @@ TEST(FoldMetrics, FoldAngleIsSignedAndInvariantToRigidMotion) {
   for (const double angle : {-170.0, -90.0, -10.0, 10.0, 45.0, 90.0, 179.0}) {
     Eigen::MatrixX3d Y = X;
     // Turning b by −θ about p→q lifts it toward +z for θ > 0 (b is on the right).
-    const primo::RigidMotion turn = primo::RigidMotion::about_axis({0, 0, 0}, {0, 1, 0}, -angle * std::numbers::pi / 180);
+    const primo::RigidMotion turn =
+        primo::RigidMotion::about_axis({0, 0, 0}, {0, 1, 0}, -angle * std::numbers::pi / 180);
     Y.row(3) = turn.apply(X.row(3).transpose()).transpose();
     EXPECT_GT(Y(3, 2) * angle, 0);
     EXPECT_NEAR(fold_angle_deg(Y, 0, 1, 2, 3), angle, 1e-9);

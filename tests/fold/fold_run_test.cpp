@@ -79,9 +79,9 @@ std::map<std::string, std::string> outputs(const fs::path& dir) {
 
 TEST_F(FoldRun, WritesOneObjPerStepAndAFoldFrameThatAgreesWithIt) {
   const fs::path mesh = write_mesh("straight.fold", straight_crease_sheet(6, 4, 60, 40, 'V', 90));
-  ASSERT_EQ(run(mesh.string() + " -o " + (m_dir / "out").string() +
-                " --max-angle 10 --tolerance 1e-14 --creases rigid"),
-            0)
+  ASSERT_EQ(
+      run(mesh.string() + " -o " + (m_dir / "out").string() + " --max-angle 10 --tolerance 1e-14 --creases rigid"),
+      0)
       << m_err;
   const FoldMesh m = read_fold_mesh(mesh);
   const io::FoldDocument folded = io::read_fold(m_dir / "out" / "folded.fold");
@@ -119,13 +119,11 @@ TEST_F(FoldRun, WritesOneObjPerStepAndAFoldFrameThatAgreesWithIt) {
     double err_max = 0, strain_max = 0;
     for (Eigen::Index e = 0; e < m.E.rows(); ++e) {
       const int p = m.E(e, 0), q = m.E(e, 1);
-      strain_max = std::max(
-          strain_max,
-          std::abs((obj.V.row(q) - obj.V.row(p)).norm() / (m.V.row(q) - m.V.row(p)).norm() - 1));
+      strain_max = std::max(strain_max,
+                            std::abs((obj.V.row(q) - obj.V.row(p)).norm() / (m.V.row(q) - m.V.row(p)).norm() - 1));
       if (m.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
       const int a = m.edge_faces(e, 0), b = m.edge_faces(e, 1);
-      const double angle =
-          fold_angle_deg(obj.V, p, q, third_vertex(m.F, a, p, q), third_vertex(m.F, b, p, q));
+      const double angle = fold_angle_deg(obj.V, p, q, third_vertex(m.F, a, p, q), third_vertex(m.F, b, p, q));
       err_max = std::max(err_max, std::abs(angle - k));
     }
     EXPECT_DOUBLE_EQ(s["crease_angle_error_deg"]["max"].get<double>(), err_max) << "step " << k;
@@ -138,10 +136,8 @@ TEST_F(FoldRun, WritesOneObjPerStepAndAFoldFrameThatAgreesWithIt) {
 
 TEST_F(FoldRun, ThreadCountGivesTheSameBytes) {
   const fs::path mesh = arc_mesh();
-  ASSERT_EQ(run(mesh.string() + " -o " + (m_dir / "t1").string() + " --max-angle 6 --threads 1"), 0)
-      << m_err;
-  ASSERT_EQ(run(mesh.string() + " -o " + (m_dir / "t2").string() + " --max-angle 6 --threads 2"), 0)
-      << m_err;
+  ASSERT_EQ(run(mesh.string() + " -o " + (m_dir / "t1").string() + " --max-angle 6 --threads 1"), 0) << m_err;
+  ASSERT_EQ(run(mesh.string() + " -o " + (m_dir / "t2").string() + " --max-angle 6 --threads 2"), 0) << m_err;
   const auto a = outputs(m_dir / "t1"), b = outputs(m_dir / "t2");
   ASSERT_EQ(a.size(), 7u + 3u);
   EXPECT_TRUE(a == b);
@@ -158,8 +154,7 @@ TEST_F(FoldRun, ResumeAfterAStopOrAKillGivesTheSameBytes) {
   ASSERT_EQ(run(mesh.string() + " -o " + sliced + opts + " --stop-after 3"), 0) << m_err;
   EXPECT_NE(m_err.find("stopped after step 3"), std::string::npos) << m_err;
   EXPECT_FALSE(fs::exists(fs::path(sliced) / step_file_name(4)));
-  EXPECT_EQ(nlohmann::json::parse(read_file(fs::path(sliced) / "report.json"))["status"],
-            "running");
+  EXPECT_EQ(nlohmann::json::parse(read_file(fs::path(sliced) / "report.json"))["status"], "running");
   ASSERT_EQ(run(mesh.string() + " -o " + sliced + opts + " --resume"), 0) << m_err;
   EXPECT_TRUE(outputs(sliced) == whole);
 
@@ -171,8 +166,7 @@ TEST_F(FoldRun, ResumeAfterAStopOrAKillGivesTheSameBytes) {
     const int devnull = ::open("/dev/null", O_WRONLY);
     ::dup2(devnull, 2);
     const std::string m = mesh.string();
-    ::execl(kTool.c_str(), kTool.c_str(), m.c_str(), "-o", killed.c_str(), "--max-angle", "8",
-            nullptr);
+    ::execl(kTool.c_str(), kTool.c_str(), m.c_str(), "-o", killed.c_str(), "--max-angle", "8", nullptr);
     ::_exit(127);
   }
   for (int i = 0; i < 2000 && !fs::exists(fs::path(killed) / step_file_name(2)); ++i)
@@ -195,8 +189,7 @@ TEST_F(FoldRun, ResumeRefusesOtherOptionsOrInput) {
   const auto before = outputs(out);
   EXPECT_EQ(run(mesh.string() + " -o " + out + " --max-angle 5 --resume"), 2);
   EXPECT_NE(m_err.find("different options"), std::string::npos) << m_err;
-  const fs::path other =
-      write_mesh("other.fold", arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90));
+  const fs::path other = write_mesh("other.fold", arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90));
   EXPECT_EQ(run(other.string() + " -o " + out + " --max-angle 4 --resume"), 2);
   EXPECT_NE(m_err.find("different input"), std::string::npos) << m_err;
   EXPECT_EQ(run(mesh.string() + " -o " + (m_dir / "empty").string() + " --resume"), 2);
@@ -220,12 +213,10 @@ TEST_F(FoldRun, ADivergingStepStopsTheRunAndKeepsTheStepsBefore) {
   EXPECT_GE(stopped, 1);
   EXPECT_EQ(report["steps"].size(), static_cast<size_t>(stopped));
   EXPECT_EQ(report["last_complete_step"].get<int>(), stopped - 1);
-  EXPECT_NE(report["message"].get<std::string>().find("step " + std::to_string(stopped)),
-            std::string::npos);
+  EXPECT_NE(report["message"].get<std::string>().find("step " + std::to_string(stopped)), std::string::npos);
   EXPECT_TRUE(fs::exists(fs::path(out) / step_file_name(stopped - 1)));
   EXPECT_FALSE(fs::exists(fs::path(out) / step_file_name(stopped)));
-  EXPECT_EQ(io::read_fold(fs::path(out) / "folded.fold").frames.size(),
-            static_cast<size_t>(stopped));
+  EXPECT_EQ(io::read_fold(fs::path(out) / "folded.fold").frames.size(), static_cast<size_t>(stopped));
 }
 
 TEST_F(FoldRun, BadInputIsOneLineAndWritesNothing) {

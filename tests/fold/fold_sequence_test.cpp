@@ -15,8 +15,7 @@ using testing::arc_crease_sheet;
 using testing::straight_crease_sheet;
 
 FoldMesh straight(char letter, double target) {
-  return fold_mesh_from_document(straight_crease_sheet(6, 4, 60, 40, letter, target),
-                                 "straight.fold");
+  return fold_mesh_from_document(straight_crease_sheet(6, 4, 60, 40, letter, target), "straight.fold");
 }
 
 // Today's exact model (every crease a rigid pair at its angle) or the default.
@@ -80,8 +79,7 @@ TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
         // for a valley and to the back for a mountain.
         EXPECT_GE(r.X.col(2).minCoeff() * sign, -1e-5) << letter << " step " << k;
         if (k > 0) {
-          EXPECT_GT(r.X.col(2).maxCoeff() * sign + r.X.col(2).minCoeff() * sign, 0)
-              << letter << " step " << k;
+          EXPECT_GT(r.X.col(2).maxCoeff() * sign + r.X.col(2).minCoeff() * sign, 0) << letter << " step " << k;
         }
         // And the signed measured angle agrees with every target.
         for (const DrivenCrease& c : seq.units().creases) {
@@ -124,8 +122,7 @@ TEST(FoldSequence, ThePredictorLandsAStraightFoldOnItsNextStep) {
 
 TEST(FoldSequence, ACurvedCreaseFoldsTo90DegreesWithSmallStrain) {
   // One arc (ring 4 of 8) across a 90° annular sector, 384 triangles.
-  const FoldMesh m =
-      fold_mesh_from_document(arc_crease_sheet(8, 24, 60, 140, 90, {{4, 'V'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(8, 24, 60, 140, 90, {{4, 'V'}}, 90), "arc.fold");
   for (const CreaseModel model : {CreaseModel::kRigid, CreaseModel::kHinged}) {
     SCOPED_TRACE(model_name(model));
     FoldSequence seq(m, model_options(model));
@@ -167,8 +164,8 @@ TEST(FoldSequence, ConcentricPleatsFoldWithinATenthOfAPercentStrain) {
 }
 
 TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
-  const FoldMesh m = fold_mesh_from_document(
-      arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "arc.fold");
+  const FoldMesh m =
+      fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_angle_deg = 12;
   FoldSequence a(m, o);
@@ -191,8 +188,7 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
 }
 
 TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
-  const FoldMesh m =
-      fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'M'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'M'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_angle_deg = 8;
   FoldSequence one(m, o);
@@ -206,8 +202,7 @@ TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
 }
 
 TEST(FoldSequence, ExplodingStrainStopsWithTheStepAndTheEdge) {
-  const FoldMesh m =
-      fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90), "arc.fold");
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'V'}}, 90), "arc.fold");
   FoldOptions o;
   o.max_strain = 1e-7;  // a curved fold strains the sheet more than this at once
   FoldSequence seq(m, o);

@@ -53,8 +53,10 @@ void add_edges(io::FoldDocument& doc, CreaseOf crease) {
 inline void push_ccw(io::FoldDocument& doc, int a, int b, int c) {
   const auto& X = doc.vertices_coords;
   const double cross = (X(b, 0) - X(a, 0)) * (X(c, 1) - X(a, 1)) - (X(b, 1) - X(a, 1)) * (X(c, 0) - X(a, 0));
-  if (cross > 0) doc.faces_vertices.push_back({a, b, c});
-  else doc.faces_vertices.push_back({a, c, b});
+  if (cross > 0)
+    doc.faces_vertices.push_back({a, b, c});
+  else
+    doc.faces_vertices.push_back({a, c, b});
 }
 
 inline io::FoldDocument base_document() {

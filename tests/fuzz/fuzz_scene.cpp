@@ -17,12 +17,10 @@ std::filesystem::path g_scene;
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("curvefold-fuzz-scene-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("curvefold-fuzz-scene-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "sheet.obj")
-      << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
-         "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+  std::ofstream(dir / "sheet.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                                      "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
   g_scene = dir / "fuzz.json";
   return 0;
 }

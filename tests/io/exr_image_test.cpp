@@ -70,11 +70,10 @@ TEST(ExrImage, UnreadableFileIsAnErrorNamingIt) {
 TEST(ExrTiles, StripsAndColumnsAssembleToTheWholeImageBitForBit) {
   const cf::io::ExrImage whole = image({0, 0, 7, 5});
   // Three uneven strips, given out of order, and a 2×2 grid.
-  const auto strips =
-      cf::io::assemble_tiles({image({0, 3, 7, 5}), image({0, 0, 7, 1}), image({0, 1, 7, 3})});
+  const auto strips = cf::io::assemble_tiles({image({0, 3, 7, 5}), image({0, 0, 7, 1}), image({0, 1, 7, 3})});
   EXPECT_TRUE(same_bits(strips, whole));
-  const auto grid = cf::io::assemble_tiles(
-      {image({0, 0, 3, 2}), image({3, 0, 7, 2}), image({0, 2, 3, 5}), image({3, 2, 7, 5})});
+  const auto grid =
+      cf::io::assemble_tiles({image({0, 0, 3, 2}), image({3, 0, 7, 2}), image({0, 2, 3, 5}), image({3, 2, 7, 5})});
   EXPECT_TRUE(same_bits(grid, whole));
 }
 
@@ -99,8 +98,7 @@ TEST(ExrDiff, ReportsLargestChannelDifferenceAndPixel) {
   const auto r = cf::io::diff_outputs(a, b);
   EXPECT_FALSE(r.equal);
   ASSERT_EQ(r.findings.size(), 1u);
-  EXPECT_NE(r.findings[0].find("channel R pixel 4,2 differs by 0.5"), std::string::npos)
-      << r.findings[0];
+  EXPECT_NE(r.findings[0].find("channel R pixel 4,2 differs by 0.5"), std::string::npos) << r.findings[0];
   EXPECT_NEAR(r.pixel.value, 0.5, 1e-6);
   EXPECT_NE(cf::io::diff_summary(r).find("max pixel difference 0.5 at a.exr channel R pixel 4,2"),
             std::string::npos)

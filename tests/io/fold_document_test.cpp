@@ -57,10 +57,12 @@ TEST(FoldDocument, RoundTripIsExactAndStable) {
 
 TEST(FoldDocument, MissingFoldAngleIsEmptyAndNullIsNaN) {
   const auto d = parse_fold(R"({"vertices_coords":[[0,0],[1,0]],"edges_vertices":[[0,1]],
-                                "edges_assignment":["V"]})", "t");
+                                "edges_assignment":["V"]})",
+                            "t");
   EXPECT_EQ(d.edges_foldAngle.size(), 0);
   const auto n = parse_fold(R"({"vertices_coords":[[0,0],[1,0]],"edges_vertices":[[0,1]],
-                                "edges_foldAngle":[null]})", "t");
+                                "edges_foldAngle":[null]})",
+                            "t");
   EXPECT_TRUE(std::isnan(n.edges_foldAngle(0)));
 }
 

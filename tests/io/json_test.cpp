@@ -38,11 +38,9 @@ TEST(Json, TypeErrorsNameExpectedFoundAndPath) {
   EXPECT_EQ(error_of([&] { b[1].number(); }), "f: expected a number, found string (a.b[1])");
   EXPECT_EQ(error_of([&] { b[2].index(); }), "f: expected an index, found 2.5 (a.b[2])");
   EXPECT_EQ(error_of([&] { b[3].index(); }), "f: index -1 out of range (a.b[3])");
-  EXPECT_EQ(error_of([&] { b[0].index(1, "vertices"); }),
-            "f: index 1 out of range (1 vertices) (a.b[0])");
+  EXPECT_EQ(error_of([&] { b[0].index(1, "vertices"); }), "f: index 1 out of range (1 vertices) (a.b[0])");
   EXPECT_EQ(error_of([&] { b[4].string(); }), "f: expected a string, found boolean (a.b[4])");
-  EXPECT_EQ(error_of([&] { b[0].integer(2, 5); }),
-            "f: expected an integer from 2 to 5, found 1 (a.b[0])");
+  EXPECT_EQ(error_of([&] { b[0].integer(2, 5); }), "f: expected an integer from 2 to 5, found 1 (a.b[0])");
   EXPECT_EQ(error_of([&] { j.elements(); }), "f: expected an array, found object (top level)");
   EXPECT_EQ(error_of([&] { b.numbers(3); }), "f: expected an array of 3 numbers (a.b)");
   EXPECT_TRUE(b[4].boolean());

@@ -4,9 +4,9 @@
 
 #include <filesystem>
 
+#include "test_dir.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
-#include "test_dir.h"
 
 namespace fs = std::filesystem;
 

@@ -6,8 +6,8 @@
 
 #include "io/fold_document.h"
 #include "io/obj_file.h"
-#include "util/error.h"
 #include "test_dir.h"
+#include "util/error.h"
 
 namespace fs = std::filesystem;
 

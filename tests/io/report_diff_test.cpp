@@ -11,14 +11,12 @@ namespace {
 std::string report(const std::string& status, double strain, int steps, double seconds) {
   std::string s = R"({"input": "/somewhere/mesh.fold", "status": ")" + status + R"(", "steps": [)";
   for (int k = 0; k < steps; ++k)
-    s += std::string(k ? "," : "") + R"({"step": )" + std::to_string(k) +
-         R"(, "strain": {"max": )" + std::to_string(strain * k) +
-         R"(}, "converged": true, "seconds": )" + std::to_string(seconds) + "}";
+    s += std::string(k ? "," : "") + R"({"step": )" + std::to_string(k) + R"(, "strain": {"max": )" +
+         std::to_string(strain * k) + R"(}, "converged": true, "seconds": )" + std::to_string(seconds) + "}";
   return s + R"(], "run": {"threads": 1, "seconds_total": )" + std::to_string(seconds) + "}}";
 }
 
-cf::io::DiffResult compare(const std::string& a, const std::string& b,
-                           const cf::io::DiffOptions& o = {}) {
+cf::io::DiffResult compare(const std::string& a, const std::string& b, const cf::io::DiffOptions& o = {}) {
   const auto pa = cf::test::test_path("a/report.json"), pb = cf::test::test_path("b/report.json");
   std::filesystem::create_directories(pa.parent_path());
   std::filesystem::create_directories(pb.parent_path());
@@ -37,18 +35,14 @@ TEST(ReportDiff, TimingsAndInputPathAreNotCompared) {
 TEST(ReportDiff, FiguresWithinTheRelativeTolerance) {
   cf::io::DiffOptions o;
   o.report_rel_tolerance = 1e-3;
-  EXPECT_TRUE(
-      compare(report("complete", 1e-3, 3, 0), report("complete", 1.0005e-3, 3, 0), o).equal);
+  EXPECT_TRUE(compare(report("complete", 1e-3, 3, 0), report("complete", 1.0005e-3, 3, 0), o).equal);
   const auto r = compare(report("complete", 1e-3, 3, 0), report("complete", 1.01e-3, 3, 0), o);
   EXPECT_FALSE(r.equal);
   ASSERT_EQ(r.findings.size(), 2u);  // steps 1 and 2
-  EXPECT_EQ(r.findings[1].rfind("report.json: steps[2].strain.max 0.002 vs 0.00202", 0), 0u)
-      << r.findings[1];
+  EXPECT_EQ(r.findings[1].rfind("report.json: steps[2].strain.max 0.002 vs 0.00202", 0), 0u) << r.findings[1];
   // steps 1 and 2 differ by the same 1% (which is reported first depends on rounding).
-  EXPECT_NE(cf::io::diff_summary(r).find("(relative) 0.0099"), std::string::npos)
-      << cf::io::diff_summary(r);
-  EXPECT_NE(cf::io::diff_summary(r).find("].strain.max"), std::string::npos)
-      << cf::io::diff_summary(r);
+  EXPECT_NE(cf::io::diff_summary(r).find("(relative) 0.0099"), std::string::npos) << cf::io::diff_summary(r);
+  EXPECT_NE(cf::io::diff_summary(r).find("].strain.max"), std::string::npos) << cf::io::diff_summary(r);
 }
 
 TEST(ReportDiff, StatusAndStepCountExactly) {

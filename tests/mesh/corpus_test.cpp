@@ -72,7 +72,8 @@ TEST(Corpus, EveryCreasePatternMeshesAndFoldedFormsAreRefused) {
       crease_mesh(pattern::read_pattern(f));
       ADD_FAILURE() << "a folded form was meshed";
     } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(f.string() + ": is a folded state, not a crease pattern"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find(f.string() + ": is a folded state, not a crease pattern"),
+                std::string::npos)
           << e.what();
       ++refused;
     }

@@ -18,8 +18,7 @@ using pattern::LineKind;
 using testing::expect_mesh_invariants;
 using Vec = Eigen::Vector2d;
 
-Line line(std::vector<Vec> pts, LineKind kind, double angle, std::string source,
-          bool closed = false) {
+Line line(std::vector<Vec> pts, LineKind kind, double angle, std::string source, bool closed = false) {
   Line l;
   l.points = std::move(pts);
   l.kind = kind;
@@ -29,10 +28,9 @@ Line line(std::vector<Vec> pts, LineKind kind, double angle, std::string source,
   return l;
 }
 
-Line square(double x0, double y0, double size, std::string source,
-            LineKind kind = LineKind::Boundary) {
-  return line({{x0, y0}, {x0 + size, y0}, {x0 + size, y0 + size}, {x0, y0 + size}}, kind, 0,
-              std::move(source), true);
+Line square(double x0, double y0, double size, std::string source, LineKind kind = LineKind::Boundary) {
+  return line({{x0, y0}, {x0 + size, y0}, {x0 + size, y0 + size}, {x0, y0 + size}}, kind, 0, std::move(source),
+              true);
 }
 
 std::vector<Vec> arc(Vec c, double r, double a0, double a1, int n) {
@@ -67,8 +65,7 @@ std::string error_of(const CreasePattern& p, const MeshOptions& o = {}) {
 }
 
 TEST(CreaseMesh, SingleStraightValley) {
-  auto p = pattern_of(
-      {square(0, 0, 100, "sheet"), line({{0, 0}, {100, 100}}, LineKind::Valley, 90, "crease")});
+  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{0, 0}, {100, 100}}, LineKind::Valley, 90, "crease")});
   auto m = checked_mesh(p, {}, "diagonal");
   EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 100 * std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4, 1e-6);
@@ -96,14 +93,12 @@ TEST(CreaseMesh, ConcentricArcsAlternate) {
 }
 
 TEST(CreaseMesh, CrossingCreasesSplitAtTheirIntersection) {
-  auto p = pattern_of({square(0, 0, 10, "sheet"),
-                       line({{0, 0}, {10, 10}}, LineKind::Mountain, -180, "a"),
+  auto p = pattern_of({square(0, 0, 10, "sheet"), line({{0, 0}, {10, 10}}, LineKind::Mountain, -180, "a"),
                        line({{0, 10}, {10, 0}}, LineKind::Valley, 180, "b"),
                        line({{0, 3}, {10, 3.0000001}}, LineKind::Unassigned, 0, "c")});
   auto m = checked_mesh(p, {}, "cross");
   bool centre = false;
-  for (int v = 0; v < m.V.rows(); ++v)
-    centre |= (m.V.row(v) - Eigen::RowVector2d(5, 5)).norm() < 1e-12;
+  for (int v = 0; v < m.V.rows(); ++v) centre |= (m.V.row(v) - Eigen::RowVector2d(5, 5)).norm() < 1e-12;
   EXPECT_TRUE(centre);
 }
 
@@ -151,8 +146,7 @@ TEST(CreaseMesh, NestedOutlinesCrossedByCreasesKeepEveryStrip) {
   EXPECT_NEAR(m.summary.of(LineKind::Boundary).length_mm, 400, 1e-9);
   bool warned = false;
   for (const auto& w : m.summary.warnings)
-    warned |=
-        w.find("kept as facet lines") != std::string::npos && w.find("ring2") != std::string::npos;
+    warned |= w.find("kept as facet lines") != std::string::npos && w.find("ring2") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -160,23 +154,20 @@ TEST(CreaseMesh, NestedOutlinesCrossedByCreasesKeepEveryStrip) {
 // the second and the third: that ring is sheet too; with the crease in the
 // outer ring instead, the ring nothing but black lines touches is a hole.
 TEST(CreaseMesh, ACreaseEndingInARegionMakesItSheet) {
-  auto p = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"),
-                       square(40, 40, 20, "inner"),
+  auto p = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"), square(40, 40, 20, "inner"),
                        line({{25, 50}, {35, 50}}, LineKind::Mountain, -90, "m")});
   auto m = checked_mesh(p, {}, "ending");
   // mid's ring (level 2) has the crease: sheet; inner (level 3) is sheet by parity.
   EXPECT_NEAR(m.summary.sheet_area_mm2, 1e4, 1e-6);
   EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 10, 1e-9);
-  auto empty = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"),
-                           square(40, 40, 20, "inner"),
+  auto empty = pattern_of({square(0, 0, 100, "outer"), square(20, 20, 60, "mid"), square(40, 40, 20, "inner"),
                            line({{5, 50}, {15, 50}}, LineKind::Mountain, -90, "m")});
   EXPECT_NEAR(checked_mesh(empty, {}, "empty ring").summary.sheet_area_mm2, 1e4 - 3600 + 400, 1e-6);
 }
 
 TEST(CreaseMesh, CutsOpenTheSheet) {
   // A slit inside the sheet and a cut from edge to edge.
-  auto p = pattern_of({square(0, 0, 100, "sheet"),
-                       line({{20, 20}, {50, 60}, {80, 20}}, LineKind::Cut, 0, "slit"),
+  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{20, 20}, {50, 60}, {80, 20}}, LineKind::Cut, 0, "slit"),
                        line({{0, 90}, {100, 90}}, LineKind::Cut, 0, "strip"),
                        line({{10, 10}, {90, 10}}, LineKind::Valley, 90, "v")});
   auto m = checked_mesh(p, {}, "cuts");
@@ -192,8 +183,7 @@ TEST(CreaseMesh, CutsOpenTheSheet) {
 }
 
 TEST(CreaseMesh, OneSegmentCutStillOpens) {
-  auto p =
-      pattern_of({square(0, 0, 10, "sheet"), line({{4, 5}, {6, 5}}, LineKind::Cut, 0, "slit")});
+  auto p = pattern_of({square(0, 0, 10, "sheet"), line({{4, 5}, {6, 5}}, LineKind::Cut, 0, "slit")});
   MeshOptions o;
   o.max_edge_mm = 100;  // no refinement of the slit
   auto m = checked_mesh(p, o, "short slit");
@@ -203,8 +193,7 @@ TEST(CreaseMesh, OneSegmentCutStillOpens) {
 TEST(CreaseMesh, GapsAndDuplicatesWithinToleranceAreClosed) {
   // A crease ending 1 µm short of the boundary, one overshooting it a little,
   // a duplicated crease and endpoints that nearly coincide.
-  auto p = pattern_of({square(0, 0, 100, "sheet"),
-                       line({{0.001, 30}, {100, 30}}, LineKind::Valley, 90, "short"),
+  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{0.001, 30}, {100, 30}}, LineKind::Valley, 90, "short"),
                        line({{-0.002, 60}, {100.002, 60}}, LineKind::Mountain, -90, "long"),
                        line({{50, 0}, {50, 30.0005}}, LineKind::Valley, 90, "dup1"),
                        line({{50, 0}, {50, 30}}, LineKind::Valley, 90, "dup2")});
@@ -222,8 +211,7 @@ TEST(CreaseMesh, GapsAndDuplicatesWithinToleranceAreClosed) {
       end = v;
   int boundary = 0, valley = 0;
   for (int e = 0; e < m.E.rows(); ++e)
-    if (m.E(e, 0) == end || m.E(e, 1) == end)
-      boundary += m.assignment[e] == 'B', valley += m.assignment[e] == 'V';
+    if (m.E(e, 0) == end || m.E(e, 1) == end) boundary += m.assignment[e] == 'B', valley += m.assignment[e] == 'V';
   EXPECT_EQ(boundary, 2);
   EXPECT_EQ(valley, 1);
   EXPECT_LT((m.V.row(end) - Eigen::RowVector2d(0.001, 30)).norm(), 0.01);
@@ -264,8 +252,8 @@ TEST(CreaseMesh, NoTriangleOnTwoCreases) {
   const double deg[] = {0, 40, 100, 190};
   for (double d : deg) {
     const double t = d * std::numbers::pi / 180;
-    lines.push_back(line({{25, 25}, {25 + 20 * std::cos(t), 25 + 20 * std::sin(t)}},
-                         LineKind::Mountain, -90, "ray" + std::to_string(int(d))));
+    lines.push_back(line({{25, 25}, {25 + 20 * std::cos(t), 25 + 20 * std::sin(t)}}, LineKind::Mountain, -90,
+                         "ray" + std::to_string(int(d))));
   }
   auto p = pattern_of(lines);
   MeshOptions o;
@@ -278,8 +266,8 @@ TEST(CreaseMesh, NoTriangleOnTwoCreases) {
 TEST(CreaseMesh, SameInputSameBytes) {
   std::vector<Line> lines{square(0, 0, 80, "sheet")};
   for (int i = 1; i <= 3; ++i)
-    lines.push_back(line(arc({40, -40}, 30.0 + 15 * i, 0.6, 2.5, 60), LineKind::Valley, 100,
-                         "a" + std::to_string(i)));
+    lines.push_back(
+        line(arc({40, -40}, 30.0 + 15 * i, 0.6, 2.5, 60), LineKind::Valley, 100, "a" + std::to_string(i)));
   auto p = pattern_of(lines);
   const std::string a = io::fold_text(mesh_fold_document(crease_mesh(p, {}), "t"));
   const std::string b = io::fold_text(mesh_fold_document(crease_mesh(p, {}), "t"));
@@ -305,8 +293,7 @@ TEST(CreaseMesh, BadPatternsAreRefused) {
             "test.svg: the pattern has zero area (all its lines lie on one straight line)");
   EXPECT_EQ(error_of(pattern_of({line({{1, 1}, {1, 1}}, LineKind::Valley, 90, "v")})),
             "test.svg: the pattern has zero area (all its points coincide)");
-  EXPECT_EQ(error_of(pattern_of(
-                {square(0, 0, 1, "s"), line({{0, 0}, {NAN, 1}}, LineKind::Valley, 90, "path3")})),
+  EXPECT_EQ(error_of(pattern_of({square(0, 0, 1, "s"), line({{0, 0}, {NAN, 1}}, LineKind::Valley, 90, "path3")})),
             "test.svg: coordinate is not finite (path3)");
   EXPECT_EQ(error_of(pattern_of({})), "test.svg: no lines to mesh");
 }
@@ -375,13 +362,11 @@ TEST(CreaseMesh, NearTangentCurveEndsAreMerged) {
     const double t = 2.0 * i * std::numbers::pi / 180;
     arc_pts.emplace_back(50 + 50 * std::sin(t), 50 + 50 * (1 - std::cos(t)));
   }
-  auto p = pattern_of({square(0, 0, 100, "sheet"),
-                       line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "straight"),
+  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "straight"),
                        line(arc_pts, LineKind::Facet, 0, "tangent-arc")});
   const auto m = checked_mesh(p, {}, "tangent");
   bool named = false;
-  for (const auto& c : m.summary.cleaned)
-    named |= c.find("tangent-arc onto straight") != std::string::npos;
+  for (const auto& c : m.summary.cleaned) named |= c.find("tangent-arc onto straight") != std::string::npos;
   EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned[0]);
   const double input = sharpest_input_angle(m);
   EXPECT_GT(input, 2.0);  // the 1° wedge at the tangent point is gone
@@ -407,10 +392,9 @@ TEST(CreaseMesh, NoTriangleSharperThanTheBoundOrTheInput) {
 // the mesh edges along a 10 mm arc are at most sqrt(24 ε) R long, while a
 // 500 mm arc (straighter than the max edge needs) gets the max edge.
 TEST(CreaseMesh, TrianglesNextToATightCurveAreSmaller) {
-  auto p =
-      pattern_of({square(0, 0, 100, "sheet"),
-                  line(arc({50, 0}, 10, 0, std::numbers::pi, 180), LineKind::Valley, 90, "tight"),
-                  line(arc({50, -450}, 500, 1.47, 1.67, 100), LineKind::Mountain, -90, "wide")});
+  auto p = pattern_of({square(0, 0, 100, "sheet"),
+                       line(arc({50, 0}, 10, 0, std::numbers::pi, 180), LineKind::Valley, 90, "tight"),
+                       line(arc({50, -450}, 500, 1.47, 1.67, 100), LineKind::Mountain, -90, "wide")});
   MeshOptions o;
   const auto m = checked_mesh(p, o, "tight");
   const double h = std::sqrt(24 * o.curvature_strain) * 10;
@@ -422,8 +406,7 @@ TEST(CreaseMesh, TrianglesNextToATightCurveAreSmaller) {
     const Eigen::RowVector2d c = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3;
     if (std::abs((c - Eigen::RowVector2d(50, 0)).norm() - 10) > 0.5) continue;
     for (int k = 0; k < 3; ++k)
-      longest_near =
-          std::max(longest_near, (m.V.row(m.F(f, k)) - m.V.row(m.F(f, (k + 1) % 3))).norm());
+      longest_near = std::max(longest_near, (m.V.row(m.F(f, k)) - m.V.row(m.F(f, (k + 1) % 3))).norm());
   }
   EXPECT_GT(longest_near, 0);
   EXPECT_LE(longest_near, m.summary.smallest_size_mm + 0.3 * 1.0 + 1e-9);

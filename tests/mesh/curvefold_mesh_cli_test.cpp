@@ -26,8 +26,7 @@ struct MeshRun {
 };
 
 // Runs curvefold-mesh in a fresh folder holding only `name` with `content`.
-MeshRun run_mesh(const std::string& name, const std::string& content,
-                 const std::string& extra = "") {
+MeshRun run_mesh(const std::string& name, const std::string& content, const std::string& extra = "") {
   // Each call gets its own subfolder; stderr goes beside it, not into it.
   static int runs = 0;
   const fs::path dir = cf::test::test_path("run" + std::to_string(runs++));
@@ -49,8 +48,7 @@ const char* kSquare =
     R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)"
     R"(<rect x="0" y="0" width="100" height="100" stroke="#000"/>)";
 
-void expect_refused(const std::string& name, const std::string& content,
-                    const std::string& message) {
+void expect_refused(const std::string& name, const std::string& content, const std::string& message) {
   SCOPED_TRACE(name);
   const MeshRun r = run_mesh(name, content);
   EXPECT_EQ(r.status, 2);
@@ -60,8 +58,8 @@ void expect_refused(const std::string& name, const std::string& content,
 
 // For messages whose middle carries a measured figure worded by the reader
 // (how far a folded form leaves the plane): the fixed parts, exactly.
-void expect_refused_around(const std::string& name, const std::string& content,
-                           const std::string& head, const std::string& tail) {
+void expect_refused_around(const std::string& name, const std::string& content, const std::string& head,
+                           const std::string& tail) {
   SCOPED_TRACE(name);
   const MeshRun r = run_mesh(name, content);
   EXPECT_EQ(r.status, 2);
@@ -76,8 +74,7 @@ void expect_refused_around(const std::string& name, const std::string& content,
 
 TEST(CurvefoldMesh, WritesMeshAndObj) {
   const std::string svg =
-      std::string(kSquare) +
-      R"(<line id="c" x1="0" y1="0" x2="100" y2="100" stroke="#0000ff"/></svg>)";
+      std::string(kSquare) + R"(<line id="c" x1="0" y1="0" x2="100" y2="100" stroke="#0000ff"/></svg>)";
   const MeshRun r = run_mesh("one.svg", svg);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.files, (std::vector<std::string>{"mesh.fold", "mesh.obj", "one.svg"}));
@@ -99,34 +96,31 @@ TEST(CurvefoldMesh, WritesMeshAndObj) {
 }
 
 TEST(CurvefoldMesh, WarningsNameTheFile) {
-  const std::string svg =
-      std::string(kSquare) +
-      R"(<line id="c" x1="0" y1="0" x2="100" y2="100" stroke="#0000ff"/>)"
-      R"(<line id="far" x1="200" y1="0" x2="300" y2="50" stroke="#ff0000"/></svg>)";
+  const std::string svg = std::string(kSquare) +
+                          R"(<line id="c" x1="0" y1="0" x2="100" y2="100" stroke="#0000ff"/>)"
+                          R"(<line id="far" x1="200" y1="0" x2="300" y2="50" stroke="#ff0000"/></svg>)";
   const MeshRun r = run_mesh("w.svg", svg);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(
-      r.err.find("curvefold-mesh: warning: w.svg: 1 line(s) outside the sheet dropped: far\n"),
-      std::string::npos)
+  EXPECT_NE(r.err.find("curvefold-mesh: warning: w.svg: 1 line(s) outside the sheet dropped: far\n"),
+            std::string::npos)
       << r.err;
 }
 
 TEST(CurvefoldMesh, BadInputIsOneLineAndWritesNothing) {
   expect_refused("malformed.svg", R"(<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0L10 10")",
                  "malformed XML: Error parsing start element tag (line 1)");
-  expect_refused_around("malformed.fold", R"({"vertices_coords": [[0,0],)",
-                        "malformed JSON: syntax error", " (line 1)");
+  expect_refused_around("malformed.fold", R"({"vertices_coords": [[0,0],)", "malformed JSON: syntax error",
+                        " (line 1)");
   expect_refused("empty.svg", "", "empty file");
+  expect_refused("open.svg",
+                 R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)"
+                 R"(<line id="v1" x1="0" y1="0" x2="50" y2="50" stroke="#0000ff"/>)"
+                 R"(<line id="m1" x1="50" y1="50" x2="100" y2="0" stroke="#ff0000"/></svg>)",
+                 "lines enclose no area");
   expect_refused(
-      "open.svg",
-      R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)"
-      R"(<line id="v1" x1="0" y1="0" x2="50" y2="50" stroke="#0000ff"/>)"
-      R"(<line id="m1" x1="50" y1="50" x2="100" y2="0" stroke="#ff0000"/></svg>)",
-      "lines enclose no area");
-  expect_refused("nan.svg",
-                 std::string(kSquare) +
-                     R"(<line id="bad" x1="0" y1="NaN" x2="50" y2="50" stroke="#0000ff"/></svg>)",
-                 "bad y1=\"NaN\" (bad)");
+      "nan.svg",
+      std::string(kSquare) + R"(<line id="bad" x1="0" y1="NaN" x2="50" y2="50" stroke="#0000ff"/></svg>)",
+      "bad y1=\"NaN\" (bad)");
   expect_refused(
       "absurd.fold",
       R"({"vertices_coords":[[0,0],[1e12,0],[1,1],[0,1]],"edges_vertices":[[0,1],[1,2],[2,3],[3,0],[0,2]],)"
@@ -139,33 +133,29 @@ TEST(CurvefoldMesh, BadInputIsOneLineAndWritesNothing) {
       "index 7 out of range (4 vertices) (edges_vertices[4][1])");
   expect_refused("types.fold", R"({"vertices_coords":"abc","edges_vertices":[[0,1]]})",
                  "expected an array, found string (vertices_coords)");
-  expect_refused(
-      "zero.fold",
-      R"({"vertices_coords":[[0,0],[1,0],[2,0],[3,0]],"edges_vertices":[[0,1],[1,2],[2,3]],)"
-      R"("edges_assignment":["B","V","B"]})",
-      "the pattern has zero area (all its lines lie on one straight line)");
-  expect_refused(
-      "zero.svg",
-      R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)"
-      R"(<line id="a" x1="0" y1="0" x2="100" y2="0" stroke="#ff0000"/>)"
-      R"(<line id="b" x1="20" y1="0" x2="70" y2="0" stroke="#0000ff"/></svg>)",
-      "the pattern has zero area (all its lines lie on one straight line)");
+  expect_refused("zero.fold",
+                 R"({"vertices_coords":[[0,0],[1,0],[2,0],[3,0]],"edges_vertices":[[0,1],[1,2],[2,3]],)"
+                 R"("edges_assignment":["B","V","B"]})",
+                 "the pattern has zero area (all its lines lie on one straight line)");
+  expect_refused("zero.svg",
+                 R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)"
+                 R"(<line id="a" x1="0" y1="0" x2="100" y2="0" stroke="#ff0000"/>)"
+                 R"(<line id="b" x1="20" y1="0" x2="70" y2="0" stroke="#0000ff"/></svg>)",
+                 "the pattern has zero area (all its lines lie on one straight line)");
   expect_refused_around(
       "folded.fold",
       R"({"vertices_coords":[[0,0,0],[1,0,0],[1,1,1],[0,1,0]],"edges_vertices":[[0,1],[1,2],[2,3],[3,0],[0,2]],)"
       R"("edges_assignment":["B","B","B","B","V"]})",
       "is a folded state, not a crease pattern: ", " mm (vertices_coords)");
-  expect_refused(
-      "black.svg",
-      std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#000000"/></svg>)",
-      "no creases: every stroke is black (#000000, boundary)");
+  expect_refused("black.svg",
+                 std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#000000"/></svg>)",
+                 "no creases: every stroke is black (#000000, boundary)");
 }
 
 TEST(CurvefoldMesh, BadOptionsExitTwo) {
-  const MeshRun r = run_mesh(
-      "one.svg",
-      std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#00f"/></svg>)",
-      "--min-angle 50");
+  const MeshRun r =
+      run_mesh("one.svg", std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#00f"/></svg>)",
+               "--min-angle 50");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.files, std::vector<std::string>{"one.svg"});
 }
@@ -178,15 +168,12 @@ namespace {
 // 0.14 mm here): the summary says it was snapped and names both elements.
 TEST(CurvefoldMesh, SummaryNamesWhatCleaningChanged) {
   const MeshRun r =
-      run_mesh("gap.svg", std::string(kSquare) +
-                              R"(<line id="short-valley" x1="0.1" y1="50" x2="100" y2="50" )"
-                              R"(stroke="#00f" opacity="0.5"/></svg>)");
+      run_mesh("gap.svg", std::string(kSquare) + R"(<line id="short-valley" x1="0.1" y1="50" x2="100" y2="50" )"
+                                                 R"(stroke="#00f" opacity="0.5"/></svg>)");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(
-      r.err.find(
-          "curvefold-mesh: cleaned: 1 dangling end(s) snapped onto the line they stopped short of: "
-          "short-valley onto <rect> #1"),
-      std::string::npos)
+  EXPECT_NE(r.err.find("curvefold-mesh: cleaned: 1 dangling end(s) snapped onto the line they stopped short of: "
+                       "short-valley onto <rect> #1"),
+            std::string::npos)
       << r.err;
 }
 

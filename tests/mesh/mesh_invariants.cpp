@@ -95,8 +95,10 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
   int wrong_boundary = 0, non_manifold_edges = 0;
   for (int e = 0; e < ne; ++e) {
     const char a = mesh.assignment[e];
-    if (faces_of_edge[e] < 1 || faces_of_edge[e] > 2) ++non_manifold_edges;
-    else if ((faces_of_edge[e] == 1) != (a == 'B' || a == 'C')) ++wrong_boundary;
+    if (faces_of_edge[e] < 1 || faces_of_edge[e] > 2)
+      ++non_manifold_edges;
+    else if ((faces_of_edge[e] == 1) != (a == 'B' || a == 'C'))
+      ++wrong_boundary;
     if (!is_crease(a)) {
       EXPECT_EQ(mesh.fold_angle(e), 0) << "edge " << e << " " << a;
     }
@@ -140,8 +142,10 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
     std::vector<int> first_face(ne, -1);
     for (int f = 0; f < nf; ++f)
       for (int e : face_edges[f]) {
-        if (first_face[e] < 0) first_face[e] = f;
-        else comp[find(f)] = find(first_face[e]);
+        if (first_face[e] < 0)
+          first_face[e] = f;
+        else
+          comp[find(f)] = find(first_face[e]);
       }
     std::set<int> roots;
     for (int f = 0; f < nf; ++f) roots.insert(find(f));
@@ -237,7 +241,8 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
       m = std::min(m, std::atan2(std::abs(cross(u, w)), u.dot(w)) * 180 / std::numbers::pi);
     }
     if (m >= s.min_angle_deg - 1e-6) continue;
-    if (near_sharp[F(f, 0)] || near_sharp[F(f, 1)] || near_sharp[F(f, 2)]) ++exempt;
+    if (near_sharp[F(f, 0)] || near_sharp[F(f, 1)] || near_sharp[F(f, 2)])
+      ++exempt;
     else {
       ++below;
       if (m < worst_below) {
@@ -246,8 +251,9 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
       }
     }
   }
-  EXPECT_EQ(below, 0) << "triangles under the " << s.min_angle_deg << "° bound away from sharp input angles and crease splits ("
-                      << exempt << " next to them); worst " << worst_below << "° " << worst_where;
+  EXPECT_EQ(below, 0) << "triangles under the " << s.min_angle_deg
+                      << "° bound away from sharp input angles and crease splits (" << exempt
+                      << " next to them); worst " << worst_below << "° " << worst_where;
   // Edge lengths: refinement bounds every edge.
   // (Not the edges from the vertices splitting triangles on two creases,
   // inserted after refinement: one reaches across the old triangle's
@@ -256,7 +262,8 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
   for (int v : mesh.crease_split_vertices) split_vertex[v] = 1;
   double longest = 0;
   for (int e = 0; e < ne; ++e)
-    if (!split_vertex[E(e, 0)] && !split_vertex[E(e, 1)]) longest = std::max(longest, (P(E(e, 0)) - P(E(e, 1))).norm());
+    if (!split_vertex[E(e, 0)] && !split_vertex[E(e, 1)])
+      longest = std::max(longest, (P(E(e, 0)) - P(E(e, 1))).norm());
   EXPECT_LE(longest, s.max_edge_mm * (1 + 1e-9));
 
   // Every drawn line is a chain of mesh edges with its assignment and angle:
@@ -325,7 +332,8 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
       const int src = mesh.edge_source[best];
       if (src != sg.line && !line_passes(src, p)) {
         ++wrong_kind;
-        if (first_problem.empty()) first_problem = "edge from " + mesh.sources[src] + " on " + pat.lines[sg.line].source;
+        if (first_problem.empty())
+          first_problem = "edge from " + mesh.sources[src] + " on " + pat.lines[sg.line].source;
         continue;
       }
       const auto& line = pat.lines[src];
@@ -351,7 +359,8 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
   for (LineKind k : {LineKind::Mountain, LineKind::Valley}) {
     double got = 0;
     for (int e = 0; e < ne; ++e)
-      if (mesh.edge_source[e] >= 0 && pat.lines[mesh.edge_source[e]].kind == k) got += (P(E(e, 0)) - P(E(e, 1))).norm();
+      if (mesh.edge_source[e] >= 0 && pat.lines[mesh.edge_source[e]].kind == k)
+        got += (P(E(e, 0)) - P(E(e, 1))).norm();
     const double src = pat.length(k);
     EXPECT_NEAR(got, src, 0.005 * src + 1e-9) << "length of edges from " << static_cast<char>(k) << " lines";
     EXPECT_LE(s.of(k).length_mm, got + 1e-9);

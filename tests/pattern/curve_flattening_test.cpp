@@ -12,25 +12,22 @@ using Eigen::Vector2d;
 
 double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
   const Vector2d ab = b - a;
-  const double t =
-      ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
 
 double polyline_distance(const Vector2d& p, const std::vector<Vector2d>& poly) {
   double best = 1e300;
-  for (size_t i = 1; i < poly.size(); ++i)
-    best = std::min(best, segment_distance(p, poly[i - 1], poly[i]));
+  for (size_t i = 1; i < poly.size(); ++i) best = std::min(best, segment_distance(p, poly[i - 1], poly[i]));
   return best;
 }
 
 // Two-sided distance between a segment and its polyline, from dense samples.
 // Sample spacing is kept far below the tolerance so sampling error is small.
-std::pair<double, double> distances(const Vector2d& start, const PathSegment& s,
-                                    const std::vector<Vector2d>& poly, int samples) {
+std::pair<double, double> distances(const Vector2d& start, const PathSegment& s, const std::vector<Vector2d>& poly,
+                                    int samples) {
   std::vector<Vector2d> curve(static_cast<size_t>(samples) + 1);
-  for (int k = 0; k <= samples; ++k)
-    curve[static_cast<size_t>(k)] = segment_point(start, s, double(k) / samples);
+  for (int k = 0; k <= samples; ++k) curve[static_cast<size_t>(k)] = segment_point(start, s, double(k) / samples);
   double curve_to_poly = 0;
   for (const auto& c : curve) curve_to_poly = std::max(curve_to_poly, polyline_distance(c, poly));
   double poly_to_curve = 0;
@@ -98,8 +95,8 @@ TEST(CurveFlattening, StraightCubicIsOnePiece) {
 
 TEST(CurveFlattening, CuspAndLoopCubics) {
   // A cusp (control points crossed) and a loop; both must stay within tolerance.
-  for (auto [c1, c2] : {std::pair{Vector2d(100, 100), Vector2d(0, 100)},
-                        std::pair{Vector2d(150, 100), Vector2d(-50, 100)}}) {
+  for (auto [c1, c2] :
+       {std::pair{Vector2d(100, 100), Vector2d(0, 100)}, std::pair{Vector2d(150, 100), Vector2d(-50, 100)}}) {
     PathSegment s;
     s.kind = PathSegment::Kind::Cubic;
     s.c1 = c1;

@@ -12,9 +12,7 @@ namespace {
 
 using Eigen::Vector2d;
 
-CreasePattern read(const std::string& text, PatternOptions o = {}) {
-  return read_fold_pattern(text, "t.fold", o);
-}
+CreasePattern read(const std::string& text, PatternOptions o = {}) { return read_fold_pattern(text, "t.fold", o); }
 
 std::string error_of(const std::string& text, PatternOptions o = {}) {
   try {
@@ -90,20 +88,17 @@ TEST(FoldReader, AssignmentLetters) {
 }
 
 TEST(FoldReader, MissingAssignmentIsUnassigned) {
-  auto cp = read(
-      R"json({"vertices_coords": [[0,0],[1,0],[1,1]], "edges_vertices": [[0,1],[1,2],[2,0]]})json");
+  auto cp = read(R"json({"vertices_coords": [[0,0],[1,0],[1,1]], "edges_vertices": [[0,1],[1,2],[2,0]]})json");
   for (const auto& l : cp.lines) EXPECT_EQ(l.kind, LineKind::Unassigned);
   ASSERT_EQ(cp.warnings.size(), 1u);
   EXPECT_EQ(cp.warnings[0], "no edges_assignment: every edge read as unassigned (U)");
 }
 
 TEST(FoldReader, Units) {
-  auto in =
-      read(R"json({"frame_unit": "in", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
+  auto in = read(R"json({"frame_unit": "in", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
     "edges_assignment": ["V"]})json");
   EXPECT_DOUBLE_EQ(in.length(LineKind::Valley), 25.4);
-  auto cm =
-      read(R"json({"frame_unit": "cm", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
+  auto cm = read(R"json({"frame_unit": "cm", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
     "edges_assignment": ["V"]})json");
   EXPECT_DOUBLE_EQ(cm.length(LineKind::Valley), 10);
   auto unit = read(
@@ -113,11 +108,10 @@ TEST(FoldReader, Units) {
   PatternOptions o;
   o.width_mm = 150;
   EXPECT_DOUBLE_EQ(read(kSquare, o).length(LineKind::Boundary), 600);
-  EXPECT_EQ(
-      error_of(
-          R"json({"frame_unit": "furlong", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
+  EXPECT_EQ(error_of(
+                R"json({"frame_unit": "furlong", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
     "edges_assignment": ["V"]})json"),
-      "t.fold: unknown frame_unit \"furlong\" (frame_unit)");
+            "t.fold: unknown frame_unit \"furlong\" (frame_unit)");
 }
 
 TEST(FoldReader, OrigamiSimulatorXZPlaneIsProjectedWithFacesCounterClockwise) {
@@ -137,8 +131,7 @@ TEST(FoldReader, OrigamiSimulatorXZPlaneIsProjectedWithFacesCounterClockwise) {
   auto rev = read(R"json({"vertices_coords": [[0,0,0],[0,0,1],[1,0,1],[1,0,0]],
     "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","M"],
     "faces_vertices": [[2,1,0],[3,2,0]]})json");
-  std::vector<Vector2d> tri2{rev.lines[1].points[1], rev.lines[0].points[1],
-                             rev.lines[0].points[0]};
+  std::vector<Vector2d> tri2{rev.lines[1].points[1], rev.lines[0].points[1], rev.lines[0].points[0]};
   EXPECT_GT(signed_area(tri2), 0);
 }
 
@@ -163,25 +156,23 @@ TEST(FoldReader, FoldedFormsAreRefused) {
             "plane by up to 0.131 mm "
             "(vertices_coords)");
   // Flat-folded: the square folded along its diagonal, one face flipped.
-  EXPECT_EQ(
-      error_of(
-          R"json({"frame_classes": ["foldedForm"], "vertices_coords": [[0,0],[1,0],[0,0],[0,1]],
+  EXPECT_EQ(error_of(
+                R"json({"frame_classes": ["foldedForm"], "vertices_coords": [[0,0],[1,0],[0,0],[0,1]],
     "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[1,3]], "edges_assignment": ["B","B","B","B","V"],
     "faces_vertices": [[0,1,3],[1,2,3]]})json"),
-      "t.fold: is a folded state, not a crease pattern: some faces are flipped over (flat-folded) "
-      "(faces_vertices)");
+            "t.fold: is a folded state, not a crease pattern: some faces are flipped over (flat-folded) "
+            "(faces_vertices)");
   // Same orientation but stacked on one another.
   EXPECT_EQ(error_of(R"json({"vertices_coords": [[0,0],[1,0],[1,1],[0.5,0.2]],
     "edges_vertices": [[0,1],[1,2],[2,0],[0,3]], "edges_assignment": ["B","B","B","V"],
     "faces_vertices": [[0,1,2],[0,1,2]]})json"),
             "t.fold: is a folded state, not a crease pattern: its faces overlap (faces_vertices)");
   // No faces, labelled folded, vertices on top of one another.
-  EXPECT_EQ(
-      error_of(R"json({"frame_classes": ["foldedForm"], "vertices_coords": [[0,0],[1,0],[0,0]],
+  EXPECT_EQ(error_of(R"json({"frame_classes": ["foldedForm"], "vertices_coords": [[0,0],[1,0],[0,0]],
     "edges_vertices": [[0,1],[1,2]], "edges_assignment": ["V","B"]})json"),
-      "t.fold: is a folded state, not a crease pattern: labelled foldedForm and vertices lie on "
-      "one another "
-      "(vertices_coords)");
+            "t.fold: is a folded state, not a crease pattern: labelled foldedForm and vertices lie on "
+            "one another "
+            "(vertices_coords)");
 }
 
 TEST(FoldReader, BadInput) {
@@ -203,19 +194,18 @@ TEST(FoldReader, BadInput) {
           R"json({"vertices_coords": [[0,0],[2e7,0]], "edges_vertices": [[0,1]], "edges_assignment": ["V"]})json"),
       "t.fold: coordinate out of range (|x| > 1e7 mm) (vertices_coords)");
   // The file layer's own checks come through with their JSON paths.
-  EXPECT_NE(error_of(R"json({"vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,5]]})json")
-                .find("edges_vertices"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(R"json({"vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,5]]})json").find("edges_vertices"),
+      std::string::npos);
   EXPECT_NE(error_of("{ nope").find("t.fold: "), std::string::npos);
 }
 
 TEST(FoldReader, UnassignedWhenNoCreasesTurnsFacetsIntoHinges) {
   PatternOptions o;
   o.unassigned_when_no_creases = true;
-  auto cp =
-      read(R"json({"vertices_coords": [[0,0],[1,0],[1,1]], "edges_vertices": [[0,1],[1,2],[2,0]],
+  auto cp = read(R"json({"vertices_coords": [[0,0],[1,0],[1,1]], "edges_vertices": [[0,1],[1,2],[2,0]],
     "edges_assignment": ["B","B","F"]})json",
-           o);
+                 o);
   EXPECT_EQ(cp.lines[2].kind, LineKind::Unassigned);
 }
 

@@ -8,8 +8,8 @@
 #include <map>
 
 #include "pattern/svg_reader.h"
-#include "util/error.h"
 #include "test_dir.h"
+#include "util/error.h"
 
 namespace cf::pattern {
 namespace {
@@ -24,8 +24,7 @@ const char* kFold = R"json({"vertices_coords": [[0,0],[10,0],[10,10],[0,10]],
 
 class TempDir {
  public:
-  TempDir()
-      : m_path(cf::test::test_dir()) {}
+  TempDir() : m_path(cf::test::test_dir()) {}
   fs::path write(const std::string& name, const std::string& text) const {
     fs::path p = m_path / name;
     std::ofstream(p, std::ios::binary) << text;
@@ -63,8 +62,7 @@ TEST(ReadPattern, FormatFromExtensionOrContent) {
   EXPECT_EQ(error_of(empty), empty.string() + ": empty file");
   // The extension wins over the content: FOLD text named .svg is malformed XML.
   const fs::path wrong = dir.write("wrong.svg", kFold);
-  EXPECT_NE(error_of(wrong).find(wrong.string() + ": malformed XML"), std::string::npos)
-      << error_of(wrong);
+  EXPECT_NE(error_of(wrong).find(wrong.string() + ": malformed XML"), std::string::npos) << error_of(wrong);
   const fs::path missing = dir.write("x", "").parent_path() / "missing.svg";
   EXPECT_NE(error_of(missing).find("missing.svg"), std::string::npos);
 }
@@ -74,8 +72,7 @@ TEST(ReadPattern, FileNameInResultAndErrors) {
   const fs::path p = dir.write("p.svg", kSvg);
   EXPECT_EQ(read_pattern(p).file, p.string());
   const fs::path bad = dir.write("bad.svg", "<svg><path d='M 0 0 L x' stroke='red'/></svg>");
-  EXPECT_EQ(error_of(bad),
-            bad.string() + ": bad path data: expected a number at \"x\" (offset 8) (<path> #1)");
+  EXPECT_EQ(error_of(bad), bad.string() + ": bad path data: expected a number at \"x\" (offset 8) (<path> #1)");
 }
 
 TEST(ReadPattern, DefaultCurveTolerance) {
@@ -84,8 +81,7 @@ TEST(ReadPattern, DefaultCurveTolerance) {
   EXPECT_DOUBLE_EQ(default_curve_tolerance(1e6), 0.25);  // clamped above
   // Used when the options give none: a 100 mm circle gets 0.025 mm chords.
   TempDir dir;
-  const fs::path p =
-      dir.write("c.svg", R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm"
+  const fs::path p = dir.write("c.svg", R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm"
     viewBox="0 0 100 100"><circle cx="50" cy="50" r="50" stroke="red"/></svg>)svg");
   const CreasePattern cp = read_pattern(p);
   const auto& pts = cp.lines.at(0).points;
@@ -116,8 +112,7 @@ void expect_well_formed(const CreasePattern& cp, const std::string& name) {
   size_t creases = 0;
   for (const auto& l : cp.lines) {
     ASSERT_GE(l.points.size(), 2u) << name << " " << l.source;
-    for (const auto& p : l.points)
-      ASSERT_TRUE(p.allFinite() && p.cwiseAbs().maxCoeff() <= 1e7) << name;
+    for (const auto& p : l.points) ASSERT_TRUE(p.allFinite() && p.cwiseAbs().maxCoeff() <= 1e7) << name;
     for (size_t i = 1; i < l.points.size(); ++i)
       EXPECT_GT((l.points[i] - l.points[i - 1]).norm(), 0) << name << " " << l.source;
     EXPECT_FALSE(l.source.empty()) << name;
@@ -175,8 +170,7 @@ TEST(ReadPatternCorpus, FoldFilesReadOrAreRefusedAsFolded) {
       expect_well_formed(cp, name);
     } else {
       const std::string e = error_of(f);
-      EXPECT_EQ(e.rfind(f.string() + ": is a folded state, not a crease pattern: ", 0), 0u)
-          << name << ": " << e;
+      EXPECT_EQ(e.rfind(f.string() + ": is a folded state, not a crease pattern: ", 0), 0u) << name << ": " << e;
     }
   }
   EXPECT_EQ(seen, crease_pattern.size());
@@ -233,10 +227,9 @@ namespace {
 // piece): independent of the flattening.
 template <typename F>
 double arc_length(F derivative) {
-  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0, 0.5384693101056831,
-                              0.9061798459386640};
-  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                              0.4786286704993665, 0.2369268850561891};
+  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0, 0.5384693101056831, 0.9061798459386640};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                              0.2369268850561891};
   double sum = 0;
   const int pieces = 64;
   for (int p = 0; p < pieces; ++p)
@@ -247,16 +240,14 @@ double arc_length(F derivative) {
   return sum;
 }
 
-double cubic_length(Eigen::Vector2d p0, Eigen::Vector2d p1, Eigen::Vector2d p2,
-                    Eigen::Vector2d p3) {
+double cubic_length(Eigen::Vector2d p0, Eigen::Vector2d p1, Eigen::Vector2d p2, Eigen::Vector2d p3) {
   return arc_length([&](double u) -> Eigen::Vector2d {
     return 3 * (1 - u) * (1 - u) * (p1 - p0) + 6 * (1 - u) * u * (p2 - p1) + 3 * u * u * (p3 - p2);
   });
 }
 
 double quadratic_length(Eigen::Vector2d p0, Eigen::Vector2d q, Eigen::Vector2d p1) {
-  return arc_length(
-      [&](double u) -> Eigen::Vector2d { return 2 * (1 - u) * (q - p0) + 2 * u * (p1 - q); });
+  return arc_length([&](double u) -> Eigen::Vector2d { return 2 * (1 - u) * (q - p0) + 2 * u * (p1 - q); });
 }
 
 double distance_to_boundary(const CreasePattern& cp, const Eigen::Vector2d& p) {

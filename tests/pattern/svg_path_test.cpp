@@ -59,8 +59,7 @@ TEST(SvgPath, HorizontalAndVertical) {
 
 TEST(SvgPath, CompactNumbers) {
   // "1.5.5" is 1.5 then .5; "-1-2" two numbers; exponents; no separators.
-  expect_points(ends(parse_path_data("M1.5.5L-1-2l1e1-1E-1")[0]),
-                {{1.5, 0.5}, {-1, -2}, {9, -2.1}});
+  expect_points(ends(parse_path_data("M1.5.5L-1-2l1e1-1E-1")[0]), {{1.5, 0.5}, {-1, -2}, {9, -2.1}});
   expect_points(ends(parse_path_data("M+1,+2L3.e1,4")[0]), {{1, 2}, {30, 4}});
   expect_points(ends(parse_path_data("  M\t1\n2\r\nL 3 , 4  ")[0]), {{1, 2}, {3, 4}});
 }
@@ -101,8 +100,8 @@ TEST(SvgPath, QuadraticsBecomeExactCubics) {
   const auto& s = q[0].segments[0];
   EXPECT_EQ(s.kind, Kind::Cubic);
   for (double u : {0.0, 0.25, 0.5, 0.8, 1.0}) {
-    const Vector2d want = (1 - u) * (1 - u) * Vector2d(0, 0) + 2 * u * (1 - u) * Vector2d(1, 2) +
-                          u * u * Vector2d(2, 0);
+    const Vector2d want =
+        (1 - u) * (1 - u) * Vector2d(0, 0) + 2 * u * (1 - u) * Vector2d(1, 2) + u * u * Vector2d(2, 0);
     EXPECT_LT((segment_point(q[0].start, s, u) - want).norm(), 1e-14) << u;
   }
   auto r = parse_path_data("m0 0 q 1 2 2 0");
@@ -171,8 +170,8 @@ TEST(SvgPath, ArcFlagsPickTheFourArcs) {
     double expect_dt_sign;
     bool expect_large;
   };
-  for (Case c : {Case{false, false, -1, false}, Case{false, true, 1, false},
-                 Case{true, false, -1, true}, Case{true, true, 1, true}}) {
+  for (Case c : {Case{false, false, -1, false}, Case{false, true, 1, false}, Case{true, false, -1, true},
+                 Case{true, true, 1, true}}) {
     PathSegment s;
     ASSERT_TRUE(arc_segment({0, 0}, 10, 10, 0, c.large, c.sweep, {10, 0}, s));
     EXPECT_EQ(s.dt > 0 ? 1 : -1, c.expect_dt_sign) << c.large << c.sweep;
@@ -180,8 +179,7 @@ TEST(SvgPath, ArcFlagsPickTheFourArcs) {
     // The small and large arcs of one sweep are on opposite centres and sum to a full turn.
     EXPECT_NEAR(s.centre.x(), 5, 1e-12);
     EXPECT_NEAR(std::abs(s.centre.y()), std::sqrt(75.0), 1e-12);
-    EXPECT_NEAR(std::abs(s.dt), c.large ? 2 * std::numbers::pi - std::acos(0.5) : std::acos(0.5),
-                1e-12);
+    EXPECT_NEAR(std::abs(s.dt), c.large ? 2 * std::numbers::pi - std::acos(0.5) : std::acos(0.5), 1e-12);
   }
   // The centre lies on the side the flags say (F.6.5: sign from fA != fS).
   PathSegment s;
@@ -312,8 +310,7 @@ INSTANTIATE_TEST_SUITE_P(
                     BadPath{"M 1", "expected a number at end of data (offset 3)"},
                     BadPath{"M 0 0 L 1 2 3", "expected a number at end of data (offset 13)"},
                     BadPath{"M 0 0 K 1 2", "unknown path command at \"K 1 2\" (offset 6)"},
-                    BadPath{"M 0 0 A 1 1 0 2 0 5 5",
-                            "expected an arc flag (0 or 1) at \"2 0 5 5\" (offset 14)"},
+                    BadPath{"M 0 0 A 1 1 0 2 0 5 5", "expected an arc flag (0 or 1) at \"2 0 5 5\" (offset 14)"},
                     BadPath{"M 0 0 L 1e999 0", "number out of range at \"1e999 0\" (offset 8)"},
                     BadPath{"M 0 0 L nan 0", "expected a number at \"nan 0\" (offset 8)"},
                     BadPath{"M 0 0 Z 5", "expected a command after Z at \"5\" (offset 8)"},
@@ -333,8 +330,7 @@ TEST(SvgPathFuzz, RandomPathDataParsesOrFailsCleanly) {
   // numbers in SVG's many spellings, separators, and the odd stray byte.
   const std::vector<std::string> commands = {"M", "m", "L", "l", "H", "h", "V", "v", "C", "c",
                                              "S", "s", "Q", "q", "T", "t", "A", "a", "Z", "z"};
-  const std::vector<std::string> numbers = {"0",     "1",  "-2.5", ".5",    "1e2",
-                                            "-1E-1", "3.", "+4",   "1.5.5", "01"};
+  const std::vector<std::string> numbers = {"0", "1", "-2.5", ".5", "1e2", "-1E-1", "3.", "+4", "1.5.5", "01"};
   const std::vector<std::string> separators = {" ", ",", "", "\n", " , "};
   const std::string junk = "x#(%e";
   std::uniform_int_distribution<size_t> tokens(0, 30), any(0, 1000);

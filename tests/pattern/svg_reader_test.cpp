@@ -19,9 +19,7 @@ std::string sheet(const std::string& body, const std::string& extra_root = "") {
          extra_root + ">\n" + body + "\n</svg>\n";
 }
 
-CreasePattern read(const std::string& text, PatternOptions o = {}) {
-  return read_svg(text, "t.svg", o);
-}
+CreasePattern read(const std::string& text, PatternOptions o = {}) { return read_svg(text, "t.svg", o); }
 
 // The message of the cf::Error reading `text` throws ("" if none).
 std::string error_of(const std::string& text, PatternOptions o = {}) {
@@ -104,8 +102,8 @@ TEST(SvgReader, CircleIsFlattenedWithinTolerance) {
   // Just enough points: halving the tolerance needs about sqrt(2) times as many.
   o.curve_tolerance_mm = 0.005;
   auto finer = read(sheet(R"svg(<circle id="c" cx="50" cy="50" r="20" stroke="red"/>)svg"), o);
-  EXPECT_NEAR(static_cast<double>(find(finer, "c")->points.size()) / static_cast<double>(p.size()),
-              std::sqrt(2.0), 0.1);
+  EXPECT_NEAR(static_cast<double>(find(finer, "c")->points.size()) / static_cast<double>(p.size()), std::sqrt(2.0),
+              0.1);
   // Chords with sagitta <= tol shorten the circle by a fraction below tol / r.
   EXPECT_LE(cp.length(LineKind::Mountain), 2 * std::numbers::pi * 20);
   EXPECT_GE(cp.length(LineKind::Mountain), 2 * std::numbers::pi * 20 * (1 - 0.01 / 20));
@@ -114,8 +112,7 @@ TEST(SvgReader, CircleIsFlattenedWithinTolerance) {
 TEST(SvgReader, RoundedRect) {
   PatternOptions o;
   o.curve_tolerance_mm = 0.001;
-  auto cp = read(
-      sheet(R"svg(<rect id="r" x="10" y="10" width="40" height="20" rx="5" stroke="red"/>)svg"), o);
+  auto cp = read(sheet(R"svg(<rect id="r" x="10" y="10" width="40" height="20" rx="5" stroke="red"/>)svg"), o);
   // Perimeter: straight parts 2(40-10) + 2(20-10) plus one full circle of radius 5.
   // Chords with sagitta <= tol shorten an arc of radius r by a fraction below tol / r.
   const double corners = 2 * std::numbers::pi * 5, slack = corners * 0.001 / 5;
@@ -124,8 +121,7 @@ TEST(SvgReader, RoundedRect) {
   // The corners bulge inwards: every point inside the rect (y flipped: 70..90),
   // and the corner points on their quarter circles.
   for (const auto& p : find(cp, "r")->points) {
-    EXPECT_TRUE(p.x() >= 10 - 1e-9 && p.x() <= 50 + 1e-9 && p.y() >= 70 - 1e-9 &&
-                p.y() <= 90 + 1e-9)
+    EXPECT_TRUE(p.x() >= 10 - 1e-9 && p.x() <= 50 + 1e-9 && p.y() >= 70 - 1e-9 && p.y() <= 90 + 1e-9)
         << p.transpose();
     const Vector2d c(p.x() < 30 ? 15 : 45, p.y() < 80 ? 75 : 85);
     if (std::abs(p.x() - 30) > 15 && std::abs(p.y() - 80) > 5 - 1e-9) {
@@ -138,15 +134,13 @@ TEST(SvgReader, RoundedRect) {
                     o);
   EXPECT_NEAR(autor.length(LineKind::Mountain), cp.length(LineKind::Mountain), 1e-12);
   // ry defaults to rx; radii clamp to half the sides.
-  auto clamp = read(
-      sheet(R"svg(<rect id="r" x="0" y="0" width="10" height="10" rx="50" stroke="red"/>)svg"), o);
+  auto clamp = read(sheet(R"svg(<rect id="r" x="0" y="0" width="10" height="10" rx="50" stroke="red"/>)svg"), o);
   EXPECT_LE(clamp.length(LineKind::Mountain), corners);
   EXPECT_GE(clamp.length(LineKind::Mountain), corners - slack);
 }
 
 TEST(SvgReader, SubpathsBecomeSeparateLines) {
-  auto cp =
-      read(sheet(R"svg(<path id="p" d="M0 0 L 10 0 M 0 5 L 10 5 L 10 8 Z" stroke="red"/>)svg"));
+  auto cp = read(sheet(R"svg(<path id="p" d="M0 0 L 10 0 M 0 5 L 10 5 L 10 8 Z" stroke="red"/>)svg"));
   ASSERT_EQ(cp.lines.size(), 2u);
   EXPECT_FALSE(cp.lines[0].closed);
   EXPECT_TRUE(cp.lines[1].closed);
@@ -205,8 +199,7 @@ TEST(SvgReader, OffPaletteColoursAreWarnedAboutAndIgnored) {
   ASSERT_EQ(cp.lines.size(), 1u);
   ASSERT_EQ(cp.warnings.size(), 2u);
   EXPECT_EQ(cp.warnings[0], "stroke #00ffff is not one of Origami Simulator's colours; ignored: c");
-  EXPECT_EQ(cp.warnings[1],
-            "stroke #808080 is not one of Origami Simulator's colours; ignored: a, b");
+  EXPECT_EQ(cp.warnings[1], "stroke #808080 is not one of Origami Simulator's colours; ignored: a, b");
 }
 
 TEST(SvgReader, SnapColoursOption) {
@@ -233,11 +226,9 @@ TEST(SvgReader, MidChannelColoursAreReadAsTheNearestPureColourWithAWarning) {
   EXPECT_EQ(find(cp, "a")->kind, LineKind::Valley);
   EXPECT_EQ(find(cp, "g")->kind, LineKind::Boundary);
   ASSERT_EQ(cp.warnings.size(), 2u);
-  EXPECT_EQ(
-      cp.warnings[0],
-      "stroke #2e3192 is not a pure palette colour; read as V (the nearest pure colour): a, b");
-  EXPECT_EQ(cp.warnings[1],
-            "stroke #666666 is not a pure palette colour; read as B (the nearest pure colour): g");
+  EXPECT_EQ(cp.warnings[0],
+            "stroke #2e3192 is not a pure palette colour; read as V (the nearest pure colour): a, b");
+  EXPECT_EQ(cp.warnings[1], "stroke #666666 is not a pure palette colour; read as B (the nearest pure colour): g");
 }
 
 TEST(SvgReader, NearPureColoursClassifyWithoutSnapping) {
@@ -339,8 +330,7 @@ TEST(SvgReaderStyles, CascadeAttributeClassInline) {
 }
 
 TEST(SvgReaderStyles, CdataStyleSheet) {
-  auto cp =
-      read(sheet(R"svg(<style type="text/css"><![CDATA[ .x { stroke: rgb(255,0,0) } ]]></style>
+  auto cp = read(sheet(R"svg(<style type="text/css"><![CDATA[ .x { stroke: rgb(255,0,0) } ]]></style>
     <path class="x" id="p" d="M0 0 H 10"/>)svg"));
   EXPECT_EQ(find(cp, "p")->kind, LineKind::Mountain);
 }
@@ -352,13 +342,11 @@ TEST(SvgReaderUnits, PhysicalSizeFromWidthAndHeight) {
     double mm_per_unit;
   };
   // The viewBox is 0 0 100 50; a line from (0,0) to (100,0) spans the width.
-  for (Case c :
-       {Case{"200mm", "100mm", 2}, Case{"20cm", "10cm", 2}, Case{"4in", "2in", 4 * 25.4 / 100},
-        Case{"288pt", "144pt", 4 * 25.4 / 100}, Case{"24pc", "12pc", 4 * 25.4 / 100},
-        Case{"384px", "192px", 4 * 25.4 / 100}, Case{"384", "192", 4 * 25.4 / 100}}) {
-    const std::string svg =
-        std::string(R"svg(<svg xmlns="http://www.w3.org/2000/svg" width=")svg") + c.w +
-        "\" height=\"" + c.h + R"svg(" viewBox="0 0 100 50">
+  for (Case c : {Case{"200mm", "100mm", 2}, Case{"20cm", "10cm", 2}, Case{"4in", "2in", 4 * 25.4 / 100},
+                 Case{"288pt", "144pt", 4 * 25.4 / 100}, Case{"24pc", "12pc", 4 * 25.4 / 100},
+                 Case{"384px", "192px", 4 * 25.4 / 100}, Case{"384", "192", 4 * 25.4 / 100}}) {
+    const std::string svg = std::string(R"svg(<svg xmlns="http://www.w3.org/2000/svg" width=")svg") + c.w +
+                            "\" height=\"" + c.h + R"svg(" viewBox="0 0 100 50">
       <line id="l" x1="0" y1="0" x2="100" y2="0" stroke="red"/></svg>)svg";
     auto cp = read(svg);
     EXPECT_NEAR(cp.length(LineKind::Mountain), 100 * c.mm_per_unit, 1e-9) << c.w;
@@ -382,9 +370,8 @@ TEST(SvgReaderUnits, ViewBoxAndMissingSizes) {
   EXPECT_NEAR(len("width=\"100%\" height=\"100%\" viewBox=\"0 0 10 10\""), 10 * 25.4 / 96, 1e-12);
   // Aspect ratio kept (xMidYMid meet): the smaller scale wins.
   EXPECT_NEAR(len("width=\"100mm\" height=\"10mm\" viewBox=\"0 0 10 10\""), 10, 1e-12);
-  EXPECT_NEAR(
-      len("width=\"100mm\" height=\"10mm\" viewBox=\"0 0 10 10\" preserveAspectRatio=\"none\""),
-      100, 1e-12);
+  EXPECT_NEAR(len("width=\"100mm\" height=\"10mm\" viewBox=\"0 0 10 10\" preserveAspectRatio=\"none\""), 100,
+              1e-12);
   EXPECT_NEAR(len("width=\"100mm\" height=\"10mm\" viewBox=\"0 0 10 10\" "
                   "preserveAspectRatio=\"xMinYMin slice\""),
               100, 1e-12);
@@ -436,9 +423,7 @@ TEST(SvgReaderTransforms, TransformedCurvesStayWithinTolerance) {
   o.curve_tolerance_mm = 0.01;
   // A circle under a non-uniform scale is an ellipse with semi-axes 30 and 10.
   auto cp = read(
-      sheet(
-          R"svg(<g transform="translate(50 50) scale(3 1)"><circle id="c" r="10" stroke="red"/></g>)svg"),
-      o);
+      sheet(R"svg(<g transform="translate(50 50) scale(3 1)"><circle id="c" r="10" stroke="red"/></g>)svg"), o);
   const auto& p = find(cp, "c")->points;
   for (const auto& q : p) {
     const double x = (q.x() - 50) / 30, y = (q.y() - 50) / 10;
@@ -487,9 +472,7 @@ void PrintTo(const BadSvg& c, std::ostream* os) { *os << '"' << c.message << '"'
 
 class SvgReaderErrors : public testing::TestWithParam<BadSvg> {};
 
-TEST_P(SvgReaderErrors, OneLineNamingFileAndPlace) {
-  EXPECT_EQ(error_of(GetParam().text), GetParam().message);
-}
+TEST_P(SvgReaderErrors, OneLineNamingFileAndPlace) { EXPECT_EQ(error_of(GetParam().text), GetParam().message); }
 
 INSTANTIATE_TEST_SUITE_P(
     All, SvgReaderErrors,
@@ -523,10 +506,8 @@ INSTANTIATE_TEST_SUITE_P(
                "t.svg: odd number of coordinates in points (pl)"},
         BadSvg{sheet(R"svg(<polyline id="pl" points="0 0 1 x" stroke="red"/>)svg"),
                "t.svg: bad points: expected a number at \"x\" (offset 6) (pl)"},
-        BadSvg{
-            sheet(
-                R"svg(<line id="o" x1="0" y1="0" x2="1" y2="0" stroke="red" opacity="half"/>)svg"),
-            "t.svg: bad opacity \"half\" (o)"},
+        BadSvg{sheet(R"svg(<line id="o" x1="0" y1="0" x2="1" y2="0" stroke="red" opacity="half"/>)svg"),
+               "t.svg: bad opacity \"half\" (o)"},
         BadSvg{R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="10furlongs"><line/></svg>)svg",
                "t.svg: unknown unit \"furlongs\" in width=\"10furlongs\" (<svg> #1)"},
         BadSvg{R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="-3mm"><line/></svg>)svg",

@@ -41,8 +41,7 @@ TEST(SvgStyle, CommaListsAndCompounds) {
 
 TEST(SvgStyle, SpecificityThenOrder) {
   StyleSheet s;
-  s.add(
-      "#a{stroke:red} .c{stroke:blue} path{stroke:black} .c{stroke:yellow} path.c{stroke:magenta}");
+  s.add("#a{stroke:red} .c{stroke:blue} path{stroke:black} .c{stroke:yellow} path.c{stroke:magenta}");
   EXPECT_EQ(s.matching("path", "a", {"c"})["stroke"], "red");     // id beats classes
   EXPECT_EQ(s.matching("path", "", {"c"})["stroke"], "magenta");  // class + type beats class
   EXPECT_EQ(s.matching("line", "", {"c"})["stroke"], "yellow");   // same specificity: later wins

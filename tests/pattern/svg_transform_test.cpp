@@ -39,8 +39,8 @@ TEST(SvgTransform, ListsComposeLeftToRight) {
   expect_maps(parse_transform("  rotate(90)translate(1 0)  "), {0, 0}, {0, 1});
   // The same as multiplying the matrices in order.
   const auto a = parse_transform("rotate(30) skewX(10) translate(3 4) scale(1.5 0.5)");
-  const auto b = parse_transform("rotate(30)") * parse_transform("skewX(10)") *
-                 parse_transform("translate(3 4)") * parse_transform("scale(1.5 0.5)");
+  const auto b = parse_transform("rotate(30)") * parse_transform("skewX(10)") * parse_transform("translate(3 4)") *
+                 parse_transform("scale(1.5 0.5)");
   EXPECT_TRUE(a.matrix().isApprox(b.matrix(), 1e-14));
   // Compact numbers in arguments.
   expect_maps(parse_transform("translate(1.5.5)"), {0, 0}, {1.5, 0.5});

@@ -68,8 +68,7 @@ TEST(HornFit, RecoversRandomRigidMotions) {
 TEST(HornFit, RecoversRotationsNearHalfTurn) {
   std::mt19937 rng(4);
   for (int trial = 0; trial < 100; ++trial) {
-    const double angle =
-        std::numbers::pi - std::ldexp(1.0, -(trial % 40));  // π − 2^-k down to ~1e-12 below π
+    const double angle = std::numbers::pi - std::ldexp(1.0, -(trial % 40));  // π − 2^-k down to ~1e-12 below π
     const PointSet p = random_points(rng, 10);
     RigidMotion truth = RigidMotion::about_axis(Eigen::Vector3d(0.3, -1, 2), random_unit(rng),
                                                 trial % 2 ? angle : std::numbers::pi);
@@ -87,8 +86,8 @@ TEST(HornFit, MatchesSvdFitOnNoisyPoints) {
   for (int trial = 0; trial < 200; ++trial) {
     const PointSet p = random_points(rng, 5 + trial % 30);
     // Rotations of every size, a fifth of them within 1e-3 of a half turn.
-    const double angle = trial % 5 == 0 ? std::numbers::pi - 1e-3 * (trial % 7) / 7.0
-                                        : (trial % 97) / 97.0 * std::numbers::pi;
+    const double angle =
+        trial % 5 == 0 ? std::numbers::pi - 1e-3 * (trial % 7) / 7.0 : (trial % 97) / 97.0 * std::numbers::pi;
     RigidMotion truth = RigidMotion::about_axis(Eigen::Vector3d::Zero(), random_unit(rng), angle);
     truth.t = Eigen::Vector3d(1, 2, 3);
     Eigen::Matrix3Xd y(3, p.x.cols());

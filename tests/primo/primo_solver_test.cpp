@@ -44,12 +44,12 @@ Mesh grid(int nx, int ny, double size = 1) {
 // ellipsoid with semi-axes (1.5, 1, 0.7) so it has no rotational symmetry.
 Mesh ellipsoid(int n) {
   const double p = (1 + std::sqrt(5.0)) / 2;
-  const std::vector<Eigen::Vector3d> ico = {{-1, p, 0}, {1, p, 0},  {-1, -p, 0}, {1, -p, 0},
-                                            {0, -1, p}, {0, 1, p},  {0, -1, -p}, {0, 1, -p},
-                                            {p, 0, -1}, {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
-  const int tri[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+  const std::vector<Eigen::Vector3d> ico = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0},
+                                            {0, -1, p}, {0, 1, p}, {0, -1, -p}, {0, 1, -p},
+                                            {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
+  const int tri[20][3] = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                           {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                          {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                          {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   std::map<std::tuple<long, long, long>, int> index;
   std::vector<Eigen::Vector3d> verts;
   const auto vertex = [&](const Eigen::Vector3d& x) {
@@ -92,7 +92,9 @@ RigidMotion random_motion(std::mt19937& rng, double angle_scale, double shift) {
   return m;
 }
 
-double bbox_diagonal(const Eigen::MatrixX3d& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
+double bbox_diagonal(const Eigen::MatrixX3d& V) {
+  return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+}
 
 // Largest vertex distance after the best rigid alignment (Kabsch) of X onto Y.
 double aligned_max_deviation(const Eigen::MatrixX3d& X, const Eigen::MatrixX3d& Y) {
@@ -174,51 +176,51 @@ TEST(PrimoSolver, QuadraticModelMatchesFiniteDifferencesOfLinearisedEnergy) {
   std::mt19937 rng(13);
   // One prism per face on a closed mesh, and two-face units on a sheet.
   for (const bool sheet : {false, true}) {
-  const Mesh m = sheet ? grid(4, 3) : ellipsoid(2);
-  PrimoOptions o;
-  o.edge_weight = 5;
-  Eigen::VectorXi units;
-  if (sheet) {
-    units.resize(m.F.rows());
-    for (int f = 0; f < m.F.rows(); ++f) units(f) = f / 2;  // squares (faces 2k, 2k+1 share the diagonal)
-  }
-  PrimoSolver s(m.V, m.F, o, units);
-  for (int u = 0; u < s.num_units(); ++u) s.set_motion(u, random_motion(rng, 0.3, 0.1));
-  Eigen::SparseMatrix<double> H;
-  Eigen::VectorXd g;
-  s.quadratic_model(H, g);
-  const int n = int(g.size());
-  ASSERT_EQ(n, 6 * s.num_units());
-  EXPECT_LT((Eigen::MatrixXd(H) - Eigen::MatrixXd(H).transpose()).norm(), 1e-14 * Eigen::MatrixXd(H).norm());
-  const double E = s.energy().total();
-  EXPECT_NEAR(s.linearized_energy(Eigen::VectorXd::Zero(n)), E, 1e-14 * E);
-  // E(x + J u) is quadratic in u, so central differences are exact up to rounding.
-  const double eps = 1e-2;
-  const Eigen::MatrixXd Hd(H);
-  double worst_g = 0, worst_h = 0;
-  for (int i = 0; i < n; i += 5) {
-    Eigen::VectorXd ei = Eigen::VectorXd::Zero(n);
-    ei(i) = eps;
-    const double fd_g = (s.linearized_energy(ei) - s.linearized_energy(-ei)) / (2 * eps);
-    worst_g = std::max(worst_g, std::abs(fd_g - 2 * g(i)));
-    for (int j = 0; j < n; j += 7) {
-      Eigen::VectorXd ej = Eigen::VectorXd::Zero(n);
-      ej(j) = eps;
-      const double fd_h = (s.linearized_energy(ei + ej) - s.linearized_energy(ei - ej) - s.linearized_energy(ej - ei) +
-                           s.linearized_energy(-ei - ej)) /
-                          (4 * eps * eps);
-      worst_h = std::max(worst_h, std::abs(fd_h - 2 * Hd(i, j)));
+    const Mesh m = sheet ? grid(4, 3) : ellipsoid(2);
+    PrimoOptions o;
+    o.edge_weight = 5;
+    Eigen::VectorXi units;
+    if (sheet) {
+      units.resize(m.F.rows());
+      for (int f = 0; f < m.F.rows(); ++f) units(f) = f / 2;  // squares (faces 2k, 2k+1 share the diagonal)
     }
-  }
-  EXPECT_LT(worst_g, 1e-9 * (1 + g.cwiseAbs().maxCoeff()));
-  EXPECT_LT(worst_h, 1e-7 * (1 + Hd.cwiseAbs().maxCoeff()));
-  // And the whole model along random directions.
-  for (int trial = 0; trial < 10; ++trial) {
-    Eigen::VectorXd u = Eigen::VectorXd::Random(n) * 0.3;
-    const double model = E + 2 * g.dot(u) + u.dot(Hd * u);
-    const double exact = s.linearized_energy(u);
-    EXPECT_NEAR(model, exact, 1e-11 * (E + exact));
-  }
+    PrimoSolver s(m.V, m.F, o, units);
+    for (int u = 0; u < s.num_units(); ++u) s.set_motion(u, random_motion(rng, 0.3, 0.1));
+    Eigen::SparseMatrix<double> H;
+    Eigen::VectorXd g;
+    s.quadratic_model(H, g);
+    const int n = int(g.size());
+    ASSERT_EQ(n, 6 * s.num_units());
+    EXPECT_LT((Eigen::MatrixXd(H) - Eigen::MatrixXd(H).transpose()).norm(), 1e-14 * Eigen::MatrixXd(H).norm());
+    const double E = s.energy().total();
+    EXPECT_NEAR(s.linearized_energy(Eigen::VectorXd::Zero(n)), E, 1e-14 * E);
+    // E(x + J u) is quadratic in u, so central differences are exact up to rounding.
+    const double eps = 1e-2;
+    const Eigen::MatrixXd Hd(H);
+    double worst_g = 0, worst_h = 0;
+    for (int i = 0; i < n; i += 5) {
+      Eigen::VectorXd ei = Eigen::VectorXd::Zero(n);
+      ei(i) = eps;
+      const double fd_g = (s.linearized_energy(ei) - s.linearized_energy(-ei)) / (2 * eps);
+      worst_g = std::max(worst_g, std::abs(fd_g - 2 * g(i)));
+      for (int j = 0; j < n; j += 7) {
+        Eigen::VectorXd ej = Eigen::VectorXd::Zero(n);
+        ej(j) = eps;
+        const double fd_h = (s.linearized_energy(ei + ej) - s.linearized_energy(ei - ej) -
+                             s.linearized_energy(ej - ei) + s.linearized_energy(-ei - ej)) /
+                            (4 * eps * eps);
+        worst_h = std::max(worst_h, std::abs(fd_h - 2 * Hd(i, j)));
+      }
+    }
+    EXPECT_LT(worst_g, 1e-9 * (1 + g.cwiseAbs().maxCoeff()));
+    EXPECT_LT(worst_h, 1e-7 * (1 + Hd.cwiseAbs().maxCoeff()));
+    // And the whole model along random directions.
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::VectorXd u = Eigen::VectorXd::Random(n) * 0.3;
+      const double model = E + 2 * g.dot(u) + u.dot(Hd * u);
+      const double exact = s.linearized_energy(u);
+      EXPECT_NEAR(model, exact, 1e-11 * (E + exact));
+    }
   }
 }
 
@@ -505,8 +507,8 @@ TEST(PrimoSolver, RecoversScrambledClosedMesh) {
   const SolveStats st = s.solve();
   EXPECT_LE(int(st.iterations.size()), 20);
   const double dev = aligned_max_deviation(s.vertices(), m.V) / bbox_diagonal(m.V);
-  EXPECT_LE(dev, 1e-3) << "energy " << st.energy_start << " -> " << st.energy_end << " in "
-                       << st.iterations.size() << " iterations";
+  EXPECT_LE(dev, 1e-3) << "energy " << st.energy_start << " -> " << st.energy_end << " in " << st.iterations.size()
+                       << " iterations";
   for (const IterationStats& it : st.iterations)
     std::printf("  it %2d  E %.3e  lambda %.4g  halvings %d  asm %.4f fact %.4f solve %.4f proj %.4f s\n",
                 it.iteration, it.energy, it.lambda, it.halvings, it.assembly_s, it.factorization_s, it.solve_s,
@@ -568,7 +570,8 @@ std::string error_of(const Mesh& m, const Eigen::VectorXi& units = {}) {
 TEST(PrimoSolver, BadInputNamesTheFace) {
   Mesh m = grid(2, 2);
   Mesh degenerate = m;
-  degenerate.V.row(degenerate.F(5, 2)) = 0.5 * (degenerate.V.row(degenerate.F(5, 0)) + degenerate.V.row(degenerate.F(5, 1)));
+  degenerate.V.row(degenerate.F(5, 2)) =
+      0.5 * (degenerate.V.row(degenerate.F(5, 0)) + degenerate.V.row(degenerate.F(5, 1)));
   EXPECT_NE(error_of(degenerate).find("degenerate"), std::string::npos);
   EXPECT_NE(error_of(degenerate).find("face"), std::string::npos);
   Mesh repeated = m;

@@ -42,21 +42,15 @@ const std::map<std::string, Reader>& readers() {
         {{"scene.json", kGoodScene}, {"sheet.obj", kQuadObj}}}},
       {"obj_deform", {"curvefold-deform", "{in} -o {dir}/out.obj --report {dir}/report.json", {}}},
       {"obj_diff", {"curvefold-diff", "{in} {dir}/good.obj", {{"good.obj", kQuadObj}}}},
-      {"scene",
-       {"curvefold-render",
-        "{in} -o {dir}/frame.exr --png {dir}/frame.png",
-        {{"sheet.obj", kQuadObj}}}},
+      {"scene", {"curvefold-render", "{in} -o {dir}/frame.exr --png {dir}/frame.png", {{"sheet.obj", kQuadObj}}}},
       {"constraints",
-       {"curvefold-deform",
-        "{dir}/quad.obj --constraints {in} -o {dir}/out.obj",
-        {{"quad.obj", kQuadObj}}}},
+       {"curvefold-deform", "{dir}/quad.obj --constraints {in} -o {dir}/out.obj", {{"quad.obj", kQuadObj}}}},
   };
   return r;
 }
 
 std::string expand(std::string s, const fs::path& in, const fs::path& dir) {
-  for (const auto& [key, value] :
-       {std::pair<std::string, std::string>{"{in}", q(in)}, {"{dir}", dir.string()}})
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{in}", q(in)}, {"{dir}", dir.string()}})
     for (size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
   return s;
 }
@@ -98,8 +92,7 @@ void corpus_case(const std::string& reader, const std::string& file, const std::
   const fs::path in = dir / fs::path(file).filename();
   fs::copy_file(kCorpus / file, in);
   const Outcome o = expect_refused(reader, dir, in);
-  if (!what.empty())
-    EXPECT_EQ(o.line.substr(std::min(o.line.size(), in.string().size() + 2)), what) << o.run.err;
+  if (!what.empty()) EXPECT_EQ(o.line.substr(std::min(o.line.size(), in.string().size() + 2)), what) << o.run.err;
 }
 
 TEST(BadInput, Svg) {
@@ -146,10 +139,8 @@ TEST(BadInput, MeshFold) {
       {"out-of-range", "index 9 out of range (4 vertices) (faces_vertices[1][2])"},
       {"inf", "malformed JSON: number overflow parsing '1e999' (line 1)"},
       {"quads", "face has 4 vertices; mesh.fold must be triangles (faces_vertices[0])"},
-      {"no-creases",
-       "no mountain or valley crease between two faces: nothing to fold (edges_assignment)"}};
-  for (const auto& [f, what] : cases)
-    corpus_case("mesh_fold", std::string("mesh_fold/") + f + ".fold", what);
+      {"no-creases", "no mountain or valley crease between two faces: nothing to fold (edges_assignment)"}};
+  for (const auto& [f, what] : cases) corpus_case("mesh_fold", std::string("mesh_fold/") + f + ".fold", what);
 }
 
 TEST(BadInput, Obj) {
@@ -165,8 +156,7 @@ TEST(BadInput, Obj) {
       {"wrong-encoding", "no faces in OBJ file"}};
   for (const char* reader : {"obj_render", "obj_deform", "obj_diff"})
     for (const auto& [f, what] : cases)
-      corpus_case(reader, std::string("obj/") + f + ".obj",
-                  std::string(reader) == "obj_diff" ? "" : what);
+      corpus_case(reader, std::string("obj/") + f + ".obj", std::string(reader) == "obj_diff" ? "" : what);
 }
 
 TEST(BadInput, Scene) {
@@ -188,8 +178,7 @@ TEST(BadInput, Scene) {
       {"mesh-is-folder", ""},
       {"unknown-key", "unknown key (lens)"},
       {"wrong-encoding", ""}};
-  for (const auto& [f, what] : cases)
-    corpus_case("scene", std::string("scene/") + f + ".json", what);
+  for (const auto& [f, what] : cases) corpus_case("scene", std::string("scene/") + f + ".json", what);
   // The texture, not the scene, is the bad file.
   const fs::path dir = test_subdir("scene-bad-texture");
   fs::copy_file(kCorpus / "scene/bad-texture.json", dir / "scene.json");
@@ -212,8 +201,7 @@ TEST(BadInput, Constraints) {
       {"huge-substeps", "expected an integer from 1 to 10000, found 1e+09 (substeps)"},
       {"not-an-object", "expected an object, found array (top level)"},
       {"wrong-encoding", ""}};
-  for (const auto& [f, what] : cases)
-    corpus_case("constraints", std::string("constraints/") + f + ".json", what);
+  for (const auto& [f, what] : cases) corpus_case("constraints", std::string("constraints/") + f + ".json", what);
 }
 
 // The kinds no committed file should carry, made for every reader here.
@@ -251,11 +239,9 @@ TEST(BadInput, EnormousIsRefusedBeforeItIsRead) {
     fs::resize_file(in, 3ull << 30);  // sparse: 3 GB that take no disk
     const auto t0 = std::chrono::steady_clock::now();
     const Outcome o = expect_refused(m.reader, dir, in);
-    EXPECT_EQ(
-        what_of(o, in),
-        "is 3072 MB, more than the 1024 MB an input may have (raise it with CF_MAX_INPUT_MB=N)");
-    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20))
-        << "read it all first";
+    EXPECT_EQ(what_of(o, in),
+              "is 3072 MB, more than the 1024 MB an input may have (raise it with CF_MAX_INPUT_MB=N)");
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20)) << "read it all first";
   }
 }
 
@@ -270,8 +256,7 @@ TEST(BadInput, DeeplyNested) {
     if (m.json) {
       text = "{\"a\": " + std::string(depth, '[') + std::string(depth, ']') + "}";
     } else {
-      text =
-          R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)";
+      text = R"(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">)";
       for (int k = 0; k < depth; ++k) text += "<g>";
       text += R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#0000ff"/>)";
       for (int k = 0; k < depth; ++k) text += "</g>";
@@ -309,8 +294,7 @@ TEST(BadInput, OutputsThatCannotBeWritten) {
   };
   const std::vector<Case> cases = {
       {"curvefold-mesh", q(pattern) + " -o {dir}/file/mesh.fold", dir / "file/mesh.fold"},
-      {"curvefold-mesh", q(pattern) + " -o {dir}/mesh.fold --obj {dir}/folder.exr",
-       dir / "folder.exr"},
+      {"curvefold-mesh", q(pattern) + " -o {dir}/mesh.fold --obj {dir}/folder.exr", dir / "folder.exr"},
       {"curvefold-fold", "{dir}/quad.obj -o {dir}/file/out", dir / "file/out"},
       {"curvefold-fold", "{dir}/quad.obj -o {dir}/file", dir / "file"},
       {"curvefold-render", "{dir}/scene.json -o {dir}/file/frame.exr", dir / "file/frame.exr"},
@@ -318,34 +302,28 @@ TEST(BadInput, OutputsThatCannotBeWritten) {
        dir / "nofolder/frame.png"},
       {"curvefold-render", "{dir}/scene.json -o {dir}/folder.exr", dir / "folder.exr"},
       {"curvefold-deform", "{dir}/quad.obj -o {dir}/file/out.obj", dir / "file/out.obj"},
-      {"curvefold-deform", "{dir}/quad.obj -o {dir}/out.obj --report {dir}/file/r.json",
-       dir / "file/r.json"},
+      {"curvefold-deform", "{dir}/quad.obj -o {dir}/out.obj --report {dir}/file/r.json", dir / "file/r.json"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
     const auto before = files_in(dir);
-    const ToolRun r =
-        run_tool(tool(c.tool) + " " + expand(c.args, "", dir), test_path("outputs.err"));
+    const ToolRun r = run_tool(tool(c.tool) + " " + expand(c.args, "", dir), test_path("outputs.err"));
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind(c.tool + ": " + c.named.string() + ": cannot write", 0), 0u) << r.err;
     EXPECT_TRUE(files_in(dir) == before) << r.err;
   }
   if (::geteuid() == 0) {
-    std::printf(
-        "running as root: a read-only folder would still take files, its case is skipped\n");
+    std::printf("running as root: a read-only folder would still take files, its case is skipped\n");
     return;
   }
   const fs::path locked = test_subdir("locked");
   fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
-  const ToolRun r = run_tool(
-      tool("curvefold-render") + " " + q(dir / "scene.json") + " -o " + q(locked / "f.exr"),
-      test_path("locked.err"));
+  const ToolRun r = run_tool(tool("curvefold-render") + " " + q(dir / "scene.json") + " -o " + q(locked / "f.exr"),
+                             test_path("locked.err"));
   fs::permissions(locked, fs::perms::owner_all);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("curvefold-render: " + (locked / "f.exr").string() + ": cannot write", 0),
-            0u)
-      << r.err;
+  EXPECT_EQ(r.err.rfind("curvefold-render: " + (locked / "f.exr").string() + ": cannot write", 0), 0u) << r.err;
 }
 
 TEST(BadInput, StateJsonOfAResumedFold) {
@@ -362,15 +340,13 @@ TEST(BadInput, StateJsonOfAResumedFold) {
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
     const fs::path out = test_subdir("state-" + c.name);
-    ASSERT_EQ(run_tool(fold + " -o " + q(out) + " --stop-after 1", test_path("state.err")).status,
-              0);
+    ASSERT_EQ(run_tool(fold + " -o " + q(out) + " --stop-after 1", test_path("state.err")).status, 0);
     write_file_atomic(out / "state.json", c.text);
     const auto before = files_in(out);
     const ToolRun r = run_tool(fold + " -o " + q(out) + " --resume", test_path("state.err"));
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_EQ(r.err.rfind("curvefold-fold: " + (out / "state.json").string() + ": ", 0), 0u)
-        << r.err;
+    EXPECT_EQ(r.err.rfind("curvefold-fold: " + (out / "state.json").string() + ": ", 0), 0u) << r.err;
     EXPECT_TRUE(files_in(out) == before) << r.err;
   }
 }
@@ -386,8 +362,8 @@ TEST(BadInput, Images) {
                {"truncated.exr", std::string("\x76\x2f\x31\x01\x02\0\0\0channels", 16)}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
-    const fs::path dir = test_subdir("image-" + fs::path(c.name).stem().string() +
-                                     fs::path(c.name).extension().string().substr(1));
+    const fs::path dir =
+        test_subdir("image-" + fs::path(c.name).stem().string() + fs::path(c.name).extension().string().substr(1));
     write_file_atomic(dir / c.name, c.bytes);
     write_file_atomic(dir / "scene.json",
                       R"({"camera": {"eye": [0, -4, 2], "target": [0, 0, 0], "up": [0, 0, 1]},

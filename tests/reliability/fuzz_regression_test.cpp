@@ -24,16 +24,12 @@ namespace fs = std::filesystem;
 
 const std::map<std::string, std::function<void(const std::string&, const fs::path&)>>& readers() {
   static const std::map<std::string, std::function<void(const std::string&, const fs::path&)>> r = {
-      {"svg", [](const std::string& t,
-                 const fs::path& p) { (void)cf::pattern::read_svg(t, p.string(), {}); }},
-      {"fold", [](const std::string& t,
-                  const fs::path& p) { (void)cf::pattern::read_fold_pattern(t, p.string(), {}); }},
-      {"obj",
-       [](const std::string& t, const fs::path& p) { (void)cf::io::parse_obj(t, p.string()); }},
-      {"scene",
-       [](const std::string& t, const fs::path& p) {
-         (void)cf::render::parse_scene(t, cf::test::test_path("scene.json"));
-       }},
+      {"svg", [](const std::string& t, const fs::path& p) { (void)cf::pattern::read_svg(t, p.string(), {}); }},
+      {"fold",
+       [](const std::string& t, const fs::path& p) { (void)cf::pattern::read_fold_pattern(t, p.string(), {}); }},
+      {"obj", [](const std::string& t, const fs::path& p) { (void)cf::io::parse_obj(t, p.string()); }},
+      {"scene", [](const std::string& t,
+                   const fs::path& p) { (void)cf::render::parse_scene(t, cf::test::test_path("scene.json")); }},
   };
   return r;
 }
@@ -50,8 +46,7 @@ TEST(FuzzRegression, EveryFindingIsReadOrRefusedCleanly) {
       try {
         read(text, e.path());
       } catch (const cf::Error& err) {
-        EXPECT_EQ(std::string(err.what()).find('\n'), std::string::npos)
-            << e.path() << ": " << err.what();
+        EXPECT_EQ(std::string(err.what()).find('\n'), std::string::npos) << e.path() << ": " << err.what();
       } catch (const std::exception& other) {
         ADD_FAILURE() << e.path() << ": not a cf::Error: " << other.what();
       }

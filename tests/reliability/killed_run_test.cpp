@@ -39,11 +39,10 @@ TEST(KilledRun, FoldKilledEarlyMidStepAndWhileWritingResumesToTheSameBytes) {
   const int vertices = static_cast<int>(io::read_fold(mesh).vertices_coords.rows());
   const std::string angle = "12";
   const fs::path whole = test_subdir("whole");
-  ASSERT_EQ(
-      run_tool(tool("curvefold-fold") + " " + q(mesh) + " -o " + q(whole) + " --max-angle " + angle,
-               test_path("whole.txt"))
-          .status,
-      0);
+  ASSERT_EQ(run_tool(tool("curvefold-fold") + " " + q(mesh) + " -o " + q(whole) + " --max-angle " + angle,
+                     test_path("whole.txt"))
+                .status,
+            0);
   const auto golden = fold_outputs(whole);
   ASSERT_GE(golden.size(), 5u);
 
@@ -64,8 +63,7 @@ TEST(KilledRun, FoldKilledEarlyMidStepAndWhileWritingResumesToTheSameBytes) {
   for (const Kill& k : kills) {
     SCOPED_TRACE(k.name);
     const fs::path out = test_subdir("killed-" + std::to_string(&k - kills.data()));
-    const pid_t pid =
-        spawn({tool("curvefold-fold"), mesh.string(), "-o", out.string(), "--max-angle", angle});
+    const pid_t pid = spawn({tool("curvefold-fold"), mesh.string(), "-o", out.string(), "--max-angle", angle});
     ASSERT_GT(pid, 0);
     bool killed = false;
     if (k.part.empty()) {
@@ -78,9 +76,9 @@ TEST(KilledRun, FoldKilledEarlyMidStepAndWhileWritingResumesToTheSameBytes) {
     expect_fold_files_whole(out, vertices);
     // Resume where a state was saved, else start again (nothing to resume).
     const std::string resume = fs::exists(out / "state.json") ? " --resume" : "";
-    const ToolRun r = run_tool(
-        tool("curvefold-fold") + " " + q(mesh) + " -o " + q(out) + " --max-angle " + angle + resume,
-        test_path("rerun.txt"));
+    const ToolRun r =
+        run_tool(tool("curvefold-fold") + " " + q(mesh) + " -o " + q(out) + " --max-angle " + angle + resume,
+                 test_path("rerun.txt"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(fold_outputs(out) == golden);
   }
@@ -103,9 +101,8 @@ TEST(KilledRun, RenderKilledEarlyMidRenderAndWhileWritingRerunsToTheSameBytes) {
     "lights": [{"type": "quad", "corner": [-1, -1, 3], "u": [2, 0, 0], "v": [0, 2, 0], "radiance": [5, 5, 5]}],
     "materials": {"paper": {"type": "paper"}}, "objects": [{"mesh": "sheet.obj", "material": "paper"}]})");
   auto render_args = [&](const fs::path& out) {
-    return std::vector<std::string>{
-        tool("curvefold-render"),     scene.string(), "-o",
-        (out / "frame.exr").string(), "--png",        (out / "frame.png").string()};
+    return std::vector<std::string>{tool("curvefold-render"),     scene.string(), "-o",
+                                    (out / "frame.exr").string(), "--png",        (out / "frame.png").string()};
   };
   auto command = [](const std::vector<std::string>& a) {
     std::string c;
@@ -116,8 +113,7 @@ TEST(KilledRun, RenderKilledEarlyMidRenderAndWhileWritingRerunsToTheSameBytes) {
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(run_tool(command(render_args(whole)), test_path("whole.txt")).status, 0);
   const int ms = static_cast<int>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0)
-          .count());
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count());
   const auto golden = files_in(whole);
   ASSERT_EQ(golden.size(), 2u);
 
@@ -136,10 +132,9 @@ TEST(KilledRun, RenderKilledEarlyMidRenderAndWhileWritingRerunsToTheSameBytes) {
     const fs::path out = test_subdir("killed-" + std::to_string(&k - kills.data()));
     const pid_t pid = spawn(render_args(out));
     ASSERT_GT(pid, 0);
-    const bool killed =
-        k.part.empty()
-            ? (std::this_thread::sleep_for(std::chrono::milliseconds(k.delay_ms)), kill_now(pid))
-            : kill_at_creation(pid, out, k.part, k.name == "writing the PNG" ? 2 : 1);
+    const bool killed = k.part.empty()
+                            ? (std::this_thread::sleep_for(std::chrono::milliseconds(k.delay_ms)), kill_now(pid))
+                            : kill_at_creation(pid, out, k.part, k.name == "writing the PNG" ? 2 : 1);
     hit += killed;
     // Under the final names only whole files: the golden bytes or nothing.
     for (const auto& [name, bytes] : files_in(out))

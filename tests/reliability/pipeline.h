@@ -37,9 +37,8 @@ inline std::map<std::string, std::string> files_in(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file())
       // Huge (sparse) inputs of the bad-input tests by size: they are never written.
-      out[fs::relative(e.path(), dir).string()] = e.file_size() > (64u << 20)
-                                                      ? "size " + std::to_string(e.file_size())
-                                                      : read_file(e.path());
+      out[fs::relative(e.path(), dir).string()] =
+          e.file_size() > (64u << 20) ? "size " + std::to_string(e.file_size()) : read_file(e.path());
   return out;
 }
 
@@ -63,10 +62,10 @@ inline std::map<std::string, std::string> fold_outputs(const fs::path& dir) {
 inline fs::path curved_mesh() {
   const fs::path mesh = test_path("curved.fold");
   if (fs::exists(mesh)) return mesh;
-  const ToolRun r = run_tool(tool("curvefold-mesh") + " " +
-                                 q(fs::path(CF_SOURCE_DIR) / "patterns/curved-crease.svg") +
-                                 " -o " + q(mesh) + " --max-edge 25",
-                             test_path("mesh-stderr.txt"));
+  const ToolRun r =
+      run_tool(tool("curvefold-mesh") + " " + q(fs::path(CF_SOURCE_DIR) / "patterns/curved-crease.svg") + " -o " +
+                   q(mesh) + " --max-edge 25",
+               test_path("mesh-stderr.txt"));
   EXPECT_EQ(r.status, 0) << r.err;
   return mesh;
 }
@@ -122,8 +121,7 @@ inline bool kill_at_creation(pid_t pid, const fs::path& dir, const std::string& 
     }
     for (char* p = buf; p < buf + n;) {
       const auto* e = reinterpret_cast<const inotify_event*>(p);
-      if (e->len && std::string(e->name).find(part) != std::string::npos && ++seen == nth)
-        hit = true;
+      if (e->len && std::string(e->name).find(part) != std::string::npos && ++seen == nth) hit = true;
       p += sizeof(inotify_event) + e->len;
     }
   }

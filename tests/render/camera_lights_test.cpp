@@ -55,14 +55,12 @@ TEST(Camera, ThinLensRaysOfOneFilmPointMeetOnTheFocusPlane) {
 Scene lights_scene() {
   Scene s;
   s.quads.push_back({{-1, -1, 4}, {0, 3, 0}, {2, 0, 0}, Color(1, 2, 3), false});  // faces -z
-  s.suns.push_back(
-      {Eigen::Vector3d(1, 1, 2).normalized(), Color::Constant(50), Color::Constant(2), 8});
+  s.suns.push_back({Eigen::Vector3d(1, 1, 2).normalized(), Color::Constant(50), Color::Constant(2), 8});
   Image map;
   map.width = 16;
   map.height = 8;
   map.rgb.resize(16 * 8 * 3);
-  for (size_t i = 0; i < map.rgb.size(); ++i)
-    map.rgb[i] = static_cast<float>((i * 7919) % 13) * 0.1f;
+  for (size_t i = 0; i < map.rgb.size(); ++i) map.rgb[i] = static_cast<float>((i * 7919) % 13) * 0.1f;
   s.environment.map = std::make_shared<Image>(map);
   s.environment.rotation_deg = 40;
   return s;
@@ -90,8 +88,7 @@ TEST_P(LightsTest, SampledPdfsAreTheEvaluatedPdfs) {
       const double sum = lights.environment_pdf(ls->wi) + lights.sun_pdf(0, ls->wi);
       const bool sun = lights.sun(0, ls->wi)[0] > 0 && uc >= p_quad && uc < p_quad + p_sun;
       ++kinds[sun ? 1 : 2];
-      EXPECT_NEAR(sun ? lights.sun_pdf(0, ls->wi) : lights.environment_pdf(ls->wi), ls->pdf,
-                  1e-9 * ls->pdf);
+      EXPECT_NEAR(sun ? lights.sun_pdf(0, ls->wi) : lights.environment_pdf(ls->wi), ls->pdf, 1e-9 * ls->pdf);
       EXPECT_GE(sum, ls->pdf * (1 - 1e-12));
       if (!sun) {
         EXPECT_NEAR(lights.environment(ls->wi)[0], ls->radiance[0], 1e-12);
@@ -103,8 +100,7 @@ TEST_P(LightsTest, SampledPdfsAreTheEvaluatedPdfs) {
     }
   }
   // Each light is picked about as often as its probability says.
-  for (int k = 0; k < 3; ++k)
-    EXPECT_GT(kinds[k], 0.8 * n * lights.choice_probability(k)) << "light " << k;
+  for (int k = 0; k < 3; ++k) EXPECT_GT(kinds[k], 0.8 * n * lights.choice_probability(k)) << "light " << k;
   // Above the one-sided quad, only its unlit back is seen: no quad samples.
   for (int i = 0; i < 300; ++i) {
     PixelSampler rng(4, i, 0, 0);
@@ -133,11 +129,8 @@ TEST_P(LightsTest, EnvironmentAndSunDensitiesIntegrateToTheirChoiceProbability) 
   EXPECT_NEAR(sun * dw, p_sun, 4.5e-2 * p_sun);  // an 8° disc on a 400² grid
 }
 
-INSTANTIATE_TEST_SUITE_P(Choice, LightsTest,
-                         ::testing::Values(LightChoice::kPower, LightChoice::kUniform),
-                         [](const auto& info) {
-                           return info.param == LightChoice::kPower ? "Power" : "Uniform";
-                         });
+INSTANTIATE_TEST_SUITE_P(Choice, LightsTest, ::testing::Values(LightChoice::kPower, LightChoice::kUniform),
+                         [](const auto& info) { return info.param == LightChoice::kPower ? "Power" : "Uniform"; });
 
 TEST(Lights, PowerChoiceFollowsEmittedPower) {
   Scene s;
@@ -146,8 +139,7 @@ TEST(Lights, PowerChoiceFollowsEmittedPower) {
   s.quads.push_back({{0, 0, 4}, {1, 0, 0}, {0, 1, 0}, Color::Constant(10), false});
   s.quads.push_back({{0, 0, 5}, {1, 0, 0}, {0, 1, 0}, Color::Constant(1), false});
   s.quads.push_back({{0, 0, 6}, {1, 0, 0}, {0, 1, 0}, Color::Constant(1), true});
-  s.suns.push_back(
-      {Eigen::Vector3d(0, 0, 1), Color::Zero(), Color::Constant(1 / std::numbers::pi), 0});
+  s.suns.push_back({Eigen::Vector3d(0, 0, 1), Color::Zero(), Color::Constant(1 / std::numbers::pi), 0});
   const Lights lights(s);
   ASSERT_EQ(lights.count(), 4);
   // Powers π·10, π, 2π and E·π r² = 4: shares of 10π + 3π + 4.

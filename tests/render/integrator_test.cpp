@@ -14,8 +14,8 @@
 
 #include "render/exr_output.h"
 #include "render/scene.h"
-#include "test_meshes.h"
 #include "test_dir.h"
+#include "test_meshes.h"
 
 namespace cf::render {
 namespace {
@@ -248,7 +248,8 @@ TEST_F(IntegratorTest, BackLitPaperGlowsThroughAndThickerPaperLetsLessThrough) {
   };
   EXPECT_EQ(render(R"({"type": "diffuse", "albedo": 0.8})"), 0.0);
   const double thin = render(R"({"type": "paper"})");
-  const double textured = render(R"({"type": "paper", "thickness_texture": {"type": "checker", "values": [4, 4]}})");
+  const double textured =
+      render(R"({"type": "paper", "thickness_texture": {"type": "checker", "values": [4, 4]}})");
   const double thick = render(R"({"type": "paper", "thickness": 1.048})");  // 4 × 0.262
   EXPECT_GT(thin, 0.05);
   EXPECT_LT(textured, 0.9 * thin);

@@ -17,8 +17,7 @@ std::vector<MultipoleSlab> slabs() {
     for (double d : {0.02, 0.262, 2.0})
       for (double eta_lit : {1.0, 1.29})
         for (double eta_far : {1.0, 1.55})
-          s.push_back({81.38 * (1 - 0.3315), sa, d, diffusion_boundary_a(eta_lit),
-                       diffusion_boundary_a(eta_far)});
+          s.push_back({81.38 * (1 - 0.3315), sa, d, diffusion_boundary_a(eta_lit), diffusion_boundary_a(eta_far)});
   return s;
 }
 

@@ -15,9 +15,9 @@
 #include "cli_runner.h"
 #include "render/png_output.h"
 #include "render/texture.h"
+#include "test_dir.h"
 #include "test_meshes.h"
 #include "util/atomic_file.h"
-#include "test_dir.h"
 
 namespace cf::render {
 namespace {
@@ -71,11 +71,13 @@ ReadBack read_exr_file(const std::filesystem::path& path) {
 }
 
 const std::set<std::string> kChannels = {"R",        "G",        "B",        "A",        "albedo.R", "albedo.G",
-                                          "albedo.B", "normal.X", "normal.Y", "normal.Z", "depth.Z"};
+                                         "albedo.B", "normal.X", "normal.Y", "normal.Z", "depth.Z"};
 
 class OutputTest : public ::testing::Test {
  protected:
-  void SetUp() override { dir = cf::test::test_subdir(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  void SetUp() override {
+    dir = cf::test::test_subdir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
   void TearDown() override { std::filesystem::remove_all(dir); }
   std::filesystem::path dir;
 };
@@ -151,7 +153,8 @@ TEST_F(OutputTest, CommandLineCropsAssembleIntoTheFullFrame) {
     "ground": {"material": "m"}})");
   const std::string common = "'" + (dir / "scene.json").string() + "' --mesh '" + (dir / "step.obj").string() +
                              "' --size 20x14 --spp 2 --seed 3 ";
-  auto r = run_render(common + "-o '" + (dir / "full.exr").string() + "' --png '" + (dir / "full.png").string() + "'", dir);
+  auto r = run_render(
+      common + "-o '" + (dir / "full.exr").string() + "' --png '" + (dir / "full.png").string() + "'", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const ReadBack full = read_exr_file(dir / "full.exr");
   EXPECT_EQ(full.display.max, Imath::V2i(19, 13));
@@ -165,9 +168,9 @@ TEST_F(OutputTest, CommandLineCropsAssembleIntoTheFullFrame) {
   size_t covered = 0;
   for (int t = 0; t < 4; ++t) {
     const auto out = dir / ("tile" + std::to_string(t) + ".exr");
-    r = run_render(common + "--crop " + tiles[t] + " --threads " + std::to_string(1 + t % 2) + " -o '" +
-                       out.string() + "'",
-                   dir);
+    r = run_render(
+        common + "--crop " + tiles[t] + " --threads " + std::to_string(1 + t % 2) + " -o '" + out.string() + "'",
+        dir);
     ASSERT_EQ(r.status, 0) << r.err;
     const ReadBack tile = read_exr_file(out);
     EXPECT_EQ(tile.display, full.display);

@@ -349,9 +349,9 @@ double gamma_q(double a, double x) {
 }
 
 TEST(ChiSquare, GammaQKnownValues) {
-  EXPECT_NEAR(gamma_q(1, 2), std::exp(-2.0), 1e-12);           // Q(1, x) = e^{-x}
+  EXPECT_NEAR(gamma_q(1, 2), std::exp(-2.0), 1e-12);  // Q(1, x) = e^{-x}
   EXPECT_NEAR(gamma_q(0.5, 0.5), std::erfc(std::sqrt(0.5)), 1e-12);
-  EXPECT_NEAR(gamma_q(50, 60), 0.0844, 1e-3);                  // χ²(100) at 120: p ≈ 0.084
+  EXPECT_NEAR(gamma_q(50, 60), 0.0844, 1e-3);  // χ²(100) at 120: p ≈ 0.084
 }
 
 // Histogram of n samples over a (θ, φ) grid of the sphere against the pdf
@@ -439,16 +439,17 @@ TEST(PaperBsdf, ChiSquareSamplingMatchesPdf) {
     std::string why;
     double p_value;
     if (c.lobe < 0) {
-      p_value = chi2_p_value([&](double ul, const Eigen::Vector2d& u) -> std::optional<Vec3> {
-        const auto s = bsdf.sample(c.wo, ul, u);
-        return s ? std::optional<Vec3>(s->wi) : std::nullopt;
-      }, [&](const Vec3& wi) { return bsdf.pdf(c.wo, wi); }, 200000, rng, &why);
+      p_value = chi2_p_value(
+          [&](double ul, const Eigen::Vector2d& u) -> std::optional<Vec3> {
+            const auto s = bsdf.sample(c.wo, ul, u);
+            return s ? std::optional<Vec3>(s->wi) : std::nullopt;
+          },
+          [&](const Vec3& wi) { return bsdf.pdf(c.wo, wi); }, 200000, rng, &why);
     } else {
       const auto lobe = PaperBsdf::Lobe(c.lobe);
       if (bsdf.lobe_probabilities(c.wo)[c.lobe] == 0) continue;  // lobe not on this side
       p_value = chi2_p_value([&](double, const Eigen::Vector2d& u) { return bsdf.sample_lobe(lobe, c.wo, u); },
-                             [&](const Vec3& wi) { return bsdf.pdf_lobe(lobe, c.wo, wi); }, 200000, rng,
-                             &why);
+                             [&](const Vec3& wi) { return bsdf.pdf_lobe(lobe, c.wo, wi); }, 200000, rng, &why);
     }
     ++run;
     EXPECT_GT(p_value, alpha) << c.name << " lobe " << c.lobe << " wo " << c.wo.transpose() << ": " << why;

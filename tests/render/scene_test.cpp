@@ -7,18 +7,18 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <numbers>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "cli_runner.h"
 #include "render/camera.h"
+#include "test_dir.h"
 #include "test_meshes.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
-#include "test_dir.h"
 
 namespace cf::render {
 namespace {
@@ -68,13 +68,15 @@ TEST_F(SceneTest, ReadsTheIssueFormAndFramesMeshesAutomatically) {
   // Auto-framing: every vertex of the mesh lies inside the field of view.
   for (const std::string cam : {R"("camera": {"auto": true, "fov_deg": 30})",
                                 R"("camera": {"direction": [1, 0.2, 0.1], "fov_deg": 50})"}) {
-    const std::string text = edit(kGood, R"("camera": {"eye": [0, -4, 2], "target": [0, 0, 0], "up": [0, 0, 1], "fov_deg": 35})", cam);
+    const std::string text =
+        edit(kGood, R"("camera": {"eye": [0, -4, 2], "target": [0, 0, 0], "up": [0, 0, 1], "fov_deg": 35})", cam);
     for (const char* mesh : {"sheet.obj", "sphere.obj"}) {
       const Scene a = load_scene(write("auto.json", edit(text, "sheet.obj", mesh)));
       ASSERT_TRUE(a.camera.auto_frame);
       const Eigen::Vector3d fwd = (a.camera.target - a.camera.eye).normalized();
       const Eigen::Vector3d right = fwd.cross(a.camera.up).normalized(), up = right.cross(fwd);
-      const double tv = std::tan(a.camera.fov_deg * std::numbers::pi / 360), th = tv * a.film.width / a.film.height;
+      const double tv = std::tan(a.camera.fov_deg * std::numbers::pi / 360),
+                   th = tv * a.film.width / a.film.height;
       double fill = 0;
       for (Eigen::Index i = 0; i < a.meshes[0].V.rows(); ++i) {
         const Eigen::Vector3d d = a.meshes[0].V.row(i).transpose() - a.camera.eye;
@@ -126,8 +128,8 @@ TEST_F(SceneTest, TextureCoordinatesMapTheFlatPatternToTheUnitSquare) {
   EXPECT_DOUBLE_EQ(uv.col(0).maxCoeff(), 1);
   EXPECT_DOUBLE_EQ(uv.col(1).minCoeff(), 0);
   EXPECT_DOUBLE_EQ(uv.col(1).maxCoeff(), 1);
-  const Scene k = parse_scene(edit(kGood, R"("material": "grey"})", R"("material": "grey", "texture_scale": 0.01})"),
-                              dir / "scene.json");
+  const Scene k = parse_scene(
+      edit(kGood, R"("material": "grey"})", R"("material": "grey", "texture_scale": 0.01})"), dir / "scene.json");
   EXPECT_DOUBLE_EQ(k.meshes[0].UV.col(0).maxCoeff(), 2.0);  // 200 mm · 0.01
   const Scene t = parse_scene(
       edit(kGood, R"("material": "grey"})", R"("material": "grey", "uv_transform": [0, 0.01, 0.5, -0.01, 0, 0]})"),
@@ -191,7 +193,8 @@ TEST_F(SceneTest, LibraryErrorsNameFileAndJsonPath) {
   EXPECT_EQ(message(edit(kGood, R"("type": "paper")", R"("type": "paper", "sigma": 3)")),
             file + ": unknown key 'sigma' (materials.paper.sigma)");
   EXPECT_EQ(message(edit(kGood, R"("width": 16)", R"("width": 0)")), file + ": must be at least 1 (film.width)");
-  EXPECT_EQ(message(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": 180)")), file + ": must be in (0, 180) (camera.fov_deg)");
+  EXPECT_EQ(message(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": 180)")),
+            file + ": must be in (0, 180) (camera.fov_deg)");
   EXPECT_EQ(message(edit(kGood, R"("constant": [1, 1, 1])", R"("constant": [1, 1, 1], "map": "sky.exr")")),
             file + ": give constant or map, not both (environment.map)");
   EXPECT_EQ(message(edit(kGood, R"("mesh": "sheet.obj", )", "")), file + ": missing key 'mesh' (objects[0])");
@@ -207,9 +210,9 @@ class CliErrorTest : public SceneTest {
   void expect_rejected(const std::string& scene_text, const std::string& extra, const std::string& expected) {
     const auto scene = write("scene.json", scene_text);
     const auto out = dir / "out.exr";
-    const auto r = run_render("'" + scene.string() + "' -o '" + out.string() + "' --png '" +
-                                  (dir / "out.png").string() + "' " + extra,
-                              dir);
+    const auto r = run_render(
+        "'" + scene.string() + "' -o '" + out.string() + "' --png '" + (dir / "out.png").string() + "' " + extra,
+        dir);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.err, "curvefold-render: " + expected + "\n");
     EXPECT_FALSE(std::filesystem::exists(out));
@@ -228,11 +231,13 @@ TEST_F(CliErrorTest, UnknownKey) {
 }
 
 TEST_F(CliErrorTest, BadTypes) {
-  expect_rejected(edit(kGood, R"("spp": 2)", R"("spp": "many")"), "", scene_path() + ": expected an integer, found string (film.spp)");
+  expect_rejected(edit(kGood, R"("spp": 2)", R"("spp": "many")"), "",
+                  scene_path() + ": expected an integer, found string (film.spp)");
   expect_rejected(edit(kGood, R"("fov_deg": 35)", R"("fov_deg": "wide")"), "",
                   scene_path() + ": expected a number, found string (camera.fov_deg)");
-  expect_rejected(edit(kGood, R"("objects": [{"mesh": "sheet.obj", "material": "grey"}])", R"("objects": {"a": 1})"), "",
-                  scene_path() + ": expected a non-empty array (objects)");
+  expect_rejected(
+      edit(kGood, R"("objects": [{"mesh": "sheet.obj", "material": "grey"}])", R"("objects": {"a": 1})"), "",
+      scene_path() + ": expected a non-empty array (objects)");
 }
 
 TEST_F(CliErrorTest, MissingMesh) {
@@ -241,8 +246,9 @@ TEST_F(CliErrorTest, MissingMesh) {
                   scene_path() + ": cannot read mesh \"" + (dir / "nope.obj").string() +
                       "\"; a fold step's OBJ can stand in for it (objects[0].mesh)");
   // A later mesh is not replaced by --mesh: no such advice, with or without it.
-  const std::string two = edit(kGood, R"({"mesh": "sheet.obj", "material": "grey"})",
-                               R"({"mesh": "sheet.obj", "material": "grey"}, {"mesh": "nope.obj", "material": "grey"})");
+  const std::string two =
+      edit(kGood, R"({"mesh": "sheet.obj", "material": "grey"})",
+           R"({"mesh": "sheet.obj", "material": "grey"}, {"mesh": "nope.obj", "material": "grey"})");
   const std::string second =
       scene_path() + ": cannot read mesh \"" + (dir / "nope.obj").string() + "\" (objects[1].mesh)";
   expect_rejected(two, "", second);
@@ -270,7 +276,8 @@ TEST_F(CliErrorTest, ShippedScenesNeedAGivenOrGeneratedMesh) {
 
     auto r = run_render(args, dir);
     EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(r.err, "curvefold-render: " + scene.string() + ": cannot read mesh \"" + (dir / "sheet.obj").string() +
+    EXPECT_EQ(r.err, "curvefold-render: " + scene.string() + ": cannot read mesh \"" +
+                         (dir / "sheet.obj").string() +
                          "\"; a fold step's OBJ can stand in for it (objects[0].mesh)\n");
     EXPECT_FALSE(std::filesystem::exists(out));
 
@@ -286,7 +293,8 @@ TEST_F(CliErrorTest, ShippedScenesNeedAGivenOrGeneratedMesh) {
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(std::filesystem::remove(out));
   }
-  if (!have_python) GTEST_SKIP() << "python3 not found: the scenes were not rendered with scenes/make_sheet.py's sheet";
+  if (!have_python)
+    GTEST_SKIP() << "python3 not found: the scenes were not rendered with scenes/make_sheet.py's sheet";
 }
 
 TEST_F(CliErrorTest, NanVertices) {
@@ -306,8 +314,7 @@ TEST_F(CliErrorTest, MalformedJson) {
   const auto scene = write("scene.json", R"({"camera": {"eye": [0, -4, 2],}})");
   const auto r = run_render("'" + scene.string() + "' -o '" + (dir / "out.exr").string() + "'", dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err.rfind("curvefold-render: " + scene.string() + ": malformed JSON: ", 0), 0u)
-      << r.err;
+  EXPECT_EQ(r.err.rfind("curvefold-render: " + scene.string() + ": malformed JSON: ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("(line 1)"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line";
   EXPECT_FALSE(std::filesystem::exists(dir / "out.exr"));

@@ -70,8 +70,8 @@ inline io::ObjMesh curved_sheet_mesh(int segments, double radius, double arc_deg
 /// A width × depth mm sheet folded in `folds` alternating creases along x
 /// (each panel tilted by angle_deg), nx by ny quads, two triangles each; vt is
 /// the flat position in mm, like a fold step.
-inline io::ObjMesh folded_sheet_mesh(int nx, int ny, int folds, double angle_deg,
-                                     double width = 200, double depth = 140) {
+inline io::ObjMesh folded_sheet_mesh(int nx, int ny, int folds, double angle_deg, double width = 200,
+                                     double depth = 140) {
   io::ObjMesh m;
   m.V.resize((nx + 1) * (ny + 1), 3);
   m.UV.resize((nx + 1) * (ny + 1), 2);
@@ -85,8 +85,7 @@ inline io::ObjMesh folded_sheet_mesh(int nx, int ny, int folds, double angle_deg
       const double k = std::floor(s), f = s - k;
       const double tri = (static_cast<long>(k) % 2 == 0) ? f : 1 - f;
       const int row = j * (nx + 1) + i;
-      m.V.row(row) << x * std::cos(a), y,
-          panel * std::sin(a) * tri + 0.0008 * (y - depth / 2) * (y - depth / 2);
+      m.V.row(row) << x * std::cos(a), y, panel * std::sin(a) * tri + 0.0008 * (y - depth / 2) * (y - depth / 2);
       m.UV.row(row) << x, y;
     }
   m.F.resize(2 * nx * ny, 3);

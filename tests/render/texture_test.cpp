@@ -7,9 +7,9 @@
 
 #include "render/exr_output.h"
 #include "render/png_output.h"
+#include "test_dir.h"
 #include "test_meshes.h"
 #include "util/error.h"
-#include "test_dir.h"
 
 namespace cf::render {
 namespace {
@@ -21,7 +21,8 @@ Image ramp(int w, int h) {
   img.rgb.resize(static_cast<size_t>(w) * h * 3);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c) img.rgb[(static_cast<size_t>(y) * w + x) * 3 + c] = static_cast<float>(x + 10 * y + 100 * c);
+      for (int c = 0; c < 3; ++c)
+        img.rgb[(static_cast<size_t>(y) * w + x) * 3 + c] = static_cast<float>(x + 10 * y + 100 * c);
   return img;
 }
 

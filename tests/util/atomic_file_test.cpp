@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "util/error.h"
 #include "test_dir.h"
+#include "util/error.h"
 
 namespace fs = std::filesystem;
 
