@@ -163,9 +163,9 @@ TEST(BadInput, Scene) {
   const std::pair<const char*, const char*> cases[] = {
       {"empty", ""},
       {"truncated", ""},
-      {"wrong-type", "expected an integer (film.width)"},
+      {"wrong-type", "expected an integer, found string (film.width)"},
       {"out-of-range", "must be in (0, 180) (camera.fov_deg)"},
-      {"inf", "malformed JSON: number overflow parsing '1e999'"},
+      {"inf", "malformed JSON: number overflow parsing '1e999' (line 1)"},
       {"huge-image",
        "a 1000000x1000000 image needs about 1e+12 pixels, more than the limit of 6.71e+07 (raise "
        "it with "
@@ -176,7 +176,7 @@ TEST(BadInput, Scene) {
        "with CF_MAX_SAMPLES=N)"},
       {"missing-mesh", ""},
       {"mesh-is-folder", ""},
-      {"unknown-key", "unknown key (lens)"},
+      {"unknown-key", "unknown key 'lens' (lens)"},
       {"wrong-encoding", ""}};
   for (const auto& [f, what] : cases) corpus_case("scene", std::string("scene/") + f + ".json", what);
   // The texture, not the scene, is the bad file.
