@@ -1,2 +1,2 @@
 add_executable(curvefold-assemble main.cpp)
-target_link_libraries(curvefold-assemble PRIVATE cf_io CLI11::CLI11 cf_warnings)
+target_link_libraries(curvefold-assemble PRIVATE cf_io cf_app cf_warnings)
