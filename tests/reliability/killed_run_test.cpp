@@ -80,7 +80,11 @@ TEST(KilledRun, FoldKilledEarlyMidStepAndWhileWritingResumesToTheSameBytes) {
         run_tool(tool("curvefold-fold") + " " + q(mesh) + " -o " + q(out) + " --max-angle " + angle + resume,
                  test_path("rerun.txt"));
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_TRUE(fold_outputs(out) == golden);
+    // A killed write may leave its temporary file (never under a final name);
+    // every file under a final name must equal the uninterrupted run's.
+    auto outputs = fold_outputs(out);
+    std::erase_if(outputs, [](const auto& f) { return std::regex_match(f.first, kTemp); });
+    EXPECT_TRUE(outputs == golden);
   }
   // The kills must have landed while the tool ran, or the test shows nothing.
   EXPECT_GE(hit, 4) << "kills that came before the tool ended";
