@@ -1,6 +1,7 @@
 # The benchmarks of scripts/bench NAME: executables, not tests. Each measures
 # its own baseline in the same run and ends with one JSON line.
 add_executable(curvefold-bench-mesh bench_mesh.cpp)
+target_include_directories(curvefold-bench-mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)  # arc_pattern.h
 target_link_libraries(curvefold-bench-mesh PRIVATE cf_mesh cf_fold cf_warnings)
 
 add_executable(curvefold-bench-fold bench_fold.cpp)

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <string>
 
+#include "arc_pattern.h"
 #include "fold/fold_mesh.h"
 #include "fold/fold_sequence.h"
 #include "mesh/crease_mesh.h"
@@ -62,30 +63,6 @@ cf::pattern::CreasePattern big_pattern(int rings) {
   return p;
 }
 
-// A 200 x 120 mm sheet with one valley: an arc of radius 100 mm about
-// (-80, 60), top edge to bottom edge, flattened to chords of sagitta `tol`.
-cf::pattern::CreasePattern arc_pattern(double tol) {
-  cf::pattern::CreasePattern p;
-  p.file = "generated arc";
-  Line sheet;
-  sheet.points = {{0, 0}, {200, 0}, {200, 120}, {0, 120}};
-  sheet.closed = true;
-  sheet.source = "sheet";
-  p.lines.push_back(sheet);
-  Line arc;
-  const double r = 100, half = std::asin(60.0 / r);
-  const int n = std::max(2, static_cast<int>(std::ceil(2 * half / (2 * std::acos(1 - tol / r)))));
-  for (int i = 0; i <= n; ++i) {
-    const double t = -half + 2 * half * i / n;
-    arc.points.emplace_back(-80 + r * std::cos(t), 60 + r * std::sin(t));
-  }
-  arc.kind = LineKind::Valley;
-  arc.fold_angle_deg = 90;
-  arc.source = "arc";
-  p.lines.push_back(arc);
-  return p;
-}
-
 struct FoldFigure {
   int triangles = 0;
   double strain_max = 0;
@@ -97,7 +74,7 @@ FoldFigure folded_arc(double scale) {
   cf::mesh::MeshOptions o;
   o.max_edge_mm = scale * std::hypot(200, 120) / 40;
   o.curvature_strain *= scale * scale;
-  const auto mesh = cf::mesh::crease_mesh(arc_pattern(0.05 * scale * scale), o);
+  const auto mesh = cf::mesh::crease_mesh(cf::mesh::testing::isometric_arc_pattern(0.05 * scale * scale), o);
   const auto fm = cf::fold::fold_mesh_from_document(cf::mesh::mesh_fold_document(mesh, "bench"), "arc");
   cf::fold::FoldOptions fo;
   fo.step_deg = 30;

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "arc_pattern.h"
 #include "fold/fold_mesh.h"
 #include "fold/fold_sequence.h"
 #include "mesh/crease_mesh.h"
@@ -17,39 +18,12 @@
 namespace cf::mesh {
 namespace {
 
-using pattern::Line;
-using pattern::LineKind;
-
-// A 200 x 120 mm sheet; the valley an arc of radius 100 mm about (-80, 60)
-// from the bottom edge to the top, flattened to chords of sagitta 0.05 mm
-// (the SVG reader's default for this size).
-pattern::CreasePattern arc_pattern() {
-  pattern::CreasePattern p;
-  p.file = "arc";
-  Line sheet;
-  sheet.points = {{0, 0}, {200, 0}, {200, 120}, {0, 120}};
-  sheet.closed = true;
-  sheet.source = "sheet";
-  p.lines.push_back(sheet);
-  Line arc;
-  const double r = 100, half = std::asin(60.0 / r), tol = 0.05;
-  const int n = static_cast<int>(std::ceil(2 * half / (2 * std::acos(1 - tol / r))));
-  for (int i = 0; i <= n; ++i) {
-    const double t = -half + 2 * half * i / n;
-    arc.points.emplace_back(-80 + r * std::cos(t), 60 + r * std::sin(t));
-  }
-  arc.kind = LineKind::Valley;
-  arc.fold_angle_deg = 90;
-  arc.source = "arc";
-  p.lines.push_back(arc);
-  return p;
-}
-
 // At the default mesh the folded arc stays within 0.1% strain. (Refining the
 // mesh does not lower it further today: at half the size the fold stage's
 // solve, not the mesh, sets the strain; see the mesh benchmark.)
 TEST(ArcFold, DefaultMeshFoldsTheIsometricArcWithinATenthOfAPercent) {
-  const CreaseMesh mesh = crease_mesh(arc_pattern());
+  // Chords of sagitta 0.05 mm: the SVG reader's default at this size.
+  const CreaseMesh mesh = crease_mesh(testing::isometric_arc_pattern(0.05));
   const auto fm = fold::fold_mesh_from_document(mesh_fold_document(mesh, "test"), "arc");
   fold::FoldOptions fo;
   fo.step_deg = 30;
