@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "util/check.h"
 #include "util/error.h"
@@ -108,6 +109,54 @@ bool Accel::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double 
   set_ray(r, o, d, tnear, tfar);
   rtcOccluded1(m->scene, &ctx, &r);
   return r.tfar < 0;  // Embree sets tfar to -inf on a hit
+}
+
+// Batches go through Embree's stream interface (rtcIntersect1M /
+// rtcOccluded1M): with the coherent flag it gathers the rays into packets of
+// the CPU's width and traverses them together; without, it traces them one
+// by one with no call overhead between them. The rays are converted in a
+// per-thread scratch array, so a batch allocates nothing once warm.
+void Accel::intersect(std::span<const Ray> rays, std::span<RayHit> hits, bool coherent) const {
+  CHECK_EQ(rays.size(), hits.size());
+  thread_local std::vector<RTCRayHit> scratch;
+  if (scratch.size() < rays.size()) scratch.resize(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) {
+    RTCRayHit& rh = scratch[i];
+    set_ray(rh.ray, rays[i].origin, rays[i].dir, rays[i].tnear, rays[i].tfar);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  rtcIntersect1M(m->scene, &ctx, scratch.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const RTCRayHit& rh = scratch[i];
+    RayHit& h = hits[i];
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+      h = RayHit{};
+      continue;
+    }
+    h.t = rh.ray.tfar;
+    h.geometry = static_cast<int>(rh.hit.geomID);
+    h.primitive = static_cast<int>(rh.hit.primID);
+    h.u = rh.hit.u;
+    h.v = rh.hit.v;
+  }
+}
+
+void Accel::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked, bool coherent) const {
+  CHECK_EQ(rays.size(), blocked.size());
+  thread_local std::vector<RTCRay> scratch;
+  if (scratch.size() < rays.size()) scratch.resize(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i)
+    set_ray(scratch[i], rays[i].origin, rays[i].dir, rays[i].tnear, rays[i].tfar);
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  rtcOccluded1M(m->scene, &ctx, scratch.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
+  for (size_t i = 0; i < rays.size(); ++i) blocked[i] = scratch[i].tfar < 0 ? 1 : 0;
 }
 
 std::int64_t Accel::intersect_raw(const std::vector<RawRay>& rays, size_t begin, size_t end) const {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace cf::render {
@@ -14,6 +15,13 @@ struct RayHit {
   int geometry = -1;  ///< index returned by add_triangles()
   int primitive = -1;
   double u = 0, v = 0;  ///< barycentrics of vertices 1 and 2
+};
+
+/// A ray of a batched query: origin, unit direction, and the interval
+/// (tnear, tfar) of distances searched.
+struct Ray {
+  Eigen::Vector3d origin, dir;
+  double tnear = 0, tfar = 0;  ///< tfar may be infinity
 };
 
 /// A ray as Embree stores it (single precision), for replaying recorded rays.
@@ -39,6 +47,13 @@ class Accel {
                  RayHit& hit) const;
   /// Whether anything lies on the ray with t in (tnear, tfar). Thread-safe.
   bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double tnear, double tfar) const;
+
+  /// Closest hits of a batch (hits.size() == rays.size(); geometry -1 where
+  /// none). coherent: the rays share origin and direction closely (camera
+  /// rays of one pixel), so Embree traces them as packets. Thread-safe.
+  void intersect(std::span<const Ray> rays, std::span<RayHit> hits, bool coherent) const;
+  /// Occlusion of a batch: blocked[i] 1 when something lies on ray i. Thread-safe.
+  void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked, bool coherent) const;
 
   /// Traces rays[begin, end) with rtcIntersect1 alone, nothing else per ray
   /// (the raw-throughput baseline of the benchmark); returns how many hit.

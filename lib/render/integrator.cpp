@@ -287,114 +287,188 @@ struct Renderer::Impl {
     bool hit = false;
   };
 
-  // bsdf: scratch space for the BSDF at each hit, reused across paths.
-  Color trace(PixelSampler& rng, Eigen::Vector3d o, Eigen::Vector3d d, const RenderOptions& opt, Aov& aov,
-              PathStats& st, std::vector<RawRay>* record, HitBsdf& bsdf) const {
+  // One path between its ray queries: where it goes next, what it carries.
+  struct Path {
+    explicit Path(const PixelSampler& r) : rng(r) {}
+    PixelSampler rng;
+    Eigen::Vector3d o, d;  // the next ray
     Color L = Color::Zero(), beta = Color::Ones();
-    double prev_pdf = 0;
+    double prev_pdf = 0;  // BSDF density of d (for MIS at what d finds)
+    int bounce = 0;
+    Aov aov;
+  };
+
+  // A pixel's paths and the batches their rays go out in, reused across
+  // pixels (no allocation per pixel once warm).
+  struct Wavefront {
+    std::vector<Path> paths;
+    std::vector<int> active, next;  // path indices, in sample order
+    std::vector<Ray> rays;
+    std::vector<RayHit> hits;
+    std::vector<Ray> shadow_rays;
+    std::vector<int> shadow_path;
+    std::vector<Color> shadow_value;  // what the shadow ray adds to L when unblocked
+    std::vector<std::uint8_t> blocked;
+    HitBsdf bsdf;  // the BSDF at the hit being shaded
+  };
+
+  // Continues path p after its ray: adds what the ray found when it found a
+  // light or nothing, queues at most one shadow ray (next-event estimation)
+  // in w, and samples the next direction. false: the path has ended.
+  bool shade(Path& p, int index, const RayHit& h, const RenderOptions& opt, Wavefront& w) const {
+    const Eigen::Vector3d d = p.d;
     const bool nee = opt.next_event && lights.count() > 0;
-    for (int bounce = 0;; ++bounce) {
-      RayHit h;
-      ++st.rays;
-      if (record)
-        record->push_back({{static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z())},
-                           {static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())},
-                           0.f,
-                           INFINITY});
-      const bool mis = nee && bounce > 0;
-      if (!accel.intersect(o, d, 0, INFINITY, h)) {
-        const Color env = lights.environment(d);
-        if ((env > 0).any()) L += beta * env * (mis ? power_heuristic(prev_pdf, lights.environment_pdf(d)) : 1.0);
-        for (int i = 0; i < lights.sun_count(); ++i) {
-          const Color ls = lights.sun(i, d);
-          if ((ls > 0).any()) L += beta * ls * (mis ? power_heuristic(prev_pdf, lights.sun_pdf(i, d)) : 1.0);
-        }
-        break;
+    const bool mis = nee && p.bounce > 0;
+    if (h.geometry < 0) {
+      const Color env = lights.environment(d);
+      if ((env > 0).any())
+        p.L += p.beta * env * (mis ? power_heuristic(p.prev_pdf, lights.environment_pdf(d)) : 1.0);
+      for (int i = 0; i < lights.sun_count(); ++i) {
+        const Color ls = lights.sun(i, d);
+        if ((ls > 0).any()) p.L += p.beta * ls * (mis ? power_heuristic(p.prev_pdf, lights.sun_pdf(i, d)) : 1.0);
       }
-      const GeometryInfo& g = geometry[static_cast<size_t>(h.geometry)];
-      if (bounce == 0) {
-        aov.hit = true;
-        aov.depth = h.t * d.dot(camera.forward());
-      }
-      if (g.kind == GeometryInfo::Kind::kLight) {
-        const Color le = lights.quad_radiance(g.index, d);
-        if ((le > 0).any())
-          L += beta * le * (mis ? power_heuristic(prev_pdf, lights.quad_pdf(g.index, d, h.t)) : 1.0);
-        if (bounce == 0) aov.normal = -d;
-        break;  // emitters do not reflect
-      }
-      const Surface sf = surface(h);
-      // Shading frame from the smooth normal, unless it puts the viewer on the
-      // other side than the geometry does (silhouettes of coarse meshes): then
-      // the facet's own normal. Reflection or transmission is always decided
-      // by the geometric normal: a direction the two frames put on different
-      // sides contributes nothing, so no light leaks through the sheet.
-      const double wo_g = -d.dot(sf.n);
-      if (wo_g == 0) break;
-      const Frame frame((-d).dot(sf.ns) * wo_g > 0 ? sf.ns : sf.n);
-      const Eigen::Vector3d wo = frame.to_local(-d);
-      if (wo.z() == 0) break;
-      auto consistent = [&](const Eigen::Vector3d& w_world, const Eigen::Vector3d& w_local) {
-        return w_world.dot(sf.n) * w_local.z() > 0;
-      };
-      // The origin for rays leaving towards direction w (Hanika's point on w's side).
-      auto origin = [&](const Eigen::Vector3d& w) {
-        return offset(w.dot(sf.n) > 0 ? sf.p_front : sf.p_back, sf.n, w);
-      };
-      bsdf_at(sf, wo.z() > 0, bsdf);
-      if (bounce == 0) {
-        aov.albedo = bsdf.get().albedo(wo);
-        aov.normal = wo.z() > 0 ? frame.n : Eigen::Vector3d(-frame.n);
-      }
-      if (bounce >= scene.film.max_depth) break;
+      return false;
+    }
+    const GeometryInfo& g = geometry[static_cast<size_t>(h.geometry)];
+    if (p.bounce == 0) {
+      p.aov.hit = true;
+      p.aov.depth = h.t * d.dot(camera.forward());
+    }
+    if (g.kind == GeometryInfo::Kind::kLight) {
+      const Color le = lights.quad_radiance(g.index, d);
+      if ((le > 0).any())
+        p.L += p.beta * le * (mis ? power_heuristic(p.prev_pdf, lights.quad_pdf(g.index, d, h.t)) : 1.0);
+      if (p.bounce == 0) p.aov.normal = -d;
+      return false;  // emitters do not reflect
+    }
+    const Surface sf = surface(h);
+    // Shading frame from the smooth normal, unless it puts the viewer on the
+    // other side than the geometry does (silhouettes of coarse meshes): then
+    // the facet's own normal. Reflection or transmission is always decided
+    // by the geometric normal: a direction the two frames put on different
+    // sides contributes nothing, so no light leaks through the sheet.
+    const double wo_g = -d.dot(sf.n);
+    if (wo_g == 0) return false;
+    const Frame frame((-d).dot(sf.ns) * wo_g > 0 ? sf.ns : sf.n);
+    const Eigen::Vector3d wo = frame.to_local(-d);
+    if (wo.z() == 0) return false;
+    auto consistent = [&](const Eigen::Vector3d& w_world, const Eigen::Vector3d& w_local) {
+      return w_world.dot(sf.n) * w_local.z() > 0;
+    };
+    // The origin for rays leaving towards direction v (Hanika's point on v's side).
+    auto origin = [&](const Eigen::Vector3d& v) {
+      return offset(v.dot(sf.n) > 0 ? sf.p_front : sf.p_back, sf.n, v);
+    };
+    HitBsdf& bsdf = w.bsdf;
+    bsdf_at(sf, wo.z() > 0, bsdf);
+    if (p.bounce == 0) {
+      p.aov.albedo = bsdf.get().albedo(wo);
+      p.aov.normal = wo.z() > 0 ? frame.n : Eigen::Vector3d(-frame.n);
+    }
+    if (p.bounce >= scene.film.max_depth) return false;
 
-      if (nee) {
-        const double uc = rng.next();
-        const Eigen::Vector2d ul = rng.next2();
-        if (const auto ls = lights.sample(sf.p, uc, ul)) {
-          const Eigen::Vector3d wi = frame.to_local(ls->wi);
-          const Color f =
-              consistent(ls->wi, wi) ? Color(bsdf.get().eval(wo, wi) * std::abs(wi.z())) : Color::Zero();
-          if ((f > 0).any()) {
-            // Aimed at the sampled light point itself from the moved origin:
-            // stopping short along ls->wi instead can overshoot the light's
-            // plane when the origin was lifted towards it, and the light
-            // would shadow itself (1-3 % too dark near grazing light).
-            const Eigen::Vector3d so = origin(ls->wi);
-            Eigen::Vector3d sd = ls->wi;
-            double tfar = INFINITY;
-            if (!std::isinf(ls->distance)) {
-              sd = sf.p + ls->distance * ls->wi - so;
-              const double len = sd.norm();
-              sd /= len;
-              tfar = len * (1 - 1e-4);
-            }
-            ++st.rays;
-            ++st.shadow;
-            if (!accel.occluded(so, sd, 0, tfar)) {
-              const double w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf.get().pdf(wo, wi));
-              L += beta * f * ls->radiance * (w / ls->pdf);
-            }
+    if (nee) {
+      const double uc = p.rng.next();
+      const Eigen::Vector2d ul = p.rng.next2();
+      if (const auto ls = lights.sample(sf.p, uc, ul)) {
+        const Eigen::Vector3d wi = frame.to_local(ls->wi);
+        const Color f = consistent(ls->wi, wi) ? Color(bsdf.get().eval(wo, wi) * std::abs(wi.z())) : Color::Zero();
+        if ((f > 0).any()) {
+          // Aimed at the sampled light point itself from the moved origin:
+          // stopping short along ls->wi instead can overshoot the light's
+          // plane when the origin was lifted towards it, and the light
+          // would shadow itself (1-3 % too dark near grazing light).
+          const Eigen::Vector3d so = origin(ls->wi);
+          Eigen::Vector3d sd = ls->wi;
+          double tfar = INFINITY;
+          if (!std::isinf(ls->distance)) {
+            sd = sf.p + ls->distance * ls->wi - so;
+            const double len = sd.norm();
+            sd /= len;
+            tfar = len * (1 - 1e-4);
           }
+          const double mis_w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf.get().pdf(wo, wi));
+          w.shadow_rays.push_back({so, sd, 0, tfar});
+          w.shadow_path.push_back(index);
+          w.shadow_value.push_back(p.beta * f * ls->radiance * (mis_w / ls->pdf));
         }
-      }
-
-      const double ulobe = rng.next();
-      const Eigen::Vector2d ud = rng.next2();
-      const auto bs = bsdf.get().sample(wo, ulobe, ud);
-      if (!bs || !(bs->pdf > 0) || !bs->weight.allFinite()) break;
-      d = frame.to_world(bs->wi).normalized();
-      if (!consistent(d, bs->wi)) break;
-      beta *= bs->weight;
-      prev_pdf = bs->pdf;
-      o = origin(d);
-      if (bounce >= 2) {
-        const double q = std::min(0.95, beta.maxCoeff());
-        if (!(rng.next() < q)) break;
-        beta /= q;
       }
     }
-    return L.allFinite() ? L : Color::Zero();
+
+    const double ulobe = p.rng.next();
+    const Eigen::Vector2d ud = p.rng.next2();
+    const auto bs = bsdf.get().sample(wo, ulobe, ud);
+    if (!bs || !(bs->pdf > 0) || !bs->weight.allFinite()) return false;
+    p.d = frame.to_world(bs->wi).normalized();
+    if (!consistent(p.d, bs->wi)) return false;
+    p.beta *= bs->weight;
+    p.prev_pdf = bs->pdf;
+    p.o = origin(p.d);
+    if (p.bounce >= 2) {
+      const double q = std::min(0.95, p.beta.maxCoeff());
+      if (!(p.rng.next() < q)) return false;
+      p.beta /= q;
+    }
+    ++p.bounce;
+    return true;
+  }
+
+  // The spp paths of pixel (x, y), traced together: each round sends the
+  // live paths' rays as one batch (camera rays coherent, as packets), shades
+  // every hit in sample order, then sends the shadow rays those hits queued
+  // as a second batch. A batch holds one pixel's paths only, so what Embree
+  // sees, and every bit of the pixel, is the same whatever the tiling,
+  // threads or crop. Each path draws its numbers from its own sampler, in
+  // the order a path-at-a-time tracer would.
+  void trace_pixel(int x, int y, const RenderOptions& opt, Wavefront& w, PathStats& st,
+                   std::vector<RawRay>* record) const {
+    const int spp = scene.film.spp;
+    w.paths.clear();
+    w.active.clear();
+    for (int s = 0; s < spp; ++s) {
+      Path& p = w.paths.emplace_back(PixelSampler(scene.film.seed, x, y, s));
+      const Eigen::Vector2d jitter = p.rng.next2();
+      const Eigen::Vector2d lens = p.rng.next2();
+      camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
+      w.active.push_back(s);
+    }
+    for (bool first = true; !w.active.empty(); first = false) {
+      w.rays.clear();
+      for (const int i : w.active) {
+        const Path& p = w.paths[static_cast<size_t>(i)];
+        w.rays.push_back({p.o, p.d, 0, INFINITY});
+        if (record)
+          record->push_back(
+              {{static_cast<float>(p.o.x()), static_cast<float>(p.o.y()), static_cast<float>(p.o.z())},
+               {static_cast<float>(p.d.x()), static_cast<float>(p.d.y()), static_cast<float>(p.d.z())},
+               0.f,
+               INFINITY});
+      }
+      w.hits.resize(w.rays.size());
+      accel.intersect(w.rays, w.hits, first);
+      st.rays += static_cast<std::int64_t>(w.rays.size());
+
+      w.shadow_rays.clear();
+      w.shadow_path.clear();
+      w.shadow_value.clear();
+      w.next.clear();
+      for (size_t k = 0; k < w.active.size(); ++k) {
+        const int i = w.active[k];
+        Path& p = w.paths[static_cast<size_t>(i)];
+        if (shade(p, i, w.hits[k], opt, w)) w.next.push_back(i);
+      }
+      if (!w.shadow_rays.empty()) {
+        w.blocked.resize(w.shadow_rays.size());
+        accel.occluded(w.shadow_rays, w.blocked, first);
+        st.rays += static_cast<std::int64_t>(w.shadow_rays.size());
+        st.shadow += static_cast<std::int64_t>(w.shadow_rays.size());
+        for (size_t k = 0; k < w.shadow_rays.size(); ++k)
+          if (!w.blocked[k]) w.paths[static_cast<size_t>(w.shadow_path[k])].L += w.shadow_value[k];
+      }
+      std::swap(w.active, w.next);
+    }
+    for (Path& p : w.paths)
+      if (!p.L.allFinite()) p.L = Color::Zero();
   }
 };
 
@@ -424,28 +498,23 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
     const int x0 = window.x0 + (tile % tiles_x) * ts, y0 = window.y0 + (tile / tiles_x) * ts;
     const int x1 = std::min(x0 + ts, window.x1), y1 = std::min(y0 + ts, window.y1);
     Impl::PathStats st;
-    HitBsdf bsdf;
+    thread_local Impl::Wavefront wave;
     std::vector<RawRay> local;
     std::vector<RawRay>* rec = opt.record ? &local : nullptr;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
+        m->trace_pixel(x, y, opt, wave, st, rec);
         Color sum = Color::Zero(), albedo = Color::Zero();
         Eigen::Vector3d normal = Eigen::Vector3d::Zero();
         double depth = 0;
         int hits = 0;
-        for (int s = 0; s < spp; ++s) {
-          PixelSampler rng(scene.film.seed, x, y, s);
-          const Eigen::Vector2d jitter = rng.next2();
-          const Eigen::Vector2d lens = rng.next2();
-          Eigen::Vector3d o, d;
-          m->camera.ray(x + jitter.x(), y + jitter.y(), lens, o, d);
-          Impl::Aov aov;
-          sum += m->trace(rng, o, d, opt, aov, st, rec, bsdf);
-          if (aov.hit) {
+        for (const Impl::Path& p : wave.paths) {
+          sum += p.L;
+          if (p.aov.hit) {
             ++hits;
-            albedo += aov.albedo;
-            normal += aov.normal;
-            depth += aov.depth;
+            albedo += p.aov.albedo;
+            normal += p.aov.normal;
+            depth += p.aov.depth;
           }
         }
         const size_t i = film.index(x, y);
