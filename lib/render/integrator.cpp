@@ -416,10 +416,10 @@ struct Renderer::Impl {
   // The spp paths of pixel (x, y), traced together: each round sends the
   // live paths' rays as one batch (camera rays coherent, as packets), shades
   // every hit in sample order, then sends the shadow rays those hits queued
-  // as a second batch. A batch holds one pixel's paths only, so what Embree
-  // sees, and every bit of the pixel, is the same whatever the tiling,
-  // threads or crop. Each path draws its numbers from its own sampler, in
-  // the order a path-at-a-time tracer would.
+  // as a second batch, incoherent (measured: as packets even the first
+  // bounce's shadow rays cost more instructions than one by one). A batch holds one pixel's paths only, so what
+  // Embree sees, and every bit of the pixel, is the same whatever the tiling, threads or crop. Each path draws its
+  // numbers from its own sampler, in the order a path-at-a-time tracer would.
   void trace_pixel(int x, int y, const RenderOptions& opt, Wavefront& w, PathStats& st,
                    std::vector<RawRay>* record) const {
     const int spp = scene.film.spp;
@@ -432,7 +432,7 @@ struct Renderer::Impl {
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
       w.active.push_back(s);
     }
-    for (bool first = true; !w.active.empty(); first = false) {
+    for (bool camera_rays = true; !w.active.empty(); camera_rays = false) {
       w.rays.clear();
       for (const int i : w.active) {
         const Path& p = w.paths[static_cast<size_t>(i)];
@@ -445,7 +445,7 @@ struct Renderer::Impl {
                INFINITY});
       }
       w.hits.resize(w.rays.size());
-      accel.intersect(w.rays, w.hits, first);
+      accel.intersect(w.rays, w.hits, camera_rays);
       st.rays += static_cast<std::int64_t>(w.rays.size());
 
       w.shadow_rays.clear();
@@ -459,7 +459,7 @@ struct Renderer::Impl {
       }
       if (!w.shadow_rays.empty()) {
         w.blocked.resize(w.shadow_rays.size());
-        accel.occluded(w.shadow_rays, w.blocked, first);
+        accel.occluded(w.shadow_rays, w.blocked, false);
         st.rays += static_cast<std::int64_t>(w.shadow_rays.size());
         st.shadow += static_cast<std::int64_t>(w.shadow_rays.size());
         for (size_t k = 0; k < w.shadow_rays.size(); ++k)
