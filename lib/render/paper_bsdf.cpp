@@ -140,9 +140,14 @@ PaperBsdf::PaperBsdf(const PaperParams& p) : m_p(p) {
 }
 
 double PaperBsdf::table_value(const std::vector<double>& values, double mu) const {
-  int m;
-  double f;
-  PaperTable::mu_cell(mu, m, f);
+  return table_value(values, PaperTable::cell_of(mu));
+}
+
+// The μ cell is found once per direction (a square root) and shared by the
+// lookups at that direction.
+double PaperBsdf::table_value(const std::vector<double>& values, detail::MuCell c) const {
+  const int m = c.m;
+  const double f = c.f;
   const double* row0 = &values[m_tau_index * PaperTable::kMu];
   const double* row1 = row0 + PaperTable::kMu;
   const double v0 = (1 - f) * row0[m] + f * row0[m + 1];
@@ -151,6 +156,7 @@ double PaperBsdf::table_value(const std::vector<double>& values, double mu) cons
 }
 
 double PaperBsdf::multiple_in(int side, double mu) const { return table_value(m_table->k_in[side], mu); }
+double PaperBsdf::multiple_in(int side, detail::MuCell c) const { return table_value(m_table->k_in[side], c); }
 
 Color PaperBsdf::eval_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
   if (wo.z() == 0 || wi.z() == 0) return Color::Zero();
@@ -245,7 +251,7 @@ std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_albedos(const Eigen::V
   std::array<double, kLobeCount> a{};
   if (wo.z() == 0) return a;
   const int s = side_of(wo);
-  const double mu = std::abs(wo.z());
+  const detail::MuCell mu = PaperTable::cell_of(std::abs(wo.z()));
   a[s == 0 ? kSpecularFront : kSpecularBack] = m_table->specular_albedo(s, mu);
   a[kSingleReflect] = table_value(m_table->ss_r[s], mu);
   a[kSingleTransmit] = table_value(m_table->ss_t[s], mu);
@@ -279,8 +285,9 @@ Color PaperBsdf::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) cons
   const int so = side_of(wo), si = side_of(wi);
   const Optics& o = m_table->key;
   const double mo = std::abs(wo.z()), mi = std::abs(wi.z());
-  const double to = m_table->transmittance(so, mo), ti = m_table->transmittance(si, mi);
-  const double ko = multiple_in(so, mo), ki = multiple_in(si, mi);
+  const detail::MuCell co = PaperTable::cell_of(mo), ci = PaperTable::cell_of(mi);
+  const double to = m_table->transmittance(so, co), ti = m_table->transmittance(si, ci);
+  const double ko = multiple_in(so, co), ki = multiple_in(si, ci);
   if (so == si) {
     const Eigen::Vector3d a = to_face(wo, so), b = to_face(wi, so);
     const double spec = GgxReflection(o.alpha[so], o.eta[so]).eval(a, b);
@@ -291,7 +298,7 @@ Color PaperBsdf::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) cons
   double sub = single_transmission(o, m_tau, wo, wi, to, ti);
   if (m_k_max > 0) sub += m_ms_t * ko * ki / (kPi * m_k_max);
   if (m_u_max > 0)
-    sub += table_value(m_table->u_in[so], mo) * table_value(m_table->u_in[si], mi) / (kPi * m_u_max);
+    sub += table_value(m_table->u_in[so], co) * table_value(m_table->u_in[si], ci) / (kPi * m_u_max);
   return m_tint_t * sub;
 }
 

@@ -17,6 +17,10 @@ namespace cf::render {
 
 namespace detail {
 struct PaperTable;  // per-material single-scattering tables (paper_table.h)
+struct MuCell {     // a cosine's cell in the tables' μ axis, and where in it
+  int m = 0;
+  double f = 0;
+};
 }  // namespace detail
 
 /// Material parameters of a sheet of paper. Defaults from the Atrc renderer's
@@ -79,12 +83,14 @@ class PaperBsdf final : public Bsdf {
  private:
   // Bilinear lookup in a [τ][μ] table at this BSDF's τ.
   double table_value(const std::vector<double>& values, double mu) const;
+  double table_value(const std::vector<double>& values, detail::MuCell c) const;
   // pdf() for lobe probabilities already computed for wo.
   double mixture_pdf(const std::array<double, kLobeCount>& prob, const Eigen::Vector3d& wo,
                      const Eigen::Vector3d& wi) const;
   // K(μ): the part of light entering side `side` at cosine mu that scatters
   // more than once (feeds the diffusion lobes, also their exit distribution).
   double multiple_in(int side, double mu) const;
+  double multiple_in(int side, detail::MuCell c) const;
 
   PaperParams m_p;
   const detail::PaperTable* m_table = nullptr;  // shared, lives as long as the process

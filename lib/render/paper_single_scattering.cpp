@@ -20,7 +20,7 @@ double transmission_attenuation(double tau, double a, double b) {
   const double x = tau * (b - a) / (a * b);  // τ/a - τ/b >= 0
   const double eb = std::exp(-tau / b);
   if (std::abs(x) < 1e-9) return eb * tau / (a * b);
-  return eb * (-std::expm1(-x)) / (b - a);
+  return eb * (x > 38 ? 1.0 : -std::expm1(-x)) / (b - a);  // 1 - e^{-x} rounds to 1 beyond 38
 }
 
 }  // namespace
@@ -35,7 +35,10 @@ double single_reflection(const Optics& o, int side, double tau, const Eigen::Vec
   const double mo = refracted_cosine(wo.z(), eta), mi = refracted_cosine(wi.z(), eta);
   const Eigen::Vector3d t_in(-wi.x() / eta, -wi.y() / eta, -mi);  // propagating into the slab
   const Eigen::Vector3d t_out(wo.x() / eta, wo.y() / eta, mo);    // propagating out
-  const double att = -std::expm1(-tau * (1 / mi + 1 / mo)) / (mi + mo);
+  // Beyond x = 38, e^{-x} < 2^-54 and 1 - e^{-x} rounds to 1: the same bits
+  // without the call (thick sheets are almost always there).
+  const double x = tau * (1 / mi + 1 / mo);
+  const double att = (x > 38 ? 1.0 : -std::expm1(-x)) / (mi + mo);
   // 1/η²: the solid-angle compression at the entry face (the radiance gain η²
   // on entry and loss 1/η² on exit cancel).
   return o.albedo * ti * to * phase(o, t_in.dot(t_out)) * att / (eta * eta);

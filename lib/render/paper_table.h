@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "render/paper_bsdf.h"
 #include "render/paper_single_scattering.h"
 
 namespace cf::render::detail {
@@ -46,13 +47,17 @@ struct PaperTable {
     m = std::min(int(x), kMu - 2);
     f = x - m;
   }
-  double specular_albedo(int side, double mu) const {
-    int m;
-    double f;
-    mu_cell(mu, m, f);
-    return (1 - f) * spec[side][m] + f * spec[side][m + 1];
+  static MuCell cell_of(double mu) {
+    MuCell c;
+    mu_cell(mu, c.m, c.f);
+    return c;
   }
-  double transmittance(int side, double mu) const { return std::max(0.0, 1 - specular_albedo(side, mu)); }
+  double specular_albedo(int side, MuCell c) const {
+    return (1 - c.f) * spec[side][c.m] + c.f * spec[side][c.m + 1];
+  }
+  double specular_albedo(int side, double mu) const { return specular_albedo(side, cell_of(mu)); }
+  double transmittance(int side, MuCell c) const { return std::max(0.0, 1 - specular_albedo(side, c)); }
+  double transmittance(int side, double mu) const { return transmittance(side, cell_of(mu)); }
   // A [tau][mu] table at row t (exact τ node), interpolated in μ as PaperBsdf does.
   static double row_at(const std::vector<double>& v, int t, double mu) {
     int m;
