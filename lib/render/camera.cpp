@@ -16,12 +16,15 @@ Camera::Camera(const CameraDesc& d, int width, int height) : m_eye(d.eye), m_wid
   m_aspect = static_cast<double>(width) / height;
   m_lens_radius = d.aperture / 2;
   m_focus = d.focus_distance > 0 ? d.focus_distance : (d.target - d.eye).norm();
+  m_sx = 2 * m_tan_half * m_aspect / width;
+  m_sy = 2 * m_tan_half / height;
 }
 
 void Camera::ray(double x, double y, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
                  Eigen::Vector3d& direction) const {
-  const double sx = (2 * x / m_width - 1) * m_tan_half * m_aspect;
-  const double sy = (1 - 2 * y / m_height) * m_tan_half;
+  // Precomputed scales: no division per ray.
+  const double sx = x * m_sx - m_tan_half * m_aspect;
+  const double sy = m_tan_half - y * m_sy;
   const Eigen::Vector3d d = m_forward + sx * m_right + sy * m_up;  // at unit forward distance
   if (m_lens_radius <= 0) {
     origin = m_eye;

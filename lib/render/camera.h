@@ -22,6 +22,7 @@ class Camera {
  private:
   Eigen::Vector3d m_eye, m_forward, m_right, m_up;
   double m_tan_half, m_aspect, m_lens_radius, m_focus;
+  double m_sx, m_sy;  // film offset per pixel at unit forward distance
   int m_width, m_height;
 };
 
