@@ -2,8 +2,10 @@
 // Unidirectional path tracing: next-event estimation to one light per vertex
 // (chosen by power) and BSDF sampling, combined by multiple importance
 // sampling (power heuristic); Russian roulette after three bounces. Tiles run on oneTBB with
-// flush-to-zero on; every number is drawn from a per-(pixel, sample) counter
-// hash, so a pixel is the same bits whatever the threads, tiles or crop.
+// flush-to-zero on; a pixel's samples are traced together, their rays sent to
+// Embree in batches of that pixel alone (camera rays as packets); every number
+// is drawn from a per-(pixel, sample) counter hash, so a pixel is the same
+// bits whatever the threads, tiles or crop.
 
 #include <cstdint>
 #include <memory>
