@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   using namespace cf::app;
   app.add_option("MESH", input, "mesh.fold written by curvefold-mesh")->required()->check(existing_file());
   app.add_option("-o,--output", dir, "output folder (created if missing)")->required()->check(output_folder());
-  std::string creases = "hinged", schedule;
+  std::string creases = "hinged", schedule, drive_hold = "mean";
   const std::map<std::string, cf::fold::CreaseModel> crease_models{{"rigid", cf::fold::CreaseModel::kRigid},
                                                                    {"hinged", cf::fold::CreaseModel::kHinged}};
   const std::map<std::string, cf::fold::Schedule> schedules{{"same", cf::fold::Schedule::kSame},
@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI::Option* drive_opt =
       app.add_option("--drive", o.drive,
-                     "crease lines that drive: all, longest, or source ids separated by commas")
+                     "crease lines that drive: auto (every curved line and the longest straight one), all, "
+                     "longest, or source ids separated by commas")
           ->capture_default_str();
   app.add_option("--schedule", schedule,
                  "same: every crease at the driving angle; proportional: at the same fraction of "
@@ -46,6 +47,11 @@ int main(int argc, char** argv) {
                  "hinged: > 0 holds driving creases by a hinge of this weight instead of rigid pairs")
       ->capture_default_str()
       ->check(non_negative());
+  app.add_option("--drive-hold", drive_hold,
+                 "mean: each driving line's mean angle follows the schedule, its angle varies along it; "
+                 "edge: every driving hinge aims at the schedule itself")
+      ->check(CLI::IsMember({"mean", "edge"}))
+      ->capture_default_str();
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")
       ->capture_default_str()
       ->check(number_in_open_closed(0, 180, "degrees"));
@@ -61,6 +67,11 @@ int main(int argc, char** argv) {
                      "weight of the stretch term (the bend term has 1; default 1e4, 1000 with "
                      "--creases rigid)")
           ->check(positive());
+  app.add_option("--continuation-stretch", o.continuation_stretch,
+                 "hinged: each step is first solved with this stretch weight, then with --stretch-weight "
+                 "(0: off)")
+      ->capture_default_str()
+      ->check(non_negative());
   app.add_option("--iterations", o.max_iterations, "solver iterations per step at most")
       ->capture_default_str()
       ->check(integer_in(1, 100000));
@@ -81,12 +92,13 @@ int main(int argc, char** argv) {
       ->check(integer_in(-1, 1000000000));
   return run_app("curvefold-fold", app, argc, argv, [&] {
     o.creases = crease_models.at(creases);
+    o.drive_mean = drive_hold == "mean";
     const bool rigid = o.creases == cf::fold::CreaseModel::kRigid;
     if (rigid && drive_opt->count() == 0) o.drive = "all";
     if (rigid && stretch_opt->count() == 0) o.stretch_weight = cf::fold::kRigidStretchWeight;
     o.schedule = schedule.empty() ? (rigid ? cf::fold::Schedule::kSame : cf::fold::Schedule::kProportional)
                                   : schedules.at(schedule);
-    if (o.drive.empty()) throw cf::Error("--drive: must be all, longest or crease line ids");
+    if (o.drive.empty()) throw cf::Error("--drive: must be auto, all, longest or crease line ids");
     run.input = input;
     run.output_dir = dir;
     const cf::fold::FoldRunResult r = cf::fold::fold_to_directory(run);

@@ -1,6 +1,9 @@
 #include "fold/crease_lines.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 
 #include "io/json.h"
@@ -108,6 +111,8 @@ std::vector<CreaseLine> crease_lines(const FoldMesh& mesh) {
   if (lines.empty()) lines = chain_lines(mesh);
   for (CreaseLine& l : lines) {
     double longest = -1;
+    // Per vertex of the line, the unit directions of its edges away from it.
+    std::map<int, std::vector<Eigen::Vector2d>> away;
     for (int e : l.edges) {
       const double len = edge_length(mesh, e);
       l.length_mm += len;
@@ -115,6 +120,15 @@ std::vector<CreaseLine> crease_lines(const FoldMesh& mesh) {
         longest = len;
         l.target_deg = mesh.target_deg(e);
       }
+      const int p = mesh.E(e, 0), q = mesh.E(e, 1);
+      const Eigen::Vector2d d = (mesh.flat.row(q) - mesh.flat.row(p)).transpose().normalized();
+      away[p].push_back(d);
+      away[q].push_back(-d);
+    }
+    for (const auto& [v, dirs] : away) {
+      if (dirs.size() != 2) continue;
+      const double turn = 180 - std::acos(std::clamp(dirs[0].dot(dirs[1]), -1.0, 1.0)) * 180 / std::numbers::pi;
+      if (turn > kCurvedTurnMinDeg && turn < kCurvedTurnMaxDeg) l.curved = true;
     }
   }
   return lines;

@@ -17,7 +17,14 @@ struct CreaseLine {
   std::vector<int> edges;  ///< its driven mesh.fold edges, ascending
   double length_mm = 0;    ///< total rest length of those edges
   double target_deg = 0;   ///< signed target of its longest edge (valley +, mountain −)
+  /// A flattened curve: somewhere two of its edges meet turning by more than
+  /// kCurvedTurnMinDeg and less than kCurvedTurnMaxDeg (a polyline of straight
+  /// pieces, such as a Miura zigzag, turns by more at its corners).
+  bool curved = false;
 };
+
+/// Degrees: the turn between consecutive edges of a line that makes it curved (see CreaseLine::curved).
+inline constexpr double kCurvedTurnMinDeg = 0.05, kCurvedTurnMaxDeg = 30;
 
 /// Every crease line with at least one driven edge, in source order (chains:
 /// in order of their lowest edge). Throws cf::Error naming the mesh when the

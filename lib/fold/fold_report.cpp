@@ -104,10 +104,12 @@ std::string options_json(const FoldOptions& o) {
       .str("schedule", schedule_name(o.schedule))
       .num("crease_weight", o.crease_weight)
       .num("drive_weight", o.drive_weight)
+      .str("drive_hold", o.drive_mean ? "mean" : "edge")
       .num("step_deg", o.step_deg)
       .num("max_angle_deg", o.max_angle_deg)
       .num("prism_half_height", o.prism_half_height)
       .num("stretch_weight", o.stretch_weight)
+      .num("continuation_stretch", o.creases == CreaseModel::kHinged ? o.continuation_stretch : 0)
       .num("face_weight", 1)
       .integer("iterations", o.max_iterations)
       .num("tolerance", o.tolerance)
@@ -139,25 +141,39 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                    .text();
   }
   lines += "]";
+  const bool hinged = o.creases == CreaseModel::kHinged;
+  const bool drive_hinges = hinged && o.drive_weight > 0;
   const std::string weights = Object()
                                   .num("stretch", o.stretch_weight)
                                   .num("bend", 1)
-                                  .num("spring_crease", o.crease_weight)
+                                  .num("drive_hinge", drive_hinges ? o.drive_weight : 0)
+                                  .num("spring_crease", hinged ? o.crease_weight : 0)
                                   .num("stiff_hinge", o.stretch_weight)
                                   .text();
+  std::string model_text;
+  if (!hinged)
+    model_text =
+        "rigid: every M/V crease is held at its scheduled angle (each edge's two faces one rigid unit; a face "
+        "already in a pair gets a stiff_hinge instead)";
+  else
+    model_text =
+        std::string("hinged: each driving crease edge is ") +
+        (drive_hinges
+             ? "a hinge between its two faces, the face term across it with its rest dihedral at the "
+               "scheduled angle and weight drive_hinge" +
+                   std::string(o.drive_mean ? " (drive_hold mean: a driving line's hinges aim beyond the "
+                                              "schedule by what the line's length-weighted mean angle fell "
+                                              "short of it at the last step, so its mean follows the "
+                                              "schedule while the angle varies along the line)"
+                                            : " (drive_hold edge: every hinge aims at the schedule)")
+             : "held at its scheduled angle (its two faces one rigid unit)") +
+        "; every other M/V crease is a spring, the face term across it with its rest dihedral at the crease's "
+        "scheduled angle and weight spring_crease, far weaker than bending (1), so its angle settles where the "
+        "sheet lets it; step 1 is solved first with the springs as stiff as the driving creases, which puts every "
+        "crease on its drawn mountain/valley branch";
   return Object()
       .str("crease_model", crease_model_name(o.creases))
-      .str("crease_model_text",
-           o.creases == CreaseModel::kRigid
-               ? "rigid: every M/V crease is held at its scheduled angle (each edge's two faces "
-                 "one rigid unit)"
-               : "hinged: the driving creases are held at their scheduled angle (rigid pairs); "
-                 "every other M/V "
-                 "crease is a spring, the face term across it with its rest dihedral at the "
-                 "crease's scheduled "
-                 "angle and weight spring_crease, weaker than bending (1) and stretch, so its "
-                 "angle settles "
-                 "where the sheet lets it and its sign keeps the mountain/valley branch")
+      .str("crease_model_text", model_text)
       .str("schedule", o.schedule == Schedule::kSame
                            ? "same: every crease at sign * min(d, |target|, max_angle), d the driving angle"
                            : "proportional: every crease at target * d / (largest driving |target|), capped at "
@@ -168,26 +184,29 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
            "PriMo coupled prisms: face (bending) term of weight 1 as regularisation plus the "
            "mid-surface edge (stretch) term of weight stretch_weight")
       .str("creases",
-           "each driven (M/V) crease edge's two faces form one rigid unit, posed at +theta/2 and "
-           "-theta/2 "
-           "about the edge (valley toward the front normal +z); a unit is one edge's pair only, so "
-           "the free "
-           "triangles between two nearby creases remain separate prisms coupled elastically and a "
-           "strip "
-           "between creases bends instead of freezing; a face already in another pair gets a soft "
-           "hinge "
-           "(face term with the rest dihedral at the target, weight soft_hinge_weight) instead")
+           drive_hinges
+               ? "every face is its own prism; each M/V crease edge couples its two faces by the edge term "
+                 "and a face term with the crease's rest dihedral (drive_hinge or spring_crease), so no crease "
+                 "is a hard constraint"
+               : "each driven (M/V) crease edge's two faces form one rigid unit, posed at +theta/2 and -theta/2 "
+                 "about the edge (valley toward the front normal +z); a unit is one edge's pair only, so the free "
+                 "triangles between two nearby creases remain separate prisms coupled elastically and a strip "
+                 "between creases bends instead of freezing; a face already in another pair gets a soft hinge "
+                 "(face term with the rest dihedral at the target, weight soft_hinge_weight) instead")
       .str("undriven",
            "U creases are free hinges (no face term across them, edge term kept); cuts are "
            "boundaries; "
            "facet and other interior edges are ordinary flat edges")
       .str("step_solve",
-           "each step first moves every unit by the motion it made over the last step (a linear "
-           "predictor, kept only if it lowers the energy), then iterates from one fresh numeric "
-           "factorisation, reused while a lagged iteration earns a quarter of the gain of a fresh "
-           "one, "
-           "in rounds of 2 iterations until a round gains less than tolerance times the energy that "
-           "posing the step's angles cost")
+           std::string(hinged && o.continuation_stretch > 0 && o.continuation_stretch < o.stretch_weight
+                           ? "each step is first solved with the stretch weight continuation_stretch on at most "
+                             "half the iteration budget, its result kept if it lowers the real energy, then "
+                             "polished with stretch_weight; "
+                           : "") +
+               "each solve first moves every unit by the motion it made over the last step (a linear predictor, "
+               "kept only if it lowers the energy), then iterates from one fresh numeric factorisation, reused "
+               "while a lagged iteration earns a quarter of the gain of a fresh one, in rounds of 2 iterations "
+               "until a round gains less than tolerance times the energy that posing the step's angles cost")
       .raw("constraint", constraint)
       .integer("free_hinges", static_cast<long long>(u.free_hinges.size()))
       .integer("units", u.num_units)

@@ -1,5 +1,6 @@
 #include "fold/fold_sequence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,8 @@ namespace {
 
 constexpr double kFloorTolerance = 1e-9;
 constexpr int kChunk = 2;
+// Relative length difference within which crease lines count as equally long.
+constexpr double kLongestTie = 1e-3;
 // Steps one fold may take: each is a solve and a rewrite of folded.fold, so
 // ten thousand is hours on a real pattern; more is a mistyped step.
 constexpr ResourceLimit kMaxSteps{"CF_MAX_FOLD_STEPS", 1e4};
@@ -33,11 +36,19 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
   std::vector<bool> d(lines.size(), false);
   if (drive == "all") {
     d.assign(lines.size(), true);
-  } else if (drive == "longest") {
-    size_t best = 0;
-    for (size_t i = 1; i < lines.size(); ++i)
-      if (lines[i].length_mm > lines[best].length_mm * (1 + 1e-9)) best = i;
-    if (!lines.empty()) d[best] = true;
+  } else if (drive == "longest" || drive == "auto") {
+    // auto: every curved line, and the longest straight one. Straight creases
+    // meeting at vertices fold as a mechanism, so one driver sets them all;
+    // a curved crease's angle is not tied to its neighbours' (the panels
+    // beside it bend), and a spring far weaker than bending does not fold it.
+    // Lines as long as the longest to within kLongestTie drive together (a
+    // Miura patch's zigzags).
+    const bool by_curve = drive == "auto";
+    double longest = 0;
+    for (const CreaseLine& l : lines)
+      if (!(by_curve && l.curved)) longest = std::max(longest, l.length_mm);
+    for (size_t i = 0; i < lines.size(); ++i)
+      d[i] = (by_curve && lines[i].curved) || lines[i].length_mm >= longest * (1 - kLongestTie);
   } else {
     size_t start = 0;
     while (start <= drive.size()) {
@@ -87,18 +98,25 @@ struct FoldSequence::Impl {
   std::vector<bool> line_driving;
   CreaseUnits units;
   primo::PrimoSolver solver;
+  // The same sheet with a softer stretch term (continuation_stretch), or
+  // null: each step is first solved on it, then polished on `solver`.
+  std::unique_ptr<primo::PrimoSolver> soft;
   double drive_target = 0;  // the largest |target| of a driving crease
   double final_angle = 0;   // the last driving angle: drive_target capped at max angle
   int last_step = 0;
   // Unit motions of the last two finished steps (step 0: the flat sheet),
   // for the predictor; `before` is empty until two steps exist.
   std::vector<primo::RigidMotion> last, before;
+  // Per line, degrees: what a driving line's hinges are turned beyond its
+  // schedule so that its length-weighted mean angle follows the schedule
+  // (FoldOptions::drive_mean); 0 for every other line.
+  std::vector<double> drive_offset;
 
-  static primo::PrimoOptions primo_options(const FoldOptions& o) {
+  static primo::PrimoOptions primo_options(const FoldOptions& o, double stretch) {
     primo::PrimoOptions p;
     p.prism_half_height = o.prism_half_height;
     p.face_weight = 1;
-    p.edge_weight = o.stretch_weight;
+    p.edge_weight = stretch;
     // A few iterations per solve() call (the solver refreshes a stale lagged
     // factor within a call); solve_step repeats calls so it can stop on this
     // step's own progress (see FoldOptions::tolerance). The solver's
@@ -120,7 +138,11 @@ struct FoldSequence::Impl {
         line_driving(driving_lines(mesh_, lines, o.drive)),
         units(crease_units(mesh_, driving_edges(mesh_, lines, line_driving, o.creases),
                            line_of_edges(mesh_, lines), o.creases == CreaseModel::kRigid || o.drive_weight <= 0)),
-        solver(mesh_.V, mesh_.F, primo_options(o), units.face_unit) {
+        solver(mesh_.V, mesh_.F, primo_options(o, o.stretch_weight), units.face_unit) {
+    if (o.creases == CreaseModel::kHinged && o.continuation_stretch > 0 &&
+        o.continuation_stretch < o.stretch_weight)
+      soft = std::make_unique<primo::PrimoSolver>(mesh_.V, mesh_.F, primo_options(o, options.continuation_stretch),
+                                                  units.face_unit);
     for (const DrivenCrease& c : units.creases)
       if (c.line < 0 || line_driving[static_cast<size_t>(c.line)])
         drive_target = std::max(drive_target, std::abs(c.target_deg));
@@ -131,12 +153,43 @@ struct FoldSequence::Impl {
     // 90 / 0.1 from becoming 901 steps through rounding.
     last_step = static_cast<int>(std::ceil(final_angle / o.step_deg - 1e-9));
     if (last_step < 0) last_step = 0;
-    for (int unit : units.anchor_units) solver.set_fixed(unit, true);
-    // A free hinge bends freely: no face (bending) term across it, the edge
-    // term still holds the two prisms together.
-    for (const auto& h : units.free_hinges) solver.set_hinge(h[0], h[1], 0.0, 0.0);
+    for (primo::PrimoSolver* s : solvers()) {
+      for (int unit : units.anchor_units) s->set_fixed(unit, true);
+      // A free hinge bends freely: no face (bending) term across it, the edge
+      // term still holds the two prisms together.
+      for (const auto& h : units.free_hinges) s->set_hinge(h[0], h[1], 0.0, 0.0);
+    }
+    drive_offset.assign(lines.size(), 0.0);
     pose(0);
     last = motions();
+  }
+
+  bool tracks_mean() const {
+    return options.drive_mean && options.creases == CreaseModel::kHinged && options.drive_weight > 0;
+  }
+
+  // After a solved step: each driving line's hinges are turned further by
+  // what its mean fell short of the schedule (an integral controller), so
+  // the next step's mean meets it; bounded by max angle.
+  void update_offsets(const std::vector<LineFigures>& figures) {
+    if (!tracks_mean()) return;
+    for (size_t l = 0; l < lines.size(); ++l) {
+      if (!line_driving[l]) continue;
+      const double s = figures[l].scheduled_deg, m = figures[l].mean_deg;
+      if (s == 0) {
+        drive_offset[l] = 0;
+        continue;
+      }
+      const double sign = s < 0 ? -1 : 1;
+      drive_offset[l] =
+          std::clamp(drive_offset[l] + sign * (s - m), -options.max_angle_deg, options.max_angle_deg);
+    }
+  }
+
+  std::vector<primo::PrimoSolver*> solvers() {
+    std::vector<primo::PrimoSolver*> out{&solver};
+    if (soft) out.push_back(soft.get());
+    return out;
   }
 
   std::vector<primo::RigidMotion> motions() const {
@@ -184,19 +237,23 @@ struct FoldSequence::Impl {
                                    : options.stretch_weight;
     for (size_t i = 0; i < units.creases.size(); ++i) {
       const DrivenCrease& c = units.creases[i];
-      if (c.rigid) {
-        const auto poses = crease_face_poses(mesh, c, angles[i]);
-        solver.set_face_pose(c.face_a, poses[0]);
-        solver.set_face_pose(c.face_b, poses[1]);
-      } else if (!c.driving) {
-        // A spring: weaker than bending, so an angle the sheet cannot take
-        // lags or leads instead of stretching the paper.
-        solver.set_hinge(c.face_a, c.face_b, angles[i] * std::numbers::pi / 180.0,
-                         seed ? drive_hinge : options.crease_weight);
-      } else {
-        // As stiff as stretching: the angle is held about as firmly as the
-        // sheet's length.
-        solver.set_hinge(c.face_a, c.face_b, angles[i] * std::numbers::pi / 180.0, drive_hinge);
+      for (primo::PrimoSolver* s : solvers()) {
+        if (c.rigid) {
+          const auto poses = crease_face_poses(mesh, c, angles[i]);
+          s->set_face_pose(c.face_a, poses[0]);
+          s->set_face_pose(c.face_b, poses[1]);
+        } else if (!c.driving) {
+          // A spring: weaker than bending, so an angle the sheet cannot take
+          // lags or leads instead of stretching the paper.
+          s->set_hinge(c.face_a, c.face_b, angles[i] * std::numbers::pi / 180.0,
+                       seed ? drive_hinge : options.crease_weight);
+        } else {
+          // A driving hinge toward its schedule, turned by its line's offset
+          // when the line's mean is tracked.
+          double a = angles[i];
+          if (c.line >= 0 && a != 0) a += (a < 0 ? -1 : 1) * drive_offset[static_cast<size_t>(c.line)];
+          s->set_hinge(c.face_a, c.face_b, a * std::numbers::pi / 180.0, drive_hinge);
+        }
       }
     }
   }
@@ -241,10 +298,10 @@ StepResult FoldSequence::solve_step(int step) {
   // solution disturbed, before the predictor removes most of it.
   const double E0 = m->solver.energy().total();
   m->predict(E0);
-  const auto iterate = [&](double E_scale, int budget) {
+  const auto iterate_on = [&](primo::PrimoSolver& solver, double E_scale, int budget) {
     bool converged = false;
     for (int used = 0; used < budget;) {
-      const primo::SolveStats stats = m->solver.solve();
+      const primo::SolveStats stats = solver.solve();
       r.factorizations += stats.factorizations;
       r.iterations += static_cast<int>(stats.iterations.size());
       used += std::max(1, static_cast<int>(stats.iterations.size()));
@@ -258,6 +315,26 @@ StepResult FoldSequence::solve_step(int step) {
       }
     }
     return converged;
+  };
+  // With a softer twin: solve there first (large motions converge fast
+  // under a soft stretch term), then polish under the real one. The twin's
+  // result is kept only if it lowers the real energy.
+  const auto iterate = [&](double E_scale, int budget) {
+    if (m->soft) {
+      for (int u = 0; u < m->units.num_units; ++u) m->soft->set_motion(u, m->solver.motion(u));
+      m->soft->drop_factorization();
+      // At most half the budget, so a step costs no more iterations than without the twin.
+      const int before_soft = r.iterations;
+      iterate_on(*m->soft, m->soft->energy().total(), (budget + 1) / 2);
+      budget = std::max(1, budget - (r.iterations - before_soft));
+      const double before = m->solver.energy().total();
+      const std::vector<primo::RigidMotion> kept = m->motions();
+      for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, m->soft->motion(u));
+      if (!(m->solver.energy().total() < before))
+        for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, kept[static_cast<size_t>(u)]);
+      m->solver.drop_factorization();
+    }
+    return iterate_on(m->solver, E_scale, budget);
   };
   try {
     r.converged = iterate(E0, m->options.max_iterations);
@@ -287,6 +364,7 @@ StepResult FoldSequence::solve_step(int step) {
   }
   m->before = std::move(m->last);
   m->last = m->motions();
+  m->update_offsets(r.lines);
   r.seconds = timer.seconds();
   return r;
 }
@@ -294,10 +372,14 @@ StepResult FoldSequence::solve_step(int step) {
 std::vector<primo::RigidMotion> FoldSequence::unit_motions() const { return m->last; }
 std::vector<primo::RigidMotion> FoldSequence::previous_unit_motions() const { return m->before; }
 
+const std::vector<double>& FoldSequence::drive_offsets() const { return m->drive_offset; }
+
 void FoldSequence::restore(int step, const std::vector<primo::RigidMotion>& motions,
-                           const std::vector<primo::RigidMotion>& previous) {
+                           const std::vector<primo::RigidMotion>& previous, const std::vector<double>& offsets) {
   CHECK_EQ(static_cast<int>(motions.size()), m->units.num_units);
   CHECK(previous.empty() || static_cast<int>(previous.size()) == m->units.num_units);
+  CHECK(offsets.empty() || offsets.size() == m->lines.size());
+  m->drive_offset = offsets.empty() ? std::vector<double>(m->lines.size(), 0.0) : offsets;
   m->pose(step);
   for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, motions[static_cast<size_t>(u)]);
   m->last = motions;

@@ -1,10 +1,11 @@
 #pragma once
 // The folding sequence (seed §2.2.2): step k advances the driving angle by
 // one step, sets every crease's scheduled angle from it and re-solves PriMo
-// from the last solution. Step 0 is the flat sheet. Driving creases are held
-// at their scheduled angle; in the hinged model (the default) every other
-// M/V crease is a spring toward it, weaker than bending and stretch, so its
-// angle settles where the sheet lets it. Built once per mesh, then stepped.
+// from the last solution. Step 0 is the flat sheet. In the hinged model (the
+// default) each driving line is a hinge whose length-weighted mean angle
+// follows the schedule while its angle varies along it, and every other M/V
+// crease is a spring toward its scheduled angle, far weaker than bending, so
+// its angle settles where the sheet lets it. Built once per mesh, then stepped.
 
 #include <Eigen/Core>
 #include <memory>
@@ -38,16 +39,29 @@ inline constexpr double kRigidStretchWeight = 1000;
 
 struct FoldOptions {
   CreaseModel creases = CreaseModel::kHinged;
-  /// Which crease lines drive: "all", "longest" (the longest drawn line) or
-  /// a comma-separated list of crease line ids (crease_lines()).
-  std::string drive = "longest";
+  /// Which crease lines drive: "auto" (every curved line and the longest
+  /// straight one), "all", "longest" (the longest drawn line; lines within
+  /// 0.1% of its length too) or a comma-separated list of crease line ids
+  /// (crease_lines()).
+  std::string drive = "auto";
   Schedule schedule = Schedule::kProportional;
   /// Weight of a spring crease's face term (rest dihedral at its scheduled
   /// angle); a flat edge's face (bend) term has weight 1.
   double crease_weight = 1e-4;
   /// Hinged model: > 0 makes every driving crease a hinge of this weight
   /// toward its scheduled angle instead of rigid pairs.
-  double drive_weight = 10;
+  double drive_weight = 1;
+  /// Hinged model with drive_weight > 0: each driving line's hinges are
+  /// turned beyond the schedule by what the line's length-weighted mean
+  /// angle fell short of it at the last step, so the mean follows the
+  /// schedule while the angle varies along the line; false: every hinge
+  /// aims at the schedule itself.
+  bool drive_mean = true;
+  /// Hinged model, > 0 and below stretch_weight: each step is first solved
+  /// with this stretch weight, on at most half the iteration budget (a
+  /// continuation: a mechanism's large motions converge fast under a soft
+  /// stretch term), then polished with stretch_weight; 0: off.
+  double continuation_stretch = 1000;
   /// Crease angle added per step, degrees (> 0).
   double step_deg = 1;
   /// No crease folds beyond this, degrees (0, 180].
@@ -126,10 +140,14 @@ class FoldSequence {
   /// The same for the step before it (empty before two steps exist): the
   /// predictor extrapolates from both.
   std::vector<primo::RigidMotion> previous_unit_motions() const;
+  /// Per crease line, degrees: how far each driving line's hinges aim beyond
+  /// its schedule for the next step (FoldOptions::drive_mean); zeros otherwise.
+  const std::vector<double>& drive_offsets() const;
   /// Puts the sequence in the state of a finished step: poses of `step` and
-  /// the unit motions unit_motions() and previous_unit_motions() returned then.
+  /// the unit motions unit_motions(), previous_unit_motions() and
+  /// drive_offsets() returned then (empty offsets: zeros).
   void restore(int step, const std::vector<primo::RigidMotion>& motions,
-               const std::vector<primo::RigidMotion>& previous);
+               const std::vector<primo::RigidMotion>& previous, const std::vector<double>& offsets = {});
 
   const CreaseUnits& units() const;
   /// The crease lines; units().creases[i].line indexes them.

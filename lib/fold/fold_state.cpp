@@ -75,13 +75,16 @@ std::string state_text(const FoldState& s) {
   w.key("options").raw(s.options_json);
   write_motions(w.key("unit_motions"), s.motions);
   write_motions(w.key("previous_unit_motions"), s.previous_motions);
+  w.key("drive_offsets").begin_array(io::JsonWriter::Layout::kInline);
+  for (double x : s.drive_offsets) w.string(hex_double(x));
+  w.end_array();
   w.end_object();
   return w.text();
 }
 
 FoldState parse_state(const std::string& text, const std::string& name) {
   const io::JsonValue j = io::parse_json(text, name);
-  j.allow_keys({"step", "input_hash", "options", "unit_motions", "previous_unit_motions"});
+  j.allow_keys({"step", "input_hash", "options", "unit_motions", "previous_unit_motions", "drive_offsets"});
   FoldState s;
   s.step = static_cast<int>(j.at("step").integer(0, 1 << 30));
   s.input_hash = j.at("input_hash").string();
@@ -90,6 +93,9 @@ FoldState parse_state(const std::string& text, const std::string& name) {
   s.options_json = options.dump();
   s.motions = parse_motions(j.at("unit_motions"));
   s.previous_motions = parse_motions(j.at("previous_unit_motions"));
+  // Absent in the states of runs before driving lines tracked their mean.
+  if (const auto offsets = j.find("drive_offsets"))
+    for (const io::JsonValue& x : offsets->elements()) s.drive_offsets.push_back(parse_hex_double(x));
   return s;
 }
 

@@ -17,6 +17,7 @@ struct FoldState {
   std::string options_json;                          ///< options_json() of the run
   std::vector<primo::RigidMotion> motions;           ///< per unit
   std::vector<primo::RigidMotion> previous_motions;  ///< per unit at step − 1 (empty at step 0)
+  std::vector<double> drive_offsets;                 ///< per crease line, degrees (FoldSequence::drive_offsets)
 };
 
 /// 64-bit FNV-1a of the bytes, as 16 hex digits: identifies the input of a run.

@@ -170,17 +170,21 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
   o.max_angle_deg = 12;
   FoldSequence a(m, o);
   std::vector<primo::RigidMotion> at5, at4;
+  std::vector<double> offsets5;
   std::vector<Eigen::MatrixX3d> xa;
   for (int k = 0; k <= a.last_step(); ++k) {
     xa.push_back(a.solve_step(k).X);
     if (k == 5) {
       at5 = a.unit_motions();
       at4 = a.previous_unit_motions();
+      offsets5 = a.drive_offsets();
     }
   }
   ASSERT_FALSE(at4.empty());
+  // The driving lines' hinges aim beyond the schedule by then.
+  ASSERT_EQ(offsets5.size(), a.lines().size());
   FoldSequence b(m, o);
-  b.restore(5, at5, at4);
+  b.restore(5, at5, at4, offsets5);
   for (int k = 6; k <= b.last_step(); ++k) {
     const Eigen::MatrixX3d xb = b.solve_step(k).X;
     ASSERT_TRUE((xb.array() == xa[static_cast<size_t>(k)].array()).all()) << "step " << k;
