@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       ->check(non_negative("mm"));
   CLI::Option* stretch_opt =
       app.add_option("--stretch-weight", o.stretch_weight,
-                     "weight of the stretch term (the bend term has 1; default 1e4, 1000 with "
+                     "weight of the stretch term (the bend term has 1; default 3e4, 1000 with "
                      "--creases rigid)")
           ->check(positive());
   app.add_option("--continuation-stretch", o.continuation_stretch,

@@ -70,7 +70,7 @@ struct FoldOptions {
   double prism_half_height = 0;
   /// Weight of the edge (stretch) term; the face (bend) term has weight 1.
   /// The rigid model was tuned with 1000 (kRigidStretchWeight).
-  double stretch_weight = 1e4;
+  double stretch_weight = 3e4;
   /// Newton-type iterations per step at most.
   int max_iterations = 50;
   /// A step stops when a round of (up to 2) iterations lowers the energy by
