@@ -32,6 +32,29 @@ FoldOptions model_options(CreaseModel model) {
 
 const char* model_name(CreaseModel m) { return m == CreaseModel::kRigid ? "rigid" : "hinged"; }
 
+// --drive auto: every curved line drives (a spring far weaker than bending
+// does not fold a curved crease), and of straight lines only the longest.
+TEST(FoldSequence, AutoDriveTakesEveryCurvedLineAndTheLongestStraightOne) {
+  const FoldMesh arcs = fold_mesh_from_document(
+      arc_crease_sheet(8, 24, 60, 140, 90, {{2, 'V'}, {4, 'M'}, {6, 'V'}}, 90), "arcs.fold");
+  const FoldSequence curved(arcs, FoldOptions{});
+  ASSERT_EQ(curved.lines().size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(curved.lines()[i].curved) << curved.lines()[i].id;
+    EXPECT_TRUE(curved.line_driving()[i]) << curved.lines()[i].id;
+  }
+  FoldOptions longest;
+  longest.drive = "longest";
+  const FoldSequence one(arcs, longest);
+  int driving = 0;
+  for (size_t i = 0; i < 3; ++i) driving += one.line_driving()[i] ? 1 : 0;
+  EXPECT_EQ(driving, 1);  // the outer arc; the others are shorter
+  const FoldSequence line(straight('V', 90), FoldOptions{});
+  ASSERT_EQ(line.lines().size(), 1u);
+  EXPECT_FALSE(line.lines()[0].curved);
+  EXPECT_TRUE(line.line_driving()[0]);
+}
+
 TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
   const FoldMesh m = straight('V', 60);
   FoldOptions o;
