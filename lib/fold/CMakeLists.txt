@@ -13,4 +13,4 @@ add_library(cf_fold STATIC
 target_include_directories(cf_fold PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_fold
   PUBLIC cf_primo cf_io cf_util Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json cf_warnings)
+  PRIVATE cf_warnings)

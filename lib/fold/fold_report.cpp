@@ -1,74 +1,72 @@
 #include "fold/fold_report.h"
 
-#include <nlohmann/json.hpp>
-
+#include "io/json.h"
 #include "util/error.h"
-#include "util/number_format.h"
 
 namespace cf::fold {
 namespace {
 
-using Json = nlohmann::json;
+using io::JsonWriter;
+constexpr JsonWriter::Layout kInline = JsonWriter::Layout::kInline;
 
-std::string quoted(const std::string& s) { return Json(s).dump(); }
-
-// A one-line JSON object written key by key, numbers in shortest round-trip form.
+// A one-line JSON object written key by key through the JSON layer.
 class Object {
  public:
+  Object() { m_w.begin_object(kInline); }
   Object& num(const char* key, double x) {
-    start(key);
-    append_number(m_s, x);
+    m_w.key(key).number(x);
     return *this;
   }
   Object& integer(const char* key, long long x) {
-    start(key);
-    m_s += std::to_string(x);
+    m_w.key(key).integer(x);
     return *this;
   }
   Object& boolean(const char* key, bool b) {
-    start(key);
-    m_s += b ? "true" : "false";
+    m_w.key(key).boolean(b);
     return *this;
   }
   Object& str(const char* key, const std::string& s) {
-    start(key);
-    m_s += quoted(s);
+    m_w.key(key).string(s);
     return *this;
   }
   Object& raw(const char* key, const std::string& json) {
-    start(key);
-    m_s += json;
+    m_w.key(key).raw(json);
     return *this;
   }
-  std::string text() const { return m_s + "}"; }
+  std::string text() {
+    m_w.end_object();
+    return m_w.value_text();
+  }
 
  private:
-  std::string m_s = "{";
-  bool m_first = true;
-  void start(const char* key) {
-    if (!m_first) m_s += ", ";
-    m_first = false;
-    m_s += quoted(key);
-    m_s += ": ";
-  }
+  JsonWriter m_w;
 };
+
+// An inline array of already written JSON values.
+std::string array_of(const std::vector<std::string>& values) {
+  JsonWriter w;
+  w.begin_array(kInline);
+  for (const std::string& v : values) w.raw(v);
+  w.end_array();
+  return w.value_text();
+}
 
 std::string min_max(double max, double mean) { return Object().num("max", max).num("mean", mean).text(); }
 
 std::string lines_json(const StepRecord& s) {
-  std::string out = "[";
+  std::vector<std::string> out;
   for (size_t i = 0; i < s.lines.size(); ++i) {
     const LineFigures& l = s.lines[i];
-    out += (i ? ", " : "") + Object()
-                                 .str("id", i < s.line_ids.size() ? s.line_ids[i] : std::string())
-                                 .num("scheduled_deg", l.scheduled_deg)
-                                 .num("mean_deg", l.mean_deg)
-                                 .num("min_deg", l.min_deg)
-                                 .num("max_deg", l.max_deg)
-                                 .num("within_1deg", l.within_1deg)
-                                 .text();
+    out.push_back(Object()
+                      .str("id", i < s.line_ids.size() ? s.line_ids[i] : std::string())
+                      .num("scheduled_deg", l.scheduled_deg)
+                      .num("mean_deg", l.mean_deg)
+                      .num("min_deg", l.min_deg)
+                      .num("max_deg", l.max_deg)
+                      .num("within_1deg", l.within_1deg)
+                      .text());
   }
-  return out + "]";
+  return array_of(out);
 }
 
 }  // namespace
@@ -117,9 +115,9 @@ std::string options_json(const FoldOptions& o) {
 
 std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const FoldOptions& o) {
   const CreaseUnits& u = seq.units();
-  std::string anchors = "[";
-  for (size_t i = 0; i < u.anchor_faces.size(); ++i) anchors += (i ? "," : "") + std::to_string(u.anchor_faces[i]);
-  anchors += "]";
+  std::vector<std::string> anchor_list;
+  for (const int f : u.anchor_faces) anchor_list.push_back(std::to_string(f));
+  const std::string anchors = array_of(anchor_list);
   const std::string constraint = Object()
                                      .integer("rigid_pairs", u.rigid_pairs)
                                      .integer("soft_hinges", u.soft_hinges)
@@ -127,18 +125,18 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                      .integer("springs", u.springs)
                                      .num("spring_weight", o.crease_weight)
                                      .text();
-  std::string lines = "[";
+  std::vector<std::string> line_list;
   for (size_t i = 0; i < seq.lines().size(); ++i) {
     const CreaseLine& l = seq.lines()[i];
-    lines += (i ? ", " : "") + Object()
-                                   .str("id", l.id)
-                                   .integer("edges", static_cast<long long>(l.edges.size()))
-                                   .num("length_mm", l.length_mm)
-                                   .num("target_deg", l.target_deg)
-                                   .boolean("driving", seq.line_driving()[i])
-                                   .text();
+    line_list.push_back(Object()
+                            .str("id", l.id)
+                            .integer("edges", static_cast<long long>(l.edges.size()))
+                            .num("length_mm", l.length_mm)
+                            .num("target_deg", l.target_deg)
+                            .boolean("driving", seq.line_driving()[i])
+                            .text());
   }
-  lines += "]";
+  const std::string lines = array_of(line_list);
   const std::string weights = Object()
                                   .num("stretch", o.stretch_weight)
                                   .num("bend", 1)
@@ -201,79 +199,80 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
 }
 
 std::string report_text(const FoldReport& r) {
-  std::string out = "{\n";
-  out += "  \"input\": " + quoted(r.input) + ",\n";
-  out += "  \"options\": " + r.options_json + ",\n";
-  out += "  \"model\": " + r.model_json + ",\n";
-  out += "  \"status\": " + quoted(r.status) + ",\n";
-  out += "  \"last_complete_step\": " +
-         (r.steps.empty() ? std::string("null") : std::to_string(r.steps.back().step)) + ",\n";
-  out += "  \"stopped_at\": " + (r.stopped_at >= 0 ? std::to_string(r.stopped_at) : std::string("null")) + ",\n";
-  if (!r.message.empty()) out += "  \"message\": " + quoted(r.message) + ",\n";
-  out += "  \"steps\": [";
-  for (size_t i = 0; i < r.steps.size(); ++i) {
-    const StepRecord& s = r.steps[i];
-    out += i ? ",\n    " : "\n    ";
-    out += Object()
-               .integer("step", s.step)
-               .num("angle_deg", s.angle_deg)
-               .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
-               .raw("strain", min_max(s.strain_max, s.strain_mean))
-               .num("gap_max", s.gap_max)
-               .num("average_vertex_error_percent", s.vertex_error_percent)
-               .raw("lines", lines_json(s))
-               .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text())
-               .integer("iterations", s.iterations)
-               .integer("factorizations", s.factorizations)
-               .boolean("converged", s.converged)
-               .num("seconds", s.seconds)
-               .text();
+  JsonWriter w;
+  w.begin_object();
+  w.key("input").string(r.input);
+  w.key("options").raw(r.options_json);
+  w.key("model").raw(r.model_json);
+  w.key("status").string(r.status);
+  if (r.steps.empty())
+    w.key("last_complete_step").null();
+  else
+    w.key("last_complete_step").integer(r.steps.back().step);
+  if (r.stopped_at >= 0)
+    w.key("stopped_at").integer(r.stopped_at);
+  else
+    w.key("stopped_at").null();
+  if (!r.message.empty()) w.key("message").string(r.message);
+  w.key("steps").begin_array();
+  for (const StepRecord& s : r.steps) {
+    w.raw(Object()
+              .integer("step", s.step)
+              .num("angle_deg", s.angle_deg)
+              .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
+              .raw("strain", min_max(s.strain_max, s.strain_mean))
+              .num("gap_max", s.gap_max)
+              .num("average_vertex_error_percent", s.vertex_error_percent)
+              .raw("lines", lines_json(s))
+              .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text())
+              .integer("iterations", s.iterations)
+              .integer("factorizations", s.factorizations)
+              .boolean("converged", s.converged)
+              .num("seconds", s.seconds)
+              .text());
   }
-  out += r.steps.empty() ? "],\n" : "\n  ],\n";
-  out +=
-      "  \"run\": " + Object().integer("threads", r.threads).num("seconds_total", r.seconds_total).text() + "\n";
-  out += "}\n";
-  return out;
+  w.end_array();
+  w.key("run").raw(Object().integer("threads", r.threads).num("seconds_total", r.seconds_total).text());
+  w.end_object();
+  return w.text();
 }
 
+// Reads only what --resume needs; every complaint names the file and the JSON path.
 FoldReport parse_report(const std::string& text, const std::string& name) {
+  const io::JsonValue j = io::parse_json(text, name);
+  constexpr int kMaxCount = 1 << 30;
   FoldReport r;
-  try {
-    const Json j = Json::parse(text);
-    r.input = j.at("input").get<std::string>();
-    r.status = j.at("status").get<std::string>();
-    for (const Json& s : j.at("steps")) {
-      StepRecord t;
-      t.step = s.at("step").get<int>();
-      t.angle_deg = s.at("angle_deg").get<double>();
-      t.crease_error_max_deg = s.at("crease_angle_error_deg").at("max").get<double>();
-      t.crease_error_mean_deg = s.at("crease_angle_error_deg").at("mean").get<double>();
-      t.strain_max = s.at("strain").at("max").get<double>();
-      t.strain_mean = s.at("strain").at("mean").get<double>();
-      t.gap_max = s.at("gap_max").get<double>();
-      t.vertex_error_percent = s.at("average_vertex_error_percent").get<double>();
-      for (const Json& l : s.at("lines")) {
-        LineFigures f;
-        f.scheduled_deg = l.at("scheduled_deg").get<double>();
-        f.mean_deg = l.at("mean_deg").get<double>();
-        f.min_deg = l.at("min_deg").get<double>();
-        f.max_deg = l.at("max_deg").get<double>();
-        f.within_1deg = l.at("within_1deg").get<double>();
-        t.lines.push_back(f);
-        t.line_ids.push_back(l.at("id").get<std::string>());
-      }
-      t.energy_edge = s.at("energy").at("edge").get<double>();
-      t.energy_face = s.at("energy").at("face").get<double>();
-      t.iterations = s.at("iterations").get<int>();
-      t.factorizations = s.at("factorizations").get<int>();
-      t.converged = s.at("converged").get<bool>();
-      t.seconds = s.at("seconds").get<double>();
-      r.steps.push_back(t);
+  r.input = j.at("input").string();
+  r.status = j.at("status").string();
+  for (const io::JsonValue& s : j.at("steps").elements()) {
+    StepRecord t;
+    t.step = static_cast<int>(s.at("step").integer(0, kMaxCount));
+    t.angle_deg = s.at("angle_deg").number();
+    t.crease_error_max_deg = s.at("crease_angle_error_deg").at("max").number();
+    t.crease_error_mean_deg = s.at("crease_angle_error_deg").at("mean").number();
+    t.strain_max = s.at("strain").at("max").number();
+    t.strain_mean = s.at("strain").at("mean").number();
+    t.gap_max = s.at("gap_max").number();
+    t.vertex_error_percent = s.at("average_vertex_error_percent").number();
+    for (const io::JsonValue& l : s.at("lines").elements()) {
+      LineFigures f;
+      f.scheduled_deg = l.at("scheduled_deg").number();
+      f.mean_deg = l.at("mean_deg").number();
+      f.min_deg = l.at("min_deg").number();
+      f.max_deg = l.at("max_deg").number();
+      f.within_1deg = l.at("within_1deg").number();
+      t.lines.push_back(f);
+      t.line_ids.push_back(l.at("id").string());
     }
-    r.seconds_total = j.at("run").at("seconds_total").get<double>();
-  } catch (const Json::exception& e) {
-    throw Error(name, std::string("not a report.json of curvefold-fold: ") + e.what());
+    t.energy_edge = s.at("energy").at("edge").number();
+    t.energy_face = s.at("energy").at("face").number();
+    t.iterations = static_cast<int>(s.at("iterations").integer(0, kMaxCount));
+    t.factorizations = static_cast<int>(s.at("factorizations").integer(0, kMaxCount));
+    t.converged = s.at("converged").boolean();
+    t.seconds = s.at("seconds").number();
+    r.steps.push_back(t);
   }
+  r.seconds_total = j.at("run").at("seconds_total").number();
   return r;
 }
 
