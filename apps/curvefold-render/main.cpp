@@ -14,6 +14,7 @@
 #include "render/integrator.h"
 #include "render/png_output.h"
 #include "render/scene.h"
+#include "util/atomic_file.h"
 
 namespace {
 
@@ -83,6 +84,10 @@ int main(int argc, char** argv) {
     cf::render::RenderOptions options;
     options.threads = threads;
     if (!crop.empty()) options.crop = cf::render::parse_crop(crop, scene.film.width, scene.film.height, "--crop");
+
+    // A killed render of these outputs left its temporary files; a live one keeps its own.
+    for (const std::string& out : {exr_file, png_file})
+      if (!out.empty()) cf::remove_stale_temps(out);
 
     const cf::render::Renderer renderer(scene);
     cf::render::RenderStats stats;

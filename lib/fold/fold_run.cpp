@@ -23,16 +23,19 @@ bool same_json(const std::string& a, const std::string& b) {
   return io::parse_json(a, "options").dump() == io::parse_json(b, "options").dump();
 }
 
+// The names a fold run writes in its folder.
+bool is_fold_output(const std::string& name) {
+  static const std::regex step_name(R"(step_\d{3,}\.obj)");
+  return std::regex_match(name, step_name) || name == "report.json" || name == "folded.fold" ||
+         name == "state.json";
+}
+
 // Outputs of an earlier run in `dir`, so a fresh run never leaves a stale
 // step beyond its own last one.
 void remove_earlier_outputs(const fs::path& dir) {
-  static const std::regex step_name(R"(step_\d{3,}\.obj)");
   std::vector<fs::path> doomed;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string n = entry.path().filename().string();
-    if (std::regex_match(n, step_name) || n == "report.json" || n == "folded.fold" || n == "state.json")
-      doomed.push_back(entry.path());
-  }
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (is_fold_output(entry.path().filename().string())) doomed.push_back(entry.path());
   for (const auto& p : doomed) fs::remove(p);
 }
 
@@ -92,12 +95,6 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
       report.steps.push_back(old_report.steps[static_cast<size_t>(k)]);
     }
     report.seconds_total = old_report.seconds_total;
-    // A killed run leaves its half-written outputs under temporary names.
-    static const std::regex leftover(R"((step_\d{3,}|report|folded|state)\.tmp-.*)");
-    std::vector<fs::path> doomed;
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (std::regex_match(entry.path().filename().string(), leftover)) doomed.push_back(entry.path());
-    for (const auto& p : doomed) fs::remove(p);
     seq.restore(old.step, old.motions, old.previous_motions);
     first = old.step + 1;
     result.resumed_from = first;
@@ -107,6 +104,9 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     if (ec || !fs::is_directory(dir)) throw Error(dir.string(), "cannot create the output folder");
     remove_earlier_outputs(dir);
   }
+  // A killed run leaves its half-written outputs under temporary names; a
+  // run still writing into this folder keeps its own.
+  remove_stale_temps(dir, is_fold_output);
 
   std::optional<Progress> progress;
   if (o.progress) progress.emplace("fold", seq.last_step() + 1);

@@ -1,10 +1,13 @@
 #include "util/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <system_error>
 
@@ -12,15 +15,66 @@
 
 namespace cf {
 namespace {
+
+// This host's name as it goes into temporary names ("-" is fine, "/" cannot occur).
+const std::string& host_name() {
+  static const std::string name = [] {
+    char buf[256] = {};
+    if (::gethostname(buf, sizeof buf - 1) != 0 || buf[0] == '\0') return std::string("localhost");
+    return std::string(buf);
+  }();
+  return name;
+}
+
 std::filesystem::path temp_beside(const std::filesystem::path& target) {
   static std::atomic<unsigned> counter{0};
   std::filesystem::path t = target;
-  // name.tmp-PID-N.ext keeps the extension last for format sniffing libraries.
-  t.replace_filename(target.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+  // name.tmp-HOST-PID-N.ext keeps the extension last for format sniffing libraries.
+  t.replace_filename(target.stem().string() + ".tmp-" + host_name() + "-" + std::to_string(::getpid()) + "-" +
                      std::to_string(counter++) + target.extension().string());
   return t;
 }
+
+// Whether process `pid` of this host has ended: gone, or a zombie nobody reaped yet.
+bool process_ended(pid_t pid) {
+  if (pid <= 0) return false;
+  if (::kill(pid, 0) != 0) return errno == ESRCH;  // EPERM: someone else's live process
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const size_t paren = line.rfind(')');  // "pid (comm) STATE ..."; comm may hold ')'
+  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] == 'Z';
+}
+
 }  // namespace
+
+std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::path& folder,
+                                                      const std::function<bool(const std::string&)>& is_target) {
+  // STEM.tmp-HOST-PID-N[.EXT]; the host may itself hold '-' and '.'.
+  static const std::regex temp_name(R"((.*)\.tmp-(.+)-(\d{1,9})-\d+(\.[^.]*)?)");
+  std::vector<std::filesystem::path> removed;
+  std::error_code ec;
+  std::filesystem::directory_iterator it(folder, ec);
+  if (ec) return removed;
+  for (; it != std::filesystem::directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    const std::string name = it->path().filename().string();
+    std::smatch m;
+    if (!std::regex_match(name, m, temp_name) || m[2].str() != host_name()) continue;
+    if (!is_target(m[1].str() + m[4].str())) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(m[3].str()));
+    if (pid == ::getpid() || !process_ended(pid)) continue;
+    removed.push_back(it->path());
+  }
+  for (const auto& p : removed) std::filesystem::remove(p, ec);
+  return removed;
+}
+
+std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::path& target) {
+  const std::string name = target.filename().string();
+  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+  return remove_stale_temps(folder, [&](const std::string& n) { return n == name; });
+}
 
 AtomicPath::AtomicPath(std::filesystem::path target)
     : m_target(std::move(target)), m_temp(temp_beside(m_target)) {}

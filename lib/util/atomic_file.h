@@ -1,11 +1,15 @@
 #pragma once
 // Outputs appear complete or not at all: write to a temporary name beside the
-// target, rename over it when done. A killed job leaves only "*.tmp-*" files,
-// which never look finished.
+// target (NAME.tmp-HOST-PID-N.EXT), rename over it when done. A killed job
+// leaves only such files, which never look finished; remove_stale_temps()
+// clears those whose writer has ended.
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace cf {
 
@@ -29,6 +33,16 @@ class AtomicPath {
   std::filesystem::path m_target, m_temp;
   bool m_committed = false;
 };
+
+/// Removes AtomicPath's temporary files in `folder` whose target file name
+/// `is_target` accepts and whose writer has ended: a process of this host
+/// that no longer runs (or is a zombie). Temporaries of running processes and
+/// of other hosts (a shared folder) are left alone. Returns the paths removed.
+std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::path& folder,
+                                                      const std::function<bool(const std::string&)>& is_target);
+
+/// remove_stale_temps() of the one file `target` in its folder.
+std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::path& target);
 
 /// Writes `bytes` to `target` atomically; throws cf::Error on I/O failure.
 void write_file_atomic(const std::filesystem::path& target, std::string_view bytes);

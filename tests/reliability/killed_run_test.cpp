@@ -1,9 +1,13 @@
 // curvefold-fold and curvefold-render killed (SIGKILL) early, in the middle
 // and while writing: what is left never holds a partial file under a final
 // name, and a rerun (--resume for fold) ends with the bytes of a run that
-// was never interrupted.
+// was never interrupted; the rerun removes the killed run's temporary files
+// but not those of a writer still running.
 
 #include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <regex>
 
@@ -14,7 +18,34 @@
 namespace cf::test {
 namespace {
 
-const std::regex kTemp(R"(.*\.tmp-\d+-\d+.*)");
+// AtomicPath's temporary names: NAME.tmp-HOST-PID-N.EXT.
+const std::regex kTemp(R"(.*\.tmp-.+-\d+-\d+.*)");
+
+// The temporary file of `stem` + `ext` that process `pid` of this host would
+// write in `dir`, made now.
+fs::path temp_of(pid_t pid, const fs::path& dir, const std::string& stem, const std::string& ext) {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  const fs::path p = dir / (stem + ".tmp-" + host + "-" + std::to_string(pid) + "-0" + ext);
+  write_file_atomic(p, "being written");
+  return p;
+}
+
+// The pid of a process that has ended (and was reaped).
+pid_t ended_pid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+// The temporary files in `dir`, by name.
+std::vector<std::string> temps_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (std::regex_match(e.path().filename().string(), kTemp)) out.push_back(e.path().filename().string());
+  return out;
+}
 
 // Every file under a final name in a killed fold folder reads back whole.
 void expect_fold_files_whole(const fs::path& dir, int vertices) {
@@ -76,15 +107,19 @@ TEST(KilledRun, FoldKilledEarlyMidStepAndWhileWritingResumesToTheSameBytes) {
     expect_fold_files_whole(out, vertices);
     // Resume where a state was saved, else start again (nothing to resume).
     const std::string resume = fs::exists(out / "state.json") ? " --resume" : "";
+    // Beside what the kill left, a temp of a writer that ended and one of a
+    // writer still running (this test).
+    temp_of(ended_pid(), out, "report", ".json");
+    const fs::path live = temp_of(getpid(), out, "report", ".json");
     const ToolRun r =
         run_tool(tool("curvefold-fold") + " " + q(mesh) + " -o " + q(out) + " --max-angle " + angle + resume,
                  test_path("rerun.txt"));
     ASSERT_EQ(r.status, 0) << r.err;
-    // A killed write may leave its temporary file (never under a final name);
-    // every file under a final name must equal the uninterrupted run's.
-    auto outputs = fold_outputs(out);
-    std::erase_if(outputs, [](const auto& f) { return std::regex_match(f.first, kTemp); });
-    EXPECT_TRUE(outputs == golden);
+    // The ended writers' temporary files are gone, the live writer's stays;
+    // every file under a final name equals the uninterrupted run's.
+    EXPECT_EQ(temps_in(out), std::vector<std::string>{live.filename().string()});
+    fs::remove(live);
+    EXPECT_TRUE(fold_outputs(out) == golden);
   }
   // The kills must have landed while the tool ran, or the test shows nothing.
   EXPECT_GE(hit, 4) << "kills that came before the tool ended";
@@ -143,10 +178,14 @@ TEST(KilledRun, RenderKilledEarlyMidRenderAndWhileWritingRerunsToTheSameBytes) {
     // Under the final names only whole files: the golden bytes or nothing.
     for (const auto& [name, bytes] : files_in(out))
       if (!std::regex_match(name, kTemp)) EXPECT_EQ(bytes, golden.at(name)) << name;
+    // Beside what the kill left, a temp of a writer that ended and one of a
+    // writer still running (this test).
+    temp_of(ended_pid(), out, "frame", ".exr");
+    const fs::path live = temp_of(getpid(), out, "frame", ".exr");
     ASSERT_EQ(run_tool(command(render_args(out)), test_path("rerun.txt")).status, 0);
-    auto after = files_in(out);
-    std::erase_if(after, [](const auto& f) { return std::regex_match(f.first, kTemp); });
-    EXPECT_TRUE(after == golden);
+    EXPECT_EQ(temps_in(out), std::vector<std::string>{live.filename().string()});
+    fs::remove(live);
+    EXPECT_TRUE(files_in(out) == golden);
   }
   EXPECT_GE(hit, 3) << "kills that came before the tool ended";
 }

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include "test_dir.h"
 #include "util/error.h"
@@ -37,6 +42,74 @@ TEST(AtomicFile, UncommittedTempIsRemoved) {
   }
   EXPECT_EQ(file_count(d), 0u);
   EXPECT_FALSE(fs::exists(d / "out.exr"));
+}
+
+// A child process that leaves the temporary file of `target` as a killed
+// writer would (no destructor runs), then waits until `release` is closed
+// (hold = true) or ends at once. Returns its pid once the temporary exists.
+pid_t child_writing(const fs::path& target, bool hold, int release[2]) {
+  int ready[2];
+  if (pipe(ready) != 0 || pipe(release) != 0) return -1;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(ready[0]);
+    close(release[1]);
+    auto* p = new cf::AtomicPath(target);  // never destroyed: the temp stays
+    std::ofstream(p->temp()) << "partial";
+    char c = 1;
+    (void)!write(ready[1], &c, 1);
+    if (hold) (void)!read(release[0], &c, 1);  // returns when the parent closes its end
+    _exit(0);
+  }
+  close(ready[1]);
+  close(release[0]);
+  char c = 0;
+  (void)!read(ready[0], &c, 1);
+  close(ready[0]);
+  return pid;
+}
+
+TEST(AtomicFile, StaleTempsOfEndedWritersGoLiveOnesStay) {
+  const fs::path d = scratch("stale");
+  int dead_release[2], live_release[2];
+  const pid_t dead = child_writing(d / "out.exr", false, dead_release);
+  ASSERT_GT(dead, 0);
+  ASSERT_EQ(waitpid(dead, nullptr, 0), dead);  // ended and reaped
+  close(dead_release[1]);
+  const pid_t live = child_writing(d / "out.exr", true, live_release);
+  ASSERT_GT(live, 0);
+  cf::write_file_atomic(d / "other.txt", "kept");  // no temp, a final name
+  cf::AtomicPath mine(d / "out.exr");              // this process's own temp
+  std::ofstream(mine.temp()) << "mine";
+  ASSERT_EQ(file_count(d), 4u);
+
+  // Only the ended writer's temp goes; a target the caller did not name is not looked at.
+  EXPECT_TRUE(cf::remove_stale_temps(d, [](const std::string& n) { return n == "x.exr"; }).empty());
+  const auto removed = cf::remove_stale_temps(d / "out.exr");
+  ASSERT_EQ(removed.size(), 1u);
+  EXPECT_NE(removed[0].filename().string().find("-" + std::to_string(dead) + "-"), std::string::npos)
+      << removed[0];
+  EXPECT_EQ(file_count(d), 3u);
+  EXPECT_TRUE(fs::exists(mine.temp()));
+
+  // Killed, not yet reaped (a zombie): its writer has ended too.
+  kill(live, SIGKILL);
+  siginfo_t info{};
+  ASSERT_EQ(waitid(P_PID, static_cast<id_t>(live), &info, WEXITED | WNOWAIT), 0);
+  EXPECT_EQ(cf::remove_stale_temps(d / "out.exr").size(), 1u);
+  waitpid(live, nullptr, 0);
+  close(live_release[1]);
+  EXPECT_EQ(file_count(d), 2u);  // other.txt and this process's temp
+  EXPECT_TRUE(fs::exists(mine.temp()));
+}
+
+TEST(AtomicFile, StaleTempsOfAnotherHostStay) {
+  const fs::path d = scratch("other-host");
+  // A temp written on another machine sharing the folder: its pid says nothing here.
+  const fs::path foreign = d / "out.tmp-some-other-host.example-999999-0.exr";
+  std::ofstream(foreign) << "partial";
+  EXPECT_TRUE(cf::remove_stale_temps(d / "out.exr").empty());
+  EXPECT_TRUE(fs::exists(foreign));
 }
 
 TEST(AtomicFile, ReadMissingNamesFile) {
