@@ -710,10 +710,23 @@ std::pair<double, double> SvgReader::scale_and_diagonal(const std::vector<KeptEl
   for (const auto& [c, kind] : kept) {
     if (has_b && kind != LineKind::Boundary) continue;
     for (const auto& sp : c.drawn->subpaths) {
-      // A coarse flattening is enough for a box (curves bulge less than 1%).
+      // A coarse flattening is enough for a box (curves bulge less than 1%),
+      // its tolerance from a box that holds the whole curve: control points
+      // and arcs' ellipses too, so a loop back to its start (whose end points
+      // span nothing) is not flattened at 1e-9.
       Eigen::AlignedBox2d cb;
-      for (const auto& s : sp.segments) cb.extend(s.end);
       cb.extend(sp.start);
+      for (const auto& s : sp.segments) {
+        cb.extend(s.end);
+        if (s.kind == PathSegment::Kind::Cubic) {
+          cb.extend(s.c1);
+          cb.extend(s.c2);
+        } else if (s.kind == PathSegment::Kind::Arc) {
+          const Vector2d r = s.a.cwiseAbs() + s.b.cwiseAbs();
+          cb.extend(s.centre - r);
+          cb.extend(s.centre + r);
+        }
+      }
       for (const auto& p : flattened(sp, std::max(1e-3 * cb.diagonal().norm(), 1e-9))) box.extend(p);
     }
   }
