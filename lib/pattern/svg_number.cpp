@@ -46,4 +46,16 @@ bool svg_number(std::string_view s, double& x) {
   return read_svg_number(t, pos, x) && pos == t.size();
 }
 
+bool read_svg_number_list(std::string_view s, std::vector<double>& out, size_t& pos) {
+  pos = 0;
+  while (pos < s.size()) {
+    while (pos < s.size() && (std::isspace(static_cast<unsigned char>(s[pos])) || s[pos] == ',')) ++pos;
+    if (pos >= s.size()) break;
+    double x;
+    if (!read_svg_number(s, pos, x)) return false;
+    out.push_back(x);
+  }
+  return true;
+}
+
 }  // namespace cf::pattern

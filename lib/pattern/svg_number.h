@@ -3,12 +3,17 @@
 // by path data, transforms, lengths and colours.
 
 #include <string_view>
+#include <vector>
 
 namespace cf::pattern {
 
 /// Reads a number at s[pos] (no leading whitespace); on success advances pos
 /// past it. Returns false (pos unchanged) when there is none or it overflows.
 bool read_svg_number(std::string_view s, size_t& pos, double& x);
+
+/// Numbers separated by whitespace and/or commas (viewBox, points), appended
+/// to `out`. Returns false with `pos` at the first thing that is not a number.
+bool read_svg_number_list(std::string_view s, std::vector<double>& out, size_t& pos);
 
 /// The whole of `s` (surrounding whitespace allowed) as one number.
 bool svg_number(std::string_view s, double& x);

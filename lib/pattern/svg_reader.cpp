@@ -236,13 +236,7 @@ class SvgReader {
     std::string s = a.value();
     std::vector<double> v;
     size_t p = 0;
-    while (p < s.size()) {
-      while (p < s.size() && (std::isspace(static_cast<unsigned char>(s[p])) || s[p] == ',')) ++p;
-      if (p >= s.size()) break;
-      double x;
-      if (!read_svg_number(s, p, x)) fail("bad viewBox=\"" + s + "\"", source_of(n));
-      v.push_back(x);
-    }
+    if (!read_svg_number_list(s, v, p)) fail("bad viewBox=\"" + s + "\"", source_of(n));
     if (v.size() != 4) fail("viewBox=\"" + s + "\" needs four numbers", source_of(n));
     if (!(v[2] > 0 && v[3] > 0)) fail("viewBox=\"" + s + "\" has no area", source_of(n));
     return Eigen::Vector4d(v[0], v[1], v[2], v[3]);
@@ -358,16 +352,9 @@ std::vector<Subpath> SvgReader::shape_subpaths(const pugi::xml_node& n, const st
     std::string s = n.attribute("points").value();
     std::vector<double> v;
     size_t p = 0;
-    while (p < s.size()) {
-      while (p < s.size() && (std::isspace(static_cast<unsigned char>(s[p])) || s[p] == ',')) ++p;
-      if (p >= s.size()) break;
-      double x;
-      if (!read_svg_number(s, p, x)) {
-        fail("bad points: expected a number at \"" + s.substr(p, 12) + "\" (offset " + std::to_string(p) + ")",
-             source_of(n));
-      }
-      v.push_back(x);
-    }
+    if (!read_svg_number_list(s, v, p))
+      fail("bad points: expected a number at \"" + s.substr(p, 12) + "\" (offset " + std::to_string(p) + ")",
+           source_of(n));
     if (v.size() % 2) fail("odd number of coordinates in points", source_of(n));
     if (v.size() < 4) return {};
     Subpath sp{Vector2d(v[0], v[1]), {}, tag == "polygon"};
