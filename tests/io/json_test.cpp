@@ -5,20 +5,15 @@
 #include <cmath>
 #include <limits>
 
+#include "error_of.h"
 #include "util/error.h"
 
 namespace cf::io {
 namespace {
 
-// The message of the cf::Error that `f` throws, or "" when it throws none.
 template <typename F>
 std::string error_of(F f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message(f);
 }
 
 TEST(Json, MalformedAndEmptyFilesAreReportedOneWay) {

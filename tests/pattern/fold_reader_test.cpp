@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "error_of.h"
 #include "util/error.h"
 
 namespace cf::pattern {
@@ -15,12 +16,7 @@ using Eigen::Vector2d;
 CreasePattern read(const std::string& text, PatternOptions o = {}) { return read_fold_pattern(text, "t.fold", o); }
 
 std::string error_of(const std::string& text, PatternOptions o = {}) {
-  try {
-    read(text, o);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { read(text, o); });
 }
 
 // A unit square with one diagonal, as FOLD files draw it.

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "error_of.h"
 #include "util/error.h"
 
 namespace cf::pattern {
@@ -23,12 +24,7 @@ CreasePattern read(const std::string& text, PatternOptions o = {}) { return read
 
 // The message of the cf::Error reading `text` throws ("" if none).
 std::string error_of(const std::string& text, PatternOptions o = {}) {
-  try {
-    read(text, o);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { read(text, o); });
 }
 
 const Line* find(const CreasePattern& cp, const std::string& source) {
