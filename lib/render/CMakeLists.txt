@@ -1,7 +1,6 @@
-# render: the path tracer and its materials. Only this module sees Embree and
-# OpenEXR; their types stay in .cpp files.
+# render: the path tracer and its materials. Only this module sees Embree; its
+# types stay in .cpp files. EXR files are read and written through io.
 find_package(embree 3 REQUIRED)
-find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
 
 set(CF_RENDER_SOURCES
@@ -28,4 +27,4 @@ add_library(cf_render STATIC ${CF_RENDER_SOURCES})
 target_include_directories(cf_render PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_render
   PUBLIC cf_io cf_util Eigen3::Eigen
-  PRIVATE embree TBB::tbb OpenEXR::OpenEXR PNG::PNG cf_warnings)
+  PRIVATE embree TBB::tbb PNG::PNG cf_warnings)

@@ -1,14 +1,11 @@
 #include "render/texture.h"
 
-#include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfInputFile.h>
 #include <png.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "io/exr_image.h"
 #include "render/rng.h"
 #include "util/error.h"
 #include "util/text.h"
@@ -40,38 +37,26 @@ Image read_png(const std::filesystem::path& path, bool linear) {
   return out;
 }
 
+// R G B, or Y for grey, of an EXR read by io's EXR layer.
 Image read_exr(const std::filesystem::path& path) {
-  try {
-    Imf::InputFile file(path.c_str());
-    const Imath::Box2i dw = file.header().dataWindow();
-    Image out;
-    out.width = dw.max.x - dw.min.x + 1;
-    out.height = dw.max.y - dw.min.y + 1;
-    const size_t n = static_cast<size_t>(out.width) * out.height;
-    std::vector<float> ch[3];
-    const auto& channels = file.header().channels();
-    const bool grey = !channels.findChannel("R") && channels.findChannel("Y");
-    if (!grey && !(channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B")))
-      throw Error(path.string(), "EXR has neither R G B nor Y channels");
-    Imf::FrameBuffer fb;
-    const char* names[3] = {"R", "G", "B"};
-    for (int c = 0; c < (grey ? 1 : 3); ++c) {
-      ch[c].assign(n, 0.f);
-      char* base = reinterpret_cast<char*>(ch[c].data()) -
-                   (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * out.width) * 4;
-      fb.insert(grey ? "Y" : names[c], Imf::Slice(Imf::FLOAT, base, 4, 4 * static_cast<size_t>(out.width)));
-    }
-    file.setFrameBuffer(fb);
-    file.readPixels(dw.min.y, dw.max.y);
-    out.rgb.resize(n * 3);
-    for (size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) out.rgb[i * 3 + c] = ch[grey ? 0 : c][i];
-    return out;
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw Error(path.string(), std::string("cannot read EXR: ") + e.what());
-  }
+  const io::ExrImage exr = io::read_exr(path);
+  auto channel = [&](const char* name) -> const std::vector<float>* {
+    for (const io::ExrChannel& c : exr.channels)
+      if (c.name == name) return &c.values;
+    return nullptr;
+  };
+  const std::vector<float>* rgb[3] = {channel("R"), channel("G"), channel("B")};
+  const std::vector<float>* y = channel("Y");
+  const bool grey = !rgb[0] && y;
+  if (!grey && !(rgb[0] && rgb[1] && rgb[2])) throw Error(path.string(), "EXR has neither R G B nor Y channels");
+  Image out;
+  out.width = exr.data_window.width();
+  out.height = exr.data_window.height();
+  const size_t n = static_cast<size_t>(out.width) * static_cast<size_t>(out.height);
+  out.rgb.resize(n * 3);
+  for (size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) out.rgb[i * 3 + c] = (*(grey ? y : rgb[c]))[i];
+  return out;
 }
 
 Color lerp(const Color& a, const Color& b, double t) { return a + (b - a) * t; }
