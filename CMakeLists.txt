@@ -63,6 +63,17 @@ function(cf_add_module_test module)
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
 endfunction()
 
+# Under CF_SANITIZE only: the module's tests but the slow ones (`slow`, a
+# gtest filter such as "A.*:B.c") as one more test labelled sanitize, for a
+# module whose whole suite takes too long under the sanitizers (.ci/run).
+function(cf_add_sanitize_subset module slow)
+  if(CF_SANITIZE)
+    add_test(NAME ${module}.sanitize_subset COMMAND ${module}_tests "--gtest_filter=-${slow}"
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/${module})
+    set_tests_properties(${module}.sanitize_subset PROPERTIES LABELS sanitize)
+  endif()
+endfunction()
+
 # Libraries in pipeline order (primo under fold and deform), then the tools,
 # then the tests and the benchmarks.
 set(CF_MODULES util io pattern mesh primo fold deform render)

@@ -10,3 +10,7 @@ cf_add_module_test(fold
 # meshes drawn patterns with curvefold-mesh first.
 target_link_libraries(fold_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(fold_tests curvefold-fold curvefold-mesh)
+# Under the sanitizers: every fold test but the long folds (each > 1 s in a
+# release build).
+cf_add_sanitize_subset(fold
+  "Patterns/DrawnPattern.*:Fidelity.MiuraOriPatchFollowsItsKinematicsAtEveryStep:Fidelity.DegreeFourVertexFollowsItsClosedFormAtEveryStep:FoldSequence.ConcentricPleatsFoldWithinATenthOfAPercentStrain:FoldSequence.ACurvedCreaseFoldsTo90DegreesWithSmallStrain:Fidelity.RigidCreasesHoldEveryCreaseAtTheDrivingAngle:FoldRun.ResumeAfterAStopOrAKillGivesTheSameBytes")

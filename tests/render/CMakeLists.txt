@@ -15,3 +15,7 @@ find_package(OpenEXR REQUIRED)
 target_link_libraries(render_tests PRIVATE OpenEXR::OpenEXR)
 add_dependencies(render_tests curvefold-render)
 
+# Under the sanitizers: every render test but the long statistical ones (each
+# > 1 s in a release build); the fast BSDF, integrator and output tests stay.
+cf_add_sanitize_subset(render
+  "PaperBsdf.ChiSquareSamplingMatchesPdf:PaperBsdf.WhiteFurnaceNeverGainsEnergy:ShadingTest.ChoosingLightsByPowerConvergesFasterThanUniformly:PaperBsdf.LobeAlbedosMatchIntegrals:CliErrorTest.ShippedScenesNeedAGivenOrGeneratedMesh:PaperBsdf.PdfIntegratesToAtMostOne:PaperBsdf.SampleWeightIsEvalCosOverPdf:PaperBsdf.AbsorptionRemovesEnergy:PaperBsdf.Reciprocal:PaperBsdf.WhiteFurnaceIsOneWithoutAbsorption:Multipole.ProfileIntegratesToTotals")
