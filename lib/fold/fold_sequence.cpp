@@ -12,7 +12,7 @@
 namespace cf::fold {
 namespace {
 
-constexpr double kFloorTolerance = 1e-9;
+constexpr double kFloorTolerance = 1e-10;
 constexpr int kChunk = 2;
 // Steps one fold may take: each is a solve and a rewrite of folded.fold, so
 // ten thousand is hours on a real pattern; more is a mistyped step.

@@ -9,30 +9,27 @@ namespace cf::primo {
 
 // ---- projection ----------------------------------------------------------
 
-// Every free unit's corners moved by λ J u, fitted back to a rigid motion
-// (Horn) and composed with its current one. The step map x ↦ c + λv +
-// (I + λ[ω]×)(x − c) is affine, so the fit's cross-covariance over the
-// unit's points is S = C (I + λ[ω]×)ᵀ with C their covariance: exact, and
-// independent of how many faces the unit has.
+// Every free unit moves by the screw motion of its twist λ(ω, v) taken at
+// its centroid (the SE(3) exponential), composed with its current motion.
+// The linear step moves a point by ω×a + v; the exponential follows the
+// same velocity field along helices, so units whose twists are one
+// rotation's field (a sheet turning about a crease line, a bar bending or
+// twisting) move exactly by that rotation, where moving the centroid along
+// the straight line c + λv stretches the sheet by ½|λω|² and makes the
+// stiff stretch term cut the step short.
 void PrimoSolver::Impl::project(const Eigen::VectorXd& u, double lambda, std::vector<RigidMotion>& out) const {
   parallel(num_units(), [&](int k) {
-    const Unit& un = units[size_t(k)];
     const RigidMotion& m = motion[size_t(k)];
-    if (un.fixed) {
+    if (units[size_t(k)].fixed) {
       out[size_t(k)] = m;
       return;
     }
-    const Vector3d w = u.segment<3>(6 * k), v = u.segment<3>(6 * k + 3);
-    const Vector3d c = centroid[size_t(k)];
-    const Matrix3d C = m.R * un.cov_local * m.R.transpose();
-    const Matrix3d Mstep = Matrix3d::Identity() + lambda * cross_matrix(w);
-    const Matrix3d Rfit = horn_rotation(C * Mstep.transpose());
-    const Vector3d tfit = c + lambda * v - Rfit * c;
-    RigidMotion next;
+    const Vector3d w = lambda * u.segment<3>(6 * k), v = lambda * u.segment<3>(6 * k + 3);
+    const RigidMotion step = RigidMotion::twist(centroid[size_t(k)], w, v);
+    RigidMotion next = m.then(step);
     // Re-orthonormalise through the quaternion so rounding does not pile up
     // over many compositions.
-    next.R = Eigen::Quaterniond(Rfit * m.R).normalized().toRotationMatrix();
-    next.t = Rfit * m.t + tfit;
+    next.R = Eigen::Quaterniond(next.R).normalized().toRotationMatrix();
     out[size_t(k)] = next;
   });
 }

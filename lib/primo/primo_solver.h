@@ -29,8 +29,9 @@ struct PrimoOptions {
   double tolerance = 1e-9;
   /// Threads for assembly and projection; results are identical for any count.
   int threads = 1;
-  /// Relative Levenberg–Marquardt damping of the system's diagonal (dimensionless).
-  double damping = 1e-8;
+  /// Relative Levenberg–Marquardt damping of the system's diagonal (dimensionless); raised by the
+  /// solver only when a factorisation fails.
+  double damping = 1e-12;
   /// Step halvings tried before an iteration gives up.
   int max_halvings = 20;
   /// Doublings of λ tried after a full step lowered the energy.
@@ -142,9 +143,9 @@ class PrimoSolver {
   /// velocities u (6 per unit, (ω, v), unit k at rows 6k..6k+5; ω about the
   /// unit's centroid). rigid = false: exact for linear corner motion,
   /// E(x + J u) = E + 2 gᵀu + uᵀ H u (Gauss–Newton). rigid = true: H also
-  /// holds the second-order terms of rigid motions (rotation by |ω| about ω
-  /// through the centroid, then v), the second-order Taylor model of E along
-  /// them. H: full symmetric 6U by 6U, no damping, fixed units not
+  /// holds the second-order terms of rigid motions (the screw motion
+  /// RigidMotion::twist(centroid, ω, v), the path a step takes), the
+  /// second-order Taylor model of E along them. H: full symmetric 6U by 6U, no damping, fixed units not
   /// eliminated. For tests and diagnostics.
   void quadratic_model(Eigen::SparseMatrix<double>& H, Eigen::VectorXd& g, bool rigid = false) const;
   /// Energy after moving every prism corner linearly, x + J(x) u (no

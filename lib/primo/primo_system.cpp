@@ -109,12 +109,17 @@ void PrimoSolver::Impl::compute_terms() {
 }
 
 // Undamped diagonal block and gradient of unit u, summed over its couplings
-// in a fixed order. Curvature: none (Gauss–Newton), exact (+K), or clamped
-// (+K with its negative eigenvalues dropped, which keeps H SPD).
+// in a fixed order. Curvature: none (Gauss–Newton), exact (+ the residuals'
+// curvature along the screw motions of project()), or clamped (that 6×6
+// curvature with its negative eigenvalues dropped, which keeps H SPD). Along
+// the screw motion a point a moves by ω×a + v + ½ ω×(ω×a) + ½ ω×v to second
+// order: the first half-term gives the rotation block K, the second the
+// rotation–translation block −½[Σ α d]×.
 void PrimoSolver::Impl::unit_block(int u, Block6& H, Vector6& gu, Curvature curvature) const {
   H.setZero();
   gu.setZero();
   Matrix3d K = Matrix3d::Zero();
+  Vector3d G = Vector3d::Zero();
   for (const auto& [ci, side] : unit_couplings[size_t(u)]) {
     const CouplingTerms& t = terms[size_t(ci)];
     if (side == 0) {
@@ -122,19 +127,26 @@ void PrimoSolver::Impl::unit_block(int u, Block6& H, Vector6& gu, Curvature curv
       gu.head<3>() += t.ga;
       gu.tail<3>() += t.gt;
       K += curvature_block(t.Da);
+      G += t.gt;
     } else {
       H += diagonal_block(t.S0, t.sb, t.Mb);
       gu.head<3>() -= t.gb;
       gu.tail<3>() -= t.gt;
       K -= curvature_block(t.Db);
+      G -= t.gt;
     }
   }
+  if (curvature == Curvature::none) return;
+  Block6 C = Block6::Zero();
+  C.topLeftCorner<3, 3>() = K;
+  C.topRightCorner<3, 3>() = -0.5 * cross_matrix(G);
+  C.bottomLeftCorner<3, 3>() = 0.5 * cross_matrix(G);
   if (curvature == Curvature::exact) {
-    H.topLeftCorner<3, 3>() += K;
-  } else if (curvature == Curvature::clamped) {
-    Eigen::SelfAdjointEigenSolver<Matrix3d> eig(K);
-    const Vector3d lam = eig.eigenvalues().cwiseMax(0.0);
-    H.topLeftCorner<3, 3>() += eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+    H += C;
+  } else {
+    Eigen::SelfAdjointEigenSolver<Block6> eig(C);
+    const Vector6 lam = eig.eigenvalues().cwiseMax(0.0);
+    H += eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
   }
 }
 

@@ -58,18 +58,20 @@ TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
 }
 
 // The first test of the folding model (DESIGN): a single straight crease
-// folds rigidly, the dihedral exact and every edge keeping its length.
+// folds rigidly, the dihedral exact and every edge keeping its length, with
+// the default options (their tolerance included) and about one numeric
+// factorisation per step.
 TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
   for (const CreaseModel model : {CreaseModel::kRigid, CreaseModel::kHinged})
     for (const char letter : {'V', 'M'}) {
       SCOPED_TRACE(model_name(model));
       const double sign = letter == 'V' ? 1 : -1;
       const FoldMesh m = straight(letter, sign * 90);
-      FoldOptions o = model_options(model);
-      o.tolerance = 1e-14;  // iterate to the solver's energy floor: the exact fold is reachable
-      FoldSequence seq(m, o);
+      FoldSequence seq(m, model_options(model));
+      int factorizations = 0;
       for (int k = 0; k <= seq.last_step(); ++k) {
         const StepResult r = seq.solve_step(k);
+        factorizations += r.factorizations;
         ASSERT_LE(r.figures.crease_error_max_deg, 0.01) << letter << " step " << k;
         ASSERT_LE(r.figures.strain_max, 1e-9) << letter << " step " << k;
         ASSERT_LE(r.figures.gap_max, 1e-9) << letter << " step " << k;
@@ -88,6 +90,7 @@ TEST(FoldSequence, AStraightCreaseFoldsRigidlyAtEveryStep) {
           ASSERT_NEAR(a, sign * k, 0.01) << letter << " step " << k;
         }
       }
+      EXPECT_LE(factorizations, 1.5 * seq.last_step()) << letter;
       // At 90° the far edge x = 60 (or x = 0) stands 30 mm off the sheet.
       const StepResult last = seq.solve_step(seq.last_step());
       EXPECT_NEAR(last.X.col(2).cwiseAbs().maxCoeff(), 30, 1e-6);

@@ -241,13 +241,11 @@ TEST(PrimoSolver, RigidQuadraticModelIsTheSecondOrderTaylorModelAlongRigidMotion
   std::vector<Eigen::Vector3d> centroid;
   for (int u = 0; u < s.num_units(); ++u) centroid.push_back(s.unit_centroid(u));
   const double E0 = s.energy().total();
-  // Each unit turned by |tω| about ω through its centroid, then moved by t v.
+  // Each unit moved by the screw motion of its twist t (ω, v) at its centroid.
   const auto energy_along = [&](const Eigen::VectorXd& dir, double t) {
     for (int u = 0; u < s.num_units(); ++u) {
       const Eigen::Vector3d w = t * dir.segment<3>(6 * u), v = t * dir.segment<3>(6 * u + 3);
-      RigidMotion step = w.norm() > 0 ? RigidMotion::about_axis(centroid[size_t(u)], w, w.norm()) : RigidMotion{};
-      step.t += v;
-      s.set_motion(u, base[size_t(u)].then(step));
+      s.set_motion(u, base[size_t(u)].then(RigidMotion::twist(centroid[size_t(u)], w, v)));
     }
     return s.energy().total();
   };
