@@ -6,6 +6,7 @@
 // baseline: a step costs step_over_factorization factorisations' worth of
 // time). The 40k sheet folds only the first --big-steps steps (default 10) to
 // keep the benchmark near ten minutes on two cores. Last line: JSON.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--big-steps"))
       big_steps = std::atoi(argv[i + 1]);
   }
-  std::printf("fold benchmark: curved pleat, default options (1 deg steps, stretch weight 1000)\n");
+  std::printf("fold benchmark: curved pleat, default options (1 deg steps)\n");
   const Figures small = fold(2500, steps), mid = fold(10000, steps), big = fold(40000, big_steps);
   // Growth of the time per step with size, least squares over the three sizes.
   const double xs[3] = {std::log(small.faces), std::log(mid.faces), std::log(big.faces)};
@@ -85,16 +86,23 @@ int main(int argc, char** argv) {
     sxx += (xs[i] - mx) * (xs[i] - mx);
   }
   const double exponent = sxy / sxx;
-  std::printf(
-      "target: a 1 deg step costs at most 2 numeric factorisations: %s (%.2f factorisations/step, "
-      "step time = %.1f factorisations)\n",
-      mid.factorizations_per_step <= 2 ? "met" : "not met", mid.factorizations_per_step,
-      mid.ms_per_step / mid.ms_per_factorization);
-  std::printf(
-      "{\"bench\":\"fold\",\"faces\":%d,\"steps\":%d,\"ms_per_step\":%s,\"factorizations_per_step\":%s,"
-      "\"step_over_factorization\":%s,\"scaling_exponent\":%s}\n",
-      mid.faces, mid.steps, cf::format_number(std::round(mid.ms_per_step * 10) / 10).c_str(),
-      cf::format_number(std::round(mid.factorizations_per_step * 100) / 100).c_str(),
-      cf::format_number(std::round(mid.ms_per_step / mid.ms_per_factorization * 100) / 100).c_str(),
-      cf::format_number(std::round(exponent * 100) / 100).c_str());
+  const Figures sizes[3] = {small, mid, big};
+  double worst = 0;
+  std::string runs;
+  for (const Figures& f : sizes) {
+    const double ratio = f.ms_per_step / f.ms_per_factorization;
+    worst = std::max(worst, ratio);
+    runs +=
+        std::string(runs.empty() ? "" : ",") + "{\"faces\":" + std::to_string(f.faces) +
+        ",\"steps\":" + std::to_string(f.steps) +
+        ",\"ms_per_step\":" + cf::format_number(std::round(f.ms_per_step * 10) / 10) +
+        ",\"iterations_per_step\":" + cf::format_number(std::round(f.iterations_per_step * 100) / 100) +
+        ",\"factorizations_per_step\":" + cf::format_number(std::round(f.factorizations_per_step * 100) / 100) +
+        ",\"step_over_factorization\":" + cf::format_number(std::round(ratio * 100) / 100) + "}";
+  }
+  std::printf("target: a 1 deg step within 1.5 numeric factorisations at every size, exponent <= 1.2: %s\n",
+              worst <= 1.5 && exponent <= 1.2 ? "met" : "not met");
+  std::printf("{\"bench\":\"fold\",\"max_step_over_factorization\":%s,\"scaling_exponent\":%s,\"runs\":[%s]}\n",
+              cf::format_number(std::round(worst * 100) / 100).c_str(),
+              cf::format_number(std::round(exponent * 100) / 100).c_str(), runs.c_str());
 }
