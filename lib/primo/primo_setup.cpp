@@ -89,9 +89,10 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, c
                          const Eigen::VectorXi& face_unit)
     : m(std::make_unique<Impl>()) {
   openblas_set_num_threads(1);
-  // An indefinite exact Hessian is expected (the step is then clamped): no
-  // CHOLMOD warning on stderr for it, errors still printed.
-  m->chol.cholmod().print = 1;
+  // A failed factorisation is handled here (an indefinite exact Hessian is
+  // redone clamped, a singular one with more damping, and the solve throws
+  // if that fails too), so CHOLMOD prints nothing on stderr.
+  m->chol.cholmod().print = 0;
   Impl& s = *m;
   s.opt = options;
   if (options.threads < 1) throw Error("PrimoSolver: threads must be at least 1");
