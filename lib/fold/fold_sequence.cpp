@@ -13,7 +13,7 @@
 namespace cf::fold {
 namespace {
 
-constexpr double kFloorTolerance = 1e-9;
+constexpr double kFloorTolerance = 1e-10;
 constexpr int kChunk = 2;
 // Relative length difference within which crease lines count as equally long.
 constexpr double kLongestTie = 1e-3;
