@@ -58,13 +58,21 @@ PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& 
   };
   PieceRole r;
   if (side == PieceSide::Outline) {
+    // Boundary edges, but attributed to a crease drawn along the outline when
+    // there is one (the first drawn), so that its drawn length stays in the
+    // mesh (curvefold:edges_source) though it folds nothing there.
     r.kind = LineKind::Boundary;
     r.line = lines.front();
-    for (int l : lines)
-      if (pat.lines[l].kind == LineKind::Boundary) {
+    bool crease = false;
+    for (int l : lines) {
+      const LineKind k = pat.lines[l].kind;
+      const bool is_crease = k == LineKind::Mountain || k == LineKind::Valley || k == LineKind::Unassigned;
+      if (is_crease && !crease) {
+        r.line = l, crease = true;
+      } else if (!crease && k == LineKind::Boundary && pat.lines[r.line].kind != LineKind::Boundary) {
         r.line = l;
-        break;
       }
+    }
     return r;
   }
   int best = lines.front();

@@ -388,6 +388,24 @@ TEST(CreaseMesh, NoTriangleSharperThanTheBoundOrTheInput) {
   }
 }
 
+// A crease drawn along the drawn outline (huffmanTower's mountains run 12 mm
+// along its boundary): its edges are boundary, but they keep the crease as
+// their source, so its drawn length is not lost from mesh.fold.
+TEST(CreaseMesh, ACreaseOnTheOutlineKeepsItsLength) {
+  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{0, 0}, {60, 0}}, LineKind::Mountain, -90, "on-edge"),
+                       line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "inside")});
+  const auto m = checked_mesh(p, {}, "outline crease");
+  double from_crease = 0;
+  for (int e = 0; e < m.E.rows(); ++e)
+    if (m.edge_source[e] == 1) {
+      EXPECT_EQ(m.assignment[e], 'B');
+      from_crease += (m.V.row(m.E(e, 0)) - m.V.row(m.E(e, 1))).norm();
+    }
+  EXPECT_NEAR(from_crease, 60, 1e-9);
+  EXPECT_NEAR(m.summary.of(LineKind::Boundary).length_mm, 400, 1e-9);
+  EXPECT_EQ(m.summary.of(LineKind::Mountain).edges, 0);
+}
+
 // Two creases meeting at a sharp angle inside the sheet (a mountain and a
 // valley leaving one vertex, as in huffmanTower's 4.6° pairs): the triangle
 // filling the wedge between them is kept whole, isosceles, so no triangle is

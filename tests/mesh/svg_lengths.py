@@ -6,9 +6,11 @@ svgelements, a separate SVG implementation (its own path, arc, transform and
 unit handling), meshes the same file with curvefold-mesh, and compares them
 with the lengths of the mesh edges drawn from mountain and valley lines
 (curvefold:edges_source / curvefold:sources_assignment). Fails when any differ
-by more than 1%.
+by more than --tolerance (0.5% by default; the corpus's worst today is comet's
+mountains, -0.23%: a stretch two creases share counts for one of them, and
+chords of a curve are shorter than it).
 
-usage: svg_lengths.py --mesh PATH/curvefold-mesh SVG_OR_FOLDER...
+usage: svg_lengths.py --mesh PATH/curvefold-mesh [--workdir DIR] [--tolerance F] SVG_OR_FOLDER...
 Exit 0 when all agree, 1 when one does not, 77 (skipped) when svgelements or
 the inputs are missing.
 """
@@ -72,6 +74,8 @@ def mesh_lengths(mesh_tool, path, workdir):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mesh", required=True, help="the curvefold-mesh executable")
+    ap.add_argument("--workdir", help="folder for the meshes written (default: a temporary one)")
+    ap.add_argument("--tolerance", type=float, default=0.005, help="largest relative difference (0.005)")
     ap.add_argument("inputs", nargs="+", help="SVG files or folders searched for them")
     args = ap.parse_args()
     files = []
@@ -88,7 +92,9 @@ def main():
         print("svg_lengths: no SVG files in", " ".join(args.inputs), "; skipped")
         return SKIP
     failed = 0
-    with tempfile.TemporaryDirectory() as work:
+    if args.workdir:
+        os.makedirs(args.workdir, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=args.workdir) as work:
         for path in files:
             want = svg_lengths(path)
             got, err = mesh_lengths(args.mesh, path, work)
@@ -99,7 +105,7 @@ def main():
                 continue
             for kind in ("M", "V"):
                 w, g = want[kind], got[kind]
-                ok = abs(g - w) <= 0.01 * w + 1e-6
+                ok = abs(g - w) <= args.tolerance * w + 1e-6
                 failed += not ok
                 rel = (g - w) / w * 100 if w > 0 else 0.0
                 print(f"{'ok  ' if ok else 'FAIL'} {name} {kind}: svgelements {w:.3f} mm, mesh {g:.3f} mm ({rel:+.3f}%)")
