@@ -4,8 +4,10 @@
 // measured in the same run. Then the discretisation figure: a single circular
 // valley (radius 100 mm, 90 degrees) meshed at the default size and at 1/2
 // and 1/4 of it (max edge, curve tolerance and curvature grading scaled
-// together), each folded to 90 degrees in 30-degree steps with the fold
-// stage's default options, and the max strain of each. Its exact fold is an
+// together), each folded to 90 degrees in 30-degree steps, solved far past
+// the fold stage's default (tolerance 1e-12, up to 1000 iterations per step;
+// --fold-* change it), and the max strain of each, with the iterations spent
+// and whether every step converged. Its exact fold is an
 // isometry at a constant fold angle along the crease: both sides become
 // cones with their apex over the circle's centre, the crease a circle of
 // radius R cos(rho/2), so every strain is discretisation (and solver) error.
@@ -67,22 +69,28 @@ struct FoldFigure {
   int triangles = 0;
   double strain_max = 0;
   double seconds = 0;
+  int iterations = 0;     // over all steps
+  bool converged = true;  // every step stopped on its tolerance
 };
 
 // Meshes the arc at `scale` times the default sizes and folds it to 90°.
-FoldFigure folded_arc(double scale) {
+FoldFigure folded_arc(double scale, const cf::fold::FoldOptions& fold_options) {
   cf::mesh::MeshOptions o;
   o.max_edge_mm = scale * std::hypot(200, 120) / 40;
   o.curvature_strain *= scale * scale;
   const auto mesh = cf::mesh::crease_mesh(cf::mesh::testing::isometric_arc_pattern(0.05 * scale * scale), o);
   const auto fm = cf::fold::fold_mesh_from_document(cf::mesh::mesh_fold_document(mesh, "bench"), "arc");
-  cf::fold::FoldOptions fo;
-  fo.step_deg = 30;
+  const cf::fold::FoldOptions& fo = fold_options;
   cf::Timer t;
   cf::fold::FoldSequence seq(fm, fo);
   FoldFigure f;
   f.triangles = mesh.summary.triangles;
-  for (int k = 1; k <= seq.last_step(); ++k) f.strain_max = seq.solve_step(k).figures.strain_max;
+  for (int k = 1; k <= seq.last_step(); ++k) {
+    const auto r = seq.solve_step(k);
+    f.strain_max = r.figures.strain_max;
+    f.iterations += r.iterations;
+    f.converged = f.converged && r.converged;
+  }
   f.seconds = t.seconds();
   return f;
 }
@@ -92,18 +100,51 @@ FoldFigure folded_arc(double scale) {
 int main(int argc, char** argv) {
   double max_edge = 1.0;
   int rings = 40, fold_levels = 3;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--max-edge"))
+  bool fold_only = false;
+  int first_level = 0;  // 1: start at half the default size
+  // The fold of the arc: solved to convergence by default (see the README's
+  // benchmark note), so that its strain is the mesh's discretisation error.
+  cf::fold::FoldOptions fo;
+  fo.step_deg = 30;
+  fo.tolerance = 1e-12;
+  fo.max_iterations = 1000;
+  for (int i = 1; i < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--fold-only")) {
+      fold_only = true, --i;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "curvefold-bench-mesh: %s needs a value\n", argv[i]);
+      return 2;
+    }
+    if (!std::strcmp(argv[i], "--fold-creases"))
+      fo.creases =
+          std::strcmp(argv[i + 1], "rigid") ? cf::fold::CreaseModel::kHinged : cf::fold::CreaseModel::kRigid;
+    else if (!std::strcmp(argv[i], "--fold-tolerance"))
+      fo.tolerance = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--fold-iterations"))
+      fo.max_iterations = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--fold-step"))
+      fo.step_deg = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--fold-first-level"))
+      first_level = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--fold-stretch"))
+      fo.stretch_weight = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--max-edge"))
       max_edge = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--rings"))
       rings = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--fold-levels"))
       fold_levels = std::atoi(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K]\n");
+      std::fprintf(stderr,
+                   "usage: curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K] [--fold-only]\n"
+                   "       [--fold-creases hinged|rigid] [--fold-tolerance T] [--fold-iterations N]\n"
+                   "       [--fold-step DEG] [--fold-stretch W] [--fold-first-level L]\n");
       return 2;
     }
   }
+  if (fold_only) rings = 1;
   const auto pattern = big_pattern(rings);
 
   cf::mesh::MeshOptions plain;
@@ -115,6 +156,7 @@ int main(int argc, char** argv) {
 
   cf::mesh::MeshOptions options;
   options.max_edge_mm = max_edge;
+  if (fold_only) options.max_edge_mm = 10;
   cf::Timer t1;
   const auto mesh = cf::mesh::crease_mesh(pattern, options);
   const double s = t1.seconds();
@@ -129,22 +171,30 @@ int main(int argc, char** argv) {
       m.max_edge_mm, m.min_angle_deg, m.vertices, m.triangles, m.smallest_angle_deg, m.crease_pair_splits,
       m.strip_splits, s, m.triangles / s);
   // The discretisation figure, finest last.
-  std::string strains, ratios;
+  std::string strains, ratios, iterations, converged;
   double prev = 0;
-  for (int level = 0; level < fold_levels; ++level) {
+  for (int level = first_level; level < fold_levels; ++level) {
     const double scale = std::pow(0.5, level);
-    const FoldFigure f = folded_arc(scale);
-    std::printf("arc at %g x the default size: %d triangles, max strain at 90 deg %.4g%% (%.1f s)\n", scale,
-                f.triangles, 100 * f.strain_max, f.seconds);
+    const FoldFigure f = folded_arc(scale, fo);
+    std::printf(
+        "arc at %g x the default size: %d triangles, max strain at 90 deg %.4g%% (%d iterations, %s, %.1f s)\n",
+        scale, f.triangles, 100 * f.strain_max, f.iterations, f.converged ? "converged" : "NOT converged",
+        f.seconds);
     std::fflush(stdout);
-    strains += (level ? "," : "") + std::to_string(f.strain_max);
-    if (level) ratios += (level > 1 ? "," : "") + std::to_string(prev / f.strain_max);
+    const bool first = level == first_level;
+    strains += (first ? "" : ",") + std::to_string(f.strain_max);
+    iterations += (first ? "" : ",") + std::to_string(f.iterations);
+    converged += std::string(first ? "" : ",") + (f.converged ? "true" : "false");
+    if (!first) ratios += (level > first_level + 1 ? "," : "") + std::to_string(prev / f.strain_max);
     prev = f.strain_max;
   }
   std::printf(
       "{\"bench\":\"mesh\",\"triangles\":%d,\"seconds\":%.4f,\"baseline_cdt_seconds\":%.4f,"
       "\"baseline_cdt_triangles\":%d,\"over_baseline\":%.3f,\"arc_strain_max_by_size\":[%s],"
-      "\"arc_strain_ratio_per_halving\":[%s]}\n",
-      m.triangles, s, base_s, base.summary.triangles, s / base_s, strains.c_str(), ratios.c_str());
+      "\"arc_strain_ratio_per_halving\":[%s],\"arc_fold_iterations\":[%s],\"arc_fold_converged\":[%s],"
+      "\"arc_fold\":{\"creases\":\"%s\",\"tolerance\":%g,\"max_iterations\":%d,\"step_deg\":%g}}\n",
+      m.triangles, s, base_s, base.summary.triangles, s / base_s, strains.c_str(), ratios.c_str(),
+      iterations.c_str(), converged.c_str(), fo.creases == cf::fold::CreaseModel::kRigid ? "rigid" : "hinged",
+      fo.tolerance, fo.max_iterations, fo.step_deg);
   return 0;
 }
