@@ -260,8 +260,6 @@ Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& op
   Triangulation tri = refined_triangulation(kept.pieces, kept.is_crease, ro);
   sum.crease_pair_splits = tri.crease_pair_splits;
   sum.strip_splits = tri.strip_splits;
-  sum.sharp_wedges = tri.sharp_wedges;
-  sum.shell_splits = tri.shell_splits;
   if (tri.capped)
     sum.warnings.push_back("refinement stopped at " + std::to_string(tri.V.size()) +
                            " vertices before meeting the angle and size bounds (vertex limit " +

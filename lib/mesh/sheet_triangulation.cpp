@@ -17,7 +17,6 @@
 #include <deque>
 #include <map>
 #include <numbers>
-#include <tuple>
 
 #include "mesh/mesh_size.h"
 #include "util/check.h"
@@ -294,66 +293,11 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
     return n;
   };
 
-  const double min_angle_rad = options.min_angle_deg * std::numbers::pi / 180;
-  // Constrained edges leaving v, as (v, other end), in CCW order.
-  auto constrained_from = [&](Tr::Vertex_handle v) {
-    std::vector<std::pair<Tr::Vertex_handle, Tr::Vertex_handle>> out_edges;
-    auto e = tr.incident_edges(v), end = e;
-    if (e == nullptr) return out_edges;
-    do {
-      if (tr.is_infinite(*e) || !e->first->is_constrained(e->second)) continue;
-      const auto a = e->first->vertex(Tr::cw(e->second)), b = e->first->vertex(Tr::ccw(e->second));
-      out_edges.emplace_back(v, a == v ? b : a);
-    } while (++e != end);
-    return out_edges;
-  };
-  auto direction = [&](Tr::Vertex_handle a, Tr::Vertex_handle b) {
-    return std::atan2(b->point().y() - a->point().y(), b->point().x() - a->point().x());
-  };
-  // The constrained edges at `apex` chained to apex–x by gaps under 60°
-  // (CGAL's clusters), with the smallest gap among them.
-  const double cluster_gap = std::numbers::pi / 3;
-  auto cluster_with_angle = [&](Tr::Vertex_handle apex, Tr::Vertex_handle x) {
-    auto all = constrained_from(apex);
-    std::vector<std::pair<double, Tr::Vertex_handle>> dirs;
-    for (const auto& [o, y] : all) dirs.emplace_back(direction(apex, y), y);
-    std::sort(dirs.begin(), dirs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    const int n = static_cast<int>(dirs.size());
-    std::pair<std::vector<std::pair<Tr::Vertex_handle, Tr::Vertex_handle>>, double> res{{}, 2 * std::numbers::pi};
-    if (n < 2) return res;
-    int at = 0;
-    while (dirs[at].second != x) ++at;
-    auto gap = [&](int i) {  // from dirs[i] to the next counter-clockwise
-      const int j = (i + 1) % n;
-      return dirs[j].first - dirs[i].first + (j <= i ? 2 * std::numbers::pi : 0);
-    };
-    int lo = at, hi = at, members = 1;
-    while (members < n && gap(hi) < cluster_gap)
-      res.second = std::min(res.second, gap(hi)), hi = (hi + 1) % n, ++members;
-    while (members < n && gap((lo + n - 1) % n) < cluster_gap)
-      lo = (lo + n - 1) % n, res.second = std::min(res.second, gap(lo)), ++members;
-    for (int i = lo, k = 0; k < members; ++k, i = (i + 1) % n) res.first.emplace_back(apex, dirs[i].second);
-    return res;
-  };
-  auto cluster_angle = [&](Tr::Vertex_handle apex, Tr::Vertex_handle x) {
-    return cluster_with_angle(apex, x).second;
-  };
-  auto face_min_angle = [&](Tr::Face_handle f) {
-    double m = std::numbers::pi;
-    for (int k = 0; k < 3; ++k) {
-      const auto &p = f->vertex(k)->point(), &q = f->vertex(Tr::ccw(k))->point(),
-                 &r = f->vertex(Tr::cw(k))->point();
-      const double ux = q.x() - p.x(), uy = q.y() - p.y(), vx = r.x() - p.x(), vy = r.y() - p.y();
-      m = std::min(m, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy));
-    }
-    return m;
-  };
-
   Triangulation out;
   const double s = std::sin(options.min_angle_deg * std::numbers::pi / 180);
   Criteria criteria(s * s, options.max_edge, options.size);
   mark_sheet();
-  auto refine = [&] {
+  if (options.refine) {
     Mesher mesher(tr, criteria);
     mesher.init(true);
     int stalled = 0;
@@ -372,70 +316,6 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
         break;
       }
     }
-  };
-  if (options.refine) {
-    refine();
-    // Protecting sharp input angles. CGAL splits the segments of a cluster
-    // (constrained edges meeting at less than 60°) on concentric shells, but
-    // its terminator stops splitting them while a bad triangle nearby still
-    // encroaches one, leaving slivers far sharper than the input angle
-    // (0.7° next to two creases meeting at 4.6°). Such a triangle's
-    // circumcentre lies inside the diametral circle of a cluster segment O–x;
-    // split every segment of that cluster at the same distance |Ox|/2 from O
-    // (so the triangles between them stay isosceles, with O's own angle the
-    // smallest) and refine again, until no triangle is sharper than the
-    // sharpest input angle of the cluster it encroaches (or than the bound).
-    for (int round = 0; round < 16 && !out.capped; ++round) {
-      mark_sheet();
-      // Apex (by coordinates, for a deterministic order) -> apex, shell radius, a cluster segment's far end.
-      std::map<std::pair<double, double>, std::tuple<Tr::Vertex_handle, double, Tr::Vertex_handle>> shells;
-      for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
-        if (!f->is_in_domain()) continue;
-        const double worst = face_min_angle(f);
-        if (!(worst < min_angle_rad - 1e-9)) continue;
-        const auto c = CGAL::circumcenter(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-        // Candidates: constrained edges at the bad face's corners and at the
-        // corners of the face the circumcentre falls in.
-        std::vector<Tr::Vertex_handle> corners{f->vertex(0), f->vertex(1), f->vertex(2)};
-        if (const auto in = tr.locate(c, f); !tr.is_infinite(in))
-          for (int k = 0; k < 3; ++k) corners.push_back(in->vertex(k));
-        for (const auto u : corners) {
-          for (const auto& [o, x] : constrained_from(u)) {
-            (void)o;
-            // Encroached: c inside the diametral circle of u–x.
-            const auto &pu = u->point(), &px = x->point();
-            if (!((c.x() - pu.x()) * (c.x() - px.x()) + (c.y() - pu.y()) * (c.y() - px.y()) < 0)) continue;
-            for (auto apex : {u, x}) {
-              const auto other = apex == u ? x : u;
-              const double sharpest = cluster_angle(apex, other);
-              if (!(sharpest < cluster_gap) || !(worst < std::min(sharpest, min_angle_rad) - 1e-7)) continue;
-              const double r = 0.5 * std::sqrt(CGAL::squared_distance(apex->point(), other->point()));
-              auto [it, fresh] =
-                  shells.emplace(std::pair(apex->point().x(), apex->point().y()), std::tuple(apex, r, other));
-              if (!fresh && r < std::get<1>(it->second)) it->second = std::tuple(apex, r, other);
-            }
-          }
-        }
-      }
-      int inserted = 0;
-      for (const auto& [key, shell] : shells)
-        for (const auto& [apex, x] : cluster_with_angle(std::get<0>(shell), std::get<2>(shell)).first) {
-          const double r = std::get<1>(shell);
-          const auto &pa = apex->point(), &px = x->point();
-          const double len = std::sqrt(CGAL::squared_distance(pa, px));
-          if (!(len > 1.5 * r)) continue;
-          const K::Point_2 p(pa.x() + (px.x() - pa.x()) * r / len, pa.y() + (px.y() - pa.y()) * r / len);
-          Tr::Face_handle ef;
-          int ei = 0;
-          if (!tr.is_edge(apex, x, ef, ei)) continue;
-          tr.insert(p, Tr::EDGE, ef, ei);
-          ++inserted;
-        }
-      out.shell_splits += inserted;
-      if (!inserted) break;
-      mark_sheet();
-      refine();
-    }
   }
   // Split every triangle lying on two creases at its incentre. Its three new
   // triangles have one old side each, so at most one crease edge; the flips
@@ -443,38 +323,19 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
   // crease. One pass suffices; the loop is a guard. Refinement is not run
   // again: a point between two creases meeting at a vertex encroaches both,
   // and re-refining would split them back into a triangle spanning the
-  // wedge. The price is that the new triangles halve the angles of the old,
-  // so a triangle filling the wedge between two creases that meet at less
-  // than twice the angle bound is kept: any vertex inside that wedge would
-  // cut its angle below the bound, or below the drawing's own angle there.
-  const double keep_below = 2 * options.min_angle_deg * std::numbers::pi / 180;
-  auto wedge_angle = [&](Tr::Face_handle f) {
-    int free = 0;  // the side that is not a crease: the wedge's apex is opposite it
-    for (int i = 0; i < 3; ++i)
-      if (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) free = i;
-    const auto& o = f->vertex(free)->point();
-    const auto &a = f->vertex(Tr::cw(free))->point(), &b = f->vertex(Tr::ccw(free))->point();
-    const double ux = a.x() - o.x(), uy = a.y() - o.y(), vx = b.x() - o.x(), vy = b.y() - o.y();
-    return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
-  };
+  // wedge. The price is that the new triangles halve the angles of the old.
   std::vector<Tr::Vertex_handle> splits;
   for (int round = 0; round < 4; ++round) {
     mark_sheet();
     std::vector<K::Point_2> centres;
-    int kept = 0;
     for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
       if (!f->is_in_domain() || crease_edges(f) < 2) continue;
-      if (crease_edges(f) == 2 && wedge_angle(f) < keep_below) {
-        ++kept;
-        continue;
-      }
       const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
       const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
                    lc = std::sqrt(CGAL::squared_distance(a, b));
       const double w = la + lb + lc;
       centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
     }
-    out.sharp_wedges = kept;
     if (centres.empty()) break;
     out.crease_pair_splits += static_cast<int>(centres.size());
     for (const auto& c : centres) splits.push_back(tr.insert(c));

@@ -74,12 +74,6 @@ struct Triangulation {
   std::vector<std::array<int, 2>> edges;  ///< constrained edges
   std::vector<int> edge_piece;            ///< per constrained edge, index into the pieces
   int crease_pair_splits = 0;
-  /// Triangles on two creases left whole: they fill the wedge between two
-  /// creases meeting at less than twice the angle bound.
-  int sharp_wedges = 0;
-  /// Points put on concentric shells around sharp input angles after CGAL's
-  /// refinement stopped short of them.
-  int shell_splits = 0;
   int strip_splits = 0;             ///< triangles from one crease to another, split
   std::vector<int> split_vertices;  ///< the vertices all those splits inserted
   bool capped = false;              ///< refinement hit max_vertices

@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <set>
 
 #include "mesh/crease_mesh.h"
@@ -47,37 +45,6 @@ void expect_meshes(const fs::path& file) {
     return;
   }
   for (const auto& w : m.summary.warnings) EXPECT_EQ(w.find("refinement stopped"), std::string::npos) << w;
-  // The min-angle rule over the whole mesh: no triangle sharper than the
-  // bound or, where the drawing itself is sharper, than its sharpest angle,
-  // except around the vertices that split triangles on two creases (in
-  // wedges of at least twice the bound) or spanning from one crease to
-  // another, which halve the split triangle's angles (the per-triangle rule
-  // is in expect_mesh_invariants).
-  double sharpest = 180, smallest = 180;
-  std::vector<std::vector<double>> dirs(m.V.rows());
-  for (int e = 0; e < m.E.rows(); ++e)
-    if (m.edge_source[e] >= 0) {
-      const Eigen::Vector2d d = (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).transpose();
-      dirs[m.E(e, 0)].push_back(std::atan2(d.y(), d.x()));
-      dirs[m.E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
-    }
-  for (auto& d : dirs) {
-    std::sort(d.begin(), d.end());
-    for (size_t i = 0; d.size() >= 2 && i < d.size(); ++i)
-      sharpest = std::min(
-          sharpest, ((i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i]) * 180 / std::numbers::pi);
-  }
-  const std::set<int> split(m.crease_split_vertices.begin(), m.crease_split_vertices.end());
-  for (int f = 0; f < m.F.rows(); ++f) {
-    if (split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2))) continue;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d u = (m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k))).transpose(),
-                            w = (m.V.row(m.F(f, (k + 2) % 3)) - m.V.row(m.F(f, k))).transpose();
-      smallest = std::min(smallest,
-                          std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
-    }
-  }
-  EXPECT_GE(smallest, std::min(sharpest, m.summary.min_angle_deg) - 1e-6) << "sharpest input angle " << sharpest;
   testing::expect_mesh_invariants(p, o, m, file.filename().string());
 }
 

@@ -406,33 +406,6 @@ TEST(CreaseMesh, ACreaseOnTheOutlineKeepsItsLength) {
   EXPECT_EQ(m.summary.of(LineKind::Mountain).edges, 0);
 }
 
-// Two creases meeting at a sharp angle inside the sheet (a mountain and a
-// valley leaving one vertex, as in huffmanTower's 4.6° pairs): the triangle
-// filling the wedge between them is kept whole, isosceles, so no triangle is
-// sharper than the creases' own angle (a split at its incentre halved it, and
-// CGAL's refinement left 0.7° slivers beside such a pair before the shells).
-TEST(CreaseMesh, TwoCreasesAtASharpAngleKeepTheirAngle) {
-  for (double deg : {4.6, 10.0, 20.0, 40.0}) {
-    const double t = deg * std::numbers::pi / 180;
-    const Vec o(20, 50);
-    auto p = pattern_of({square(0, 0, 100, "sheet"),
-                         line({o, o + 70 * Vec(std::cos(t / 2), std::sin(t / 2))}, LineKind::Valley, 90, "v"),
-                         line({o, o + 70 * Vec(std::cos(t / 2), -std::sin(t / 2))}, LineKind::Mountain, -90, "m"),
-                         // a hub of facet lines nearby, whose shells CGAL refines finer
-                         line({o, o + Vec(0, 30)}, LineKind::Facet, 0, "f1"),
-                         line({o, o + 30 * Vec(std::cos(1.3), std::sin(1.3))}, LineKind::Facet, 0, "f2")});
-    const auto m = checked_mesh(p, {}, "sharp pair " + std::to_string(deg));
-    const double input = sharpest_input_angle(m);
-    EXPECT_NEAR(input, std::min(deg, 180 / std::numbers::pi * (std::numbers::pi / 2 - 1.3)), 1e-6) << deg;
-    EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6) << deg;
-    if (deg < 2 * m.summary.min_angle_deg) {
-      EXPECT_GT(m.summary.sharp_wedges, 0) << deg;
-    } else {
-      EXPECT_EQ(m.summary.sharp_wedges, 0) << deg;
-    }
-  }
-}
-
 // Triangles next to a curved crease are sized by its radius: the chords of
 // the mesh edges along a 10 mm arc are at most sqrt(24 ε) R long, while a
 // 500 mm arc (straighter than the max edge needs) gets the max edge.

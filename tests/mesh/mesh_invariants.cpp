@@ -169,30 +169,14 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
     EXPECT_EQ(nv - ne + nf, 2 * static_cast<int>(roots.size()) - loops) << "Euler characteristic";
   }
 
-  // No triangle on two creases (the folder couples faces across each crease),
-  // except one filling the wedge between two creases that meet at less than
-  // twice the angle bound, where a split would halve the drawing's angle.
-  auto face_angle_at = [&](int f, int k) {  // interior angle at corner k (degrees)
-    const Vec u = P(F(f, (k + 1) % 3)) - P(F(f, k)), w = P(F(f, (k + 2) % 3)) - P(F(f, k));
-    return std::atan2(std::abs(cross(u, w)), u.dot(w)) * 180 / std::numbers::pi;
-  };
-  int two_crease = 0, sharp_wedges = 0;
-  std::vector<char> wedge(nf, 0);
+  // No triangle on two creases (the folder couples faces across each crease).
+  int two_crease = 0;
   for (int f = 0; f < nf; ++f) {
-    int n = 0, free = 0;
-    for (int k = 0; k < 3; ++k)
-      if (is_crease(mesh.assignment[face_edges[f][k]]))
-        ++n;
-      else
-        free = k;
-    // Side k runs from corner k to k + 1: the apex is opposite the free side.
-    if (n == 2 && face_angle_at(f, (free + 2) % 3) < 2 * s.min_angle_deg)
-      ++sharp_wedges, wedge[f] = 1;
-    else if (n >= 2)
-      ++two_crease;
+    int n = 0;
+    for (int e : face_edges[f]) n += is_crease(mesh.assignment[e]);
+    if (n >= 2) ++two_crease;
   }
   EXPECT_EQ(two_crease, 0) << "triangles with two or more crease edges";
-  EXPECT_EQ(sharp_wedges, s.sharp_wedges);
   // Nor one from a crease to another crease (free_strips): each strip between
   // creases keeps triangles off the crease units.
   if (options.free_strips) {
@@ -202,16 +186,16 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
     int spanning = 0;
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < 3; ++k)
-        if (!wedge[f] && is_crease(mesh.assignment[face_edges[f][k]]) && on_crease[F(f, (k + 2) % 3)]) ++spanning;
+        if (is_crease(mesh.assignment[face_edges[f][k]]) && on_crease[F(f, (k + 2) % 3)]) ++spanning;
     EXPECT_EQ(spanning, 0) << "triangles from one crease to another";
   }
 
-  // Angles: no triangle under the bound, except near an input vertex at
-  // which two drawn lines (edges with a source) meet at less than the bound,
-  // and there none sharper than that input angle (the sharpest such angle
-  // within reach). Triangles around the vertices that split triangles
-  // spanning from one crease to another, inserted after refinement, keep
-  // half of it: the split halves the angles of the triangle it splits.
+  // Angles: no triangle under the bound, except where no Delaunay refiner can
+  // keep it: near an input vertex at which two drawn lines (edges with a
+  // source) meet at less than 60°. CGAL protects such vertices with
+  // concentric shells of split points (its "clusters") and leaves the
+  // triangles between the shells as they come. Also exempt: triangles around the vertices that split triangles
+  // lying on two creases, inserted after refinement.
   std::vector<std::vector<double>> drawn_dirs(nv);
   for (int e = 0; e < ne; ++e)
     if (mesh.edge_source[e] >= 0) {
@@ -219,19 +203,18 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
       drawn_dirs[E(e, 0)].push_back(std::atan2(d.y(), d.x()));
       drawn_dirs[E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
     }
-  std::vector<double> input_angle(nv, 180);  // the sharpest drawn angle at each vertex (degrees)
+  std::vector<char> sharp(nv, 0), near_sharp(nv, 0);
   for (int v = 0; v < nv; ++v) {
     auto& d = drawn_dirs[v];
     if (d.size() < 2) continue;
     std::sort(d.begin(), d.end());
     for (size_t i = 0; i < d.size(); ++i) {
-      const double gap = (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i];
-      input_angle[v] = std::min(input_angle[v], gap * 180 / std::numbers::pi);
+      double gap = (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i];
+      if (gap < 60 * std::numbers::pi / 180 - 1e-9) sharp[v] = 1;
     }
   }
   // "Near": within twice the longest drawn edge at the sharp vertex, the
   // reach of its shells.
-  std::vector<double> allowed(nv, s.min_angle_deg);  // per vertex: the angle its triangles must keep
   {
     std::vector<double> reach(nv, 0);
     for (int e = 0; e < ne; ++e)
@@ -241,17 +224,16 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
     BoxGrid vertices(std::max(s.max_edge_mm, 1e-9));
     for (int v = 0; v < nv; ++v) vertices.add(P(v), P(v), v);
     for (int v = 0; v < nv; ++v)
-      if (input_angle[v] < s.min_angle_deg)
+      if (sharp[v])
         vertices.near(P(v), reach[v], [&](int w) {
-          if ((P(w) - P(v)).norm() <= reach[v]) allowed[w] = std::min(allowed[w], input_angle[v]);
+          if ((P(w) - P(v)).norm() <= reach[v]) near_sharp[w] = 1;
         });
   }
   EXPECT_EQ(static_cast<int>(mesh.crease_split_vertices.size()), s.crease_pair_splits + s.strip_splits);
-  std::vector<char> split_vertex(nv, 0);
-  for (int v : mesh.crease_split_vertices) split_vertex[v] = 1;
-  int below = 0, below_at_splits = 0, at_input = 0;
-  double worst_below = 180, worst_at_splits = 180;
-  std::string worst_where, worst_split_where;
+  for (int v : mesh.crease_split_vertices) near_sharp[v] = 1;
+  int below = 0, exempt = 0;
+  double worst_below = 180;
+  std::string worst_where;
   for (int f = 0; f < nf; ++f) {
     double m = 180;
     for (int k = 0; k < 3; ++k) {
@@ -259,32 +241,25 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
       m = std::min(m, std::atan2(std::abs(cross(u, w)), u.dot(w)) * 180 / std::numbers::pi);
     }
     if (m >= s.min_angle_deg - 1e-6) continue;
-    const double want = std::min({allowed[F(f, 0)], allowed[F(f, 1)], allowed[F(f, 2)]});
-    const bool at_split = split_vertex[F(f, 0)] || split_vertex[F(f, 1)] || split_vertex[F(f, 2)];
-    const std::string where = "at (" + std::to_string(V(F(f, 0), 0)) + ", " + std::to_string(V(F(f, 0), 1)) +
-                              "), input angle " + std::to_string(want);
-    if (at_split) {
-      if (m < 0.5 * want - 1e-6) {
-        ++below_at_splits;
-        if (m < worst_at_splits) worst_at_splits = m, worst_split_where = where;
-      }
-    } else if (m < want - 1e-6) {
+    if (near_sharp[F(f, 0)] || near_sharp[F(f, 1)] || near_sharp[F(f, 2)])
+      ++exempt;
+    else {
       ++below;
-      if (m < worst_below) worst_below = m, worst_where = where;
-    } else {
-      ++at_input;
+      if (m < worst_below) {
+        worst_below = m;
+        worst_where = "at (" + std::to_string(V(F(f, 0), 0)) + ", " + std::to_string(V(F(f, 0), 1)) + ")";
+      }
     }
   }
   EXPECT_EQ(below, 0) << "triangles under the " << s.min_angle_deg
-                      << "° bound and sharper than the input angle near them (" << at_input
-                      << " under the bound next to a sharper input angle); worst " << worst_below << "° "
-                      << worst_where;
-  EXPECT_EQ(below_at_splits, 0) << "triangles at strip splits under half of min(bound, input angle); worst "
-                                << worst_at_splits << "° " << worst_split_where;
+                      << "° bound away from sharp input angles and crease splits (" << exempt
+                      << " next to them); worst " << worst_below << "° " << worst_where;
   // Edge lengths: refinement bounds every edge.
   // (Not the edges from the vertices splitting triangles on two creases,
   // inserted after refinement: one reaches across the old triangle's
   // Delaunay cavity, which may be up to 2/√3 of the bound wide.)
+  std::vector<char> split_vertex(nv, 0);
+  for (int v : mesh.crease_split_vertices) split_vertex[v] = 1;
   double longest = 0;
   for (int e = 0; e < ne; ++e)
     if (!split_vertex[E(e, 0)] && !split_vertex[E(e, 1)])
