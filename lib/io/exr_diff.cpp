@@ -29,9 +29,7 @@ void diff_exr(const std::filesystem::path& a, const std::filesystem::path& b, co
     return differ("data window " + window_text(A.data_window) + " vs " + window_text(B.data_window));
   const int w = A.data_window.width();
   for (const ExrChannel& ca : A.channels) {
-    const ExrChannel* cb = nullptr;
-    for (const ExrChannel& c : B.channels)
-      if (c.name == ca.name) cb = &c;
+    const ExrChannel* cb = B.channel(ca.name);
     if (!cb) {
       differ("channel " + ca.name + " only in the first");
       continue;
@@ -65,11 +63,8 @@ void diff_exr(const std::filesystem::path& a, const std::filesystem::path& b, co
       differ(at + " differs by " + format_number(max) + ", RMSE " + format_number(rmse) + " (tolerances " +
              format_number(o.pixel_tolerance) + ", RMSE " + format_number(o.pixel_rmse_tolerance) + ")");
   }
-  for (const ExrChannel& cb : B.channels) {
-    bool found = false;
-    for (const ExrChannel& c : A.channels) found = found || c.name == cb.name;
-    if (!found) differ("channel " + cb.name + " only in the second");
-  }
+  for (const ExrChannel& cb : B.channels)
+    if (!A.channel(cb.name)) differ("channel " + cb.name + " only in the second");
 }
 
 }  // namespace cf::io::detail

@@ -30,6 +30,12 @@ Imf::Slice slice(Imf::PixelType type, std::vector<T>& values, const ExrWindow& w
 
 }  // namespace
 
+const ExrChannel* ExrImage::channel(std::string_view name) const {
+  for (const ExrChannel& c : channels)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
 ExrImage read_exr(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw Error(path.string(), "no such file");
   try {

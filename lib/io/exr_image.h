@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cf::io {
@@ -27,6 +28,9 @@ struct ExrImage {
   ExrWindow display_window;          ///< the whole image
   ExrWindow data_window;             ///< the pixels stored (a crop for tiles)
   std::vector<ExrChannel> channels;  ///< in the file's (alphabetical) order
+
+  /// The channel called `name`, or null when the image has none.
+  const ExrChannel* channel(std::string_view name) const;
 };
 
 /// Reads every channel of a scanline or tiled EXR as floats. Throws cf::Error

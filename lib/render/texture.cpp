@@ -41,9 +41,8 @@ Image read_png(const std::filesystem::path& path, bool linear) {
 Image read_exr(const std::filesystem::path& path) {
   const io::ExrImage exr = io::read_exr(path);
   auto channel = [&](const char* name) -> const std::vector<float>* {
-    for (const io::ExrChannel& c : exr.channels)
-      if (c.name == name) return &c.values;
-    return nullptr;
+    const io::ExrChannel* c = exr.channel(name);
+    return c ? &c->values : nullptr;
   };
   const std::vector<float>* rgb[3] = {channel("R"), channel("G"), channel("B")};
   const std::vector<float>* y = channel("Y");
