@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/app_main.h"
 #include "common/option_checks.h"
@@ -15,6 +16,7 @@
 #include "render/png_output.h"
 #include "render/scene.h"
 #include "util/atomic_file.h"
+#include "util/depfile.h"
 
 namespace {
 
@@ -42,7 +44,7 @@ CLI::Validator image_size() {
 
 int main(int argc, char** argv) {
   CLI::App app{"Path-trace a curvefold scene to OpenEXR (beauty + albedo, normal, depth AOVs)."};
-  std::string scene_file, exr_file, png_file, mesh, size, crop;
+  std::string scene_file, exr_file, png_file, depfile, mesh, size, crop;
   std::optional<int> spp, max_depth;
   std::optional<std::uint64_t> seed;
   double exposure = 0;
@@ -55,6 +57,9 @@ int main(int argc, char** argv) {
   app.add_option("--mesh", mesh, "OBJ replacing the first object's mesh (e.g. a fold step)")
       ->check(existing_file());
   app.add_option("--png", png_file, "also write an sRGB tone-mapped PNG preview")->check(writable_file());
+  app.add_option("--depfile", depfile,
+                 "also write a make rule: the outputs depend on every file the scene read (meshes, textures)")
+      ->check(writable_file());
   app.add_option("--exposure", exposure, "PNG exposure in stops (EV)")
       ->capture_default_str()
       ->check(number_in(-100, 100, "EV"));
@@ -86,7 +91,7 @@ int main(int argc, char** argv) {
     if (!crop.empty()) options.crop = cf::render::parse_crop(crop, scene.film.width, scene.film.height, "--crop");
 
     // A killed render of these outputs left its temporary files; a live one keeps its own.
-    for (const std::string& out : {exr_file, png_file})
+    for (const std::string& out : {exr_file, png_file, depfile})
       if (!out.empty()) cf::remove_stale_temps(out);
 
     const cf::render::Renderer renderer(scene);
@@ -94,6 +99,11 @@ int main(int argc, char** argv) {
     const cf::render::Film film = renderer.render(options, &stats);
     cf::render::write_exr(exr_file, film, {.half = half});
     if (!png_file.empty()) cf::render::write_png(png_file, film, {.exposure = exposure});
+    if (!depfile.empty()) {
+      std::vector<std::filesystem::path> outputs{exr_file};
+      if (!png_file.empty()) outputs.emplace_back(png_file);
+      cf::write_depfile(depfile, outputs, scene.inputs);
+    }
     const double s = std::max(stats.seconds, 1e-9);
     std::fprintf(stderr, "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s\n",
                  static_cast<long long>(stats.samples), stats.seconds, static_cast<double>(stats.samples) / s,

@@ -96,10 +96,12 @@ void read_camera(const Context& c, Object& root, Scene& s) {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::filesystem::path& file, const SceneOverrides& ov) {
-  const Context c{file.string(), file.parent_path()};
-  Object root(c, io::parse_json(text, c.file));
   Scene s;
   s.file = file;
+  s.inputs.push_back(file);
+  if (ov.mesh) s.inputs.push_back(*ov.mesh);
+  const Context c{file.string(), file.parent_path(), &s.inputs};
+  Object root(c, io::parse_json(text, c.file));
   read_film(c, root, ov, s);
   std::map<std::string, int> material_index;
   s.materials = scene_reader::materials(c, root.get("materials"), material_index);

@@ -96,6 +96,9 @@ struct PlaneDesc {
 
 struct Scene {
   std::filesystem::path file;
+  /// Every file the scene read, in reading order: the scene itself, its
+  /// meshes (or the --mesh replacement), textures and environment map.
+  std::vector<std::filesystem::path> inputs;
   CameraDesc camera;
   FilmDesc film;
   EnvironmentDesc environment;

@@ -21,12 +21,16 @@ namespace cf::render::scene_reader {
 struct Context {
   std::string file;           ///< the scene file, as given
   std::filesystem::path dir;  ///< relative paths start here
+  /// Every path resolve() returned is appended here (the files the scene reads).
+  std::vector<std::filesystem::path>* inputs = nullptr;
   [[noreturn]] void fail(const std::string& what, const std::string& where) const {
     throw Error(file, what, where);
   }
   std::filesystem::path resolve(const std::string& p) const {
     const std::filesystem::path path(p);
-    return path.is_absolute() ? path : dir / path;
+    std::filesystem::path resolved = path.is_absolute() ? path : dir / path;
+    if (inputs) inputs->push_back(resolved);
+    return resolved;
   }
 };
 

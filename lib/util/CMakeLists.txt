@@ -2,6 +2,7 @@
 add_library(cf_util STATIC
   atomic_file.cpp
   check.cpp
+  depfile.cpp
   disjoint_sets.cpp
   error.cpp
   number_format.cpp

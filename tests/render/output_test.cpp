@@ -189,5 +189,29 @@ TEST_F(OutputTest, CommandLineCropsAssembleIntoTheFullFrame) {
   EXPECT_EQ(covered, 20u * 14u);
 }
 
+// --depfile: a make rule naming both outputs and every file the scene read,
+// with the blank in a folder name escaped, written only after the frame.
+TEST_F(OutputTest, DepfileNamesTheOutputsAndEveryFileRead) {
+  const auto sub = dir / "my scans";
+  std::filesystem::create_directories(sub);
+  io::write_obj(sub / "step 1.obj", folded_sheet_mesh(4, 2, 1, 30));
+  Film film(2, 2, {0, 0, 2, 2});
+  film.rgb.assign(film.rgb.size(), 0.5f);
+  write_exr(sub / "grain.exr", film);
+  write_file_atomic(sub / "scene.json", R"({
+    "camera": {"auto": true}, "film": {"width": 8, "height": 6, "spp": 1},
+    "environment": {"constant": [1, 1, 1]},
+    "materials": {"m": {"type": "diffuse", "front_texture": "grain.exr"}},
+    "objects": [{"mesh": "placeholder.obj", "material": "m"}]})");
+  const auto r = run_render("'" + (sub / "scene.json").string() + "' --mesh '" + (sub / "step 1.obj").string() +
+                                "' -o '" + (sub / "f.exr").string() + "' --png '" + (sub / "f.png").string() +
+                                "' --depfile '" + (sub / "f.d").string() + "'",
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string esc = (dir / "my").string() + "\\ scans/";
+  EXPECT_EQ(read_file(sub / "f.d"), esc + "f.exr " + esc + "f.png: \\\n  " + esc + "scene.json \\\n  " + esc +
+                                        "step\\ 1.obj \\\n  " + esc + "grain.exr\n");
+}
+
 }  // namespace
 }  // namespace cf::render

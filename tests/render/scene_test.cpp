@@ -15,6 +15,8 @@
 
 #include "cli_runner.h"
 #include "render/camera.h"
+#include "render/exr_output.h"
+#include "render/film.h"
 #include "test_dir.h"
 #include "test_meshes.h"
 #include "util/atomic_file.h"
@@ -57,6 +59,38 @@ class SceneTest : public ::testing::Test {
   }
   std::filesystem::path dir;
 };
+
+// What the renderer reports it read (for --depfile): the scene, each mesh,
+// each image texture and the environment map, and the --mesh replacement in
+// place of objects[0].mesh.
+TEST_F(SceneTest, ListsEveryFileItRead) {
+  Film film(2, 2, {0, 0, 2, 2});
+  film.rgb.assign(film.rgb.size(), 0.5f);
+  write_exr(dir / "paper.exr", film);
+  write_exr(dir / "sky.exr", film);
+  std::string text = edit(kGood, R"("constant": [1, 1, 1])", R"("map": "sky.exr")");
+  text = edit(text, R"("albedo": [0.6, 0.6, 0.6])", R"("front_texture": "paper.exr")");
+  text = edit(text, R"([{"mesh": "sheet.obj", "material": "grey"}])",
+              R"([{"mesh": "sheet.obj", "material": "grey"}, {"mesh": "sphere.obj", "material": "paper"}])");
+  const auto scene = write("scene.json", text);
+  const std::vector<std::filesystem::path> read = load_scene(scene).inputs;
+  const std::vector<std::filesystem::path> expected{scene, dir / "paper.exr", dir / "sheet.obj", dir / "sphere.obj",
+                                                    dir / "sky.exr"};
+  EXPECT_EQ(std::vector<std::filesystem::path>(read.begin(), read.begin() + 1), std::vector{scene});
+  auto sorted = [](std::vector<std::filesystem::path> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(sorted(read), sorted(expected));
+
+  SceneOverrides ov;
+  ov.mesh = dir / "step.obj";
+  io::write_obj(*ov.mesh, folded_sheet_mesh(10, 6, 2, 45));
+  const auto replaced = load_scene(scene, ov).inputs;
+  EXPECT_EQ(std::count(replaced.begin(), replaced.end(), dir / "sheet.obj"), 0) << "objects[0].mesh is not read";
+  EXPECT_EQ(std::count(replaced.begin(), replaced.end(), dir / "step.obj"), 1);
+  EXPECT_EQ(replaced.size(), read.size());
+}
 
 TEST_F(SceneTest, ReadsTheIssueFormAndFramesMeshesAutomatically) {
   const Scene s = load_scene(write("scene.json", kGood));
