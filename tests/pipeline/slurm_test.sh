@@ -62,7 +62,7 @@ stop_daemons() {
 }
 show_logs() {
   local f
-  for f in "$c"/log/*.log "$work"/out/slurm/*.log; do
+  for f in "$c"/log/*.log "$work"/out*/slurm/*.log; do
     [ -f "$f" ] || continue
     echo "---- $f" >&2
     tail -n 40 "$f" >&2
@@ -91,8 +91,10 @@ done
 [ -n "$up" ] || fail "the one-node cluster did not come up within 30 s (sinfo: ${state:-no answer})"
 
 tiny_job "$work/job" 2
+# The output folder has a blank: every task quotes it for the shell of --wrap.
+out="$work/out dir"
 started=$(date +%s)
-ids=$("$CF_SOURCE_DIR/scripts/curvefold-slurm" "$work/job/job.json" -o "$work/out" -- --time=5 2>&1) ||
+ids=$("$CF_SOURCE_DIR/scripts/curvefold-slurm" "$work/job/job.json" -o "$out" -- --time=5 2>&1) ||
   fail "submission failed: $ids"
 echo "submitted: $ids"
 read -r _ fold _ frames _ sheet <<<"$ids"
@@ -102,19 +104,19 @@ while timeout 10 squeue -h -j "$fold,$frames,$sheet" 2>/dev/null | grep -q .; do
   sleep 1
 done
 for s in 000 001 002; do
-  [ -s "$work/out/frames/frame_$s.exr" ] && [ -s "$work/out/frames/frame_$s.png" ] || fail "frame $s is missing"
-  for t in 0 1; do [ -s "$work/out/tiles/frame_$s-t$t.exr" ] || fail "tile $t of frame $s is missing"; done
+  [ -s "$out/frames/frame_$s.exr" ] && [ -s "$out/frames/frame_$s.png" ] || fail "frame $s is missing"
+  for t in 0 1; do [ -s "$out/tiles/frame_$s-t$t.exr" ] || fail "tile $t of frame $s is missing"; done
 done
-[ -s "$work/out/sheet.png" ] || fail "the contact sheet is missing"
-[ "$(ls "$work"/out/slurm/frame-*.log | wc -l)" -eq 6 ] || fail "expected 6 array tasks' logs: $(ls "$work/out/slurm")"
+[ -s "$out/sheet.png" ] || fail "the contact sheet is missing"
+[ "$(ls "$out"/slurm/frame-*.log | wc -l)" -eq 6 ] || fail "expected 6 array tasks' logs: $(ls "$out/slurm")"
 
 # Resubmitting a finished job does no work: every task finds its outputs complete.
-before=$(stat -c %.9Y "$work/out/frames/frame_001.exr")
-ids=$("$CF_SOURCE_DIR/scripts/curvefold-slurm" "$work/job/job.json" -o "$work/out" -- --time=5)
+before=$(stat -c %.9Y "$out/frames/frame_001.exr")
+ids=$("$CF_SOURCE_DIR/scripts/curvefold-slurm" "$work/job/job.json" -o "$out" -- --time=5)
 read -r _ fold _ frames _ sheet <<<"$ids"
 while timeout 10 squeue -h -j "$fold,$frames,$sheet" 2>/dev/null | grep -q .; do
   [ "$(date +%s)" -lt $((deadline + 120)) ] || fail "the resubmitted jobs did not finish"
   sleep 1
 done
-[ "$(stat -c %.9Y "$work/out/frames/frame_001.exr")" = "$before" ] || fail "a resubmitted task rendered again"
+[ "$(stat -c %.9Y "$out/frames/frame_001.exr")" = "$before" ] || fail "a resubmitted task rendered again"
 echo "slurm test passed in $(($(date +%s) - started)) s"

@@ -28,14 +28,15 @@ TEST(Depfile, ALineBreakCannotBeWritten) {
 
 TEST(Depfile, RuleListsEachPrerequisiteOnce) {
   EXPECT_EQ(make_rule({"f.exr", "f.png"}, {"scene.json", "step 1.obj", "scene.json", "t.exr"}),
-            "f.exr f.png: \\\n  scene.json \\\n  step\\ 1.obj \\\n  t.exr\n");
+            "f.exr f.png: \\\n  scene.json \\\n  step\\ 1.obj \\\n  t.exr\n"
+            "\nscene.json:\n\nstep\\ 1.obj:\n\nt.exr:\n");
   EXPECT_EQ(make_rule({"f.exr"}, {}), "f.exr:\n");
 }
 
 TEST(Depfile, IsWrittenWhole) {
   const auto path = test::test_path("frame.d");
   write_depfile(path, {"frame.exr"}, {"scene.json"});
-  EXPECT_EQ(read_file(path), "frame.exr: \\\n  scene.json\n");
+  EXPECT_EQ(read_file(path), "frame.exr: \\\n  scene.json\n\nscene.json:\n");
 }
 
 }  // namespace
