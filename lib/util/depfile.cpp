@@ -50,7 +50,9 @@ std::string make_rule(const std::vector<std::filesystem::path>& targets,
     seen.push_back(p);
     rule += " \\\n  " + make_escaped(p.string());
   }
-  return rule + "\n";
+  rule += "\n";
+  for (const auto& p : seen) rule += "\n" + make_escaped(p.string()) + ":\n";
+  return rule;
 }
 
 void write_depfile(const std::filesystem::path& depfile, const std::vector<std::filesystem::path>& targets,

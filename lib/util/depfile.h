@@ -14,7 +14,10 @@ namespace cf {
 /// make cannot read in a file name.
 std::string make_escaped(const std::string& name);
 
-/// The rule "t1 t2: p1 p2 ...\n" (prerequisites repeated once are listed once).
+/// The rule "t1 t2: p1 p2 ...\n" (a repeated prerequisite listed once), then
+/// an empty rule "p:" for each prerequisite (as `cc -MP`), so that a file the
+/// scene no longer reads, once deleted, makes the targets stale rather than
+/// stopping make with "no rule to make target".
 std::string make_rule(const std::vector<std::filesystem::path>& targets,
                       const std::vector<std::filesystem::path>& prerequisites);
 
