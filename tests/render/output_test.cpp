@@ -210,8 +210,8 @@ TEST_F(OutputTest, DepfileNamesTheOutputsAndEveryFileRead) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string esc = (dir / "my").string() + "\\ scans/";
   EXPECT_EQ(read_file(sub / "f.d"), esc + "f.exr " + esc + "f.png: \\\n  " + esc + "scene.json \\\n  " + esc +
-                                        "step\\ 1.obj \\\n  " + esc + "grain.exr\n\n" + esc + "scene.json:\n\n" + esc +
-                                        "step\\ 1.obj:\n\n" + esc + "grain.exr:\n");
+                                        "step\\ 1.obj \\\n  " + esc + "grain.exr\n\n" + esc + "scene.json:\n\n" +
+                                        esc + "step\\ 1.obj:\n\n" + esc + "grain.exr:\n");
 }
 
 }  // namespace

@@ -74,8 +74,8 @@ TEST_F(SceneTest, ListsEveryFileItRead) {
               R"([{"mesh": "sheet.obj", "material": "grey"}, {"mesh": "sphere.obj", "material": "paper"}])");
   const auto scene = write("scene.json", text);
   const std::vector<std::filesystem::path> read = load_scene(scene).inputs;
-  const std::vector<std::filesystem::path> expected{scene, dir / "paper.exr", dir / "sheet.obj", dir / "sphere.obj",
-                                                    dir / "sky.exr"};
+  const std::vector<std::filesystem::path> expected{scene, dir / "paper.exr", dir / "sheet.obj",
+                                                    dir / "sphere.obj", dir / "sky.exr"};
   EXPECT_EQ(std::vector<std::filesystem::path>(read.begin(), read.begin() + 1), std::vector{scene});
   auto sorted = [](std::vector<std::filesystem::path> v) {
     std::sort(v.begin(), v.end());
