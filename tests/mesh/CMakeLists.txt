@@ -9,13 +9,16 @@ target_link_libraries(mesh_tests PRIVATE cf_fold)
 # The command-line tests run the tool itself.
 add_dependencies(mesh_tests curvefold-mesh)
 # The independent length check: svgelements measures the SVGs' red and blue
-# strokes, compared with mesh.fold's mountain and valley edges (0.5%). The
-# python3 on PATH, the one scripts/deps installs svgelements for; exit 77
-# (skipped) without it.
+# strokes (less stretches drawn twice, plus the gaps the merge tolerance
+# closes), compared with mesh.fold's mountain and valley edges: within 0.1%,
+# except HexSpiralTess (about -0.2%: its curves' chords at the default curve
+# tolerance; a finer flattening glues other patterns' tangent curves together,
+# see the README's mesh section). The python3 on PATH, the one scripts/deps
+# installs svgelements for; exit 77 (skipped) without it.
 add_test(NAME mesh.svg_lengths
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/svg_lengths.py --mesh $<TARGET_FILE:curvefold-mesh>
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/svg_lengths
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/svg_lengths --tolerance 0.001
+          --file-tolerance HexSpiralTess.svg=0.005
           ${PROJECT_SOURCE_DIR}/../shared/corpus ${PROJECT_SOURCE_DIR}/patterns
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(mesh.svg_lengths PROPERTIES SKIP_RETURN_CODE 77 LABELS mesh)
-

@@ -6,11 +6,22 @@ svgelements, a separate SVG implementation (its own path, arc, transform and
 unit handling), meshes the same file with curvefold-mesh, and compares them
 with the lengths of the mesh edges drawn from mountain and valley lines
 (curvefold:edges_source / curvefold:sources_assignment). Fails when any differ
-by more than --tolerance (0.5% by default; the corpus's worst today is comet's
-mountains, -0.23%: a stretch two creases share counts for one of them, and
-chords of a curve are shorter than it).
+by more than --tolerance (0.1% by default).
 
-usage: svg_lengths.py --mesh PATH/curvefold-mesh [--workdir DIR] [--tolerance F] SVG_OR_FOLDER...
+Two flaws of drawn files change a crease's length in any sound mesh, and the
+drawn length is corrected for them, each figure printed on its own:
+- a stretch drawn twice (a crease stroked again on top of an earlier one,
+  within the merge tolerance and 3 degrees of parallel for at least 50 merge
+  tolerances, so not two curves touching tangentially) is one crease: it
+  counts once, for the stroke drawn first;
+- a gap under the merge tolerance between the end of one stroke and a point
+  drawn earlier (a chain of strokes that do not quite meet) is closed: the
+  stroke's end moves onto that point, which lengthens or shortens it.
+The merge tolerance is curvefold-mesh's default, 1e-4 of the diagonal of the
+drawing's bounding box.
+
+usage: svg_lengths.py --mesh PATH/curvefold-mesh [--workdir DIR] [--tolerance F]
+                      [--file-tolerance NAME=F ...] SVG_OR_FOLDER...
 Exit 0 when all agree, 1 when one does not, 77 (skipped) when svgelements or
 the inputs are missing.
 """
@@ -33,10 +44,17 @@ except ImportError:
     sys.exit(SKIP)
 
 
-def svg_lengths(path):
-    """Red and blue stroke lengths in mm, measured by svgelements."""
+PARALLEL_SINE = math.sin(math.radians(3))
+# A stretch counts as drawn twice when it runs on an earlier stroke for at
+# least this many merge tolerances: two curves touching tangentially stay
+# that close for a few tens of them only (scale.svg: 18).
+MIN_TWICE_RUN = 50
+
+
+def drawn_strokes(path):
+    """Every stroked subpath in document order: (kind or None, length mm, sampled points mm)."""
     svg = se.SVG.parse(path, reify=True, ppi=96.0)
-    totals = {"M": 0.0, "V": 0.0}
+    out = []
     for element in svg.elements():
         if not isinstance(element, se.Shape) or isinstance(element, se.Group):
             continue
@@ -47,11 +65,96 @@ def svg_lengths(path):
             continue
         rgb = (stroke.red, stroke.green, stroke.blue)
         kind = {(255, 0, 0): "M", (0, 0, 255): "V"}.get(rgb)
-        if kind is None:
-            continue
         shape = se.Path(element) if not isinstance(element, se.Path) else element
-        totals[kind] += shape.length(error=1e-4) * MM_PER_PX
-    return totals
+        for sub in shape.as_subpaths():
+            sub = se.Path(sub)
+            pts = []
+            for seg in sub:
+                if isinstance(seg, se.Move) or seg.start is None or seg.end is None:
+                    continue
+                n = 1 if isinstance(seg, (se.Line, se.Close)) else max(2, int(seg.length(error=1e-3) * MM_PER_PX / 0.05))
+                for i in range(0 if not pts else 1, n + 1):
+                    q = seg.point(i / n)
+                    pts.append((q.x * MM_PER_PX, q.y * MM_PER_PX))
+            if len(pts) >= 2:
+                out.append((kind, sub.length(error=1e-4) * MM_PER_PX if kind else 0.0, pts))
+    return out
+
+
+class Grid:
+    """Items by cell, for queries within one cell of a point."""
+
+    def __init__(self, cell):
+        self.cell, self.cells = cell, {}
+
+    def key(self, p):
+        return (math.floor(p[0] / self.cell), math.floor(p[1] / self.cell))
+
+    def add(self, p, item):
+        self.cells.setdefault(self.key(p), []).append(item)
+
+    def near(self, p):
+        kx, ky = self.key(p)
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                yield from self.cells.get((kx + dx, ky + dy), ())
+
+
+def point_segment_distance(p, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    L2 = dx * dx + dy * dy
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / L2))
+    return math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy)
+
+
+def svg_lengths(path):
+    """Red and blue stroke lengths in mm measured by svgelements: as drawn, the
+    stretches drawn twice, and the change closing the gaps makes."""
+    strokes = drawn_strokes(path)
+    xs = [p[0] for _, _, pts in strokes for p in pts]
+    ys = [p[1] for _, _, pts in strokes for p in pts]
+    tol = 1e-4 * math.hypot(max(xs) - min(xs), max(ys) - min(ys)) if xs else 0.0
+    drawn = {"M": 0.0, "V": 0.0}
+    twice = {"M": 0.0, "V": 0.0}
+    gaps = {"M": 0.0, "V": 0.0}
+    pieces = Grid(max(2 * tol, 1e-9))  # crease pieces drawn so far: (a, b, unit direction)
+    ends = Grid(max(2 * tol, 1e-9))  # stroke ends drawn so far
+    for kind, length, pts in strokes:
+        if kind:
+            drawn[kind] += length
+            mine = []
+            run = 0.0  # length of the current run of pieces drawn twice
+            for a, b in zip(pts, pts[1:]):
+                L = math.dist(a, b)
+                if L == 0:
+                    continue
+                d = ((b[0] - a[0]) / L, (b[1] - a[1]) / L)
+                m = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+                if any(
+                    abs(d[0] * d2[1] - d[1] * d2[0]) < PARALLEL_SINE and point_segment_distance(m, a2, b2) <= tol
+                    for a2, b2, d2 in pieces.near(m)
+                ):
+                    run += L
+                else:
+                    twice[kind] += run if run >= MIN_TWICE_RUN * tol else 0.0
+                    run = 0.0
+                mine.append((a, b, d))
+            twice[kind] += run if run >= MIN_TWICE_RUN * tol else 0.0
+            for end, inner in ((pts[0], pts[1]), (pts[-1], pts[-2])):
+                best = None
+                for q in ends.near(end):
+                    dist = math.dist(q, end)
+                    if 0 < dist <= tol and (best is None or dist < math.dist(best, end)):
+                        best = q
+                if best is not None:
+                    gaps[kind] += math.dist(best, inner) - math.dist(end, inner)
+            for a, b, d in mine:
+                n = max(1, int(math.dist(a, b) / tol)) if tol > 0 else 1
+                for i in range(n + 1):
+                    pieces.add((a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n), (a, b, d))
+        for end in (pts[0], pts[-1]):
+            ends.cells.setdefault(ends.key(end), []).append(end)
+    return drawn, twice, gaps
 
 
 def mesh_lengths(mesh_tool, path, workdir):
@@ -75,9 +178,20 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mesh", required=True, help="the curvefold-mesh executable")
     ap.add_argument("--workdir", help="folder for the meshes written (default: a temporary one)")
-    ap.add_argument("--tolerance", type=float, default=0.005, help="largest relative difference (0.005)")
+    ap.add_argument("--tolerance", type=float, default=0.001, help="largest relative difference (0.001)")
+    ap.add_argument(
+        "--file-tolerance",
+        action="append",
+        default=[],
+        metavar="NAME=F",
+        help="a wider tolerance for the file of that name, for a known shortfall (repeatable)",
+    )
     ap.add_argument("inputs", nargs="+", help="SVG files or folders searched for them")
     args = ap.parse_args()
+    file_tolerance = {}
+    for item in args.file_tolerance:
+        name, _, value = item.partition("=")
+        file_tolerance[name] = float(value)
     files = []
     for p in args.inputs:
         if not os.path.exists(p):
@@ -96,19 +210,25 @@ def main():
         os.makedirs(args.workdir, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=args.workdir) as work:
         for path in files:
-            want = svg_lengths(path)
+            drawn, twice, gaps = svg_lengths(path)
             got, err = mesh_lengths(args.mesh, path, work)
             name = os.path.relpath(path)
             if got is None:
                 print(f"FAIL {name}: curvefold-mesh refused it: {err}")
                 failed += 1
                 continue
+            tolerance = file_tolerance.get(os.path.basename(path), args.tolerance)
             for kind in ("M", "V"):
-                w, g = want[kind], got[kind]
-                ok = abs(g - w) <= args.tolerance * w + 1e-6
+                w, g = drawn[kind] - twice[kind] + gaps[kind], got[kind]
+                ok = abs(g - w) <= tolerance * w + 1e-6
                 failed += not ok
                 rel = (g - w) / w * 100 if w > 0 else 0.0
-                print(f"{'ok  ' if ok else 'FAIL'} {name} {kind}: svgelements {w:.3f} mm, mesh {g:.3f} mm ({rel:+.3f}%)")
+                raw = (g - drawn[kind]) / drawn[kind] * 100 if drawn[kind] > 0 else 0.0
+                print(
+                    f"{'ok  ' if ok else 'FAIL'} {name} {kind}: svgelements {drawn[kind]:.3f} mm drawn, "
+                    f"{twice[kind]:.3f} drawn twice, {gaps[kind]:+.3f} closing gaps; mesh {g:.3f} mm "
+                    f"({rel:+.3f}%; {raw:+.3f}% against the drawn length)"
+                )
     print(f"svg_lengths: {len(files)} files, {failed} disagreements")
     return 1 if failed else 0
 
