@@ -52,6 +52,11 @@ void print_summary(const cf::mesh::MeshSummary& s) {
                  "curvefold-mesh: split %d triangles lying on two creases, %d spanning from one "
                  "crease to another\n",
                  s.crease_pair_splits, s.strip_splits);
+  if (s.sharp_wedges)
+    std::fprintf(stderr,
+                 "curvefold-mesh: kept %d triangles on two creases that meet at less than twice the angle "
+                 "bound (a split would cut the drawing's angle)\n",
+                 s.sharp_wedges);
 }
 
 }  // namespace

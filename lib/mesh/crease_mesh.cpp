@@ -117,7 +117,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Merged, "near-coincident point(s) merged"},
       {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
       {Cleaning::Kind::Snapped, "dangling end(s) snapped onto the line they stopped short of"},
-      {Cleaning::Kind::Alongside, "point(s) of a line running alongside another (near-tangent) moved onto it"}};
+      {Cleaning::Kind::Alongside, "point(s) of a line running alongside another (near-tangent) moved onto it"},
+      {Cleaning::Kind::Joined, "junction(s) a hair from another joined to it"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -259,6 +260,7 @@ Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& op
   ro.size = &field;
   Triangulation tri = refined_triangulation(kept.pieces, kept.is_crease, ro);
   sum.crease_pair_splits = tri.crease_pair_splits;
+  sum.sharp_wedges = tri.sharp_wedges;
   sum.strip_splits = tri.strip_splits;
   if (tri.capped)
     sum.warnings.push_back("refinement stopped at " + std::to_string(tri.V.size()) +

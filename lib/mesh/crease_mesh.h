@@ -85,6 +85,10 @@ struct MeshSummary {
   double sheet_area_mm2 = 0;
   /// Triangles that had two or more crease edges (M, V, U) and were split.
   int crease_pair_splits = 0;
+  /// Triangles on two creases kept whole: they fill the wedge between two
+  /// creases that meet at less than twice min_angle_deg, where any split
+  /// would cut the drawing's angle.
+  int sharp_wedges = 0;
   /// Triangles spanning from one crease to another that were split (free_strips).
   int strip_splits = 0;
   /// Indexed by the letter's position in pattern::kLineKindLetters ("BMVCFU").
@@ -109,8 +113,9 @@ struct CreaseMesh {
   /// Per source, its assignment as drawn (a crease on the sheet's outline is
   /// drawn M but its edges are B).
   std::string source_assignment;
-  /// Vertices inserted to split triangles lying on two creases or spanning
-  /// from one crease to another (ascending).
+  /// Vertices inserted to split triangles lying on two creases (except in
+  /// sharp wedges, MeshSummary::sharp_wedges) or spanning from one crease to
+  /// another (ascending).
   /// Refinement does not run after them, so the triangles around them may
   /// have up to half the angles of the triangle they split.
   std::vector<int> crease_split_vertices;

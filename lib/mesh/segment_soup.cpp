@@ -239,6 +239,44 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
   return out;
 }
 
+// Two junctions (points where three or more segments end) joined by a
+// segment shorter than `reach` are one vertex drawn twice: a hub whose lines
+// a drawing ends at two points a few hundredths of a mm apart (HexSpiralTess:
+// a valley ending 0.075 mm short of the hub of five other creases, on a
+// mountain that runs on to it). Kept apart, they leave a cluster of
+// micrometre triangles that strain far more than the sheet around them. The
+// junction with fewer segments moves onto the other (the earlier point on a
+// tie); a point that moved takes no other, nor does one that took another
+// move, so clusters do not chain. Segments are rewritten in place and those
+// left of zero length dropped.
+std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double reach) {
+  std::vector<int> degree(pos.size(), 0);
+  for (const auto& s : segs) ++degree[s.a], ++degree[s.b];
+  std::vector<int> onto(pos.size(), -1);
+  std::vector<char> took(pos.size(), 0);
+  std::vector<Cleaning> out;
+  for (const auto& s : segs) {
+    if (degree[s.a] < 3 || degree[s.b] < 3 || onto[s.a] >= 0 || onto[s.b] >= 0) continue;
+    if (!((pos[s.a] - pos[s.b]).norm() < reach)) continue;
+    int keep = s.a, go = s.b;
+    if (degree[go] > degree[keep] || (degree[go] == degree[keep] && go < keep)) std::swap(keep, go);
+    if (took[go]) continue;
+    onto[go] = keep, took[keep] = 1;
+    out.push_back({Cleaning::Kind::Joined, s.line, -1});
+  }
+  if (out.empty()) return out;
+  std::vector<Seg> kept;
+  for (auto s : segs) {
+    if (onto[s.a] >= 0) s.a = onto[s.a];
+    if (onto[s.b] >= 0) s.b = onto[s.b];
+    if (s.a != s.b) kept.push_back(s);
+  }
+  for (size_t i = 0; i < pos.size(); ++i)
+    if (onto[i] >= 0) pos[i] = pos[onto[i]];
+  segs = std::move(kept);
+  return out;
+}
+
 // The soup of `segs` split at their split points, points renumbered in order
 // of first use.
 SegmentSoup split_soup(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
@@ -285,6 +323,9 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
     if (a != b) segs.push_back({a, b, in.segment_line[s]});
   }
 
+  std::vector<Cleaning> joined = joined_junctions(segs, pos, 2 * tolerance);
+  changed |= !joined.empty();
+
   Snaps sn = snaps(segs, raw, pos, tolerance, snap, hub_reach, boundary_line, changed);
   // Applied after all decisions, so they do not depend on the order; a point
   // landing on another that moved too is caught by the caller's next round.
@@ -302,6 +343,7 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
       line_of[in.segments[s][0]] = line_of[in.segments[s][1]] = in.segment_line[s];
     for (int i : merged) soup.cleanings.push_back({Cleaning::Kind::Merged, line_of[i], line_of[rep[i]]});
   }
+  soup.cleanings.insert(soup.cleanings.end(), joined.begin(), joined.end());
   soup.cleanings.insert(soup.cleanings.end(), sn.cleanings.begin(), sn.cleanings.end());
   return soup;
 }

@@ -323,19 +323,40 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
   // crease. One pass suffices; the loop is a guard. Refinement is not run
   // again: a point between two creases meeting at a vertex encroaches both,
   // and re-refining would split them back into a triangle spanning the
-  // wedge. The price is that the new triangles halve the angles of the old.
+  // wedge. The price is that the new triangles halve the angles of the old,
+  // so a triangle filling the wedge between two creases that meet at less
+  // than twice the angle bound is kept whole: any vertex inside that wedge
+  // would cut the drawing's own angle there. The folder takes a triangle on
+  // two creases as a stiff hinge between units (fold/crease_units.h).
+  const double keep_below = 2 * options.min_angle_deg * std::numbers::pi / 180;
+  // The angle at the vertex the triangle's two crease edges share.
+  auto wedge_angle = [&](Tr::Face_handle f) {
+    int free = 0;  // the side that is not a crease: the wedge's apex is opposite it
+    for (int i = 0; i < 3; ++i)
+      if (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) free = i;
+    const auto& o = f->vertex(free)->point();
+    const auto &a = f->vertex(Tr::cw(free))->point(), &b = f->vertex(Tr::ccw(free))->point();
+    const double ux = a.x() - o.x(), uy = a.y() - o.y(), vx = b.x() - o.x(), vy = b.y() - o.y();
+    return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+  };
   std::vector<Tr::Vertex_handle> splits;
   for (int round = 0; round < 4; ++round) {
     mark_sheet();
     std::vector<K::Point_2> centres;
+    int kept = 0;
     for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
       if (!f->is_in_domain() || crease_edges(f) < 2) continue;
+      if (crease_edges(f) == 2 && wedge_angle(f) < keep_below) {
+        ++kept;
+        continue;
+      }
       const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
       const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
                    lc = std::sqrt(CGAL::squared_distance(a, b));
       const double w = la + lb + lc;
       centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
     }
+    out.sharp_wedges = kept;
     if (centres.empty()) break;
     out.crease_pair_splits += static_cast<int>(centres.size());
     for (const auto& c : centres) splits.push_back(tr.insert(c));

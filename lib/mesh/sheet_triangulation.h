@@ -22,6 +22,7 @@ struct Cleaning {
     Snapped,    ///< a dangling end moved onto the point or line it stopped short of
     Alongside,  ///< a line running within the snap tolerance of another, nearly parallel
                 ///< (near-tangent curve ends too), moved onto it
+    Joined,     ///< two junctions joined by a segment under twice the merge tolerance made one
   };
   Kind kind;
   int line = -1;
@@ -74,6 +75,9 @@ struct Triangulation {
   std::vector<std::array<int, 2>> edges;  ///< constrained edges
   std::vector<int> edge_piece;            ///< per constrained edge, index into the pieces
   int crease_pair_splits = 0;
+  /// Triangles on two creases left whole: they fill the wedge between two
+  /// creases meeting at less than twice the angle bound.
+  int sharp_wedges = 0;
   int strip_splits = 0;             ///< triangles from one crease to another, split
   std::vector<int> split_vertices;  ///< the vertices all those splits inserted
   bool capped = false;              ///< refinement hit max_vertices

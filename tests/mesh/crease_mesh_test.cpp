@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 
 #include "io/fold_document.h"
 #include "mesh_invariants.h"
@@ -385,6 +386,79 @@ TEST(CreaseMesh, NoTriangleSharperThanTheBoundOrTheInput) {
     const double input = sharpest_input_angle(m);
     EXPECT_NEAR(input, deg, 1e-6);
     EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6) << deg;
+  }
+}
+
+// A hub drawn as two junctions a hair apart (HexSpiralTess: a valley ends
+// 0.075 mm short of the hub of five other creases, on a mountain running on
+// to it) is one vertex: the junction with fewer lines moves onto the other,
+// and the summary names the line that joined them.
+TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
+  const Vec hub(50, 50), near_hub = hub + Vec(0.02, 0);  // merge tolerance 0.0141 mm here
+  auto p =
+      pattern_of({square(0, 0, 100, "sheet"), line({{10, 50}, hub, near_hub}, LineKind::Mountain, -90, "link"),
+                  line({hub, {50, 90}}, LineKind::Mountain, -90, "up"),
+                  line({hub, {50, 10}}, LineKind::Mountain, -90, "down"),
+                  line({near_hub, {90, 80}}, LineKind::Valley, 90, "a"),
+                  line({near_hub, {90, 20}}, LineKind::Valley, 90, "b")});
+  const auto m = checked_mesh(p, {}, "two junctions");
+  bool named = false;
+  for (const auto& c : m.summary.cleaned) named |= c.find("joined to it: link") != std::string::npos;
+  EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned.back());
+  int at_hub = 0, near = 0;
+  for (int v = 0; v < m.V.rows(); ++v) {
+    const double d = (Vec(m.V.row(v).transpose()) - hub).norm();
+    at_hub += d < 1e-9;
+    near += d >= 1e-9 && d < 0.1;
+  }
+  EXPECT_EQ(at_hub, 1);
+  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+}
+
+// Two creases meeting at a sharp angle inside the sheet (a mountain and a
+// valley leaving one vertex, as huffmanTower's 4.6° pairs): under twice the
+// bound the triangle filling the wedge between them is kept whole, so no
+// triangle at their vertex is sharper than the creases' own angle (a split at
+// its incentre halved it); at twice the bound or more the wedge is split as
+// any triangle on two creases, leaving at least the bound there. Away from
+// the vertices inserted after refinement (strip splits, which halve the
+// angles of the triangle they split), every triangle keeps the bound or, if
+// the input is sharper, that input angle.
+TEST(CreaseMesh, TwoCreasesAtASharpAngleKeepTheirAngle) {
+  for (double deg : {4.6, 10.0, 20.0, 40.0, 60.0}) {
+    const double t = deg * std::numbers::pi / 180;
+    const Vec o(20, 50);
+    auto p =
+        pattern_of({square(0, 0, 100, "sheet"),
+                    line({o, o + 70 * Vec(std::cos(t / 2), std::sin(t / 2))}, LineKind::Valley, 90, "v"),
+                    line({o, o + 70 * Vec(std::cos(t / 2), -std::sin(t / 2))}, LineKind::Mountain, -90, "m")});
+    const auto m = checked_mesh(p, {}, "sharp pair " + std::to_string(deg));
+    const double input = sharpest_input_angle(m);
+    EXPECT_NEAR(input, deg, 1e-6);
+    const double bound = m.summary.min_angle_deg;
+    const std::set<int> split(m.crease_split_vertices.begin(), m.crease_split_vertices.end());
+    double at_apex = 180, elsewhere = 180;
+    for (int f = 0; f < m.F.rows(); ++f) {
+      const bool by_split = split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2));
+      for (int k = 0; k < 3; ++k) {
+        const Vec u = (m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k))).transpose(),
+                  w = (m.V.row(m.F(f, (k + 2) % 3)) - m.V.row(m.F(f, k))).transpose();
+        const double a = std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi;
+        if ((Vec(m.V.row(m.F(f, k)).transpose()) - o).norm() < 1e-9) at_apex = std::min(at_apex, a);
+        if (!by_split) elsewhere = std::min(elsewhere, a);
+      }
+    }
+    if (deg < 2 * bound) {
+      EXPECT_NEAR(at_apex, deg, 1e-6) << deg;
+      EXPECT_GT(m.summary.sharp_wedges, 0) << deg;
+    } else {
+      EXPECT_GE(at_apex, bound - 1e-6) << deg;
+      EXPECT_EQ(m.summary.sharp_wedges, 0) << deg;
+    }
+    EXPECT_GE(elsewhere, std::min(input, bound) - 1e-6) << deg;
+    if (deg < bound) {
+      EXPECT_NEAR(elsewhere, input, 1e-6) << deg;
+    }
   }
 }
 

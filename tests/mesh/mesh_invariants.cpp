@@ -169,14 +169,30 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
     EXPECT_EQ(nv - ne + nf, 2 * static_cast<int>(roots.size()) - loops) << "Euler characteristic";
   }
 
-  // No triangle on two creases (the folder couples faces across each crease).
-  int two_crease = 0;
+  // No triangle on two creases (the folder couples faces across each crease),
+  // except one filling the wedge between two creases that meet at less than
+  // twice the angle bound, where a split would cut the drawing's angle.
+  auto face_angle_at = [&](int f, int k) {  // interior angle at corner k (degrees)
+    const Vec u = P(F(f, (k + 1) % 3)) - P(F(f, k)), w = P(F(f, (k + 2) % 3)) - P(F(f, k));
+    return std::atan2(std::abs(cross(u, w)), u.dot(w)) * 180 / std::numbers::pi;
+  };
+  int two_crease = 0, sharp_wedges = 0;
+  std::vector<char> wedge(nf, 0);
   for (int f = 0; f < nf; ++f) {
-    int n = 0;
-    for (int e : face_edges[f]) n += is_crease(mesh.assignment[e]);
-    if (n >= 2) ++two_crease;
+    int n = 0, free = 0;
+    for (int k = 0; k < 3; ++k)
+      if (is_crease(mesh.assignment[face_edges[f][k]]))
+        ++n;
+      else
+        free = k;
+    // Side k runs from corner k to k + 1: the apex is opposite the free side.
+    if (n == 2 && face_angle_at(f, (free + 2) % 3) < 2 * s.min_angle_deg)
+      ++sharp_wedges, wedge[f] = 1;
+    else if (n >= 2)
+      ++two_crease;
   }
   EXPECT_EQ(two_crease, 0) << "triangles with two or more crease edges";
+  EXPECT_EQ(sharp_wedges, s.sharp_wedges);
   // Nor one from a crease to another crease (free_strips): each strip between
   // creases keeps triangles off the crease units.
   if (options.free_strips) {
@@ -186,7 +202,7 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
     int spanning = 0;
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < 3; ++k)
-        if (is_crease(mesh.assignment[face_edges[f][k]]) && on_crease[F(f, (k + 2) % 3)]) ++spanning;
+        if (!wedge[f] && is_crease(mesh.assignment[face_edges[f][k]]) && on_crease[F(f, (k + 2) % 3)]) ++spanning;
     EXPECT_EQ(spanning, 0) << "triangles from one crease to another";
   }
 
