@@ -12,8 +12,9 @@ add_dependencies(mesh_tests curvefold-mesh)
 # strokes (less stretches drawn twice, plus the gaps the merge tolerance
 # closes), compared with mesh.fold's mountain and valley edges: within 0.1%,
 # except HexSpiralTess (about -0.2%: its curves' chords at the default curve
-# tolerance; a finer flattening glues other patterns' tangent curves together,
-# see the README's mesh section). The python3 on PATH, the one scripts/deps
+# tolerance, and the hooks its curve ends draw within the snap distance of a
+# hub; a finer flattening glues other patterns' tangent curves together, see
+# the README's mesh section). The python3 on PATH, the one scripts/deps
 # installs svgelements for; exit 77 (skipped) without it.
 add_test(NAME mesh.svg_lengths
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/svg_lengths.py --mesh $<TARGET_FILE:curvefold-mesh>
