@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <set>
+#include <string>
 
 #include "mesh/crease_mesh.h"
 #include "mesh_invariants.h"
@@ -45,6 +48,42 @@ void expect_meshes(const fs::path& file) {
     return;
   }
   for (const auto& w : m.summary.warnings) EXPECT_EQ(w.find("refinement stopped"), std::string::npos) << w;
+  // The min-angle rule over the whole mesh: no triangle sharper than the
+  // bound or, where the drawing itself is sharper, than its sharpest angle,
+  // except around the vertices inserted after refinement, which halve the
+  // angles of the triangle they split (the rule near each sharp vertex is in
+  // expect_mesh_invariants). Not met yet on three drawings, where CGAL's
+  // refinement stops short beside clusters of drawn lines (smallest against
+  // sharpest input: Sweet_Dreams 1.28° / 2.85°, comet 7.00° / 9.79°,
+  // huffmanTower 2.93° / 4.61°; see the README's mesh section).
+  const std::set<std::string> not_yet = {"Sweet_Dreams_Opus_T-41.svg", "comet.svg", "huffmanTower.svg"};
+  double sharpest = 180, smallest = 180;
+  std::vector<std::vector<double>> dirs(m.V.rows());
+  for (int e = 0; e < m.E.rows(); ++e)
+    if (m.edge_source[e] >= 0) {
+      const Eigen::Vector2d d = (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).transpose();
+      dirs[m.E(e, 0)].push_back(std::atan2(d.y(), d.x()));
+      dirs[m.E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
+    }
+  for (auto& d : dirs) {
+    std::sort(d.begin(), d.end());
+    for (size_t i = 0; d.size() >= 2 && i < d.size(); ++i)
+      sharpest = std::min(
+          sharpest, ((i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i]) * 180 / std::numbers::pi);
+  }
+  const std::set<int> split(m.crease_split_vertices.begin(), m.crease_split_vertices.end());
+  for (int f = 0; f < m.F.rows(); ++f) {
+    if (split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2))) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d u = (m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k))).transpose(),
+                            w = (m.V.row(m.F(f, (k + 2) % 3)) - m.V.row(m.F(f, k))).transpose();
+      smallest = std::min(smallest,
+                          std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
+    }
+  }
+  if (!not_yet.count(file.filename().string())) {
+    EXPECT_GE(smallest, std::min(sharpest, m.summary.min_angle_deg) - 1e-6) << "sharpest input angle " << sharpest;
+  }
   testing::expect_mesh_invariants(p, o, m, file.filename().string());
 }
 
