@@ -202,8 +202,8 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                              "polished with stretch_weight; "
                            : "") +
                "each solve first moves every unit by the motion it made over the last step (a linear predictor, "
-               "kept only if it lowers the energy), then iterates from one fresh numeric factorisation, reused "
-               "while a lagged iteration earns a quarter of the gain of a fresh one, in rounds of 2 iterations "
+               "kept only if it lowers the energy), then takes exact Newton steps (the exact Hessian along rigid "
+               "motions, a fresh numeric factorisation each iteration), in rounds of 2 iterations "
                "until a round gains less than tolerance times the energy that posing the step's angles cost")
       .raw("constraint", constraint)
       .integer("free_hinges", static_cast<long long>(u.free_hinges.size()))

@@ -125,9 +125,12 @@ struct FoldSequence::Impl {
     p.max_iterations = std::min(kChunk, o.max_iterations);
     p.tolerance = kFloorTolerance;
     p.threads = o.threads;
-    // The sheet is soft in bending and stiff in stretch, so iterations
-    // converge linearly and a fresh factor buys little over a lagged one.
-    p.lag_min_gain = 0.25;
+    // Exact Newton with a fresh factor every iteration: a curved fold is a
+    // stressed equilibrium on which Gauss–Newton and a lagged factor converge
+    // linearly, too slowly to finish a step within the cap (README "Solving a
+    // step"); on a rigid fold the curvature vanishes and this is Gauss–Newton.
+    p.exact_hessian = true;
+    p.reuse_factorization = false;
     return p;
   }
 

@@ -38,6 +38,15 @@
 // the step is redone with each unit's curvature clamped to its non-negative
 // eigenvalues (SPD again). Where the residuals vanish at the solution (a
 // rigid fold) the curvature vanishes too and the step is Gauss–Newton.
+//
+// exact_hessian (what folding uses): the exact Hessian from the first
+// iteration on, not only near a minimum. A curved fold is a stressed
+// equilibrium (bent panels, springs far weaker than bending, a stiff stretch
+// term), whose soft near-mechanism modes get much of their stiffness from
+// that curvature, some of it negative: clamped curvature overestimates it
+// and Gauss–Newton ignores it, and both then converge linearly at a rate that
+// leaves every step at the iteration cap (measured on the curved pleat,
+// README "Solving a step").
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -104,10 +113,11 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
   for (;;) {
     Timer t;
     double damping = o.damping;
-    Curvature curvature = !o.second_order ? Curvature::none
-                          : run.near      ? Curvature::exact
-                          : run.curvature ? Curvature::clamped
-                                          : Curvature::none;
+    Curvature curvature = o.exact_hessian   ? Curvature::exact
+                          : !o.second_order ? Curvature::none
+                          : run.near        ? Curvature::exact
+                          : run.curvature   ? Curvature::clamped
+                                            : Curvature::none;
     assemble(!lagged, damping, curvature);
     is.assembly_s += t.seconds();
     if (!lagged) {

@@ -50,6 +50,10 @@ struct PrimoOptions {
   /// Exact Newton near a minimum (the residuals' curvature along rigid motions added to each unit's
   /// block); Gauss–Newton, then clamped curvature, farther away. false: Gauss–Newton.
   bool second_order = true;
+  /// Exact Newton from the first iteration on: the exact Hessian at every fresh factorisation, each
+  /// unit's curvature clamped for an iteration whose exact factorisation meets a non-positive pivot.
+  /// false: Gauss–Newton until a step overshoots, the exact Hessian only near a minimum.
+  bool exact_hessian = false;
   /// Radians: largest rotation mismatch of coupled units that triggers the consensus restart; <= 0:
   /// never.
   double restart_angle = 1.0;

@@ -12,6 +12,7 @@ namespace cf::fold {
 namespace {
 
 using testing::arc_crease_sheet;
+using testing::arc_grid_for;
 using testing::straight_crease_sheet;
 
 FoldMesh straight(char letter, double target) {
@@ -162,6 +163,30 @@ TEST(FoldSequence, ACurvedCreaseFoldsTo90DegreesWithSmallStrain) {
     EXPECT_LE(r.figures.strain_max, 0.01);
     // It really folded: the two sides stand at about 90° (far from flat).
     EXPECT_GT(r.X.col(2).array().abs().maxCoeff(), 20);
+  }
+}
+
+// A curved pleat (valley and mountain arcs, the benchmark's sheet at about
+// 1k triangles) with default options: every step's solve stops on its
+// tolerance inside the iteration cap, at the energy a solve run far past the
+// defaults (tolerance 1e-12, 400 iterations) reaches: the stop rule does not
+// stop early on a slow solve.
+TEST(FoldSequence, ACurvedPleatStepReachesItsMinimumWithinTheCap) {
+  const auto [nr, na] = arc_grid_for(1000, 60, 180, 120);
+  const FoldMesh m = fold_mesh_from_document(
+      arc_crease_sheet(nr, na, 60, 180, 120, {{nr / 3, 'V'}, {2 * nr / 3, 'M'}}, 90), "pleat");
+  const FoldOptions o;
+  FoldOptions tight;
+  tight.tolerance = 1e-12;
+  tight.max_iterations = 400;
+  FoldSequence seq(m, o), ref(m, tight);
+  seq.solve_step(0);
+  ref.solve_step(0);
+  for (int k = 1; k <= 4; ++k) {
+    const StepResult r = seq.solve_step(k), best = ref.solve_step(k);
+    EXPECT_TRUE(r.converged) << "step " << k << ": " << r.iterations << " iterations";
+    EXPECT_LT(r.iterations, o.max_iterations) << "step " << k;
+    EXPECT_NEAR(r.energy.total(), best.energy.total(), 1e-4 * best.energy.total()) << "step " << k;
   }
 }
 
