@@ -75,7 +75,8 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     if (old.step < 0 || old.step > seq.last_step() ||
         static_cast<int>(old.motions.size()) != seq.units().num_units ||
         (!old.previous_motions.empty() && old.previous_motions.size() != old.motions.size()) ||
-        (!old.drive_offsets.empty() && old.drive_offsets.size() != seq.lines().size()))
+        (!old.drive_offsets.empty() && old.drive_offsets.size() != seq.lines().size()) ||
+        (!old.previous_drive_offsets.empty() && old.previous_drive_offsets.size() != seq.lines().size()))
       throw Error(state_path.string(), "does not match the mesh (step or unit count)");
     const fs::path report_path = dir / "report.json";
     const FoldReport old_report = parse_report(read_file(report_path), report_path.string());
@@ -96,7 +97,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
       report.steps.push_back(old_report.steps[static_cast<size_t>(k)]);
     }
     report.seconds_total = old_report.seconds_total;
-    seq.restore(old.step, old.motions, old.previous_motions, old.drive_offsets);
+    seq.restore(old.step, old.motions, old.previous_motions, old.drive_offsets, old.previous_drive_offsets);
     first = old.step + 1;
     result.resumed_from = first;
   } else {
@@ -143,6 +144,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     state.motions = seq.unit_motions();
     state.previous_motions = seq.previous_unit_motions();
     state.drive_offsets = seq.drive_offsets();
+    state.previous_drive_offsets = seq.previous_drive_offsets();
     write_file_atomic(dir / "state.json", state_text(state));
     result.last_complete_step = k;
     if (progress && k < seq.last_step()) progress->update(k + 1, step_title(k, r.angle_deg));

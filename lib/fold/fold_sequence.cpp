@@ -20,6 +20,15 @@ constexpr double kLongestTie = 1e-3;
 // Steps one fold may take: each is a solve and a rewrite of folded.fold, so
 // ten thousand is hours on a real pattern; more is a mistyped step.
 constexpr ResourceLimit kMaxSteps{"CF_MAX_FOLD_STEPS", 1e4};
+// Degrees: a driving line's length-weighted mean within this of its
+// schedule counts as held (FoldOptions::drive_mean).
+constexpr double kMeanTolerance = 0.01;
+// Degrees: a hinge or spring edge more than this past max angle is capped
+// (held at max angle by a stiff hinge); one within this below max angle at the
+// start of a step starts the step capped.
+constexpr double kCapTolerance = 0.01;
+// Re-solves per step at most for the mean hold and the caps.
+constexpr int kMaxHoldRounds = 6;
 
 std::string step_name(int step, double angle_deg) {
   return "step " + std::to_string(step) + " (" + format_number(angle_deg) + "°)";
@@ -111,6 +120,11 @@ struct FoldSequence::Impl {
   // schedule so that its length-weighted mean angle follows the schedule
   // (FoldOptions::drive_mean); 0 for every other line.
   std::vector<double> drive_offset;
+  // drive_offset after the step before the last (empty until two steps exist).
+  std::vector<double> previous_offset;
+  // Per units.creases entry: held at ±max angle by a stiff hinge because it
+  // passed max angle (hinges and springs only; rigid pairs never pass it).
+  std::vector<bool> capped;
 
   static primo::PrimoOptions primo_options(const FoldOptions& o, double stretch) {
     primo::PrimoOptions p;
@@ -160,6 +174,7 @@ struct FoldSequence::Impl {
       for (const auto& h : units.free_hinges) s->set_hinge(h[0], h[1], 0.0, 0.0);
     }
     drive_offset.assign(lines.size(), 0.0);
+    capped.assign(units.creases.size(), false);
     pose(0);
     last = motions();
   }
@@ -168,22 +183,69 @@ struct FoldSequence::Impl {
     return options.drive_mean && options.creases == CreaseModel::kHinged && options.drive_weight > 0;
   }
 
-  // After a solved step: each driving line's hinges are turned further by
-  // what its mean fell short of the schedule (an integral controller), so
-  // the next step's mean meets it; bounded by max angle.
-  void update_offsets(const std::vector<LineFigures>& figures) {
-    if (!tracks_mean()) return;
+  // Signed fold angle of every units.creases entry in the solver's current
+  // state, degrees, measured on the written mesh (averaged vertices).
+  std::vector<double> measured_angles() const {
+    const Eigen::MatrixX3d X = solver.vertices();
+    std::vector<double> a;
+    a.reserve(units.creases.size());
+    for (const DrivenCrease& c : units.creases)
+      a.push_back(fold_angle_deg(X, c.p, c.q, third_vertex(mesh.F, c.face_a, c.p, c.q),
+                                 third_vertex(mesh.F, c.face_b, c.p, c.q)));
+    return a;
+  }
+
+  // The caps a step starts with: every hinge or spring at max angle (within
+  // kCapTolerance) or past it in `angles`, the state the last step ended in.
+  // Only that state decides, so a resumed run caps the same edges.
+  void start_caps(const std::vector<double>& angles) {
+    for (size_t i = 0; i < units.creases.size(); ++i)
+      capped[i] = !units.creases[i].rigid && std::abs(angles[i]) >= options.max_angle_deg - kCapTolerance;
+  }
+
+  // Caps every hinge or spring more than kCapTolerance past max angle;
+  // returns whether any was added.
+  bool add_caps(const std::vector<double>& angles) {
+    bool added = false;
+    for (size_t i = 0; i < units.creases.size(); ++i)
+      if (!capped[i] && !units.creases[i].rigid && std::abs(angles[i]) > options.max_angle_deg + kCapTolerance)
+        capped[i] = added = true;
+    return added;
+  }
+
+  // Mean hold, one round: every driving line whose length-weighted mean is
+  // more than kMeanTolerance off its schedule has its offset moved by that
+  // shortfall divided by the line's measured gain (mean change per offset
+  // change, from the last round of this step; 1 at the first, kept in
+  // [0.2, 1]), a secant iteration; bounded by max angle. Returns whether an
+  // offset moved. prev_offset / prev_mean: per line, the last round's, NaN
+  // before the first.
+  bool hold_means(const std::vector<LineFigures>& figures, std::vector<double>& prev_offset,
+                  std::vector<double>& prev_mean) {
+    if (!tracks_mean()) return false;
+    bool moved = false;
     for (size_t l = 0; l < lines.size(); ++l) {
       if (!line_driving[l]) continue;
       const double s = figures[l].scheduled_deg, m = figures[l].mean_deg;
       if (s == 0) {
+        moved = moved || drive_offset[l] != 0;
         drive_offset[l] = 0;
         continue;
       }
-      const double sign = s < 0 ? -1 : 1;
-      drive_offset[l] =
-          std::clamp(drive_offset[l] + sign * (s - m), -options.max_angle_deg, options.max_angle_deg);
+      const double sign = s < 0 ? -1 : 1, short_by = sign * (s - m);
+      if (std::abs(short_by) <= kMeanTolerance) continue;
+      double gain = 1;
+      const double d_offset = drive_offset[l] - prev_offset[l];
+      if (std::isfinite(prev_mean[l]) && std::abs(d_offset) > 1e-9)
+        gain = std::clamp(sign * (m - prev_mean[l]) / d_offset, 0.2, 1.0);
+      prev_offset[l] = drive_offset[l];
+      prev_mean[l] = m;
+      const double next =
+          std::clamp(drive_offset[l] + short_by / gain, -options.max_angle_deg, options.max_angle_deg);
+      moved = moved || next != drive_offset[l];
+      drive_offset[l] = next;
     }
+    return moved;
   }
 
   std::vector<primo::PrimoSolver*> solvers() {
@@ -200,18 +262,33 @@ struct FoldSequence::Impl {
   }
 
   // Linear predictor: every free unit repeats the motion it made over the
-  // last step (a rigid fold about a fixed line is then exact), kept only if
-  // it lowers the energy below E_posed, the energy right after posing.
-  void predict(double E_posed) {
-    if (before.empty()) return;
+  // last step (a rigid fold about a fixed line is then exact). Returns
+  // whether there was a last step to repeat. Where panels bend, repeating
+  // each unit's motion stretches the sheet at second order (neighbours turn
+  // by slightly different rotations, each about its own displacement), so
+  // the predicted state's energy can be far above the unpredicted start's
+  // while it is much nearer the step's solution: solve_step judges it after
+  // a round of corrector iterations, not by its raw energy.
+  bool predict() {
+    if (before.empty()) return false;
+    // The mean hold's offsets follow the same extrapolation.
+    if (tracks_mean() && previous_offset.size() == drive_offset.size())
+      for (size_t l = 0; l < drive_offset.size(); ++l)
+        drive_offset[l] =
+            std::clamp(2 * drive_offset[l] - previous_offset[l], -options.max_angle_deg, options.max_angle_deg);
     for (int u = 0; u < units.num_units; ++u) {
       if (solver.is_fixed(u)) continue;
       const primo::RigidMotion& a = before[static_cast<size_t>(u)];
       const primo::RigidMotion& b = last[static_cast<size_t>(u)];
       solver.set_motion(u, b.then(a.inverse().then(b)));
     }
-    if (solver.energy().total() < E_posed) return;
+    return true;
+  }
+
+  // Back to the last step's state and offsets (a rejected prediction).
+  void restore_last(const std::vector<double>& offsets) {
     for (int u = 0; u < units.num_units; ++u) solver.set_motion(u, last[static_cast<size_t>(u)]);
+    drive_offset = offsets;
   }
 
   double angle(int step) const { return std::min(step * options.step_deg, final_angle); }
@@ -242,6 +319,10 @@ struct FoldSequence::Impl {
           const auto poses = crease_face_poses(mesh, c, angles[i]);
           s->set_face_pose(c.face_a, poses[0]);
           s->set_face_pose(c.face_b, poses[1]);
+        } else if (capped[i] && !seed) {
+          // Passed max angle: held there as stiffly as stretch.
+          const double cap = (c.target_deg < 0 ? -1 : 1) * options.max_angle_deg;
+          s->set_hinge(c.face_a, c.face_b, cap * std::numbers::pi / 180.0, options.stretch_weight);
         } else if (!c.driving) {
           // A spring: weaker than bending, so an angle the sheet cannot take
           // lags or leads instead of stretching the paper.
@@ -287,6 +368,8 @@ StepResult FoldSequence::solve_step(int step) {
   // (so every crease starts on its drawn mountain/valley branch), then with
   // their own weight from that state.
   const bool seed = step == 1 && m->options.creases == CreaseModel::kHinged && m->units.springs > 0;
+  m->start_caps(m->measured_angles());
+  const std::vector<double> offsets_before = m->drive_offset;
   m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly
@@ -297,7 +380,6 @@ StepResult FoldSequence::solve_step(int step) {
   // The stop rule's scale: what posing this step's angles on the last
   // solution disturbed, before the predictor removes most of it.
   const double E0 = m->solver.energy().total();
-  m->predict(E0);
   const auto iterate_on = [&](primo::PrimoSolver& solver, double E_scale, int budget) {
     bool converged = false;
     for (int used = 0; used < budget;) {
@@ -336,12 +418,64 @@ StepResult FoldSequence::solve_step(int step) {
     }
     return iterate_on(m->solver, E_scale, budget);
   };
+  const std::vector<double> scheduled = m->crease_angles(step);
   try {
-    r.converged = iterate(E0, m->options.max_iterations);
+    // Predictor, then corrector: from the predicted state one round of
+    // iterations on the real stretch weight removes the second-order stretch
+    // the prediction made (measured on the 30 mm curved pleat: 22 -> 0.0104
+    // in 2 iterations, below the 0.0107 that 50 iterations from the
+    // unpredicted start reach). If that round does not end below the
+    // unpredicted start's energy, the step falls back to that start and to
+    // the solve without a predictor (the continuation twin, if any).
+    bool corrected = false;
+    int budget = m->options.max_iterations;
+    if (!seed && m->predict()) {
+      m->pose(step);
+      const int before_round = r.iterations;
+      const primo::SolveStats stats = m->solver.solve();
+      r.factorizations += stats.factorizations;
+      r.iterations += static_cast<int>(stats.iterations.size());
+      for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
+      if (stats.energy_end < E0) {
+        corrected = true;
+        r.predicted = true;
+        r.converged =
+            stats.converged || iterate_on(m->solver, E0, std::max(1, budget - (r.iterations - before_round)));
+      } else {
+        m->restore_last(offsets_before);
+        m->pose(step);
+        m->solver.drop_factorization();
+        budget = std::max(1, budget - (r.iterations - before_round));
+      }
+    }
+    if (!corrected) r.converged = iterate(E0, budget);
+    int phase_start = 0;
     if (seed) {
       m->pose(step);
       m->solver.drop_factorization();
+      phase_start = r.iterations;
       r.converged = iterate(m->solver.energy().total(), m->options.max_iterations);
+    }
+    // The mean hold and the caps, within the step: re-pose and re-solve from
+    // the solution while a driving line's mean is off its schedule or an edge
+    // has passed max angle, on what the solve left of the step's budget, and
+    // at least a fifth of it (a step that used its whole budget still gets
+    // its caps and a mean correction).
+    std::vector<double> prev_offset(m->lines.size(), 0.0), prev_mean(m->lines.size(), std::nan(""));
+    int hold_budget = std::max(m->options.max_iterations - (r.iterations - phase_start),
+                               std::max(1, m->options.max_iterations / 5));
+    for (int round = 0; round < kMaxHoldRounds && hold_budget > 0; ++round) {
+      const std::vector<double> angles = m->measured_angles();
+      const bool capped_more = m->add_caps(angles);
+      const bool moved =
+          m->hold_means(line_figures(m->mesh, m->units, m->lines, angles, scheduled), prev_offset, prev_mean);
+      if (!capped_more && !moved) break;
+      m->pose(step);
+      m->solver.drop_factorization();
+      const int before_round = r.iterations;
+      r.converged = iterate_on(m->solver, m->solver.energy().total(), hold_budget);
+      hold_budget -= std::max(1, r.iterations - before_round);
+      ++r.hold_rounds;
     }
   } catch (const Error& e) {
     throw StepDiverged(step, name + " diverged: " + e.what());
@@ -352,7 +486,6 @@ StepResult FoldSequence::solve_step(int step) {
                                  ", face " + format_number(r.energy.face) + ")");
   r.X = m->solver.vertices();
   if (!r.X.allFinite()) throw StepDiverged(step, name + " diverged: vertex positions are not finite");
-  const std::vector<double> scheduled = m->crease_angles(step);
   r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), scheduled);
   r.lines = line_figures(m->mesh, m->units, m->lines, r.figures.crease_angle_deg, scheduled);
   if (!(r.figures.guard_strain_max <= m->options.max_strain)) {
@@ -364,7 +497,7 @@ StepResult FoldSequence::solve_step(int step) {
   }
   m->before = std::move(m->last);
   m->last = m->motions();
-  m->update_offsets(r.lines);
+  m->previous_offset = offsets_before;
   r.seconds = timer.seconds();
   return r;
 }
@@ -373,15 +506,19 @@ std::vector<primo::RigidMotion> FoldSequence::unit_motions() const { return m->l
 std::vector<primo::RigidMotion> FoldSequence::previous_unit_motions() const { return m->before; }
 
 const std::vector<double>& FoldSequence::drive_offsets() const { return m->drive_offset; }
+const std::vector<double>& FoldSequence::previous_drive_offsets() const { return m->previous_offset; }
 
 void FoldSequence::restore(int step, const std::vector<primo::RigidMotion>& motions,
-                           const std::vector<primo::RigidMotion>& previous, const std::vector<double>& offsets) {
+                           const std::vector<primo::RigidMotion>& previous, const std::vector<double>& offsets,
+                           const std::vector<double>& previous_offsets) {
   CHECK_EQ(static_cast<int>(motions.size()), m->units.num_units);
   CHECK(previous.empty() || static_cast<int>(previous.size()) == m->units.num_units);
   CHECK(offsets.empty() || offsets.size() == m->lines.size());
+  CHECK(previous_offsets.empty() || previous_offsets.size() == m->lines.size());
   m->drive_offset = offsets.empty() ? std::vector<double>(m->lines.size(), 0.0) : offsets;
-  m->pose(step);
+  m->previous_offset = previous_offsets;
   for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, motions[static_cast<size_t>(u)]);
+  m->pose(step);
   m->last = motions;
   m->before = previous;
 }

@@ -5,7 +5,9 @@
 // default) each driving line is a hinge whose length-weighted mean angle
 // follows the schedule while its angle varies along it, and every other M/V
 // crease is a spring toward its scheduled angle, far weaker than bending, so
-// its angle settles where the sheet lets it. Built once per mesh, then stepped.
+// its angle settles where the sheet lets it. Each step starts from a
+// prediction (every unit repeats its last step's motion) and is corrected by
+// Newton iterations. Built once per mesh, then stepped.
 
 #include <Eigen/Core>
 #include <memory>
@@ -52,10 +54,11 @@ struct FoldOptions {
   /// toward its scheduled angle instead of rigid pairs.
   double drive_weight = 1;
   /// Hinged model with drive_weight > 0: each driving line's hinges are
-  /// turned beyond the schedule by what the line's length-weighted mean
-  /// angle fell short of it at the last step, so the mean follows the
-  /// schedule while the angle varies along the line; false: every hinge
-  /// aims at the schedule itself.
+  /// turned beyond the schedule by an offset set within each step (re-posed
+  /// and re-solved until the line's length-weighted mean angle is within
+  /// 0.01° of the schedule, at most 6 rounds on what the step's solve left of
+  /// max_iterations, at least a fifth of it), so the mean follows the schedule while the angle varies along
+  /// the line; false: every hinge aims at the schedule itself.
   bool drive_mean = true;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a
@@ -64,7 +67,9 @@ struct FoldOptions {
   double continuation_stretch = 1000;
   /// Crease angle added per step, degrees (> 0).
   double step_deg = 1;
-  /// No crease folds beyond this, degrees (0, 180].
+  /// No crease folds beyond this, degrees (0, 180]: no schedule, and no
+  /// crease edge either (a hinge or spring edge more than 0.01° past it is
+  /// held at it by a hinge as stiff as stretch).
   double max_angle_deg = 90;
   /// Prism half-height, mm; <= 0 lets the solver pick half the mean edge length.
   double prism_half_height = 0;
@@ -107,8 +112,10 @@ struct StepResult {
   int iterations = 0, factorizations = 0;
   double factorization_seconds = 0;  ///< time spent in numeric factorisations
   bool converged = false;            ///< the solve stopped on its tolerance, not its iteration cap
-  double seconds = 0;                ///< solve and figures, wall clock
-  Eigen::MatrixX3d X;                ///< #V by 3 vertex positions of this step, mm
+  int hold_rounds = 0;               ///< re-solves for the mean hold and the max-angle caps
+  bool predicted = false;  ///< the solve started from the predicted state (kept after its first corrector round)
+  double seconds = 0;      ///< solve and figures, wall clock
+  Eigen::MatrixX3d X;      ///< #V by 3 vertex positions of this step, mm
 };
 
 class FoldSequence {
@@ -129,7 +136,8 @@ class FoldSequence {
   std::vector<double> crease_angles_deg(int step) const;
 
   /// Poses every crease for step k, predicts each unit's motion from the
-  /// last two steps (kept only if that lowers the energy) and solves. Throws StepDiverged when the
+  /// last two steps, corrects (kept if a first round of iterations ends below
+  /// the unpredicted start's energy, else solved from that start) and solves. Throws StepDiverged when the
   /// energy or positions become non-finite or strain exceeds options.max_strain (the state is then
   /// unusable).
   StepResult solve_step(int step);
@@ -143,11 +151,16 @@ class FoldSequence {
   /// Per crease line, degrees: how far each driving line's hinges aim beyond
   /// its schedule for the next step (FoldOptions::drive_mean); zeros otherwise.
   const std::vector<double>& drive_offsets() const;
+  /// The same after the step before (empty before two steps exist): the next
+  /// step starts from their linear extrapolation.
+  const std::vector<double>& previous_drive_offsets() const;
   /// Puts the sequence in the state of a finished step: poses of `step` and
-  /// the unit motions unit_motions(), previous_unit_motions() and
-  /// drive_offsets() returned then (empty offsets: zeros).
+  /// the unit motions unit_motions(), previous_unit_motions(), drive_offsets()
+  /// and previous_drive_offsets() returned then (empty offsets: zeros; empty
+  /// previous offsets: none).
   void restore(int step, const std::vector<primo::RigidMotion>& motions,
-               const std::vector<primo::RigidMotion>& previous, const std::vector<double>& offsets = {});
+               const std::vector<primo::RigidMotion>& previous, const std::vector<double>& offsets = {},
+               const std::vector<double>& previous_offsets = {});
 
   const CreaseUnits& units() const;
   /// The crease lines; units().creases[i].line indexes them.

@@ -78,13 +78,17 @@ std::string state_text(const FoldState& s) {
   w.key("drive_offsets").begin_array(io::JsonWriter::Layout::kInline);
   for (double x : s.drive_offsets) w.string(hex_double(x));
   w.end_array();
+  w.key("previous_drive_offsets").begin_array(io::JsonWriter::Layout::kInline);
+  for (double x : s.previous_drive_offsets) w.string(hex_double(x));
+  w.end_array();
   w.end_object();
   return w.text();
 }
 
 FoldState parse_state(const std::string& text, const std::string& name) {
   const io::JsonValue j = io::parse_json(text, name);
-  j.allow_keys({"step", "input_hash", "options", "unit_motions", "previous_unit_motions", "drive_offsets"});
+  j.allow_keys({"step", "input_hash", "options", "unit_motions", "previous_unit_motions", "drive_offsets",
+                "previous_drive_offsets"});
   FoldState s;
   s.step = static_cast<int>(j.at("step").integer(0, 1 << 30));
   s.input_hash = j.at("input_hash").string();
@@ -96,6 +100,9 @@ FoldState parse_state(const std::string& text, const std::string& name) {
   // Absent in the states of runs before driving lines tracked their mean.
   if (const auto offsets = j.find("drive_offsets"))
     for (const io::JsonValue& x : offsets->elements()) s.drive_offsets.push_back(parse_hex_double(x));
+  // Absent in the states of runs before the offsets were predicted too.
+  if (const auto offsets = j.find("previous_drive_offsets"))
+    for (const io::JsonValue& x : offsets->elements()) s.previous_drive_offsets.push_back(parse_hex_double(x));
   return s;
 }
 

@@ -18,6 +18,7 @@ struct FoldState {
   std::vector<primo::RigidMotion> motions;           ///< per unit
   std::vector<primo::RigidMotion> previous_motions;  ///< per unit at step − 1 (empty at step 0)
   std::vector<double> drive_offsets;                 ///< per crease line, degrees (FoldSequence::drive_offsets)
+  std::vector<double> previous_drive_offsets;        ///< the same at step − 1 (empty: none)
 };
 
 /// 64-bit FNV-1a of the bytes, as 16 hex digits: identifies the input of a run.

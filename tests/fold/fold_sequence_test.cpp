@@ -196,7 +196,7 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
   o.max_angle_deg = 12;
   FoldSequence a(m, o);
   std::vector<primo::RigidMotion> at5, at4;
-  std::vector<double> offsets5;
+  std::vector<double> offsets5, previous_offsets5;
   std::vector<Eigen::MatrixX3d> xa;
   for (int k = 0; k <= a.last_step(); ++k) {
     xa.push_back(a.solve_step(k).X);
@@ -204,17 +204,58 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
       at5 = a.unit_motions();
       at4 = a.previous_unit_motions();
       offsets5 = a.drive_offsets();
+      previous_offsets5 = a.previous_drive_offsets();
     }
   }
   ASSERT_FALSE(at4.empty());
   // The driving lines' hinges aim beyond the schedule by then.
   ASSERT_EQ(offsets5.size(), a.lines().size());
   FoldSequence b(m, o);
-  b.restore(5, at5, at4, offsets5);
+  b.restore(5, at5, at4, offsets5, previous_offsets5);
   for (int k = 6; k <= b.last_step(); ++k) {
     const Eigen::MatrixX3d xb = b.solve_step(k).X;
     ASSERT_TRUE((xb.array() == xa[static_cast<size_t>(k)].array()).all()) << "step " << k;
   }
+}
+
+// The mean hold is exact within each step (re-posed and re-solved until
+// every driving line's length-weighted mean is within 0.01° of its
+// schedule), not one step late; and no crease edge passes max angle,
+// although the angle varies along each line and the hold turns the hinges
+// beyond the schedule: edges that would pass it are held there.
+TEST(FoldSequence, DrivingMeansMeetTheScheduleAtEveryStepAndNoEdgePassesMaxAngle) {
+  const FoldMesh m =
+      fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "pleat.fold");
+  FoldOptions o;
+  o.max_angle_deg = 20;
+  FoldSequence seq(m, o);
+  double worst_mean = 0, worst_edge = 0, spread = 0;
+  int at_cap = 0;
+  for (int k = 0; k <= seq.last_step(); ++k) {
+    const StepResult r = seq.solve_step(k);
+    for (size_t l = 0; l < r.lines.size(); ++l) {
+      if (!seq.line_driving()[l]) continue;
+      worst_mean = std::max(worst_mean, std::abs(r.lines[l].mean_deg - r.lines[l].scheduled_deg));
+      ASSERT_LE(std::abs(r.lines[l].mean_deg - r.lines[l].scheduled_deg), 0.01)
+          << seq.lines()[l].id << " step " << k;
+      spread = std::max(spread, r.lines[l].max_deg - r.lines[l].min_deg);
+    }
+    for (size_t i = 0; i < seq.units().creases.size(); ++i) {
+      const double a = std::abs(r.figures.crease_angle_deg[i]);
+      worst_edge = std::max(worst_edge, a);
+      ASSERT_LE(a, o.max_angle_deg + 0.01) << "crease " << i << " step " << k;
+      if (k == seq.last_step() && a >= o.max_angle_deg - 0.01) ++at_cap;
+    }
+    if (k >= 2) EXPECT_LE(r.figures.strain_max, 1e-3) << "step " << k;
+  }
+  std::printf(
+      "pleat to %g°: worst mean off schedule %.4f°, largest edge angle %.4f°, spread along a line %.3f°, "
+      "%d edges at the cap\n",
+      o.max_angle_deg, worst_mean, worst_edge, spread, at_cap);
+  // Not vacuous: the angle varies along the lines, so with the mean at the
+  // schedule at max angle some edges would pass it; they sit at the cap.
+  EXPECT_GT(spread, 0.05);
+  EXPECT_GT(at_cap, 0);
 }
 
 TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
