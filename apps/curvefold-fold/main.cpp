@@ -55,7 +55,11 @@ int main(int argc, char** argv) {
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")
       ->capture_default_str()
       ->check(number_in_open_closed(0, 180, "degrees"));
-  app.add_option("--max-angle", o.max_angle_deg, "no crease folds beyond this, degrees")
+  app.add_option("--max-angle", o.max_angle_deg, "no crease's schedule goes beyond this (the last step), degrees")
+      ->capture_default_str()
+      ->check(number_in_open_closed(0, 180, "degrees"));
+  app.add_option("--edge-limit", o.edge_limit_deg,
+                 "no crease edge folds beyond this, degrees (180: folded flat, paper's own limit)")
       ->capture_default_str()
       ->check(number_in_open_closed(0, 180, "degrees"));
   app.add_option("--prism-half-height,--prism-height", o.prism_half_height,

@@ -105,6 +105,7 @@ std::string options_json(const FoldOptions& o) {
       .str("drive_hold", o.drive_mean ? "mean" : "edge")
       .num("step_deg", o.step_deg)
       .num("max_angle_deg", o.max_angle_deg)
+      .num("edge_limit_deg", o.edge_limit_deg)
       .num("prism_half_height", o.prism_half_height)
       .num("stretch_weight", o.stretch_weight)
       .num("continuation_stretch", o.creases == CreaseModel::kHinged ? o.continuation_stretch : 0)

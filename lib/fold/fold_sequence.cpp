@@ -23,9 +23,9 @@ constexpr ResourceLimit kMaxSteps{"CF_MAX_FOLD_STEPS", 1e4};
 // Degrees: a driving line's length-weighted mean within this of its
 // schedule counts as held (FoldOptions::drive_mean).
 constexpr double kMeanTolerance = 0.01;
-// Degrees: a hinge or spring edge more than this past max angle is capped
-// (held at max angle by a stiff hinge); one within this below max angle at the
-// start of a step starts the step capped.
+// Degrees: a hinge or spring edge more than this past the edge limit is
+// capped (held at the limit by a stiff hinge); one within this below it at
+// the start of a step starts the step capped.
 constexpr double kCapTolerance = 0.01;
 // Re-solves per step at most for the mean hold and the caps.
 constexpr int kMaxHoldRounds = 6;
@@ -122,8 +122,8 @@ struct FoldSequence::Impl {
   std::vector<double> drive_offset;
   // drive_offset after the step before the last (empty until two steps exist).
   std::vector<double> previous_offset;
-  // Per units.creases entry: held at ±max angle by a stiff hinge because it
-  // passed max angle (hinges and springs only; rigid pairs never pass it).
+  // Per units.creases entry: held at ±edge limit by a stiff hinge because it
+  // passed the limit (hinges and springs only; rigid pairs never pass it).
   std::vector<bool> capped;
 
   static primo::PrimoOptions primo_options(const FoldOptions& o, double stretch) {
@@ -195,20 +195,20 @@ struct FoldSequence::Impl {
     return a;
   }
 
-  // The caps a step starts with: every hinge or spring at max angle (within
+  // The caps a step starts with: every hinge or spring at the edge limit (within
   // kCapTolerance) or past it in `angles`, the state the last step ended in.
   // Only that state decides, so a resumed run caps the same edges.
   void start_caps(const std::vector<double>& angles) {
     for (size_t i = 0; i < units.creases.size(); ++i)
-      capped[i] = !units.creases[i].rigid && std::abs(angles[i]) >= options.max_angle_deg - kCapTolerance;
+      capped[i] = !units.creases[i].rigid && std::abs(angles[i]) >= options.edge_limit_deg - kCapTolerance;
   }
 
-  // Caps every hinge or spring more than kCapTolerance past max angle;
+  // Caps every hinge or spring more than kCapTolerance past the edge limit;
   // returns whether any was added.
   bool add_caps(const std::vector<double>& angles) {
     bool added = false;
     for (size_t i = 0; i < units.creases.size(); ++i)
-      if (!capped[i] && !units.creases[i].rigid && std::abs(angles[i]) > options.max_angle_deg + kCapTolerance)
+      if (!capped[i] && !units.creases[i].rigid && std::abs(angles[i]) > options.edge_limit_deg + kCapTolerance)
         capped[i] = added = true;
     return added;
   }
@@ -320,8 +320,8 @@ struct FoldSequence::Impl {
           s->set_face_pose(c.face_a, poses[0]);
           s->set_face_pose(c.face_b, poses[1]);
         } else if (capped[i] && !seed) {
-          // Passed max angle: held there as stiffly as stretch.
-          const double cap = (c.target_deg < 0 ? -1 : 1) * options.max_angle_deg;
+          // Passed the edge limit: held there as stiffly as stretch.
+          const double cap = (c.target_deg < 0 ? -1 : 1) * options.edge_limit_deg;
           s->set_hinge(c.face_a, c.face_b, cap * std::numbers::pi / 180.0, options.stretch_weight);
         } else if (!c.driving) {
           // A spring: weaker than bending, so an angle the sheet cannot take
@@ -458,7 +458,7 @@ StepResult FoldSequence::solve_step(int step) {
     }
     // The mean hold and the caps, within the step: re-pose and re-solve from
     // the solution while a driving line's mean is off its schedule or an edge
-    // has passed max angle, on what the solve left of the step's budget, and
+    // has passed the edge limit, on what the solve left of the step's budget, and
     // at least a fifth of it (a step that used its whole budget still gets
     // its caps and a mean correction).
     std::vector<double> prev_offset(m->lines.size(), 0.0), prev_mean(m->lines.size(), std::nan(""));

@@ -67,10 +67,14 @@ struct FoldOptions {
   double continuation_stretch = 1000;
   /// Crease angle added per step, degrees (> 0).
   double step_deg = 1;
-  /// No crease folds beyond this, degrees (0, 180]: no schedule, and no
-  /// crease edge either (a hinge or spring edge more than 0.01° past it is
-  /// held at it by a hinge as stiff as stretch).
+  /// No crease's schedule goes beyond this, degrees (0, 180]: the fold's
+  /// last step. Single edges of a curved line may pass it (the angle varies
+  /// along the line while its mean follows the schedule).
   double max_angle_deg = 90;
+  /// No crease edge folds beyond this, degrees (0, 180]: a hinge or spring
+  /// edge more than 0.01° past it is held at it by a hinge as stiff as
+  /// stretch. 180: paper's own limit, folded flat.
+  double edge_limit_deg = 180;
   /// Prism half-height, mm; <= 0 lets the solver pick half the mean edge length.
   double prism_half_height = 0;
   /// Weight of the edge (stretch) term; the face (bend) term has weight 1.

@@ -1,13 +1,11 @@
 // End to end on drawn patterns: curvefold-mesh then curvefold-fold with
 // default options, 0° to 90°, as a user runs them. The bar for these
 // patterns: at the last step, at most 1% strain on any edge, and the driving
-// line within 5° of its schedule on average or locked at max angle. Published patterns are read from the shared
-// corpus (skipped with a message where it is absent), ours from patterns/.
+// line within 5° of its schedule on average. Published patterns are read from the shared corpus
+// (skipped with a message where it is absent), ours from patterns/.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -55,25 +53,15 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
   const nlohmann::json& last = r["steps"].back();
   EXPECT_EQ(last["angle_deg"], 90);
   EXPECT_LE(last["strain"]["max"].get<double>(), 0.01);
-  // The driving line follows its schedule on average, or stops where its
-  // edges reach max angle (90°, which no edge may pass): where the angle must
-  // vary along a curved line, a mean at 90° would need edges beyond it, so
-  // the mean then falls short with the line's largest angle at the cap. The
-  // other lines settle where the sheet lets them (their lag is reported, not
-  // bounded here).
+  // The driving line follows its schedule on average; the others settle
+  // where the sheet lets them (their lag is reported, not bounded here).
   std::string driving;
   for (const auto& l : r["model"]["lines"])
     if (l["driving"].get<bool>()) driving = l["id"];
   ASSERT_FALSE(driving.empty());
   for (const auto& l : last["lines"])
-    if (l["id"] == driving) {
-      const double mean = std::abs(l["mean_deg"].get<double>()),
-                   scheduled = std::abs(l["scheduled_deg"].get<double>());
-      const double largest = std::max(std::abs(l["min_deg"].get<double>()), std::abs(l["max_deg"].get<double>()));
-      if (std::abs(mean - scheduled) > 5)
-        EXPECT_GE(largest, 90 - 0.01) << driving << ": mean " << mean << "° short of " << scheduled
-                                      << "° and not at the cap";
-    }
+    if (l["id"] == driving)
+      EXPECT_NEAR(std::abs(l["mean_deg"].get<double>()), std::abs(l["scheduled_deg"].get<double>()), 5) << driving;
   // It really folded: some vertex stands well off the sheet's plane.
   double lift = 0;
   const nlohmann::json doc = nlohmann::json::parse(cf::read_file(dir / "out" / "folded.fold"));

@@ -223,11 +223,12 @@ TEST(FoldSequence, RestoringAStepContinuesBitForBit) {
 // schedule), not one step late; and no crease edge passes max angle,
 // although the angle varies along each line and the hold turns the hinges
 // beyond the schedule: edges that would pass it are held there.
-TEST(FoldSequence, DrivingMeansMeetTheScheduleAtEveryStepAndNoEdgePassesMaxAngle) {
+TEST(FoldSequence, DrivingMeansMeetTheScheduleAtEveryStepAndNoEdgePassesTheEdgeLimit) {
   const FoldMesh m =
       fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "pleat.fold");
   FoldOptions o;
   o.max_angle_deg = 20;
+  o.edge_limit_deg = 20;  // where the schedule ends, so that the limit is reached cheaply
   FoldSequence seq(m, o);
   double worst_mean = 0, worst_edge = 0, spread = 0;
   int at_cap = 0;
@@ -243,8 +244,8 @@ TEST(FoldSequence, DrivingMeansMeetTheScheduleAtEveryStepAndNoEdgePassesMaxAngle
     for (size_t i = 0; i < seq.units().creases.size(); ++i) {
       const double a = std::abs(r.figures.crease_angle_deg[i]);
       worst_edge = std::max(worst_edge, a);
-      ASSERT_LE(a, o.max_angle_deg + 0.01) << "crease " << i << " step " << k;
-      if (k == seq.last_step() && a >= o.max_angle_deg - 0.01) ++at_cap;
+      ASSERT_LE(a, o.edge_limit_deg + 0.01) << "crease " << i << " step " << k;
+      if (k == seq.last_step() && a >= o.edge_limit_deg - 0.01) ++at_cap;
     }
     if (k >= 2) EXPECT_LE(r.figures.strain_max, 1e-3) << "step " << k;
   }
@@ -253,7 +254,7 @@ TEST(FoldSequence, DrivingMeansMeetTheScheduleAtEveryStepAndNoEdgePassesMaxAngle
       "%d edges at the cap\n",
       o.max_angle_deg, worst_mean, worst_edge, spread, at_cap);
   // Not vacuous: the angle varies along the lines, so with the mean at the
-  // schedule at max angle some edges would pass it; they sit at the cap.
+  // schedule at the limit some edges would pass it; they sit at the cap.
   EXPECT_GT(spread, 0.05);
   EXPECT_GT(at_cap, 0);
 }
