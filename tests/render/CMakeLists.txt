@@ -1,4 +1,5 @@
 cf_add_module_test(render
+  accel_test.cpp
   microfacet_test.cpp
   multipole_test.cpp
   paper_bsdf_test.cpp
