@@ -176,7 +176,9 @@ Eigen::Vector2d Lights::env_uv(const Eigen::Vector3d& d) const {
   const double y = -m_sin_rot * d.x() + m_cos_rot * d.y();
   double u = std::atan2(y, x) / (2 * std::numbers::pi);
   if (u < 0) u += 1;
-  const double v = std::acos(std::clamp(d.z(), -1.0, 1.0)) / std::numbers::pi;
+  // θ by atan2, not acos(z): acos loses digits near the poles (θ ~ 3e-4 was
+  // 1e-9 off in relative sin θ, and with it in the density there).
+  const double v = std::atan2(std::hypot(d.x(), d.y()), d.z()) / std::numbers::pi;
   return {std::min(u, std::nextafter(1.0, 0.0)), std::min(v, std::nextafter(1.0, 0.0))};
 }
 

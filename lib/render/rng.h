@@ -27,7 +27,9 @@ class PixelSampler {
 
   /// Next number in [0, 1) (53 random bits).
   double next() {
-    const std::uint64_t h = mix64(m_key ^ mix64(m_dim++));
+    // splitmix64's own stream from state m_key: one mix per number (the
+    // former mix64(key ^ mix64(dim)) spent two on it).
+    const std::uint64_t h = mix64(m_key + m_dim++ * 0x9E3779B97F4A7C15ull);
     return static_cast<double>(h >> 11) * 0x1.0p-53;
   }
   Eigen::Vector2d next2() {
