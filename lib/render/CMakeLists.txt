@@ -28,3 +28,6 @@ target_include_directories(cf_render PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_render
   PUBLIC cf_io cf_util Eigen3::Eigen
   PRIVATE embree TBB::tbb PNG::PNG cf_warnings)
+# sqrt inlined as one instruction instead of a call guarded for errno (the
+# same correctly rounded result); nothing here reads errno.
+target_compile_options(cf_render PRIVATE -fno-math-errno)

@@ -306,11 +306,18 @@ double PaperBsdf::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) cons
   return mixture_pdf(lobe_probabilities(wo), wo, wi);
 }
 
+// Every lobe but the face's own GGX samples the cosine hemisphere of the
+// side it leaves on, so they share one density: one GGX pdf per call instead
+// of a pdf_lobe() per lobe (the other face's GGX lobe has probability 0).
 double PaperBsdf::mixture_pdf(const std::array<double, kLobeCount>& prob, const Eigen::Vector3d& wo,
                               const Eigen::Vector3d& wi) const {
-  double p = 0;
-  for (int l = 0; l < kLobeCount; ++l)
-    if (prob[l] > 0) p += prob[l] * pdf_lobe(Lobe(l), wo, wi);
+  if (wo.z() == 0 || wi.z() == 0) return 0;
+  const int so = side_of(wo), si = side_of(wi);
+  const double cosine = std::abs(wi.z()) / kPi;
+  if (so != si) return (prob[kSingleTransmit] + prob[kDiffuseTransmit]) * cosine;
+  const Lobe spec = so == 0 ? kSpecularFront : kSpecularBack;
+  double p = (prob[kSingleReflect] + prob[kDiffuseReflect]) * cosine;
+  if (prob[spec] > 0) p += prob[spec] * pdf_lobe(spec, wo, wi);
   return p;
 }
 
