@@ -95,9 +95,11 @@ int main(int argc, char** argv) {
     cf::render::write_exr(exr_file, film, {.half = half});
     if (!png_file.empty()) cf::render::write_png(png_file, film, {.exposure = exposure});
     const double s = std::max(stats.seconds, 1e-9);
-    std::fprintf(stderr, "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s\n",
+    std::fprintf(stderr,
+                 "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s; %.4g samples/CPU-s\n",
                  static_cast<long long>(stats.samples), stats.seconds, static_cast<double>(stats.samples) / s,
-                 static_cast<double>(stats.rays) / s);
+                 static_cast<double>(stats.rays) / s,
+                 static_cast<double>(stats.samples) / std::max(stats.cpu_seconds, 1e-9));
     return 0;
   });
 }

@@ -492,6 +492,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   std::optional<Progress> progress;
   if (opt.progress) progress.emplace("render", tiles);
   const Timer timer;
+  const CpuTimer cpu_timer;
 
   auto render_tile = [&](int tile) {
     const FlushDenormals ftz;
@@ -549,7 +550,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
     });
   });
 
-  const double seconds = timer.seconds();
+  const double seconds = timer.seconds(), cpu_seconds = cpu_timer.seconds();
   const std::int64_t samples = static_cast<std::int64_t>(film.pixel_count()) * spp;
   if (progress) {
     char note[160];
@@ -559,6 +560,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   }
   if (stats) {
     stats->seconds = seconds;
+    stats->cpu_seconds = cpu_seconds;
     stats->samples = samples;
     stats->rays = rays.load();
     stats->shadow_rays = shadow.load();

@@ -32,6 +32,7 @@ struct RenderOptions {
 
 struct RenderStats {
   double seconds = 0;
+  double cpu_seconds = 0;    ///< process CPU time during the render (all threads)
   std::int64_t samples = 0;  ///< pixel samples (pixels · spp)
   std::int64_t rays = 0;     ///< all rays traced: camera, bounce and shadow
   std::int64_t shadow_rays = 0;

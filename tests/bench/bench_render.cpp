@@ -4,7 +4,8 @@
 // replayed through rtcIntersect1 with nothing else per ray: the ratio says
 // how much of the time goes into everything that is not ray traversal
 // (sampling, BSDF evaluation, shadow rays count as rays). Runs at 1 thread
-// and at all threads; the last line is JSON.
+// and at all threads; each ratio is given per wall second and per CPU-second
+// (steadier when other processes share the cores). The last line is JSON.
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -26,16 +27,20 @@ namespace {
 
 using namespace cf::render;
 
-double raw_rays_per_s(const Accel& accel, const std::vector<RawRay>& rays, int threads, std::int64_t& hits) {
+// Rays per wall second; cpu_rate: per CPU-second of the process.
+double raw_rays_per_s(const Accel& accel, const std::vector<RawRay>& rays, int threads, std::int64_t& hits,
+                      double& cpu_rate) {
   tbb::task_arena arena(threads);
   std::atomic<std::int64_t> h{0};
   const cf::Timer t;
+  const cf::CpuTimer cpu;
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
       h += accel.intersect_raw(rays, r.begin(), r.end());
     });
   });
   const double s = t.seconds();
+  cpu_rate = static_cast<double>(rays.size()) / std::max(cpu.seconds(), 1e-9);
   hits = h.load();
   return static_cast<double>(rays.size()) / s;
 }
@@ -44,6 +49,12 @@ double raw_rays_per_s(const Accel& accel, const std::vector<RawRay>& rays, int t
 
 int main(int argc, char** argv) {
   const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // The machine's load as the run starts: wall-clock rates mean little when it exceeds the cores.
+  double load = -1;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1;
+    std::fclose(f);
+  }
   const int width = argc > 1 ? std::atoi(argv[1]) : 320, height = width * 3 / 4;
   const int spp = argc > 2 ? std::atoi(argv[2]) : 8;
   // A fresh scratch folder of this run, removed at the end.
@@ -82,7 +93,7 @@ int main(int argc, char** argv) {
               static_cast<long long>(sheet.F.rows()), width, height, spp, recorded.size(),
               static_cast<long long>(rec_stats.shadow_rays));
 
-  double pt[2] = {0, 0}, pt_isect[2] = {0, 0}, raw[2] = {0, 0};
+  double pt[2] = {0, 0}, pt_isect[2] = {0, 0}, raw[2] = {0, 0}, pt_cpu[2] = {0, 0}, raw_cpu[2] = {0, 0};
   const int counts[2] = {1, all};
   for (int k = 0; k < 2; ++k) {
     // Best of three runs each: the machine may be shared, and the best run is
@@ -95,13 +106,18 @@ int main(int argc, char** argv) {
       renderer.render(o, &st);
       pt[k] = std::max(pt[k], static_cast<double>(st.rays) / st.seconds);
       pt_isect[k] = std::max(pt_isect[k], static_cast<double>(st.rays - st.shadow_rays) / st.seconds);
+      pt_cpu[k] = std::max(pt_cpu[k], static_cast<double>(st.rays) / std::max(st.cpu_seconds, 1e-9));
       std::int64_t hits = 0;
-      raw[k] = std::max(raw[k], raw_rays_per_s(renderer.accel(), recorded, counts[k], hits));
+      double cpu_rate = 0;
+      raw[k] = std::max(raw[k], raw_rays_per_s(renderer.accel(), recorded, counts[k], hits, cpu_rate));
+      raw_cpu[k] = std::max(raw_cpu[k], cpu_rate);
     }
     std::printf(
         "threads %d: path tracer %.4g rays/s (%.4g camera+bounce rays/s), rtcIntersect1 alone %.4g rays/s, ratio "
         "%.3f\n",
         counts[k], pt[k], pt_isect[k], raw[k], pt[k] / raw[k]);
+    std::printf("threads %d, per CPU-second: path tracer %.4g rays, rtcIntersect1 alone %.4g rays, ratio %.3f\n",
+                counts[k], pt_cpu[k], raw_cpu[k], pt_cpu[k] / raw_cpu[k]);
   }
   std::printf("scaling 1 -> %d threads: path tracer %.2fx, raw Embree %.2fx\n", all, pt[1] / pt[0],
               raw[1] / raw[0]);
@@ -116,7 +132,7 @@ int main(int argc, char** argv) {
   std::vector<RawRay> diffuse_rays;
   rec.record = &diffuse_rays;
   diffuse_renderer.render(rec);
-  double pt_diffuse = 0, raw_diffuse = 0;
+  double pt_diffuse = 0, raw_diffuse = 0, pt_diffuse_cpu = 0, raw_diffuse_cpu = 0;
   for (int rep = 0; rep < 2; ++rep) {
     RenderOptions o;
     o.progress = false;
@@ -124,8 +140,12 @@ int main(int argc, char** argv) {
     RenderStats st;
     diffuse_renderer.render(o, &st);
     pt_diffuse = std::max(pt_diffuse, static_cast<double>(st.rays) / st.seconds);
+    pt_diffuse_cpu = std::max(pt_diffuse_cpu, static_cast<double>(st.rays) / std::max(st.cpu_seconds, 1e-9));
     std::int64_t hits = 0;
-    raw_diffuse = std::max(raw_diffuse, raw_rays_per_s(diffuse_renderer.accel(), diffuse_rays, all, hits));
+    double cpu_rate = 0;
+    raw_diffuse =
+        std::max(raw_diffuse, raw_rays_per_s(diffuse_renderer.accel(), diffuse_rays, all, hits, cpu_rate));
+    raw_diffuse_cpu = std::max(raw_diffuse_cpu, cpu_rate);
   }
   std::printf("diffuse sheet, %d threads: path tracer %.4g rays/s, rtcIntersect1 alone %.4g rays/s, ratio %.3f\n",
               all, pt_diffuse, raw_diffuse, pt_diffuse / raw_diffuse);
@@ -133,8 +153,11 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"bench\":\"render\",\"rays_per_s\":%.6g,\"embree_raw_rays_per_s\":%.6g,\"over_embree_raw\":%.4f,"
       "\"threads\":%d,\"rays_per_s_1_thread\":%.6g,\"embree_raw_rays_per_s_1_thread\":%.6g,"
-      "\"camera_bounce_rays_per_s\":%.6g,\"scaling\":%.3f,\"over_embree_raw_diffuse\":%.4f,\"triangles\":%lld}\n",
+      "\"camera_bounce_rays_per_s\":%.6g,\"scaling\":%.3f,\"over_embree_raw_diffuse\":%.4f,"
+      "\"over_embree_raw_cpu\":%.4f,\"over_embree_raw_cpu_1_thread\":%.4f,\"over_embree_raw_diffuse_cpu\":%.4f,"
+      "\"load_1min\":%.2f,\"triangles\":%lld}\n",
       pt[1], raw[1], pt[1] / raw[1], all, pt[0], raw[0], pt_isect[1], pt[1] / pt[0], pt_diffuse / raw_diffuse,
+      pt_cpu[1] / raw_cpu[1], pt_cpu[0] / raw_cpu[0], pt_diffuse_cpu / raw_diffuse_cpu, load,
       static_cast<long long>(sheet.F.rows()));
   return 0;
 }

@@ -9,7 +9,10 @@ renders it twice with different seeds; the images must agree in mean (within
 renderers is compared with what their own seed-to-seed differences predict.
 Throughput is pixel samples per second of the render itself (scene loading
 excluded; Mitsuba's LLVM variant timed after a first, compiling run), the
-best of interleaved rounds. The last line is JSON.
+best of interleaved rounds, per wall second and per CPU-second of the
+process's threads (curvefold-render reports its own; Mitsuba renders in this
+process, measured by getrusage): on cores shared with other work the CPU
+figures are the steadier ones. The last line is JSON.
 
 usage: render_vs_mitsuba.py BIN_DIR MITSUBA_DIR [--threads N] [--spp N] [--rounds N] [--keep DIR]
 """
@@ -19,6 +22,7 @@ import json
 import math
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -75,13 +79,15 @@ def curvefold_scene(path, mesh, spp, seed):
 
 
 def run_curvefold(bin_dir, scene, exr, threads):
-    """Renders; returns the samples/s the tool reports for the render alone."""
+    """Renders; returns the samples per second and per CPU-second the tool
+    reports for the render alone."""
     proc = subprocess.run([os.path.join(bin_dir, "curvefold-render"), scene, "-o", exr, "--threads", str(threads)],
                           capture_output=True, text=True, check=True)
     m = re.search(r"([0-9.e+]+) samples/s", proc.stderr)
     if not m:
         sys.exit("render_vs_mitsuba: curvefold-render reported no samples/s: " + proc.stderr[-300:])
-    return float(m.group(1))
+    c = re.search(r"([0-9.e+]+) samples/CPU-s", proc.stderr)  # absent from older builds
+    return float(m.group(1)), float(c.group(1)) if c else float("nan")
 
 
 def cross(a, b):
@@ -137,6 +143,12 @@ def find_libllvm():
     return best[1] if best else None
 
 
+def cpu_seconds():
+    """User + system CPU seconds of this process, all its threads."""
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
 def mean(x):
     return sum(x) / len(x)
 
@@ -161,6 +173,8 @@ def main():
     import drjit as dr
     import mitsuba as mi
 
+    load = round(os.getloadavg()[0], 2)
+
     with tempfile.TemporaryDirectory(prefix="curvefold-vs-mitsuba-") as tmp:
         mesh = os.path.join(tmp, "sheet.obj")
         triangles = folded_sheet(mesh)
@@ -169,19 +183,20 @@ def main():
             scene = os.path.join(tmp, "scene%d.json" % seed)
             curvefold_scene(scene, mesh, args.spp, seed)
             exr = os.path.join(tmp, "cf%d.exr" % seed)
-            rate = run_curvefold(args.bin_dir, scene, exr, args.threads)
+            rates = run_curvefold(args.bin_dir, scene, exr, args.threads)
             mi.set_variant("scalar_rgb")
-            return rate, exr_rgb(mi, exr)
+            return rates, exr_rgb(mi, exr)
 
         def mitsuba_run(variant, seed):
             mi.set_variant(variant)
             dr.set_thread_count(args.threads)
             sc = mitsuba_scene(mi, mesh, args.spp, seed)
-            t = time.perf_counter()
+            t, cpu = time.perf_counter(), cpu_seconds()
             img = mi.render(sc, spp=args.spp, seed=seed)
             dr.eval(img)
             dr.sync_thread()
-            return WIDTH * HEIGHT * args.spp / (time.perf_counter() - t), img
+            samples = WIDTH * HEIGHT * args.spp
+            return (samples / (time.perf_counter() - t), samples / max(cpu_seconds() - cpu, 1e-9)), img
 
         variants = ["scalar_rgb"]
         if not libllvm:
@@ -195,17 +210,19 @@ def main():
 
         # Rounds interleave the renderers, so a change in the machine's load
         # hits all of them alike; each throughput is the best of its runs.
-        cf_img, cf_rate = [], []
-        results = {v: ([], []) for v in variants}
+        cf_img, cf_rate, cf_cpu = [], [], []
+        results = {v: ([], [], []) for v in variants}
         for r in range(args.rounds):
             for seed in (0, 1):
-                rate, img = curvefold_run(seed)
+                (rate, cpu), img = curvefold_run(seed)
                 cf_rate.append(rate)
+                cf_cpu.append(cpu)
                 if r == 0:
                     cf_img.append(img)
                 for variant in variants:
-                    rate, img = mitsuba_run(variant, seed)
+                    (rate, cpu), img = mitsuba_run(variant, seed)
                     results[variant][1].append(rate)
+                    results[variant][2].append(cpu)
                     if r == 0:
                         results[variant][0].append(list(mi.TensorXf(img).array))
                         if args.keep and seed == 0:
@@ -219,9 +236,12 @@ def main():
     cf_mean = mean(cf_img[0] + cf_img[1])
     noise_cf = mse(cf_img[0], cf_img[1]) / 2
     out = {"bench": "render_vs_mitsuba", "threads": args.threads, "rounds": args.rounds, "width": WIDTH, "height": HEIGHT, "spp": args.spp,
-           "triangles": triangles, "curvefold_samples_per_s": round(max(cf_rate), 1)}
+           "triangles": triangles, "load_1min": load, "curvefold_samples_per_s": round(max(cf_rate), 1)}
+    cf_cpu_best = max(cf_cpu) if all(c == c for c in cf_cpu) else None  # NaN: not reported
+    if cf_cpu_best:
+        out["curvefold_samples_per_cpu_s"] = round(cf_cpu_best, 1)
     ok = True
-    for variant, (imgs, rates) in results.items():
+    for variant, (imgs, rates, cpus) in results.items():
         m_mean = mean(imgs[0] + imgs[1])
         noise_m = mse(imgs[0], imgs[1]) / 2
         # Independent noise: E|a - b|^2 = var_a + var_b, each var from seed pairs.
@@ -229,11 +249,15 @@ def main():
         noise_ratio = cross_err / (noise_cf + noise_m)
         mean_ratio = cf_mean / m_mean
         short = variant.replace("_ad", "").replace("_rgb", "")
-        print("%s: %.4g samples/s; curvefold %.4g samples/s (%.2fx); mean curvefold/mitsuba %.4f; "
-              "cross error / noise %.3f" % (variant, max(rates), max(cf_rate), max(cf_rate) / max(rates), mean_ratio,
-                                           noise_ratio))
+        print("%s: %.4g samples/s; curvefold %.4g samples/s (%.2fx); per CPU-second %.4g, curvefold %.4g (%.2fx); "
+              "mean curvefold/mitsuba %.4f; cross error / noise %.3f"
+              % (variant, max(rates), max(cf_rate), max(cf_rate) / max(rates), max(cpus), cf_cpu_best or 0,
+                 (cf_cpu_best or 0) / max(cpus), mean_ratio, noise_ratio))
         out["mitsuba_%s_samples_per_s" % short] = round(max(rates), 1)
         out["over_mitsuba_%s" % short] = round(max(cf_rate) / max(rates), 3)
+        out["mitsuba_%s_samples_per_cpu_s" % short] = round(max(cpus), 1)
+        if cf_cpu_best:
+            out["over_mitsuba_%s_cpu" % short] = round(cf_cpu_best / max(cpus), 3)
         out["mean_ratio_%s" % short] = round(mean_ratio, 4)
         out["error_over_noise_%s" % short] = round(noise_ratio, 3)
         ok = ok and abs(mean_ratio - 1) <= 0.02 and noise_ratio <= 1.15
