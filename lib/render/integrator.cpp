@@ -19,6 +19,7 @@
 #include "render/rng.h"
 #include "render/sampling.h"
 #include "util/check.h"
+#include "util/cpu_timer.h"
 #include "util/progress.h"
 #include "util/timer.h"
 

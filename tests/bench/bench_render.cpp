@@ -21,6 +21,7 @@
 #include "render/integrator.h"
 #include "render/scene.h"
 #include "test_meshes.h"
+#include "util/cpu_timer.h"
 #include "util/timer.h"
 
 namespace {

@@ -249,10 +249,12 @@ def main():
         noise_ratio = cross_err / (noise_cf + noise_m)
         mean_ratio = cf_mean / m_mean
         short = variant.replace("_ad", "").replace("_rgb", "")
-        print("%s: %.4g samples/s; curvefold %.4g samples/s (%.2fx); per CPU-second %.4g, curvefold %.4g (%.2fx); "
+        cpu_note = ("curvefold %.4g (%.2fx)" % (cf_cpu_best, cf_cpu_best / max(cpus)) if cf_cpu_best
+                    else "curvefold not reported")
+        print("%s: %.4g samples/s; curvefold %.4g samples/s (%.2fx); per CPU-second %.4g, %s; "
               "mean curvefold/mitsuba %.4f; cross error / noise %.3f"
-              % (variant, max(rates), max(cf_rate), max(cf_rate) / max(rates), max(cpus), cf_cpu_best or 0,
-                 (cf_cpu_best or 0) / max(cpus), mean_ratio, noise_ratio))
+              % (variant, max(rates), max(cf_rate), max(cf_rate) / max(rates), max(cpus), cpu_note, mean_ratio,
+                 noise_ratio))
         out["mitsuba_%s_samples_per_s" % short] = round(max(rates), 1)
         out["over_mitsuba_%s" % short] = round(max(cf_rate) / max(rates), 3)
         out["mitsuba_%s_samples_per_cpu_s" % short] = round(max(cpus), 1)
