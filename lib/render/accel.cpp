@@ -50,7 +50,7 @@ Accel::Accel() : m(std::make_unique<Impl>()) {
   m->scene = rtcNewScene(m->device);
   rtcSetSceneBuildQuality(m->scene, RTC_BUILD_QUALITY_HIGH);
   // Robust mode costs about 15 % of a render's CPU time, but without it 3.9 %
-  // of rays aimed at shared edges slip between the triangles (with it 0.01 %;
+  // of rays aimed at shared edges slip between the triangles (with it 0.005 %;
   // tests/render/accel_test.cpp): light would leak through the sheet.
   rtcSetSceneFlags(m->scene, RTC_SCENE_FLAG_ROBUST);
 }
