@@ -105,9 +105,11 @@ int main(int argc, char** argv) {
       cf::write_depfile(depfile, outputs, scene.inputs);
     }
     const double s = std::max(stats.seconds, 1e-9);
-    std::fprintf(stderr, "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s\n",
+    std::fprintf(stderr,
+                 "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s; %.4g samples/CPU-s\n",
                  static_cast<long long>(stats.samples), stats.seconds, static_cast<double>(stats.samples) / s,
-                 static_cast<double>(stats.rays) / s);
+                 static_cast<double>(stats.rays) / s,
+                 static_cast<double>(stats.samples) / std::max(stats.cpu_seconds, 1e-9));
     return 0;
   });
 }

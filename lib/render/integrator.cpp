@@ -19,6 +19,7 @@
 #include "render/rng.h"
 #include "render/sampling.h"
 #include "util/check.h"
+#include "util/cpu_timer.h"
 #include "util/progress.h"
 #include "util/timer.h"
 
@@ -492,6 +493,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   std::optional<Progress> progress;
   if (opt.progress) progress.emplace("render", tiles);
   const Timer timer;
+  const CpuTimer cpu_timer;
 
   auto render_tile = [&](int tile) {
     const FlushDenormals ftz;
@@ -549,7 +551,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
     });
   });
 
-  const double seconds = timer.seconds();
+  const double seconds = timer.seconds(), cpu_seconds = cpu_timer.seconds();
   const std::int64_t samples = static_cast<std::int64_t>(film.pixel_count()) * spp;
   if (progress) {
     char note[160];
@@ -559,6 +561,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   }
   if (stats) {
     stats->seconds = seconds;
+    stats->cpu_seconds = cpu_seconds;
     stats->samples = samples;
     stats->rays = rays.load();
     stats->shadow_rays = shadow.load();
