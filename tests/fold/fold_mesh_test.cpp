@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_of.h"
 #include "fold_test_meshes.h"
 #include "test_dir.h"
 #include "util/error.h"
@@ -13,12 +14,7 @@ using testing::straight_crease_sheet;
 
 // The message of the cf::Error that converting `doc` throws ("" when none).
 std::string error_of(const io::FoldDocument& doc) {
-  try {
-    fold_mesh_from_document(doc, "m.fold");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { fold_mesh_from_document(doc, "m.fold"); });
 }
 
 TEST(FoldMesh, RolesAndTargetsOfAStraightCrease) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "error_of.h"
 #include "util/error.h"
 
 using cf::io::parse_fold;
@@ -11,12 +12,7 @@ using cf::io::parse_fold;
 namespace {
 // The error message of parsing `text`, or "" when it parses.
 std::string error_of(const std::string& text) {
-  try {
-    parse_fold(text, "t.fold");
-  } catch (const cf::Error& e) {
-    return e.what();
-  }
-  return "";
+  return cf::test::error_message([&] { parse_fold(text, "t.fold"); });
 }
 }  // namespace
 

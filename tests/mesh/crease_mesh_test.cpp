@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "error_of.h"
 #include "io/fold_document.h"
 #include "mesh_invariants.h"
 #include "util/error.h"
@@ -56,12 +57,7 @@ CreaseMesh checked_mesh(const CreasePattern& p, const MeshOptions& o, const std:
 }
 
 std::string error_of(const CreasePattern& p, const MeshOptions& o = {}) {
-  try {
-    crease_mesh(p, o);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_message([&] { crease_mesh(p, o); });
 }
 
 TEST(CreaseMesh, SingleStraightValley) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "error_of.h"
 #include "pattern/svg_reader.h"
 #include "test_dir.h"
 #include "util/error.h"
@@ -36,12 +37,7 @@ class TempDir {
 };
 
 std::string error_of(const fs::path& p, PatternOptions o = {}) {
-  try {
-    read_pattern(p, o);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { read_pattern(p, o); });
 }
 
 TEST(ReadPattern, FormatFromExtensionOrContent) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <tuple>
 
+#include "error_of.h"
 #include "primo/bilinear_energy.h"
 #include "util/error.h"
 
@@ -557,12 +558,7 @@ TEST(PrimoSolver, NonFiniteStateIsAnError) {
 }
 
 std::string error_of(const Mesh& m, const Eigen::VectorXi& units = {}) {
-  try {
-    PrimoSolver s(m.V, m.F, {}, units);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message([&] { PrimoSolver s(m.V, m.F, {}, units); });
 }
 
 TEST(PrimoSolver, BadInputNamesTheFace) {
