@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include "util/error.h"
 
@@ -26,32 +27,68 @@ const std::string& host_name() {
   return name;
 }
 
+// The fields of /proc/PID/stat after "pid (comm) ", from STATE on (comm may
+// hold ')' and spaces, so split after the last ')'); empty when unreadable.
+std::vector<std::string> stat_fields(long pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return {};
+  const size_t paren = line.rfind(')');
+  if (paren == std::string::npos) return {};
+  std::istringstream rest(line.substr(paren + 1));
+  std::vector<std::string> fields;
+  for (std::string f; rest >> f;) fields.push_back(f);
+  return fields;
+}
+
+// This process's start time, read once (the name of every temp it writes holds it).
+std::uint64_t own_start_time() {
+  static const std::uint64_t start = process_start_time(::getpid());
+  return start;
+}
+
 std::filesystem::path temp_beside(const std::filesystem::path& target) {
   static std::atomic<unsigned> counter{0};
   std::filesystem::path t = target;
-  // name.tmp-HOST-PID-N.ext keeps the extension last for format sniffing libraries.
-  t.replace_filename(target.stem().string() + ".tmp-" + host_name() + "-" + std::to_string(::getpid()) + "-" +
-                     std::to_string(counter++) + target.extension().string());
+  // name.tmp-HOST-PID-tSTART-N.ext keeps the extension last for format sniffing libraries.
+  t.replace_filename(target.stem().string() + ".tmp-" + host_name() + "-" + std::to_string(::getpid()) + "-t" +
+                     std::to_string(own_start_time()) + "-" + std::to_string(counter++) +
+                     target.extension().string());
   return t;
 }
 
-// Whether process `pid` of this host has ended: gone, or a zombie nobody reaped yet.
-bool process_ended(pid_t pid) {
+// Whether the writer of a temp, process `pid` of this host started at `start`
+// (0: unknown, names written before the start time was recorded), has ended:
+// gone, a zombie nobody reaped yet, or its pid now belongs to a process that
+// started at another time.
+bool writer_ended(pid_t pid, std::uint64_t start) {
   if (pid <= 0) return false;
-  if (::kill(pid, 0) != 0) return errno == ESRCH;  // EPERM: someone else's live process
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!std::getline(stat, line)) return false;
-  const size_t paren = line.rfind(')');  // "pid (comm) STATE ..."; comm may hold ')'
-  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] == 'Z';
+  if (pid == ::getpid()) return start != 0 && start != own_start_time();  // an earlier process with our pid
+  if (::kill(pid, 0) != 0 && errno == ESRCH) return true;                 // EPERM: someone else's live process
+  const std::vector<std::string> fields = stat_fields(pid);
+  if (fields.empty()) return false;  // cannot tell: keep it
+  if (fields[0] == "Z") return true;
+  const std::uint64_t now = process_start_time(pid);
+  return start != 0 && now != 0 && now != start;
 }
 
 }  // namespace
 
+std::uint64_t process_start_time(long pid) {
+  const std::vector<std::string> fields = stat_fields(pid);
+  constexpr size_t kStartTime = 22 - 3;  // field 22 of the stat line, counted from STATE (field 3)
+  if (fields.size() <= kStartTime) return 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(fields[kStartTime].c_str(), &end, 10);
+  return *end == '\0' ? v : 0;
+}
+
 std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::path& folder,
                                                       const std::function<bool(const std::string&)>& is_target) {
-  // STEM.tmp-HOST-PID-N[.EXT]; the host may itself hold '-' and '.'.
-  static const std::regex temp_name(R"((.*)\.tmp-(.+)-(\d{1,9})-\d+(\.[^.]*)?)");
+  // STEM.tmp-HOST-PID-tSTART-N[.EXT], or STEM.tmp-HOST-PID-N[.EXT] as written
+  // before the start time was recorded; the host may itself hold '-' and '.'.
+  static const std::regex temp_name(R"((.*)\.tmp-(.+)-(\d{1,9})-t(\d{1,20})-\d+(\.[^.]*)?)");
+  static const std::regex old_temp_name(R"((.*)\.tmp-(.+)-(\d{1,9})-()\d+(\.[^.]*)?)");
   std::vector<std::filesystem::path> removed;
   std::error_code ec;
   std::filesystem::directory_iterator it(folder, ec);
@@ -60,11 +97,12 @@ std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::pat
     if (ec) break;
     const std::string name = it->path().filename().string();
     std::smatch m;
-    if (!std::regex_match(name, m, temp_name) || m[2].str() != host_name()) continue;
-    if (!is_target(m[1].str() + m[4].str())) continue;
+    const bool ours = (std::regex_match(name, m, temp_name) && m[2].str() == host_name()) ||
+                      (std::regex_match(name, m, old_temp_name) && m[2].str() == host_name());
+    if (!ours || !is_target(m[1].str() + m[5].str())) continue;
     const pid_t pid = static_cast<pid_t>(std::stol(m[3].str()));
-    if (pid == ::getpid() || !process_ended(pid)) continue;
-    removed.push_back(it->path());
+    const std::uint64_t start = m[4].length() > 0 ? std::strtoull(m[4].str().c_str(), nullptr, 10) : 0;
+    if (writer_ended(pid, start)) removed.push_back(it->path());
   }
   for (const auto& p : removed) std::filesystem::remove(p, ec);
   return removed;

@@ -1,8 +1,9 @@
 #pragma once
 // Outputs appear complete or not at all: write to a temporary name beside the
-// target (NAME.tmp-HOST-PID-N.EXT), rename over it when done. A killed job
-// leaves only such files, which never look finished; remove_stale_temps()
-// clears those whose writer has ended.
+// target (NAME.tmp-HOST-PID-tSTART-N.EXT, START the writer's start time in
+// clock ticks after boot), rename over it when done. A killed job leaves only
+// such files, which never look finished; remove_stale_temps() clears those
+// whose writer has ended, even when its pid has since been reused.
 
 #include <cstdint>
 #include <filesystem>
@@ -36,13 +37,19 @@ class AtomicPath {
 
 /// Removes AtomicPath's temporary files in `folder` whose target file name
 /// `is_target` accepts and whose writer has ended: a process of this host
-/// that no longer runs (or is a zombie). Temporaries of running processes and
-/// of other hosts (a shared folder) are left alone. Returns the paths removed.
+/// that no longer runs, is a zombie, or whose pid now belongs to a process
+/// started at another time than the one in the name. Temporaries of running
+/// writers and of other hosts (a shared folder) are left alone. Returns the
+/// paths removed.
 std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::path& folder,
                                                       const std::function<bool(const std::string&)>& is_target);
 
 /// remove_stale_temps() of the one file `target` in its folder.
 std::vector<std::filesystem::path> remove_stale_temps(const std::filesystem::path& target);
+
+/// When process `pid` of this host started, clock ticks after boot (field 22
+/// of /proc/PID/stat): with the pid, it names one process; 0 when none runs.
+std::uint64_t process_start_time(long pid);
 
 /// Writes `bytes` to `target` atomically; throws cf::Error on I/O failure.
 void write_file_atomic(const std::filesystem::path& target, std::string_view bytes);

@@ -18,15 +18,17 @@
 namespace cf::test {
 namespace {
 
-// AtomicPath's temporary names: NAME.tmp-HOST-PID-N.EXT.
-const std::regex kTemp(R"(.*\.tmp-.+-\d+-\d+.*)");
+// AtomicPath's temporary names: NAME.tmp-HOST-PID-tSTART-N.EXT.
+const std::regex kTemp(R"(.*\.tmp-.+-\d+-t\d+-\d+.*)");
 
-// The temporary file of `stem` + `ext` that process `pid` of this host would
-// write in `dir`, made now.
-fs::path temp_of(pid_t pid, const fs::path& dir, const std::string& stem, const std::string& ext) {
+// The temporary file of `stem` + `ext` that process `pid` of this host,
+// started at `start` (clock ticks after boot), would write in `dir`, made now.
+fs::path temp_of(pid_t pid, std::uint64_t start, const fs::path& dir, const std::string& stem,
+                 const std::string& ext) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
-  const fs::path p = dir / (stem + ".tmp-" + host + "-" + std::to_string(pid) + "-0" + ext);
+  const fs::path p =
+      dir / (stem + ".tmp-" + host + "-" + std::to_string(pid) + "-t" + std::to_string(start) + "-0" + ext);
   write_file_atomic(p, "being written");
   return p;
 }
@@ -107,10 +109,13 @@ TEST(KilledRun, FoldKilledEarlyMidStepAndWhileWritingResumesToTheSameBytes) {
     expect_fold_files_whole(out, vertices);
     // Resume where a state was saved, else start again (nothing to resume).
     const std::string resume = fs::exists(out / "state.json") ? " --resume" : "";
-    // Beside what the kill left, a temp of a writer that ended and one of a
-    // writer still running (this test).
-    temp_of(ended_pid(), out, "report", ".json");
-    const fs::path live = temp_of(getpid(), out, "report", ".json");
+    // Beside what the kill left, a temp of a writer that ended, one of a
+    // writer that ended long ago and whose pid is now this test's (another
+    // start time), and one of a writer still running (this test).
+    temp_of(ended_pid(), 1, out, "report", ".json");
+    const std::uint64_t started = process_start_time(getpid());
+    temp_of(getpid(), started + 1, out, "report", ".json");
+    const fs::path live = temp_of(getpid(), started, out, "report", ".json");
     const ToolRun r =
         run_tool(tool("curvefold-fold") + " " + q(mesh) + " -o " + q(out) + " --max-angle " + angle + resume,
                  test_path("rerun.txt"));
@@ -178,10 +183,13 @@ TEST(KilledRun, RenderKilledEarlyMidRenderAndWhileWritingRerunsToTheSameBytes) {
     // Under the final names only whole files: the golden bytes or nothing.
     for (const auto& [name, bytes] : files_in(out))
       if (!std::regex_match(name, kTemp)) EXPECT_EQ(bytes, golden.at(name)) << name;
-    // Beside what the kill left, a temp of a writer that ended and one of a
-    // writer still running (this test).
-    temp_of(ended_pid(), out, "frame", ".exr");
-    const fs::path live = temp_of(getpid(), out, "frame", ".exr");
+    // Beside what the kill left, a temp of a writer that ended, one of a
+    // writer that ended long ago and whose pid is now this test's (another
+    // start time), and one of a writer still running (this test).
+    temp_of(ended_pid(), 1, out, "frame", ".exr");
+    const std::uint64_t started = process_start_time(getpid());
+    temp_of(getpid(), started + 1, out, "frame", ".exr");
+    const fs::path live = temp_of(getpid(), started, out, "frame", ".exr");
     ASSERT_EQ(run_tool(command(render_args(out)), test_path("rerun.txt")).status, 0);
     EXPECT_EQ(temps_in(out), std::vector<std::string>{live.filename().string()});
     fs::remove(live);

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -103,13 +104,78 @@ TEST(AtomicFile, StaleTempsOfEndedWritersGoLiveOnesStay) {
   EXPECT_TRUE(fs::exists(mine.temp()));
 }
 
+// A temp named as the writer `pid` started at `start` would name it, beside `target`.
+fs::path temp_named(const fs::path& target, long pid, std::uint64_t start) {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  const fs::path p = target.parent_path() / (target.stem().string() + ".tmp-" + host + "-" + std::to_string(pid) +
+                                             "-t" + std::to_string(start) + "-0" + target.extension().string());
+  std::ofstream(p) << "partial";
+  return p;
+}
+
+TEST(AtomicFile, StaleTempsOfAReusedPidGo) {
+  const fs::path d = scratch("reused-pid");
+  int release[2];
+  const pid_t live = child_writing(d / "out.exr", true, release);
+  ASSERT_GT(live, 0);
+  const std::uint64_t started = cf::process_start_time(live);
+  ASSERT_GT(started, 0u);
+  EXPECT_EQ(cf::process_start_time(live), started);  // one process, one start time
+  // The live child's own temp names its start time.
+  ASSERT_EQ(file_count(d), 1u);
+  const fs::path childs = fs::directory_iterator(d)->path();
+  EXPECT_NE(childs.filename().string().find("-" + std::to_string(live) + "-t" + std::to_string(started) + "-"),
+            std::string::npos)
+      << childs;
+  // Temps of writers that ended long ago and whose pids are now the live
+  // child's and this process's: their start times differ from the running ones.
+  const fs::path reused = temp_named(d / "out.exr", live, started + 1);
+  const fs::path reused_self = temp_named(d / "out.exr", ::getpid(), cf::process_start_time(::getpid()) + 1);
+  cf::AtomicPath mine(d / "out.exr");  // this process's own temp, in use
+  std::ofstream(mine.temp()) << "mine";
+  ASSERT_EQ(file_count(d), 4u);
+
+  auto removed = cf::remove_stale_temps(d / "out.exr");
+  std::sort(removed.begin(), removed.end());
+  std::vector<fs::path> expected = {reused, reused_self};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(removed, expected);
+  EXPECT_TRUE(fs::exists(childs));
+  EXPECT_TRUE(fs::exists(mine.temp()));
+  close(release[1]);
+  ASSERT_EQ(waitpid(live, nullptr, 0), live);
+  EXPECT_EQ(cf::process_start_time(live), 0u);  // ended: no start time
+  // Now ended, the child's temp goes too.
+  EXPECT_EQ(cf::remove_stale_temps(d / "out.exr"), std::vector<fs::path>{childs});
+}
+
+TEST(AtomicFile, StaleTempsWithoutAStartTimeAreJudgedByThePid) {
+  const fs::path d = scratch("no-start-time");
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  ASSERT_EQ(waitpid(dead, nullptr, 0), dead);
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  // NAME.tmp-HOST-PID-N.EXT, as written before the start time was recorded.
+  const fs::path ended = d / ("out.tmp-" + std::string(host) + "-" + std::to_string(dead) + "-0.exr");
+  const fs::path live = d / ("out.tmp-" + std::string(host) + "-" + std::to_string(::getpid()) + "-0.exr");
+  std::ofstream(ended) << "partial";
+  std::ofstream(live) << "partial";
+  EXPECT_EQ(cf::remove_stale_temps(d / "out.exr"), std::vector<fs::path>{ended});
+  EXPECT_TRUE(fs::exists(live));
+}
+
 TEST(AtomicFile, StaleTempsOfAnotherHostStay) {
   const fs::path d = scratch("other-host");
   // A temp written on another machine sharing the folder: its pid says nothing here.
-  const fs::path foreign = d / "out.tmp-some-other-host.example-999999-0.exr";
+  const fs::path foreign = d / "out.tmp-some-other-host.example-999999-t12345-0.exr";
+  const fs::path foreign_old = d / "out.tmp-some-other-host.example-999999-0.exr";  // without a start time
   std::ofstream(foreign) << "partial";
+  std::ofstream(foreign_old) << "partial";
   EXPECT_TRUE(cf::remove_stale_temps(d / "out.exr").empty());
   EXPECT_TRUE(fs::exists(foreign));
+  EXPECT_TRUE(fs::exists(foreign_old));
 }
 
 TEST(AtomicFile, ReadMissingNamesFile) {
