@@ -40,8 +40,10 @@ int resolve(const LineReader& r, std::string_view tok, Eigen::Index count, const
   return static_cast<int>(idx);
 }
 
-std::vector<std::string_view> split(std::string_view s) {
-  std::vector<std::string_view> out;
+// The blank-separated tokens of `s` into `out` (cleared first; reused from
+// line to line so that reading allocates once, not per line).
+void split(std::string_view s, std::vector<std::string_view>& out) {
+  out.clear();
   size_t i = 0;
   while (i < s.size()) {
     while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
@@ -50,7 +52,6 @@ std::vector<std::string_view> split(std::string_view s) {
     if (j > i) out.push_back(s.substr(i, j - i));
     i = j;
   }
-  return out;
 }
 
 }  // namespace
@@ -63,6 +64,8 @@ ObjMesh parse_obj(const std::string& text, const std::string& name) {
   std::vector<Eigen::Vector2d> t;
   std::vector<Eigen::Vector3i> f, ft, fn;
   bool any_ft = true, any_fn = true;
+  std::vector<std::string_view> tok;
+  std::vector<int> cv, ct, cn;  // one face's corners, reused from face to face
   size_t pos = 0;
   while (pos <= text.size()) {
     size_t end = text.find('\n', pos);
@@ -72,7 +75,7 @@ ObjMesh parse_obj(const std::string& text, const std::string& name) {
     pos = end + 1;
     const auto hash = line.find('#');
     if (hash != std::string_view::npos) line = line.substr(0, hash);
-    const auto tok = split(line);
+    split(line, tok);
     if (tok.empty()) continue;
     if (tok[0] == "v") {
       if (tok.size() < 4) r.fail("vertex needs 3 coordinates");
@@ -85,7 +88,9 @@ ObjMesh parse_obj(const std::string& text, const std::string& name) {
       n.emplace_back(parse_double(r, tok[1]), parse_double(r, tok[2]), parse_double(r, tok[3]));
     } else if (tok[0] == "f") {
       if (tok.size() < 4) r.fail("face needs at least 3 vertices");
-      std::vector<int> cv, ct, cn;
+      cv.clear();
+      ct.clear();
+      cn.clear();
       for (size_t k = 1; k < tok.size(); ++k) {
         std::string_view c = tok[k];
         const auto s1 = c.find('/');
