@@ -161,15 +161,28 @@ Vector2d segment_point(const Vector2d& start, const PathSegment& s, double u) {
 }
 
 Subpath transformed(const Subpath& p, const Eigen::Affine2d& m) {
+  // Only the points each kind uses, as linear part plus translation (the
+  // same sums as Eigen's homogeneous product, without its 3 x 3 work).
+  const Eigen::Matrix2d l = m.linear();
+  const Vector2d t = m.translation();
+  const auto point = [&](const Vector2d& q) {
+    return Vector2d(l(0, 0) * q.x() + l(0, 1) * q.y() + t.x(), l(1, 0) * q.x() + l(1, 1) * q.y() + t.y());
+  };
+  const auto vector = [&](const Vector2d& v) {
+    return Vector2d(l(0, 0) * v.x() + l(0, 1) * v.y(), l(1, 0) * v.x() + l(1, 1) * v.y());
+  };
   Subpath out = p;
-  out.start = m * p.start;
+  out.start = point(p.start);
   for (auto& s : out.segments) {
-    s.end = m * s.end;
-    s.c1 = m * s.c1;
-    s.c2 = m * s.c2;
-    s.centre = m * s.centre;
-    s.a = m.linear() * s.a;
-    s.b = m.linear() * s.b;
+    s.end = point(s.end);
+    if (s.kind == PathSegment::Kind::Cubic) {
+      s.c1 = point(s.c1);
+      s.c2 = point(s.c2);
+    } else if (s.kind == PathSegment::Kind::Arc) {
+      s.centre = point(s.centre);
+      s.a = vector(s.a);
+      s.b = vector(s.b);
+    }
   }
   return out;
 }

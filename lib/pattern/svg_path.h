@@ -54,7 +54,8 @@ bool arc_segment(const Eigen::Vector2d& from, double rx, double ry, double rotat
 /// The point of a segment at parameter u in [0, 1] (arcs by angle), given its start.
 Eigen::Vector2d segment_point(const Eigen::Vector2d& start, const PathSegment& s, double u);
 
-/// The subpath mapped by an affine transform (exact for all three kinds).
+/// The subpath mapped by an affine transform (exact for all three kinds; the
+/// points a kind does not use are left as they were).
 Subpath transformed(const Subpath& p, const Eigen::Affine2d& m);
 
 }  // namespace cf::pattern
