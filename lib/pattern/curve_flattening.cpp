@@ -36,7 +36,59 @@ void flatten_cubic(const Vector2d& p0, const Vector2d& p1, const Vector2d& p2, c
   flatten_cubic(mid, p123, p23, p3, tol, depth - 1, out);
 }
 
+// The effective tolerance of a cubic: halving 30 times reaches pieces 1e-9
+// of the curve, past that the tolerance is below what doubles resolve.
+double cubic_tolerance(const Vector2d& start, const PathSegment& s, double tolerance) {
+  const double scale = std::max({start.cwiseAbs().maxCoeff(), s.end.cwiseAbs().maxCoeff(),
+                                 s.c1.cwiseAbs().maxCoeff(), s.c2.cwiseAbs().maxCoeff()});
+  return std::max(tolerance, 1e-13 * scale);
+}
+
+// The number of equal steps in angle of an arc's polyline.
+long arc_pieces(const PathSegment& s, double tolerance) {
+  // Relative to the chord of an ellipse piece of half-angle h, the curve
+  // deviates by at most R (1 - cos h), R its largest radius.
+  Eigen::Matrix2d axes;
+  axes << s.a, s.b;
+  const double r = Eigen::JacobiSVD<Eigen::Matrix2d>(axes).singularValues()(0);
+  double h = std::numbers::pi / 4;  // at least 4 pieces per half turn keeps the shape
+  if (tolerance < r) h = std::min(h, std::acos(1 - tolerance / r));
+  h = std::max(h, 1e-6);
+  return std::max(1L, static_cast<long>(std::ceil(std::abs(s.dt) / (2 * h))));
+}
+
 }  // namespace
+
+double flattened_size_bound(const Vector2d& start, const PathSegment& s, double tolerance) {
+  switch (s.kind) {
+    case PathSegment::Kind::Line:
+      return 1;
+    case PathSegment::Kind::Cubic: {
+      // The inner control points lie within M = the largest second difference
+      // of the chord's third points, so within M of the chord; each halving
+      // divides the second differences by at least 4. So after
+      // ceil(log4(M / tol)) levels (at most 30) every piece is flat enough.
+      const double tol = cubic_tolerance(start, s, tolerance);
+      const double m = std::max((start - 2 * s.c1 + s.c2).norm(), (s.c1 - 2 * s.c2 + s.end).norm());
+      if (!(m > tol)) return 1;
+      const double levels = std::min(30.0, std::ceil(std::log(m / tol) / std::log(4.0)));
+      return std::exp2(levels);
+    }
+    case PathSegment::Kind::Arc:
+      return static_cast<double>(arc_pieces(s, tolerance));
+  }
+  return 1;
+}
+
+double flattened_size_bound(const Subpath& p, double tolerance) {
+  double n = 1;
+  Vector2d cur = p.start;
+  for (const auto& s : p.segments) {
+    n += flattened_size_bound(cur, s, tolerance);
+    cur = s.end;
+  }
+  return n;
+}
 
 void append_flattened(const Vector2d& start, const PathSegment& s, double tolerance, std::vector<Vector2d>& out) {
   CHECK_GT(tolerance, 0.0);
@@ -44,24 +96,11 @@ void append_flattened(const Vector2d& start, const PathSegment& s, double tolera
     case PathSegment::Kind::Line:
       out.push_back(s.end);
       return;
-    case PathSegment::Kind::Cubic: {
-      // Halving 30 times reaches pieces 1e-9 of the curve: past that the
-      // tolerance is below what doubles resolve, so stop there.
-      const double scale = std::max({start.cwiseAbs().maxCoeff(), s.end.cwiseAbs().maxCoeff(),
-                                     s.c1.cwiseAbs().maxCoeff(), s.c2.cwiseAbs().maxCoeff()});
-      flatten_cubic(start, s.c1, s.c2, s.end, std::max(tolerance, 1e-13 * scale), 30, out);
+    case PathSegment::Kind::Cubic:
+      flatten_cubic(start, s.c1, s.c2, s.end, cubic_tolerance(start, s, tolerance), 30, out);
       return;
-    }
     case PathSegment::Kind::Arc: {
-      // Relative to the chord of an ellipse piece of half-angle h, the curve
-      // deviates by at most R (1 - cos h), R its largest radius.
-      Eigen::Matrix2d axes;
-      axes << s.a, s.b;
-      const double r = Eigen::JacobiSVD<Eigen::Matrix2d>(axes).singularValues()(0);
-      double h = std::numbers::pi / 4;  // at least 4 pieces per half turn keeps the shape
-      if (tolerance < r) h = std::min(h, std::acos(1 - tolerance / r));
-      h = std::max(h, 1e-6);
-      const long n = std::max(1L, static_cast<long>(std::ceil(std::abs(s.dt) / (2 * h))));
+      const long n = arc_pieces(s, tolerance);
       for (long i = 1; i < n; ++i) {
         const double t = s.t0 + s.dt * static_cast<double>(i) / static_cast<double>(n);
         out.push_back(s.centre + s.a * std::cos(t) + s.b * std::sin(t));

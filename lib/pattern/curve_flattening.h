@@ -17,6 +17,13 @@ namespace cf::pattern {
 void append_flattened(const Eigen::Vector2d& start, const PathSegment& s, double tolerance,
                       std::vector<Eigen::Vector2d>& out);
 
+/// An upper bound on the number of points append_flattened() adds for one
+/// segment (exact for lines and arcs), found without flattening it.
+double flattened_size_bound(const Eigen::Vector2d& start, const PathSegment& s, double tolerance);
+
+/// An upper bound on the number of points flattened() gives for a subpath.
+double flattened_size_bound(const Subpath& p, double tolerance);
+
 /// The whole subpath as a polyline: start, then every segment's points.
 std::vector<Eigen::Vector2d> flattened(const Subpath& p, double tolerance);
 

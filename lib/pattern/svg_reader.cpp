@@ -17,6 +17,7 @@
 #include "pattern/svg_transform.h"
 #include "util/error.h"
 #include "util/number_format.h"
+#include "util/resource_limit.h"
 #include "util/text.h"
 
 namespace cf::pattern {
@@ -28,6 +29,9 @@ using Eigen::Vector2d;
 constexpr double kMmPerPx = 25.4 / 96.0;
 // Past this a coordinate is a mistake (a unit slip, a runaway transform), not paper.
 constexpr double kAbsurdMm = 1e7;
+// Points one reading may flatten its curves into: far more than a mesh takes
+// (CF_MAX_TRIANGLES), far less than a few curves at an absurd precision make.
+constexpr ResourceLimit kMaxCurvePoints{"CF_MAX_CURVE_POINTS", 1e7};
 // Deeper element nesting than this is refused before the (recursive) walk: no
 // drawing program nests groups anywhere near it, and 10^5 levels would
 // overflow the stack.
@@ -126,8 +130,18 @@ class SvgReader {
   std::string m_use_prefix;                     // "use3 > " while drawing a <use>
   std::vector<std::string> m_empty_ids;         // shapes that draw nothing  // <use>, <text>, ... ids
 
+  mutable double m_curve_points = 0;  // flattened so far, bounded by kMaxCurvePoints
+
   [[noreturn]] void fail(const std::string& what, const std::string& where) const {
     throw Error(m_name, what, where);
+  }
+
+  // flattened(), refused before the work when this reading's points would
+  // pass kMaxCurvePoints.
+  std::vector<Vector2d> flat(const Subpath& sp, double tolerance) const {
+    m_curve_points += flattened_size_bound(sp, tolerance);
+    check_resource(kMaxCurvePoints, m_curve_points, "points", "flattening the curves", m_name);
+    return flattened(sp, tolerance);
   }
 
   // The element's id, or "<path> #7"; inside a <use>, prefixed with the
@@ -659,7 +673,7 @@ std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls, Cre
     Eigen::AlignedBox2d all;
     for (const auto& c : items)
       for (const auto& sp : c.drawn->subpaths)
-        for (const auto& p : flattened(sp, 1e-2)) all.extend(p);
+        for (const auto& p : flat(sp, 1e-2)) all.extend(p);
     const double slack = 1e-6 * all.diagonal().norm();
     size_t converted = 0;
     for (const auto& c : items) {
@@ -671,7 +685,7 @@ std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls, Cre
       if (c.kind == LineKind::Boundary) {
         for (const auto& sp : c.drawn->subpaths) {
           Eigen::AlignedBox2d b;
-          for (const auto& p : flattened(sp, 1e-2)) b.extend(p);
+          for (const auto& p : flat(sp, 1e-2)) b.extend(p);
           if (sp.closed && b.min().x() <= all.min().x() + slack && b.min().y() <= all.min().y() + slack &&
               b.max().x() >= all.max().x() - slack && b.max().y() >= all.max().y() - slack)
             outline = true;
@@ -714,7 +728,7 @@ std::pair<double, double> SvgReader::scale_and_diagonal(const std::vector<KeptEl
           cb.extend(s.centre + r);
         }
       }
-      for (const auto& p : flattened(sp, std::max(1e-3 * cb.diagonal().norm(), 1e-9))) box.extend(p);
+      for (const auto& p : flat(sp, std::max(1e-3 * cb.diagonal().norm(), 1e-9))) box.extend(p);
     }
   }
   double scale = 1;
@@ -736,7 +750,7 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
   for (const auto& [c, kind] : kept) {
     for (const Subpath& sp0 : c.drawn->subpaths) {
       Subpath sp = scale == 1 ? sp0 : transformed(sp0, Affine2d(Eigen::Scaling(scale, scale)));
-      std::vector<Vector2d> pts = flattened(sp, tol);
+      std::vector<Vector2d> pts = flat(sp, tol);
       // Repeated points (zero-length segments such as "l0,0") carry nothing.
       const double eps = 1e-12 * std::max(1.0, diagonal);
       std::vector<Vector2d> clean;

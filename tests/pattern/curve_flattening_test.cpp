@@ -119,5 +119,38 @@ TEST(CurveFlattening, WholeSubpath) {
   EXPECT_GT(pts.size(), 10u);
 }
 
+TEST(CurveFlattening, SizeBoundHoldsWithoutFlattening) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(-100, 100);
+  std::uniform_real_distribution<double> log_tol(-4, 1);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vector2d start(coord(rng), coord(rng));
+    PathSegment s;
+    const double tol = std::pow(10.0, log_tol(rng));
+    if (trial % 3 == 0) {
+      const double rx = std::abs(coord(rng)) + 1, ry = std::abs(coord(rng)) + 1;
+      if (!arc_segment(start, rx, ry, coord(rng), trial % 2 == 0, trial % 4 < 2, Vector2d(coord(rng), coord(rng)),
+                       s))
+        continue;
+    } else {
+      s.kind = PathSegment::Kind::Cubic;
+      s.c1 = Vector2d(coord(rng), coord(rng));
+      s.c2 = Vector2d(coord(rng), coord(rng));
+      s.end = trial % 5 == 0 ? start : Vector2d(coord(rng), coord(rng));  // some loops back to the start
+    }
+    std::vector<Vector2d> out;
+    append_flattened(start, s, tol, out);
+    const double bound = flattened_size_bound(start, s, tol);
+    if (s.kind == PathSegment::Kind::Arc || s.kind == PathSegment::Kind::Line) {
+      EXPECT_EQ(bound, static_cast<double>(out.size())) << trial;  // exact
+    } else {
+      EXPECT_GE(bound, static_cast<double>(out.size())) << trial;
+    }
+  }
+  // A whole subpath: its start plus every segment's points.
+  auto p = parse_path_data("M0 0 L 10 0 C 20 0 20 10 10 10 A 5 5 0 0 1 10 0");
+  EXPECT_GE(flattened_size_bound(p[0], 0.01), static_cast<double>(flattened(p[0], 0.01).size()));
+}
+
 }  // namespace
 }  // namespace cf::pattern

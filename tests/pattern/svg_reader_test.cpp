@@ -572,6 +572,23 @@ namespace {
 
 // Damaged files (bytes deleted, duplicated or replaced) read or throw
 // cf::Error; nothing else escapes and nothing crashes.
+TEST(SvgReaderBounds, CurvesAtAnAbsurdPrecisionAreRefusedBeforeFlattening) {
+  // A 1 mm sheet (so the tolerance is its floor, 0.005 mm) crossed by curves
+  // 10 km across: each would flatten into some 10^5 points.
+  std::string body =
+      R"svg(<rect x="0" y="0" width="1" height="1" stroke="#000"/><path id="v" stroke="#00f" d="M0,0)svg";
+  for (int i = 0; i < 100; ++i) body += " C9e6,9e6 -9e6,9e6 1,1";
+  body += R"svg("/>)svg";
+  EXPECT_EQ(
+      error_of(sheet(body)),
+      "t.svg: flattening the curves needs about 1.31e+07 points, more than the limit of 1e+07 (raise it with "
+      "CF_MAX_CURVE_POINTS=N)");
+  // The same curves at a tolerance they can take are read.
+  PatternOptions coarse;
+  coarse.curve_tolerance_mm = 1000;
+  EXPECT_EQ(error_of(sheet(body), coarse), "");
+}
+
 TEST(SvgReaderFuzz, DamagedFilesReadOrFailWithAnError) {
   const std::string base = sheet(R"svg(<style>.v{stroke:#00f}</style>
     <rect x="0" y="0" width="100" height="100" stroke="#000"/>
