@@ -137,7 +137,7 @@ class SvgReader {
   }
 
   // flattened(), refused before the work when this reading's points would
-  // pass kMaxCurvePoints.
+  // pass kMaxCurvePoints (for the coarse flattenings that measure boxes).
   std::vector<Vector2d> flat(const Subpath& sp, double tolerance) const {
     m_curve_points += flattened_size_bound(sp, tolerance);
     check_resource(kMaxCurvePoints, m_curve_points, "points", "flattening the curves", m_name);
@@ -746,11 +746,16 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
                           CreasePattern& cp) const {
   const double tol =
       m_options.curve_tolerance_mm > 0 ? m_options.curve_tolerance_mm : default_curve_tolerance(diagonal);
+  // All the points first, so that a file over the bound is refused before
+  // any is made (the scaled drawing at tol as the unscaled one at tol / scale).
+  for (const auto& [c, kind] : kept)
+    for (const Subpath& sp0 : c.drawn->subpaths) m_curve_points += flattened_size_bound(sp0, tol / scale);
+  check_resource(kMaxCurvePoints, m_curve_points, "points", "flattening the curves", m_name);
   std::vector<std::string> degenerate;
   for (const auto& [c, kind] : kept) {
     for (const Subpath& sp0 : c.drawn->subpaths) {
       Subpath sp = scale == 1 ? sp0 : transformed(sp0, Affine2d(Eigen::Scaling(scale, scale)));
-      std::vector<Vector2d> pts = flat(sp, tol);
+      std::vector<Vector2d> pts = flattened(sp, tol);
       // Repeated points (zero-length segments such as "l0,0") carry nothing.
       const double eps = 1e-12 * std::max(1.0, diagonal);
       std::vector<Vector2d> clean;
