@@ -29,9 +29,10 @@ using Eigen::Vector2d;
 constexpr double kMmPerPx = 25.4 / 96.0;
 // Past this a coordinate is a mistake (a unit slip, a runaway transform), not paper.
 constexpr double kAbsurdMm = 1e7;
-// Points one reading may flatten its curves into: far more than a mesh takes
-// (CF_MAX_TRIANGLES), far less than a few curves at an absurd precision make.
-constexpr ResourceLimit kMaxCurvePoints{"CF_MAX_CURVE_POINTS", 1e7};
+// Points one reading may flatten its curves into: some hundred times what a
+// curved pattern needs, far less than a few curves at an absurd precision
+// make (10^7 points took 20 s to read in the fuzz build, and longer to mesh).
+constexpr ResourceLimit kMaxCurvePoints{"CF_MAX_CURVE_POINTS", 1e6};
 // Deeper element nesting than this is refused before the (recursive) walk: no
 // drawing program nests groups anywhere near it, and 10^5 levels would
 // overflow the stack.

@@ -581,7 +581,7 @@ TEST(SvgReaderBounds, CurvesAtAnAbsurdPrecisionAreRefusedBeforeFlattening) {
   body += R"svg("/>)svg";
   EXPECT_EQ(
       error_of(sheet(body)),
-      "t.svg: flattening the curves needs about 1.31e+07 points, more than the limit of 1e+07 (raise it with "
+      "t.svg: flattening the curves needs about 1.31e+07 points, more than the limit of 1e+06 (raise it with "
       "CF_MAX_CURVE_POINTS=N)");
   // The same curves at a tolerance they can take are read.
   PatternOptions coarse;
