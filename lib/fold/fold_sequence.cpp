@@ -383,14 +383,19 @@ StepResult FoldSequence::solve_step(int step) {
   // The stop rule's scale: what posing this step's angles on the last
   // solution disturbed, before the predictor removes most of it.
   const double E0 = m->solver.energy().total();
+  // One solver call, its iterations and factorisations counted in the step's figures.
+  const auto solve_counted = [&](primo::PrimoSolver& solver) {
+    const primo::SolveStats stats = solver.solve();
+    r.factorizations += stats.factorizations;
+    r.iterations += static_cast<int>(stats.iterations.size());
+    for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
+    return stats;
+  };
   const auto iterate_on = [&](primo::PrimoSolver& solver, double E_scale, int budget) {
     bool converged = false;
     for (int used = 0; used < budget;) {
-      const primo::SolveStats stats = solver.solve();
-      r.factorizations += stats.factorizations;
-      r.iterations += static_cast<int>(stats.iterations.size());
+      const primo::SolveStats stats = solve_counted(solver);
       used += std::max(1, static_cast<int>(stats.iterations.size()));
-      for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
       // Done at the energy floor, when no descent is left, or when a call's
       // iterations gain less than `tolerance` of what posing this step cost.
       if (stats.converged || stats.iterations.empty() ||
@@ -435,10 +440,7 @@ StepResult FoldSequence::solve_step(int step) {
     if (!seed && m->predict()) {
       m->pose(step);
       const int before_round = r.iterations;
-      const primo::SolveStats stats = m->solver.solve();
-      r.factorizations += stats.factorizations;
-      r.iterations += static_cast<int>(stats.iterations.size());
-      for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
+      const primo::SolveStats stats = solve_counted(m->solver);
       if (stats.energy_end < E0) {
         corrected = true;
         r.predicted = true;
