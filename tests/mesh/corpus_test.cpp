@@ -57,20 +57,8 @@ void expect_meshes(const fs::path& file) {
   // sharpest input: Sweet_Dreams 1.28° / 2.85°, comet 7.00° / 9.79°,
   // huffmanTower 2.93° / 4.61°; see the README's mesh section).
   const std::set<std::string> not_yet = {"Sweet_Dreams_Opus_T-41.svg", "comet.svg", "huffmanTower.svg"};
-  double sharpest = 180, smallest = 180;
-  std::vector<std::vector<double>> dirs(m.V.rows());
-  for (int e = 0; e < m.E.rows(); ++e)
-    if (m.edge_source[e] >= 0) {
-      const Eigen::Vector2d d = (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).transpose();
-      dirs[m.E(e, 0)].push_back(std::atan2(d.y(), d.x()));
-      dirs[m.E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
-    }
-  for (auto& d : dirs) {
-    std::sort(d.begin(), d.end());
-    for (size_t i = 0; d.size() >= 2 && i < d.size(); ++i)
-      sharpest = std::min(
-          sharpest, ((i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i]) * 180 / std::numbers::pi);
-  }
+  const double sharpest = testing::sharpest_input_angle(m);
+  double smallest = 180;
   const std::set<int> split(m.crease_split_vertices.begin(), m.crease_split_vertices.end());
   for (int f = 0; f < m.F.rows(); ++f) {
     if (split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2))) continue;

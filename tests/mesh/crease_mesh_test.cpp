@@ -323,27 +323,7 @@ TEST(CreaseMesh, RunawayRefinementIsCappedWithAWarning) {
 namespace cf::mesh {
 namespace {
 
-// The smallest angle (degrees) between two drawn mesh edges (edges with a
-// source) meeting at a vertex: the sharpest angle the input itself makes.
-double sharpest_input_angle(const CreaseMesh& m) {
-  std::vector<std::vector<double>> dirs(m.V.rows());
-  for (int e = 0; e < m.E.rows(); ++e)
-    if (m.edge_source[e] >= 0) {
-      const Eigen::Vector2d d = (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).transpose();
-      dirs[m.E(e, 0)].push_back(std::atan2(d.y(), d.x()));
-      dirs[m.E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
-    }
-  double sharpest = 180;
-  for (auto& d : dirs) {
-    if (d.size() < 2) continue;
-    std::sort(d.begin(), d.end());
-    for (size_t i = 0; i < d.size(); ++i) {
-      const double gap = (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i];
-      sharpest = std::min(sharpest, gap * 180 / std::numbers::pi);
-    }
-  }
-  return sharpest;
-}
+using testing::sharpest_input_angle;
 
 // A curve leaving a straight crease tangentially (an arc of radius 50 mm
 // drawn in 2° chords): its first chord makes 1° with the crease, a sliver.

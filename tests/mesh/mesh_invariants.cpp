@@ -212,23 +212,9 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
   // concentric shells of split points (its "clusters") and leaves the
   // triangles between the shells as they come. Also exempt: triangles around the vertices that split triangles
   // lying on two creases, inserted after refinement.
-  std::vector<std::vector<double>> drawn_dirs(nv);
-  for (int e = 0; e < ne; ++e)
-    if (mesh.edge_source[e] >= 0) {
-      const Vec d = P(E(e, 1)) - P(E(e, 0));
-      drawn_dirs[E(e, 0)].push_back(std::atan2(d.y(), d.x()));
-      drawn_dirs[E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
-    }
+  const std::vector<double> drawn_angle = sharpest_drawn_angle_at(mesh);
   std::vector<char> sharp(nv, 0), near_sharp(nv, 0);
-  for (int v = 0; v < nv; ++v) {
-    auto& d = drawn_dirs[v];
-    if (d.size() < 2) continue;
-    std::sort(d.begin(), d.end());
-    for (size_t i = 0; i < d.size(); ++i) {
-      double gap = (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i];
-      if (gap < 60 * std::numbers::pi / 180 - 1e-9) sharp[v] = 1;
-    }
-  }
+  for (int v = 0; v < nv; ++v) sharp[v] = drawn_angle[v] < 60 - 1e-9 * 180 / std::numbers::pi;
   // "Near": within twice the longest drawn edge at the sharp vertex, the
   // reach of its shells.
   {
@@ -381,6 +367,32 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
     EXPECT_NEAR(got, src, 0.005 * src + 1e-9) << "length of edges from " << static_cast<char>(k) << " lines";
     EXPECT_LE(s.of(k).length_mm, got + 1e-9);
   }
+}
+
+std::vector<double> sharpest_drawn_angle_at(const CreaseMesh& mesh) {
+  std::vector<std::vector<double>> dirs(mesh.V.rows());
+  for (int e = 0; e < mesh.E.rows(); ++e)
+    if (mesh.edge_source[e] >= 0) {
+      const Eigen::Vector2d d = (mesh.V.row(mesh.E(e, 1)) - mesh.V.row(mesh.E(e, 0))).transpose();
+      dirs[mesh.E(e, 0)].push_back(std::atan2(d.y(), d.x()));
+      dirs[mesh.E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
+    }
+  std::vector<double> sharpest(dirs.size(), 180);
+  for (size_t v = 0; v < dirs.size(); ++v) {
+    auto& d = dirs[v];
+    if (d.size() < 2) continue;
+    std::sort(d.begin(), d.end());
+    for (size_t i = 0; i < d.size(); ++i) {
+      const double gap = (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i];
+      sharpest[v] = std::min(sharpest[v], gap * 180 / std::numbers::pi);
+    }
+  }
+  return sharpest;
+}
+
+double sharpest_input_angle(const CreaseMesh& mesh) {
+  const std::vector<double> at = sharpest_drawn_angle_at(mesh);
+  return at.empty() ? 180 : *std::min_element(at.begin(), at.end());
 }
 
 }  // namespace cf::mesh::testing

@@ -4,6 +4,7 @@
 // and corpus tests.
 
 #include <string>
+#include <vector>
 
 #include "mesh/crease_mesh.h"
 #include "pattern/crease_pattern.h"
@@ -14,5 +15,13 @@ namespace cf::mesh::testing {
 /// `name` labels failures.
 void expect_mesh_invariants(const pattern::CreasePattern& pattern, const MeshOptions& options,
                             const CreaseMesh& mesh, const std::string& name);
+
+/// Per vertex, the smallest angle (degrees) between two drawn edges (edges
+/// with a source) meeting there: the sharpest angle the input makes at it;
+/// 180 where fewer than two drawn edges meet.
+std::vector<double> sharpest_drawn_angle_at(const CreaseMesh& mesh);
+
+/// The smallest of sharpest_drawn_angle_at() over the mesh (180 if none).
+double sharpest_input_angle(const CreaseMesh& mesh);
 
 }  // namespace cf::mesh::testing
