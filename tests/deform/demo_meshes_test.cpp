@@ -56,10 +56,10 @@ TEST(DemoMeshes, ValidClosedWhereClaimedAndOutward) {
 }
 
 TEST(DemoMeshes, SegmentCountsGiveFaceCounts) {
-  EXPECT_EQ(cf::deform::demo_mesh({DemoShape::kSphere, {}, 1, {50, 31, 0}}).F.rows(), 3000);
+  EXPECT_EQ(cf::deform::demo_mesh({DemoShape::kSphere, Eigen::Vector3d::Zero(), 1, {50, 31, 0}}).F.rows(), 3000);
   EXPECT_EQ(cf::deform::demo_mesh({DemoShape::kBar, {10, 1, 1}, 1, {100, 10, 10}}).F.rows(), 8400);
-  EXPECT_EQ(cf::deform::demo_mesh({DemoShape::kPlane, {}, 1, {7, 5, 0}}).F.rows(), 70);
-  EXPECT_EQ(cf::deform::demo_mesh({DemoShape::kCylinder, {}, 1, {12, 3, 0}}).F.rows(), 72);
+  EXPECT_EQ(cf::deform::demo_mesh({DemoShape::kPlane, Eigen::Vector3d::Zero(), 1, {7, 5, 0}}).F.rows(), 70);
+  EXPECT_EQ(cf::deform::demo_mesh({DemoShape::kCylinder, Eigen::Vector3d::Zero(), 1, {12, 3, 0}}).F.rows(), 72);
   const auto bar = cf::deform::demo_mesh({DemoShape::kBar, {8, 1, 1}, 4, Eigen::Vector3i::Zero()});
   EXPECT_EQ(bar.F.rows(), 4 * (32 * 4 + 4 * 4 + 32 * 4));
   EXPECT_EQ(bar.V.col(0).minCoeff(), 0);
@@ -75,5 +75,5 @@ TEST(DemoMeshes, DeterministicAndNamed) {
   for (const auto shape : {DemoShape::kBar, DemoShape::kPlane, DemoShape::kCylinder, DemoShape::kSphere})
     EXPECT_EQ(cf::deform::demo_shape_named(cf::deform::demo_shape_name(shape)), shape);
   EXPECT_THROW(cf::deform::demo_shape_named("torus"), cf::Error);
-  EXPECT_THROW(cf::deform::demo_mesh({DemoShape::kPlane, {}, 1, {5000, 5000, 0}}), cf::Error);
+  EXPECT_THROW(cf::deform::demo_mesh({DemoShape::kPlane, Eigen::Vector3d::Zero(), 1, {5000, 5000, 0}}), cf::Error);
 }
