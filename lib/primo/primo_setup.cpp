@@ -81,6 +81,17 @@ void PrimoSolver::Impl::build_pattern() {
       b.offset[size_t(j)] = offset_of(6 * b.q, 6 * b.p + j);
       CHECK_EQ(offset_of(6 * b.q + 5, 6 * b.p + j), b.offset[size_t(j)] + 5);
     }
+  // Fill-reducing ordering: AMD and CHOLMOD's nested dissection (METIS on
+  // the graph, then constrained AMD), the one with the sparser factor kept.
+  // CHOLMOD's default tries nested dissection only when AMD's fill is
+  // extreme, which the prism systems never reach; measured on the curved
+  // pleat (numbers are the factorisation's flops): AMD stays at 2.5k
+  // triangles (9.3e7), nested dissection takes 10k (1.15e9 → 7.8e8) and 40k
+  // (1.05e10 → 6.2e9, nnz(L) 2.29e7 → 1.89e7).
+  cholmod_common& c = chol.cholmod();
+  c.nmethods = 2;
+  c.method[0].ordering = CHOLMOD_AMD;
+  c.method[1].ordering = CHOLMOD_NESDIS;
   chol.analyzePattern(A);
   CHECK(chol.info() == Eigen::Success);
 }
