@@ -9,6 +9,7 @@
 
 #include "io/json.h"
 #include "mesh/mesh_size.h"
+#include "mesh/plane_angle.h"
 #include "mesh/segment_soup.h"
 #include "mesh/sheet_triangulation.h"
 #include "util/check.h"
@@ -88,11 +89,7 @@ PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& 
 }
 
 double triangle_min_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  auto angle = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-    const Eigen::Vector2d u = q - p, v = r - p;
-    return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
-  };
-  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180 / std::numbers::pi;
+  return std::min({angle_at(a, b, c), angle_at(b, c, a), angle_at(c, a, b)}) * 180 / std::numbers::pi;
 }
 
 // The diagonal of the pattern's bounding box (mm); refuses empty, non-finite

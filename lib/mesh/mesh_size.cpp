@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "mesh/plane_angle.h"
 #include "util/check.h"
 
 namespace cf::mesh {
@@ -79,7 +80,7 @@ SizeField crease_size_field(const SheetPieces& pieces, const std::vector<char>& 
     bool corner = c.size() >= 3 || (c.size() == 1 && !on_outline[v]);
     if (c.size() == 2) {
       const Eigen::Vector2d a = x - other(c[0]), b = other(c[1]) - x;
-      const double turn = std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+      const double turn = angle_between(a, b);
       if (turn > kCornerRad) {
         corner = true;
       } else if (ratio > 0 && turn > 0) {
