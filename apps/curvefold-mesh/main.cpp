@@ -77,6 +77,14 @@ int main(int argc, char** argv) {
   app.add_option("--min-angle", mesh_options.min_angle_deg, "smallest triangle angle refinement aims for, degrees")
       ->capture_default_str()
       ->check(number_in(0, cf::mesh::kMaxMinAngleDeg, "degrees"));
+  app.add_option("--curvature-strain", mesh_options.curvature_strain,
+                 "triangle size next to a curved crease of radius R is sqrt(24 x this) R (0: no grading)")
+      ->capture_default_str()
+      ->check(number_in(0, 0.04));
+  app.add_option("--end-size", mesh_options.end_size_ratio,
+                 "triangle size at crease ends inside the sheet and crossings, fraction of the max edge (0: none)")
+      ->capture_default_str()
+      ->check(number_in(0, 1));
   app.add_option("--curve-tolerance", pattern_options.curve_tolerance_mm,
                  "largest distance between a curve and its flattened polyline, mm (0: from the size)")
       ->check(non_negative("mm"));

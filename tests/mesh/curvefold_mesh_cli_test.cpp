@@ -160,6 +160,26 @@ TEST(CurvefoldMesh, BadOptionsExitTwo) {
   EXPECT_EQ(r.files, std::vector<std::string>{"one.svg"});
 }
 
+// The sizing options reach the mesher: a circular valley of radius 10 mm
+// asks for triangles of sqrt(0.024) R = 1.55 mm beside it by default (1.547
+// from the radius its polyline turns at; curvature strain 1e-3)
+// and for none with both gradings off; values out of range are refused.
+TEST(CurvefoldMesh, SizingOptionsReachTheMesher) {
+  const std::string circle =
+      std::string(kSquare) + R"(<circle cx="50" cy="50" r="10" stroke="#00f" opacity="0.5"/></svg>)";
+  const MeshRun graded = run_mesh("c.svg", circle);
+  ASSERT_EQ(graded.status, 0) << graded.err;
+  EXPECT_NE(graded.err.find("triangles graded down to 1.54"), std::string::npos) << graded.err;
+  const MeshRun plain = run_mesh("c.svg", circle, "--curvature-strain 0 --end-size 0");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(plain.err.find("graded down"), std::string::npos) << plain.err;
+  for (const char* bad : {"--curvature-strain 0.5", "--curvature-strain -1", "--end-size 2"}) {
+    const MeshRun r = run_mesh("c.svg", circle, bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_EQ(r.files, std::vector<std::string>{"c.svg"}) << bad;
+  }
+}
+
 }  // namespace
 
 namespace {
