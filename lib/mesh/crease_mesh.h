@@ -83,7 +83,8 @@ struct MeshSummary {
   double smallest_size_mm = 0;
   int size_sources = 0;  ///< crease points that ask for triangles smaller than max_edge_mm
   double sheet_area_mm2 = 0;
-  /// Triangles that had two or more crease edges (M, V, U) and were split.
+  /// Triangles that had two or more crease edges (M, V, U) and were split
+  /// (one vertex each, which may split a neighbour too).
   int crease_pair_splits = 0;
   /// Triangles on two creases kept whole: they fill the wedge between two
   /// creases that meet at less than twice min_angle_deg, where any split
@@ -115,9 +116,10 @@ struct CreaseMesh {
   std::string source_assignment;
   /// Vertices inserted to split triangles lying on two creases (except in
   /// sharp wedges, MeshSummary::sharp_wedges) or spanning from one crease to
-  /// another (ascending).
+  /// another (ascending): each inside the triangle or on one of its
+  /// triangulation sides, whichever leaves the largest smallest angle.
   /// Refinement does not run after them, so the triangles around them may
-  /// have up to half the angles of the triangle they split.
+  /// have down to half the angles of the triangles they split.
   std::vector<int> crease_split_vertices;
   MeshSummary summary;
 };

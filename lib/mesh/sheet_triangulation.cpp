@@ -17,8 +17,10 @@
 #include <deque>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include "mesh/mesh_size.h"
+#include "mesh/plane_angle.h"
 #include "util/check.h"
 
 namespace cf::mesh {
@@ -317,32 +319,92 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
       }
     }
   }
-  // Split every triangle lying on two creases at its incentre. Its three new
-  // triangles have one old side each, so at most one crease edge; the flips
-  // that follow only make triangles around the new vertex, which has no
-  // crease. One pass suffices; the loop is a guard. Refinement is not run
-  // again: a point between two creases meeting at a vertex encroaches both,
-  // and re-refining would split them back into a triangle spanning the
-  // wedge. The price is that the new triangles halve the angles of the old,
-  // so a triangle filling the wedge between two creases that meet at less
-  // than twice the angle bound is kept whole: any vertex inside that wedge
-  // would cut the drawing's own angle there. The folder takes a triangle on
-  // two creases as a stiff hinge between units (fold/crease_units.h).
+  // Split every triangle lying on two creases. Its new triangles have one
+  // old side each, so at most one crease edge; the flips that follow only
+  // make triangles around the new vertex, which has no crease. Refinement is
+  // not run again: a point between two creases meeting at a vertex
+  // encroaches both, and re-refining would split them back into a triangle
+  // spanning the wedge. The price is that the new triangles divide angles
+  // of the old: a point inside the triangle (its incentre) halves all three,
+  // a point on its free side (when that side is a plain triangulation edge)
+  // divides only the two angles facing that side, its own and its
+  // neighbour's; whichever leaves the largest smallest angle is taken
+  // (best_split). A triangle filling the wedge between two creases that meet
+  // at less than twice the angle bound is kept whole: any vertex inside that
+  // wedge would cut the drawing's own angle there. The folder takes a
+  // triangle on two creases as a stiff hinge between units
+  // (fold/crease_units.h).
   const double keep_below = 2 * options.min_angle_deg * std::numbers::pi / 180;
+  auto at = [](Tr::Vertex_handle v) { return Eigen::Vector2d(v->point().x(), v->point().y()); };
   // The angle at the vertex the triangle's two crease edges share.
   auto wedge_angle = [&](Tr::Face_handle f) {
     int free = 0;  // the side that is not a crease: the wedge's apex is opposite it
     for (int i = 0; i < 3; ++i)
       if (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) free = i;
-    const auto& o = f->vertex(free)->point();
-    const auto &a = f->vertex(Tr::cw(free))->point(), &b = f->vertex(Tr::ccw(free))->point();
-    const double ux = a.x() - o.x(), uy = a.y() - o.y(), vx = b.x() - o.x(), vy = b.y() - o.y();
-    return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+    return angle_at(at(f->vertex(free)), at(f->vertex(Tr::cw(free))), at(f->vertex(Tr::ccw(free))));
   };
+  // The smallest angle (radians) of the triangles fanning from p over the
+  // polygon `ring` (closed).
+  auto fan_min_angle = [](const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& ring) {
+    double m = std::numbers::pi;
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const Eigen::Vector2d &x = ring[k], &y = ring[(k + 1) % ring.size()];
+      m = std::min({m, angle_at(p, x, y), angle_at(x, y, p), angle_at(y, p, x)});
+    }
+    return m;
+  };
+  // Where to split face f: its incentre, or a point of one of `sides` (a
+  // side is named by the vertex opposite it; only plain triangulation edges
+  // with a sheet face beyond on at most one crease, which is split too),
+  // whichever leaves the largest smallest angle. side -1: the incentre.
+  struct Split {
+    Eigen::Vector2d point;
+    int side = -1;
+  };
+  auto best_split = [&](Tr::Face_handle f, const std::vector<int>& sides) {
+    const Eigen::Vector2d a = at(f->vertex(0)), b = at(f->vertex(1)), c = at(f->vertex(2));
+    const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+    Split best{(la * a + lb * b + lc * c) / (la + lb + lc), -1};
+    double best_angle = fan_min_angle(best.point, {a, b, c});
+    for (int i : sides) {
+      const Tr::Face_handle n = f->neighbor(i);
+      // Not into a face on two creases: a sharp wedge kept whole stays whole.
+      if (f->is_constrained(i) || tr.is_infinite(n) || !n->is_in_domain() || crease_edges(n) >= 2) continue;
+      const Eigen::Vector2d u = at(f->vertex(Tr::cw(i))), w = at(f->vertex(Tr::ccw(i)));
+      const std::vector<Eigen::Vector2d> ring = {at(f->vertex(i)), u, at(n->vertex(n->index(f))), w};
+      for (int k = 6; k <= 14; ++k) {
+        const Eigen::Vector2d p = u + (k / 20.0) * (w - u);
+        const double m = fan_min_angle(p, ring);
+        if (m > best_angle) best_angle = m, best = {p, i};
+      }
+    }
+    return best;
+  };
+  // Chooses a split for every face `wanted` names, one per face and its
+  // neighbour in a round (a split on a side changes both), inserts them and
+  // returns how many.
   std::vector<Tr::Vertex_handle> splits;
-  for (int round = 0; round < 4; ++round) {
+  auto split_round = [&](const std::vector<std::pair<Tr::Face_handle, std::vector<int>>>& wanted) {
+    std::set<Tr::Face_handle> touched;
+    std::vector<K::Point_2> points;
+    for (const auto& [f, sides] : wanted) {
+      if (touched.count(f)) continue;
+      Split s = best_split(f, sides);
+      if (s.side >= 0) {
+        if (touched.count(f->neighbor(s.side)))
+          s = best_split(f, {});
+        else
+          touched.insert(f->neighbor(s.side));
+      }
+      touched.insert(f);
+      points.emplace_back(s.point.x(), s.point.y());
+    }
+    for (const auto& p : points) splits.push_back(tr.insert(p));
+    return static_cast<int>(points.size());
+  };
+  for (int round = 0; round < 8; ++round) {
     mark_sheet();
-    std::vector<K::Point_2> centres;
+    std::vector<std::pair<Tr::Face_handle, std::vector<int>>> wanted;
     int kept = 0;
     for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
       if (!f->is_in_domain() || crease_edges(f) < 2) continue;
@@ -350,25 +412,24 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
         ++kept;
         continue;
       }
-      const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
-                   lc = std::sqrt(CGAL::squared_distance(a, b));
-      const double w = la + lb + lc;
-      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
+      std::vector<int> sides;
+      for (int i = 0; i < 3; ++i)
+        if (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) sides.push_back(i);
+      wanted.emplace_back(f, sides);
     }
     out.sharp_wedges = kept;
-    if (centres.empty()) break;
-    out.crease_pair_splits += static_cast<int>(centres.size());
-    for (const auto& c : centres) splits.push_back(tr.insert(c));
+    if (wanted.empty()) break;
+    out.crease_pair_splits += split_round(wanted);
   }
   mark_sheet();
 
   // A triangle on one crease whose third vertex lies on another crease spans
   // the strip between them. The folder moves each crease edge's two
   // triangles as one unit, so a strip made only of such triangles would be
-  // frozen rigid; an interior vertex in each gives the strip free triangles.
-  // One pass: the new triangles either keep the old crease edge with the
-  // new vertex opposite, or have no crease edge.
+  // frozen rigid; a vertex off the creases (best_split: inside it, or on one
+  // of its other two sides) gives the strip free triangles: the new
+  // triangles either keep the old crease edge with the new vertex opposite,
+  // or have no crease edge.
   if (options.free_strips) {
     auto on_crease = [&](Tr::Vertex_handle v) {
       auto e = tr.incident_edges(v), end = e;
@@ -379,21 +440,19 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
       } while (++e != end);
       return false;
     };
-    std::vector<K::Point_2> centres;
-    for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
-      if (!f->is_in_domain() || crease_edges(f) != 1) continue;
-      int i = 0;
-      while (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) ++i;
-      if (!on_crease(f->vertex(i))) continue;
-      const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
-                   lc = std::sqrt(CGAL::squared_distance(a, b));
-      const double w = la + lb + lc;
-      centres.emplace_back((la * a.x() + lb * b.x() + lc * c.x()) / w, (la * a.y() + lb * b.y() + lc * c.y()) / w);
+    for (int round = 0; round < 8; ++round) {
+      std::vector<std::pair<Tr::Face_handle, std::vector<int>>> wanted;
+      for (auto f = tr.finite_faces_begin(); f != tr.finite_faces_end(); ++f) {
+        if (!f->is_in_domain() || crease_edges(f) != 1) continue;
+        int i = 0;
+        while (!(f->is_constrained(i) && is_crease[edge_piece(f, i)])) ++i;
+        if (!on_crease(f->vertex(i))) continue;
+        wanted.emplace_back(f, std::vector<int>{Tr::cw(i), Tr::ccw(i)});
+      }
+      if (wanted.empty()) break;
+      out.strip_splits += split_round(wanted);
+      mark_sheet();
     }
-    out.strip_splits = static_cast<int>(centres.size());
-    for (const auto& c : centres) splits.push_back(tr.insert(c));
-    mark_sheet();
   }
 
   // Vertices of sheet triangles only (refinement may have put some outside

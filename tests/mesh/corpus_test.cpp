@@ -50,8 +50,10 @@ void expect_meshes(const fs::path& file) {
   for (const auto& w : m.summary.warnings) EXPECT_EQ(w.find("refinement stopped"), std::string::npos) << w;
   // The min-angle rule over the whole mesh: no triangle sharper than the
   // bound or, where the drawing itself is sharper, than its sharpest angle,
-  // except around the vertices inserted after refinement, which halve the
-  // angles of the triangle they split (the rule near each sharp vertex is in
+  // except around the vertices inserted after refinement, which may halve
+  // the angles of the triangle they split where a point on one of its sides
+  // is no better than its incentre (HexSpiralTess 12.8° against 16.1°,
+  // waterbomb 14.3°; the rule near each sharp vertex is in
   // expect_mesh_invariants). Not met yet on three drawings, where CGAL's
   // refinement stops short beside clusters of drawn lines (smallest against
   // sharpest input: Sweet_Dreams 1.28° / 2.85°, comet 7.00° / 9.79°,

@@ -260,6 +260,20 @@ TEST(CreaseMesh, NoTriangleOnTwoCreases) {
   EXPECT_GT(m.summary.crease_pair_splits, 0);
 }
 
+// Three creases from the middle of a square at 90° and 135° apart: the
+// triangle refinement leaves on two of them is split on its free side,
+// which divides only the angles facing that side, so every triangle keeps
+// the 25° bound (its incentre would halve all of its angles: 22.5° here).
+TEST(CreaseMesh, SplitsOfTrianglesOnTwoCreasesKeepTheAngleBound) {
+  auto p = pattern_of({square(0, 0, 100, "sheet"), line({{50, 50}, {100, 50}}, LineKind::Mountain, -90, "east"),
+                       line({{50, 50}, {50, 0}}, LineKind::Valley, 90, "south"),
+                       line({{50, 50}, {0, 100}}, LineKind::Valley, 90, "north-west")});
+  const MeshOptions o;
+  const CreaseMesh m = checked_mesh(p, o, "three creases");
+  ASSERT_GT(m.summary.crease_pair_splits, 0);
+  EXPECT_GE(m.summary.smallest_angle_deg, o.min_angle_deg);
+}
+
 TEST(CreaseMesh, SameInputSameBytes) {
   std::vector<Line> lines{square(0, 0, 80, "sheet")};
   for (int i = 1; i <= 3; ++i)
