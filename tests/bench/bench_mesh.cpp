@@ -1,17 +1,19 @@
 // curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K]: meshes a
 // large generated curved-crease pattern and reports time and size, against the
 // constrained Delaunay triangulation of the same lines without refinement,
-// measured in the same run. Then the discretisation figure: a single circular
-// valley (radius 100 mm, 90 degrees) meshed at the default size and at 1/2
-// and 1/4 of it (max edge, curve tolerance and curvature grading scaled
-// together), each folded to 90 degrees in 30-degree steps, solved far past
-// the fold stage's default (tolerance 1e-12, up to 1000 iterations per step;
-// --fold-* change it), and the max strain of each, with the iterations spent
-// and whether every step converged. Its exact fold is an
-// isometry at a constant fold angle along the crease: both sides become
-// cones with their apex over the circle's centre, the crease a circle of
-// radius R cos(rho/2), so every strain is discretisation (and solver) error.
-// Ends with one JSON line.
+// measured in the same run. Then the discretisation figures of a single
+// circular valley (radius 100 mm, 90 degrees) meshed at the default size and
+// at 1/2 and 1/4 of it (max edge, chord sagitta and curvature grading scaled
+// together). Its exact fold is an isometry at a constant fold angle along
+// the crease: both sides become cones with their apex over the circle's
+// centre, the crease a circle of radius R cos(rho/2), so every strain is
+// discretisation (and solver) error. First, without a solver, the strain of
+// each mesh mapped onto that exact fold (every vertex where the isometry
+// takes it): the mesh's own error, an upper bound for its best state. Then
+// each mesh folded to 90 degrees in 30-degree steps by the fold stage,
+// solved far past its default (tolerance 1e-12, up to 1000 iterations per
+// step; --fold-* change it), with its max strain, the iterations spent and
+// whether every step converged. Ends with one JSON line.
 
 #include <cmath>
 #include <cstdio>
@@ -65,6 +67,13 @@ cf::pattern::CreasePattern big_pattern(int rings) {
   return p;
 }
 
+// A figure for the JSON line, to four significant digits.
+std::string number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
 struct FoldFigure {
   int triangles = 0;
   double strain_max = 0;
@@ -73,12 +82,15 @@ struct FoldFigure {
   bool converged = true;  // every step stopped on its tolerance
 };
 
-// Meshes the arc at `scale` times the default sizes and folds it to 90°.
+// The arc meshed at `scale` times the default sizes.
+cf::mesh::CreaseMesh arc_mesh(double scale) {
+  namespace t = cf::mesh::testing;
+  return cf::mesh::crease_mesh(t::isometric_arc_pattern(t::arc_chord_sagitta(scale)), t::arc_mesh_options(scale));
+}
+
+// That mesh folded to 90°.
 FoldFigure folded_arc(double scale, const cf::fold::FoldOptions& fold_options) {
-  cf::mesh::MeshOptions o;
-  o.max_edge_mm = scale * std::hypot(200, 120) / 40;
-  o.curvature_strain *= scale * scale;
-  const auto mesh = cf::mesh::crease_mesh(cf::mesh::testing::isometric_arc_pattern(0.05 * scale * scale), o);
+  const auto mesh = arc_mesh(scale);
   const auto fm = cf::fold::fold_mesh_from_document(cf::mesh::mesh_fold_document(mesh, "bench"), "arc");
   const cf::fold::FoldOptions& fo = fold_options;
   cf::Timer t;
@@ -170,9 +182,23 @@ int main(int argc, char** argv) {
       "and %d strip splits, %.3f s (%.0f triangles/s)\n",
       m.max_edge_mm, m.min_angle_deg, m.vertices, m.triangles, m.smallest_angle_deg, m.crease_pair_splits,
       m.strip_splits, s, m.triangles / s);
-  // The discretisation figure, finest last.
-  std::string strains, ratios, iterations, converged;
   double prev = 0;
+  // The discretisation figures, finest last: the meshes mapped onto the
+  // exact fold, then folded.
+  std::string mapped, mapped_ratios;
+  for (int level = 0; level < 3; ++level) {
+    const double scale = std::pow(0.5, level);
+    const auto mesh = arc_mesh(scale);
+    const auto r = cf::mesh::testing::mapped_arc_strain(mesh, 90);
+    std::printf(
+        "arc at %g x the default size: %d triangles, mapped onto the exact fold at 90 deg: max strain %.4g%%%s\n",
+        scale, mesh.summary.triangles, 100 * r.strain_max,
+        r.crease_on_circle ? "" : " (crease off the circle: not an isometry)");
+    mapped += (level ? "," : "") + number(r.strain_max);
+    if (level) mapped_ratios += (level > 1 ? "," : "") + number(prev / r.strain_max);
+    prev = r.strain_max;
+  }
+  std::string strains, ratios, iterations, converged;
   for (int level = first_level; level < fold_levels; ++level) {
     const double scale = std::pow(0.5, level);
     const FoldFigure f = folded_arc(scale, fo);
@@ -182,19 +208,21 @@ int main(int argc, char** argv) {
         f.seconds);
     std::fflush(stdout);
     const bool first = level == first_level;
-    strains += (first ? "" : ",") + std::to_string(f.strain_max);
+    strains += (first ? "" : ",") + number(f.strain_max);
     iterations += (first ? "" : ",") + std::to_string(f.iterations);
     converged += std::string(first ? "" : ",") + (f.converged ? "true" : "false");
-    if (!first) ratios += (level > first_level + 1 ? "," : "") + std::to_string(prev / f.strain_max);
+    if (!first) ratios += (level > first_level + 1 ? "," : "") + number(prev / f.strain_max);
     prev = f.strain_max;
   }
   std::printf(
       "{\"bench\":\"mesh\",\"triangles\":%d,\"seconds\":%.4f,\"baseline_cdt_seconds\":%.4f,"
-      "\"baseline_cdt_triangles\":%d,\"over_baseline\":%.3f,\"arc_strain_max_by_size\":[%s],"
+      "\"baseline_cdt_triangles\":%d,\"over_baseline\":%.3f,\"arc_mapped_strain_max_by_size\":[%s],"
+      "\"arc_mapped_ratio_per_halving\":[%s],\"arc_strain_max_by_size\":[%s],"
       "\"arc_strain_ratio_per_halving\":[%s],\"arc_fold_iterations\":[%s],\"arc_fold_converged\":[%s],"
       "\"arc_fold\":{\"creases\":\"%s\",\"tolerance\":%g,\"max_iterations\":%d,\"step_deg\":%g}}\n",
-      m.triangles, s, base_s, base.summary.triangles, s / base_s, strains.c_str(), ratios.c_str(),
-      iterations.c_str(), converged.c_str(), fo.creases == cf::fold::CreaseModel::kRigid ? "rigid" : "hinged",
-      fo.tolerance, fo.max_iterations, fo.step_deg);
+      m.triangles, s, base_s, base.summary.triangles, s / base_s, mapped.c_str(), mapped_ratios.c_str(),
+      strains.c_str(), ratios.c_str(), iterations.c_str(), converged.c_str(),
+      fo.creases == cf::fold::CreaseModel::kRigid ? "rigid" : "hinged", fo.tolerance, fo.max_iterations,
+      fo.step_deg);
   return 0;
 }

@@ -11,9 +11,10 @@ add_dependencies(mesh_tests curvefold-mesh)
 # The independent length check: svgelements measures the SVGs' red and blue
 # strokes (less stretches drawn twice, plus the gaps the merge tolerance
 # closes), compared with mesh.fold's mountain and valley edges: within 0.1%,
-# except HexSpiralTess (about -0.2%: its curves' chords at the default curve
-# tolerance, and the hooks its curve ends draw within the snap distance of a
-# hub; a finer flattening glues other patterns' tangent curves together, see
+# except HexSpiralTess (-0.19% / -0.20%: its curves' chords at the default
+# curve tolerance, 0.138 mm on that sheet; -0.06% / -0.07% at 0.03 mm, the
+# rest the hooks its curve ends draw within the snap distance of a hub; a
+# finer default flattening glues other patterns' tangent curves together, see
 # the README's mesh section). The python3 on PATH, the one scripts/deps
 # installs svgelements for; exit 77 (skipped) without it.
 add_test(NAME mesh.svg_lengths

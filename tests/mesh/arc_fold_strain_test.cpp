@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "arc_pattern.h"
 #include "fold/fold_mesh.h"
@@ -18,9 +19,34 @@
 namespace cf::mesh {
 namespace {
 
-// At the default mesh the folded arc stays within 0.1% strain. (Refining the
-// mesh does not lower it further today: at half the size the fold stage's
-// solve, not the mesh, sets the strain; see the mesh benchmark.)
+// Refining the mesh lowers its discretisation error, measured with the mesh
+// mapped onto the exact fold (testing::mapped_arc_strain, no solver): from
+// at most 0.1% at the default size, lower at each halving of the size and at
+// least 9x lower at a quarter of it (3x per halving). It goes as the size
+// squared: the largest is a chord (l / r)^2 / 24 of an edge l across the
+// cone's curvature 1 / r (r the distance from the centre, 80-100 mm on the
+// narrow inner side), so one halving may gain less than 3x and the next more
+// as the longest edge lands at another radius (measured: 0.0144%, 0.0050%,
+// 0.0012%: 2.9x then 4.1x). The fold stage's own converged strain on these
+// meshes is the mesh benchmark's figure.
+TEST(ArcFold, MappedOntoTheExactFoldTheMeshStrainFallsWithTheSize) {
+  std::vector<double> strain;
+  for (int level = 0; level < 3; ++level) {
+    const double scale = std::pow(0.5, level);
+    SCOPED_TRACE(scale);
+    const CreaseMesh mesh = crease_mesh(testing::isometric_arc_pattern(testing::arc_chord_sagitta(scale)),
+                                        testing::arc_mesh_options(scale));
+    const testing::MappedArc mapped = testing::mapped_arc_strain(mesh, 90);
+    ASSERT_TRUE(mapped.crease_on_circle);
+    EXPECT_GT(mapped.strain_max, 0);
+    if (!strain.empty()) EXPECT_LT(mapped.strain_max, strain.back());
+    strain.push_back(mapped.strain_max);
+  }
+  EXPECT_LE(strain[0], 1e-3);
+  EXPECT_GE(strain[0] / strain[2], 9) << strain[0] << " then " << strain[2];
+}
+
+// At the default mesh the folded arc stays within 0.1% strain.
 TEST(ArcFold, DefaultMeshFoldsTheIsometricArcWithinATenthOfAPercent) {
   // Chords of sagitta 0.05 mm: the SVG reader's default at this size.
   const CreaseMesh mesh = crease_mesh(testing::isometric_arc_pattern(0.05));
