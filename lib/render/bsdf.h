@@ -24,6 +24,12 @@ class Bsdf {
   virtual Color eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const = 0;
   /// Solid-angle density with which sample(wo, ·) picks wi.
   virtual double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const = 0;
+  /// eval() and pdf() at once (next-event estimation needs both); a BSDF
+  /// that shares work between them overrides it.
+  virtual Color eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
+    pdf = this->pdf(wo, wi);
+    return eval(wo, wi);
+  }
   /// Samples wi from uniform numbers u (lobe choice and direction: u_lobe in [0,1),
   /// u in [0,1)²). Empty when the sample is absorbed or invalid.
   virtual std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, double u_lobe,

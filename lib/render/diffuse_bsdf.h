@@ -13,6 +13,7 @@ class DiffuseBsdf final : public Bsdf {
 
   Color eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override;
   double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override;
+  Color eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const override;
   std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, double u_lobe,
                                    const Eigen::Vector2d& u) const override;
   Color albedo(const Eigen::Vector3d& wo) const override { return m_albedo; }

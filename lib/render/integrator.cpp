@@ -143,6 +143,7 @@ struct Renderer::Impl {
   // Untextured materials are the same BSDF at every hit: built once.
   std::vector<std::unique_ptr<Bsdf>> fixed_bsdf;
   double offset_scale;  // self-intersection offsets grow with coordinates
+  PixelSampler::SeedKey seed_key;
 
   Impl(const Scene& s, LightChoice light_choice)
       : scene(s), lights(s, light_choice), camera(s.camera, s.film.width, s.film.height) {
@@ -184,6 +185,7 @@ struct Renderer::Impl {
         fixed_bsdf.push_back(std::make_unique<PaperBsdf>(m.paper));
     }
     offset_scale = s.bounds_center.cwiseAbs().maxCoeff() + s.bounds_radius;
+    seed_key = PixelSampler::seed_key(s.film.seed);
   }
 
   // Ray origin moved off the surface at p (geometric normal n) to the side
@@ -373,7 +375,9 @@ struct Renderer::Impl {
       const Eigen::Vector2d ul = p.rng.next2();
       if (const auto ls = lights.sample(sf.p, uc, ul)) {
         const Eigen::Vector3d wi = frame.to_local(ls->wi);
-        const Color f = consistent(ls->wi, wi) ? Color(bsdf.get().eval(wo, wi) * std::abs(wi.z())) : Color::Zero();
+        double bsdf_pdf = 0;
+        const Color f = consistent(ls->wi, wi) ? Color(bsdf.get().eval_pdf(wo, wi, bsdf_pdf) * std::abs(wi.z()))
+                                               : Color::Zero();
         if ((f > 0).any()) {
           // Aimed at the sampled light point itself from the moved origin:
           // stopping short along ls->wi instead can overshoot the light's
@@ -388,7 +392,7 @@ struct Renderer::Impl {
             sd /= len;
             tfar = len * (1 - 1e-4);
           }
-          const double mis_w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf.get().pdf(wo, wi));
+          const double mis_w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf_pdf);
           w.shadow_rays.push_back({so, sd, 0, tfar});
           w.shadow_path.push_back(index);
           w.shadow_value.push_back(p.beta * f * ls->radiance * (mis_w / ls->pdf));
@@ -427,7 +431,7 @@ struct Renderer::Impl {
     w.paths.clear();
     w.active.clear();
     for (int s = 0; s < spp; ++s) {
-      Path& p = w.paths.emplace_back(PixelSampler(scene.film.seed, x, y, s));
+      Path& p = w.paths.emplace_back(PixelSampler(seed_key, x, y, s));
       const Eigen::Vector2d jitter = p.rng.next2();
       const Eigen::Vector2d lens = p.rng.next2();
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);

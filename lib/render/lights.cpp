@@ -219,15 +219,23 @@ double Lights::sun_pdf(int i, const Eigen::Vector3d& dir) const {
 }
 
 Color Lights::quad_radiance(int i, const Eigen::Vector3d& dir) const {
-  const auto& q = m_quads[static_cast<size_t>(i)];
-  if (!q.two_sided && dir.dot(m_quad_normal[static_cast<size_t>(i)]) >= 0) return Color::Zero();
-  return q.radiance;
+  return quad_radiance_at(i, dir.dot(m_quad_normal[static_cast<size_t>(i)]));
 }
 
 double Lights::quad_pdf(int i, const Eigen::Vector3d& dir, double distance) const {
+  return quad_pdf_at(i, dir.dot(m_quad_normal[static_cast<size_t>(i)]), distance);
+}
+
+Color Lights::quad_radiance_at(int i, double cos_n) const {
+  const auto& q = m_quads[static_cast<size_t>(i)];
+  if (!q.two_sided && cos_n >= 0) return Color::Zero();
+  return q.radiance;
+}
+
+double Lights::quad_pdf_at(int i, double cos_n, double distance) const {
   const auto& q = m_quads[static_cast<size_t>(i)];
   if (!(q.radiance > 0).any()) return 0;
-  const double cos_l = std::abs(dir.dot(m_quad_normal[static_cast<size_t>(i)]));
+  const double cos_l = std::abs(cos_n);
   if (cos_l <= 0) return 0;
   return distance * distance / (cos_l * m_quad_area[static_cast<size_t>(i)]) *
          m_quad_choice[static_cast<size_t>(i)];
@@ -251,9 +259,10 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       if (!(dist > 0)) return std::nullopt;
       ls.wi = d / dist;
       ls.distance = dist;
-      ls.radiance = quad_radiance(e.index, ls.wi);
+      const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
+      ls.radiance = quad_radiance_at(e.index, cos_n);
       if (!(ls.radiance > 0).any()) return std::nullopt;
-      ls.pdf = quad_pdf(e.index, ls.wi, dist);
+      ls.pdf = quad_pdf_at(e.index, cos_n, dist);
       if (!(ls.pdf > 0)) return std::nullopt;
       return ls;
     }
@@ -269,8 +278,9 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       }
       const double cos_t = 1 - u.x() * (1 - s.cos_max);
       const double sin_t = std::sqrt(std::max(0.0, 1 - cos_t * cos_t));
-      const double phi = 2 * std::numbers::pi * u.y();
-      ls.wi = (s.dir * cos_t + s.s * (sin_t * std::cos(phi)) + s.t * (sin_t * std::sin(phi))).normalized();
+      double sin_phi, cos_phi;
+      sincos_2pi(u.y(), sin_phi, cos_phi);
+      ls.wi = (s.dir * cos_t + s.s * (sin_t * cos_phi) + s.t * (sin_t * sin_phi)).normalized();
       ls.radiance = s.radiance;
       ls.pdf = 1 / (2 * std::numbers::pi * (1 - s.cos_max)) * e.probability;
       return ls;

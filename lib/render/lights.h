@@ -59,6 +59,10 @@ class Lights {
   double quad_pdf(int i, const Eigen::Vector3d& dir, double distance) const;
 
  private:
+  // quad_radiance() and quad_pdf() from cos_n, dir · the quad's normal
+  // (sample() takes it once for both).
+  Color quad_radiance_at(int i, double cos_n) const;
+  double quad_pdf_at(int i, double cos_n, double distance) const;
   struct Distribution2D;
   enum class Kind { kQuad, kSun, kEnvironment };
   struct Entry {

@@ -1,6 +1,7 @@
 #include "render/microfacet.h"
 
 #include "render/fresnel.h"
+#include "render/sampling.h"
 
 #include <Eigen/Geometry>
 
@@ -46,6 +47,17 @@ double GgxReflection::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) 
   return G1 * distribution(h) / (4 * wo.z());
 }
 
+double GgxReflection::eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
+  pdf = 0;
+  if (wo.z() <= 0 || wi.z() <= 0) return 0;
+  const Eigen::Vector3d h = (wo + wi).normalized();
+  const double D = distribution(h), lambda_o = smith_lambda(wo);
+  pdf = 1 / (1 + lambda_o) * D / (4 * wo.z());
+  const double F = fresnel_dielectric(wo.dot(h), m_eta);
+  const double G2 = 1 / (1 + lambda_o + smith_lambda(wi));
+  return F * D * G2 / (4 * wo.z() * wi.z());
+}
+
 Eigen::Vector3d GgxReflection::visible_normal(const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const {
   // Stretch to the hemisphere configuration, sample the projected disk, unstretch.
   const Eigen::Vector3d vh = Eigen::Vector3d(m_alpha * wo.x(), m_alpha * wo.y(), wo.z()).normalized();
@@ -54,9 +66,10 @@ Eigen::Vector3d GgxReflection::visible_normal(const Eigen::Vector3d& wo, const E
       len2 > 0 ? Eigen::Vector3d(-vh.y(), vh.x(), 0) / std::sqrt(len2) : Eigen::Vector3d(1, 0, 0);
   const Eigen::Vector3d t2 = vh.cross(t1);
   const double r = std::sqrt(u.x());
-  const double phi = 2 * std::numbers::pi * u.y();
-  const double p1 = r * std::cos(phi);
-  double p2 = r * std::sin(phi);
+  double sin_phi, cos_phi;
+  sincos_2pi(u.y(), sin_phi, cos_phi);
+  const double p1 = r * cos_phi;
+  double p2 = r * sin_phi;
   const double s = 0.5 * (1 + vh.z());
   p2 = (1 - s) * std::sqrt(std::max(0.0, 1 - p1 * p1)) + s * p2;
   const Eigen::Vector3d nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1 - p1 * p1 - p2 * p2)) * vh;

@@ -23,6 +23,8 @@ class GgxReflection {
   double eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const;
   /// Density of sample(wo, ·) at wi (per steradian).
   double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const;
+  /// eval() and pdf() together, sharing the half vector, D and Λ(wo).
+  double eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const;
   /// Visible-normal sample of wi for wo (z > 0); empty when wi falls below the face.
   std::optional<Eigen::Vector3d> sample(const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const;
 

@@ -43,6 +43,7 @@
 // only be reciprocal units of each other (σ per mm, thickness in mm assumed).
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -72,6 +73,8 @@ double mean(const Color& c) { return c.mean(); }
 }  // namespace
 
 PaperBsdf::PaperBsdf(const PaperParams& p) : m_p(p) {
+  static std::atomic<std::uint64_t> next_id{1};
+  m_id = next_id.fetch_add(1, std::memory_order_relaxed);
   // The scene loader reports bad values to the user; here they are bugs.
   CHECK(p.thickness >= 0 && p.sigma_s >= 0 && p.sigma_a >= 0);
   CHECK(std::abs(p.g_forward) < 1 && std::abs(p.g_backward) < 1);
@@ -247,7 +250,25 @@ std::optional<Eigen::Vector3d> PaperBsdf::sample_lobe(Lobe lobe, const Eigen::Ve
   }
 }
 
+// The path tracer asks at one wo for the albedo (first hit), the light
+// sample's density and a BSDF sample: the table lookups are remembered per
+// thread for the last (BSDF, wo). The id, not only the address, names the
+// BSDF: a per-hit one may be rebuilt with other parameters where the last was.
 std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_albedos(const Eigen::Vector3d& wo) const {
+  struct Memo {
+    std::uint64_t id = 0;
+    Eigen::Vector3d wo;
+    std::array<double, kLobeCount> albedos;
+  };
+  thread_local Memo memo;
+  if (memo.id == m_id && memo.wo == wo) return memo.albedos;
+  memo.albedos = compute_lobe_albedos(wo);
+  memo.id = m_id;
+  memo.wo = wo;
+  return memo.albedos;
+}
+
+std::array<double, PaperBsdf::kLobeCount> PaperBsdf::compute_lobe_albedos(const Eigen::Vector3d& wo) const {
   std::array<double, kLobeCount> a{};
   if (wo.z() == 0) return a;
   const int s = side_of(wo);
@@ -281,6 +302,23 @@ std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_probabilities(const Ei
 // The sum of eval_lobe over the lobes, sharing the per-direction lookups
 // (the path tracer calls this once per light sample and bounce).
 Color PaperBsdf::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
+  return eval_pdf(nullptr, wo, wi, nullptr);
+}
+
+double PaperBsdf::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
+  return mixture_pdf(lobe_probabilities(wo), wo, wi);
+}
+
+Color PaperBsdf::eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
+  const auto prob = lobe_probabilities(wo);
+  return eval_pdf(&prob, wo, wi, &pdf);
+}
+
+// eval(), and with prob also mixture_pdf() into *pdf (the same expressions),
+// the cells, transmittances and the face's GGX half vector computed once.
+Color PaperBsdf::eval_pdf(const std::array<double, kLobeCount>* prob, const Eigen::Vector3d& wo,
+                          const Eigen::Vector3d& wi, double* pdf) const {
+  if (pdf) *pdf = 0;
   if (wo.z() == 0 || wi.z() == 0) return Color::Zero();
   const int so = side_of(wo), si = side_of(wi);
   const Optics& o = m_table->key;
@@ -290,20 +328,27 @@ Color PaperBsdf::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) cons
   const double ko = multiple_in(so, co), ki = multiple_in(si, ci);
   if (so == si) {
     const Eigen::Vector3d a = to_face(wo, so), b = to_face(wi, so);
-    const double spec = GgxReflection(o.alpha[so], o.eta[so]).eval(a, b);
+    const GgxReflection ggx(o.alpha[so], o.eta[so]);
+    double spec;
+    if (prob) {
+      double spec_pdf = 0;
+      spec = ggx.eval_pdf(a, b, spec_pdf);
+      const Lobe spec_lobe = so == 0 ? kSpecularFront : kSpecularBack;
+      *pdf = ((*prob)[kSingleReflect] + (*prob)[kDiffuseReflect]) * (mi / kPi);
+      if ((*prob)[spec_lobe] > 0) *pdf += (*prob)[spec_lobe] * spec_pdf;
+    } else {
+      spec = ggx.eval(a, b);
+    }
     double sub = single_reflection(o, so, m_tau, a, b, to, ti);
     if (m_k[so] > 0) sub += m_ms_r[so] * ko * ki / (kPi * m_k[so]);
     return spec + (so == 0 ? m_p.tint_front : m_p.tint_back) * sub;
   }
+  if (prob) *pdf = ((*prob)[kSingleTransmit] + (*prob)[kDiffuseTransmit]) * (mi / kPi);
   double sub = single_transmission(o, m_tau, wo, wi, to, ti);
   if (m_k_max > 0) sub += m_ms_t * ko * ki / (kPi * m_k_max);
   if (m_u_max > 0)
     sub += table_value(m_table->u_in[so], co) * table_value(m_table->u_in[si], ci) / (kPi * m_u_max);
   return m_tint_t * sub;
-}
-
-double PaperBsdf::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
-  return mixture_pdf(lobe_probabilities(wo), wo, wi);
 }
 
 // Every lobe but the face's own GGX samples the cosine hemisphere of the
@@ -337,9 +382,9 @@ std::optional<BsdfSample> PaperBsdf::sample(const Eigen::Vector3d& wo, double u_
   if (!wi || wi->z() == 0) return std::nullopt;
   BsdfSample s;
   s.wi = *wi;
-  s.pdf = mixture_pdf(prob, wo, *wi);
+  const Color f = eval_pdf(&prob, wo, *wi, &s.pdf);
   if (!(s.pdf > 0)) return std::nullopt;
-  s.weight = eval(wo, *wi) * std::abs(wi->z()) / s.pdf;
+  s.weight = f * std::abs(wi->z()) / s.pdf;
   return s;
 }
 

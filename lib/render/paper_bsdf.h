@@ -11,6 +11,7 @@
 #include "render/bsdf.h"
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace cf::render {
@@ -59,6 +60,7 @@ class PaperBsdf final : public Bsdf {
 
   Color eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override;
   double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override;
+  Color eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const override;
   std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, double u_lobe,
                                    const Eigen::Vector2d& u) const override;
   Color albedo(const Eigen::Vector3d& wo) const override;
@@ -87,6 +89,12 @@ class PaperBsdf final : public Bsdf {
   // pdf() for lobe probabilities already computed for wo.
   double mixture_pdf(const std::array<double, kLobeCount>& prob, const Eigen::Vector3d& wo,
                      const Eigen::Vector3d& wi) const;
+  // eval(), and with prob (lobe_probabilities(wo)) also mixture_pdf() into
+  // *pdf, sharing the lookups and the GGX terms.
+  Color eval_pdf(const std::array<double, kLobeCount>* prob, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi,
+                 double* pdf) const;
+  // lobe_albedos() without the memo.
+  std::array<double, kLobeCount> compute_lobe_albedos(const Eigen::Vector3d& wo) const;
   // K(μ): the part of light entering side `side` at cosine mu that scatters
   // more than once (feeds the diffusion lobes, also their exit distribution).
   double multiple_in(int side, double mu) const;
@@ -102,6 +110,7 @@ class PaperBsdf final : public Bsdf {
   double m_ms_r[2] = {0, 0}, m_ms_t = 0;  // multiple-scattering lobe scales
   double m_u[2] = {0, 0}, m_u_max = 0;    // exit normalisations of unscattered light
   Color m_tint_t = Color::Ones();         // sqrt(tint_front tint_back)
+  std::uint64_t m_id = 0;                 // unique per construction (keys the per-thread memo)
 };
 
 }  // namespace cf::render

@@ -20,9 +20,17 @@ inline std::uint64_t mix64(std::uint64_t z) {
 /// hash(seed, x, y, sample, i) mapped to [0, 1).
 class PixelSampler {
  public:
-  PixelSampler(std::uint64_t seed, int x, int y, int sample)
-      : m_key(mix64(mix64(mix64(seed) ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) |
-                                         static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32)) ^
+  PixelSampler(std::uint64_t seed, int x, int y, int sample) : PixelSampler(seed_key(seed), x, y, sample) {}
+
+  /// The image's part of every pixel's key: mixed once per image, not per sample.
+  struct SeedKey {
+    std::uint64_t value;
+  };
+  static SeedKey seed_key(std::uint64_t seed) { return {mix64(seed)}; }
+  /// The same sampler as PixelSampler(seed, x, y, sample) for key = seed_key(seed).
+  PixelSampler(SeedKey key, int x, int y, int sample)
+      : m_key(mix64(mix64(key.value ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) |
+                                       static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32)) ^
                     static_cast<std::uint64_t>(static_cast<std::uint32_t>(sample)))) {}
 
   /// Next number in [0, 1) (53 random bits).

@@ -1,21 +1,51 @@
 // Camera rays (pinhole through pixel centres, thin lens focused on its
-// plane) and light sampling: every pdf a sample reports is the pdf the
+// plane), the samplers' sine and cosine, and light sampling: every pdf a sample reports is the pdf the
 // integrator later asks for, and each density integrates to one.
 
 #include "render/camera.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "render/exr_output.h"
 #include "render/lights.h"
 #include "render/rng.h"
+#include "render/sampling.h"
 #include "test_meshes.h"
 
 namespace cf::render {
 namespace {
+
+TEST(Sampling, SinCosOfTurnsMatchesLibmToTheLastBits) {
+  // Every quarter turn, both ends of each, and a dense sweep of [-1, 1].
+  double worst = 0;
+  auto check = [&](double u) {
+    double s, c;
+    sincos_2pi(u, s, c);
+    const double phi = 2 * std::numbers::pi * u;
+    worst = std::max({worst, std::abs(s - std::sin(phi)), std::abs(c - std::cos(phi))});
+  };
+  for (int k = -4; k <= 4; ++k) {
+    check(k / 4.0);
+    check(std::nextafter(k / 4.0, -2.0));
+    check(std::nextafter(k / 4.0, 2.0));
+    check(k / 4.0 + 0.125);
+  }
+  for (int i = 0; i <= 200000; ++i) check(-1 + 2.0 * i / 200000);
+  PixelSampler rng(9, 0, 0, 0);
+  for (int i = 0; i < 100000; ++i) check(rng.next());
+  // libm is correctly rounded to about 1 ulp; φ = 2πu itself rounds by up to 2^-50 at |φ| near 2π.
+  EXPECT_LT(worst, 2e-15);
+}
+
+TEST(Sampling, PremixedSeedKeyGivesTheSameNumbers) {
+  const auto key = PixelSampler::seed_key(42);
+  PixelSampler a(42, 3, -7, 11), b(key, 3, -7, 11);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(a.next(), b.next());
+}
 
 TEST(Camera, PinholeCentreRayIsTheViewAxisAndCornersSpanTheFov) {
   CameraDesc d;
