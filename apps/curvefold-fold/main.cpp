@@ -3,6 +3,7 @@
 // step, report.json and folded.fold. Exit 0 when every step was solved, 1 when
 // a step diverged (the steps before it stay), 2 on bad input or options.
 
+#include <iostream>
 #include <map>
 #include <string>
 
@@ -91,12 +92,15 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "solver threads (outputs do not depend on it)")
       ->capture_default_str()
       ->check(integer_in(1, 1024));
+  bool trace = false;
+  app.add_flag("--trace", trace, "print every solver call of every step on stderr (where the iterations go)");
   app.add_flag("--resume", run.resume, "continue from the last finished step in the output folder");
   app.add_option("--stop-after", run.stop_after, "stop after this step (fold in slices; --resume continues)")
       ->check(integer_in(-1, 1000000000));
   return run_app("curvefold-fold", app, argc, argv, [&] {
     o.creases = crease_models.at(creases);
     o.drive_mean = drive_hold == "mean";
+    if (trace) o.trace = [](const std::string& line) { std::cerr << "curvefold-fold: " << line << "\n"; };
     const bool rigid = o.creases == cf::fold::CreaseModel::kRigid;
     if (rigid && drive_opt->count() == 0) o.drive = "all";
     if (rigid && stretch_opt->count() == 0) o.stretch_weight = cf::fold::kRigidStretchWeight;

@@ -202,8 +202,11 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                              "half the iteration budget, its result kept if it lowers the real energy, then "
                              "polished with stretch_weight; "
                            : "") +
-               "each solve first moves every unit by the motion it made over the last step (a linear predictor, "
-               "kept only if it lowers the energy), then takes exact Newton steps (the exact Hessian along rigid "
+               "each solve first predicts every unit's motion, the lower-energy of two predictions: the motion it "
+               "made over the last step repeated, or a rigid fit to its vertices' positions extrapolated linearly "
+               "(the driving lines' offsets extrapolated for both and for the unpredicted start); the prediction "
+               "is kept if its first corrector round (up to 3 while each lowers its energy tenfold) ends below "
+               "the unpredicted start's energy; then takes exact Newton steps (the exact Hessian along rigid "
                "motions, a fresh numeric factorisation each iteration), in rounds of 2 iterations "
                "until a round gains less than tolerance times the energy that posing the step's angles cost")
       .raw("constraint", constraint)

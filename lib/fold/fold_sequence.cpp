@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "primo/horn_fit.h"
 #include "util/check.h"
 #include "util/error.h"
 #include "util/number_format.h"
@@ -27,6 +28,11 @@ constexpr double kMeanTolerance = 0.01;
 // capped (held at the limit by a stiff hinge); one within this below it at
 // the start of a step starts the step capped.
 constexpr double kCapTolerance = 0.01;
+// Corrector rounds (of up to kChunk iterations) a prediction gets to end
+// below the unpredicted start while each lowers its energy by the factor
+// kPredictorFall at least.
+constexpr int kPredictorRounds = 3;
+constexpr double kPredictorFall = 0.1;
 // Re-solves per step at most for the mean hold and the caps.
 constexpr int kMaxHoldRounds = 6;
 
@@ -98,6 +104,22 @@ std::vector<bool> driving_edges(const FoldMesh& mesh, const std::vector<CreaseLi
   return d;
 }
 
+// One trace line for a solver call: step, phase, the largest vertex move, energies, the stop rule's
+// gain against its threshold, and per iteration λ / halvings / indefinite
+// pivots / factorisations.
+void trace_solve(const std::function<void(const std::string&)>& trace, int step, const std::string& phase,
+                 const primo::SolveStats& st, double threshold, double moved_mm) {
+  std::string line = "step " + std::to_string(step) + " " + phase + ": moved " + format_number(moved_mm) +
+                     " mm, E " + format_number(st.energy_start) + " -> " + format_number(st.energy_end) +
+                     ", gain " + format_number(st.energy_start - st.energy_end) + " vs " +
+                     format_number(threshold) + (st.converged ? ", solver converged" : "") +
+                     (st.restarted ? ", restart" : "") + " |";
+  for (const primo::IterationStats& it : st.iterations)
+    line += " [" + format_number(it.energy) + " l" + format_number(it.lambda) + " h" +
+            std::to_string(it.halvings) + " i" + std::to_string(it.indefinite) + (it.refactored ? " f" : "") + "]";
+  trace(line);
+}
+
 }  // namespace
 
 struct FoldSequence::Impl {
@@ -125,6 +147,8 @@ struct FoldSequence::Impl {
   // Per units.creases entry: held at ±edge limit by a stiff hinge because it
   // passed the limit (hinges and springs only; rigid pairs never pass it).
   std::vector<bool> capped;
+  // Per unit: the mesh vertices of its faces, each once (the predictor's fit).
+  std::vector<std::vector<int>> unit_vertices;
 
   static primo::PrimoOptions primo_options(const FoldOptions& o, double stretch) {
     primo::PrimoOptions p;
@@ -175,6 +199,13 @@ struct FoldSequence::Impl {
       // A free hinge bends freely: no face (bending) term across it, the edge
       // term still holds the two prisms together.
       for (const auto& h : units.free_hinges) s->set_hinge(h[0], h[1], 0.0, 0.0);
+    }
+    unit_vertices.resize(static_cast<size_t>(units.num_units));
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) unit_vertices[static_cast<size_t>(units.face_unit(f))].push_back(mesh.F(f, k));
+    for (std::vector<int>& vs : unit_vertices) {
+      std::sort(vs.begin(), vs.end());
+      vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
     }
     drive_offset.assign(lines.size(), 0.0);
     capped.assign(units.creases.size(), false);
@@ -272,26 +303,70 @@ struct FoldSequence::Impl {
   // the predicted state's energy can be far above the unpredicted start's
   // while it is much nearer the step's solution: solve_step judges it after
   // a round of corrector iterations, not by its raw energy.
-  bool predict() {
+  //
+  // Repeating each unit's own motion is exact only where every unit turns
+  // about one fixed line. Where many creases fold at once each unit's motion
+  // is a product of rotations about lines that themselves move, and two
+  // neighbours repeating their own motions part by the step's angle squared
+  // times their distance from where they started (measured on shell6 of the
+  // corpus, 10.8k triangles: 9e4 against 0.25 unpredicted at 1° steps, 9e6
+  // against 6.4 at 5°). So a second prediction extrapolates the sheet's
+  // vertex positions linearly and fits each unit's rigid motion to its
+  // vertices there (neighbours fit one field, so they part only by the fit's
+  // residual, of the order of an edge, not of the sheet); the step takes the
+  // lower-energy one of the two.
+  bool predict(int step) {
     if (before.empty()) return false;
-    // The mean hold's offsets follow the same extrapolation.
-    if (tracks_mean() && previous_offset.size() == drive_offset.size())
-      for (size_t l = 0; l < drive_offset.size(); ++l)
-        drive_offset[l] =
-            std::clamp(2 * drive_offset[l] - previous_offset[l], -options.max_angle_deg, options.max_angle_deg);
+    const auto set_all = [&](const std::vector<primo::RigidMotion>& motions) {
+      for (int u = 0; u < units.num_units; ++u)
+        if (!solver.is_fixed(u)) solver.set_motion(u, motions[static_cast<size_t>(u)]);
+    };
+    set_all(before);
+    const Eigen::MatrixX3d X_before = solver.vertices();
+    set_all(last);
+    const Eigen::MatrixX3d X_pred = 2 * solver.vertices() - X_before;
+    std::vector<primo::RigidMotion> repeated = last, fitted = last;
     for (int u = 0; u < units.num_units; ++u) {
       if (solver.is_fixed(u)) continue;
       const primo::RigidMotion& a = before[static_cast<size_t>(u)];
       const primo::RigidMotion& b = last[static_cast<size_t>(u)];
-      solver.set_motion(u, b.then(a.inverse().then(b)));
+      repeated[static_cast<size_t>(u)] = b.then(a.inverse().then(b));
+      const std::vector<int>& vs = unit_vertices[static_cast<size_t>(u)];
+      Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(vs.size())), y(3, x.cols());
+      for (size_t k = 0; k < vs.size(); ++k) {
+        x.col(static_cast<Eigen::Index>(k)) = mesh.V.row(vs[k]).transpose();
+        y.col(static_cast<Eigen::Index>(k)) = X_pred.row(vs[k]).transpose();
+      }
+      fitted[static_cast<size_t>(u)] = primo::horn_fit(x, y, Eigen::VectorXd::Ones(x.cols()));
     }
+    set_all(fitted);
+    const double E_fitted = solver.energy().total();
+    set_all(repeated);
+    const double E_repeated = solver.energy().total();
+    if (E_fitted < E_repeated) set_all(fitted);
+    if (options.trace)
+      options.trace("step " + std::to_string(step) + " prediction: repeated motions E " +
+                    format_number(E_repeated) + ", fitted to extrapolated positions E " + format_number(E_fitted));
     return true;
   }
 
-  // Back to the last step's state and offsets (a rejected prediction).
-  void restore_last(const std::vector<double>& offsets) {
+  // The mean hold's offsets at the start of a step: extrapolated linearly
+  // from the last two steps, like the units' motions. Both the predicted and
+  // the unpredicted start are posed with them, so the predictor is judged on
+  // the same energy (with the last step's offsets the unpredicted start has
+  // less hinge energy, which rejected every prediction of the curved pleat
+  // from 52° on, and its hold round then had a whole step's offset to catch
+  // up).
+  void extrapolate_offsets() {
+    if (before.empty() || !tracks_mean() || previous_offset.size() != drive_offset.size()) return;
+    for (size_t l = 0; l < drive_offset.size(); ++l)
+      drive_offset[l] =
+          std::clamp(2 * drive_offset[l] - previous_offset[l], -options.max_angle_deg, options.max_angle_deg);
+  }
+
+  // Back to the last step's motions (a rejected prediction).
+  void restore_last() {
     for (int u = 0; u < units.num_units; ++u) solver.set_motion(u, last[static_cast<size_t>(u)]);
-    drive_offset = offsets;
   }
 
   double angle(int step) const { return std::min(step * options.step_deg, final_angle); }
@@ -373,6 +448,7 @@ StepResult FoldSequence::solve_step(int step) {
   const bool seed = step == 1 && m->options.creases == CreaseModel::kHinged && m->units.springs > 0;
   m->start_caps(m->measured_angles());
   const std::vector<double> offsets_before = m->drive_offset;
+  if (!seed) m->extrapolate_offsets();
   m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly
@@ -384,17 +460,24 @@ StepResult FoldSequence::solve_step(int step) {
   // solution disturbed, before the predictor removes most of it.
   const double E0 = m->solver.energy().total();
   // One solver call, its iterations and factorisations counted in the step's figures.
-  const auto solve_counted = [&](primo::PrimoSolver& solver) {
+  // `phase` names the solve in the trace (FoldOptions::trace), E_scale is its stop rule's scale.
+  std::string phase;
+  const auto solve_counted = [&](primo::PrimoSolver& solver, double E_scale) {
+    Eigen::MatrixX3d X_start;
+    if (m->options.trace) X_start = solver.vertices();
     const primo::SolveStats stats = solver.solve();
     r.factorizations += stats.factorizations;
     r.iterations += static_cast<int>(stats.iterations.size());
     for (const primo::IterationStats& it : stats.iterations) r.factorization_seconds += it.factorization_s;
+    if (m->options.trace)
+      trace_solve(m->options.trace, step, phase, stats, m->options.tolerance * E_scale,
+                  (solver.vertices() - X_start).rowwise().norm().maxCoeff());
     return stats;
   };
   const auto iterate_on = [&](primo::PrimoSolver& solver, double E_scale, int budget) {
     bool converged = false;
     for (int used = 0; used < budget;) {
-      const primo::SolveStats stats = solve_counted(solver);
+      const primo::SolveStats stats = solve_counted(solver, E_scale);
       used += std::max(1, static_cast<int>(stats.iterations.size()));
       // Done at the energy floor, when no descent is left, or when a call's
       // iterations gain less than `tolerance` of what posing this step cost.
@@ -415,8 +498,11 @@ StepResult FoldSequence::solve_step(int step) {
       m->soft->drop_factorization();
       // At most half the budget, so a step costs no more iterations than without the twin.
       const int before_soft = r.iterations;
+      const std::string outer = phase;
+      phase += " soft";
       iterate_on(*m->soft, m->soft->energy().total(), (budget + 1) / 2);
       budget = std::max(1, budget - (r.iterations - before_soft));
+      phase = outer;
       const double before = m->solver.energy().total();
       const std::vector<primo::RigidMotion> kept = m->motions();
       for (int u = 0; u < m->units.num_units; ++u) m->solver.set_motion(u, m->soft->motion(u));
@@ -437,17 +523,27 @@ StepResult FoldSequence::solve_step(int step) {
     // the solve without a predictor (the continuation twin, if any).
     bool corrected = false;
     int budget = m->options.max_iterations;
-    if (!seed && m->predict()) {
-      m->pose(step);
+    phase = seed ? "seed" : "start";
+    if (!seed && m->predict(step)) {
       const int before_round = r.iterations;
-      const primo::SolveStats stats = solve_counted(m->solver);
+      phase = "predicted";
+      primo::SolveStats stats = solve_counted(m->solver, E0);
+      // A prediction whose first round still ends above the unpredicted
+      // start but is converging fast (each round lowers its energy tenfold)
+      // gets up to kPredictorRounds rounds before it is judged.
+      for (int round = 1;
+           round < kPredictorRounds && !(stats.energy_end < E0) && !stats.converged &&
+           stats.energy_end < kPredictorFall * stats.energy_start && r.iterations - before_round < budget;
+           ++round)
+        stats = solve_counted(m->solver, E0);
       if (stats.energy_end < E0) {
         corrected = true;
         r.predicted = true;
         r.converged =
             stats.converged || iterate_on(m->solver, E0, std::max(1, budget - (r.iterations - before_round)));
       } else {
-        m->restore_last(offsets_before);
+        phase = "rejected, start";
+        m->restore_last();
         m->pose(step);
         m->solver.drop_factorization();
         budget = std::max(1, budget - (r.iterations - before_round));
@@ -459,6 +555,7 @@ StepResult FoldSequence::solve_step(int step) {
       m->pose(step);
       m->solver.drop_factorization();
       phase_start = r.iterations;
+      phase = "springs";
       r.converged = iterate(m->solver.energy().total(), m->options.max_iterations);
     }
     // The mean hold and the caps, within the step: re-pose and re-solve from
@@ -478,6 +575,7 @@ StepResult FoldSequence::solve_step(int step) {
       m->pose(step);
       m->solver.drop_factorization();
       const int before_round = r.iterations;
+      phase = "hold " + std::to_string(round + 1);
       r.converged = iterate_on(m->solver, m->solver.energy().total(), hold_budget);
       hold_budget -= std::max(1, r.iterations - before_round);
       ++r.hold_rounds;
@@ -500,6 +598,12 @@ StepResult FoldSequence::solve_step(int step) {
                                  ") has strain " + format_number(r.figures.guard_strain_max) + " > limit " +
                                  format_number(m->options.max_strain));
   }
+  if (m->options.trace)
+    m->options.trace("step " + std::to_string(step) + " done: " + std::to_string(r.iterations) + " iterations, " +
+                     std::to_string(r.factorizations) + " factorisations, " + std::to_string(r.hold_rounds) +
+                     " hold rounds, " + (r.predicted ? "predicted" : "not predicted") + ", " +
+                     (r.converged ? "converged" : "not converged") + ", strain max " +
+                     format_number(r.figures.strain_max) + ", E " + format_number(r.energy.total()));
   m->before = std::move(m->last);
   m->last = m->motions();
   m->previous_offset = offsets_before;

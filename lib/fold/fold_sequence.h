@@ -10,6 +10,7 @@
 // Newton iterations. Built once per mesh, then stepped.
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -94,6 +95,11 @@ struct FoldOptions {
   /// mean (StepFigures::guard_strain_max), so micro-edges of a drawn cluster do
   /// not stop a fold that is sound elsewhere.
   double max_strain = 0.5;
+  /// Set: called with one line per solver call of a step (its phase, the
+  /// energies, each iteration's step size, halvings and indefinite pivots,
+  /// and the stop rule's gain against its threshold), to see where a step's
+  /// iterations go. No effect on the fold.
+  std::function<void(const std::string&)> trace;
 };
 
 /// A step that could not be solved: the message names the step, its angle and
@@ -139,9 +145,12 @@ class FoldSequence {
   /// Signed scheduled angle of each units().creases entry at step k, degrees.
   std::vector<double> crease_angles_deg(int step) const;
 
-  /// Poses every crease for step k, predicts each unit's motion from the
-  /// last two steps, corrects (kept if a first round of iterations ends below
-  /// the unpredicted start's energy, else solved from that start) and solves. Throws StepDiverged when the
+  /// Poses every crease for step k (the driving lines' offsets extrapolated
+  /// from the last two steps), predicts each unit's motion from the last two
+  /// steps (the lower-energy of its repeated motion and a rigid fit to the
+  /// linearly extrapolated vertex positions), corrects (kept if its first
+  /// corrector rounds end below the unpredicted start's energy, else solved
+  /// from that start) and solves. Throws StepDiverged when the
   /// energy or positions become non-finite or strain exceeds options.max_strain (the state is then
   /// unusable).
   StepResult solve_step(int step);

@@ -1,7 +1,8 @@
 // End to end on drawn patterns: curvefold-mesh then curvefold-fold with
 // default options, 0° to 90°, as a user runs them. The bar for these
 // patterns: at the last step, at most 1% strain on any edge, and the driving
-// line within 5° of its schedule on average. Published patterns are read from the shared corpus
+// line within 5° of its schedule on average; on our curved pleat also every
+// step converged. Published patterns are read from the shared corpus
 // (skipped with a message where it is absent), ours from patterns/.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -24,6 +25,8 @@ const fs::path kBin(CF_BIN_DIR);
 struct Drawn {
   const char* path;  // under the corpus folder, or "patterns/..." in the source tree
   bool corpus;
+  // Every step stops on its tolerance within the default iteration budget.
+  bool every_step_converges = false;
 };
 
 // Test listings name the file, not the struct's bytes.
@@ -50,6 +53,10 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
   const nlohmann::json r = nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"));
   EXPECT_EQ(r["status"], "complete");
   ASSERT_EQ(r["steps"].size(), 91u);
+  if (d.every_step_converges)
+    for (const auto& step : r["steps"])
+      EXPECT_TRUE(step["converged"].get<bool>())
+          << "step " << step["step"] << ": " << step["iterations"] << " iterations";
   const nlohmann::json& last = r["steps"].back();
   EXPECT_EQ(last["angle_deg"], 90);
   EXPECT_LE(last["strain"]["max"].get<double>(), 0.01);
@@ -74,7 +81,7 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
 INSTANTIATE_TEST_SUITE_P(Patterns, DrawnPattern,
                          ::testing::Values(Drawn{"origami-simulator/curved/wavy_pleats.svg", true},
                                            Drawn{"origami-simulator/curved/curvedPleatSimple.svg", true},
-                                           Drawn{"patterns/curved-pleat.svg", false}),
+                                           Drawn{"patterns/curved-pleat.svg", false, true}),
                          [](const ::testing::TestParamInfo<Drawn>& p) {
                            std::string n = fs::path(p.param.path).stem().string();
                            for (char& c : n)

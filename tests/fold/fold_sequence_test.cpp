@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "fold_test_meshes.h"
 #include "util/error.h"
@@ -282,6 +284,37 @@ TEST(FoldSequence, DrivingMeansMeetTheScheduleAtEveryStepAndNoEdgePassesTheEdgeL
   // schedule at the limit some edges would pass it; they sit at the cap.
   EXPECT_GT(spread, 0.05);
   EXPECT_GT(at_cap, 0);
+}
+
+// --trace: one line per solver call of every step and one per prediction,
+// and the fold is the same bit for bit with it as without.
+TEST(FoldSequence, TracingNamesEverySolverCallAndDoesNotChangeABit) {
+  const FoldMesh m = fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{3, 'M'}}, 90), "arc.fold");
+  FoldOptions o;
+  o.max_angle_deg = 4;
+  FoldSequence plain(m, o);
+  std::vector<std::string> lines;
+  o.trace = [&](const std::string& line) { lines.push_back(line); };
+  FoldSequence traced(m, o);
+  for (int k = 0; k <= plain.last_step(); ++k) {
+    const size_t before = lines.size();
+    const StepResult r1 = plain.solve_step(k), r2 = traced.solve_step(k);
+    ASSERT_TRUE((r1.X.array() == r2.X.array()).all()) << "step " << k;
+    EXPECT_EQ(r1.iterations, r2.iterations);
+    // This step's lines: each names the step; the solver calls' iterations add up to the step's.
+    int iterations = 0, predictions = 0;
+    const std::string name = "step " + std::to_string(k) + " ";
+    for (size_t i = before; i < lines.size(); ++i) {
+      ASSERT_EQ(lines[i].rfind(name, 0), 0u) << lines[i];
+      if (lines[i].find(" prediction: ") != std::string::npos) ++predictions;
+      for (size_t at = lines[i].find(" ["); at != std::string::npos; at = lines[i].find(" [", at + 1))
+        ++iterations;
+    }
+    EXPECT_EQ(iterations, r2.iterations) << "step " << k;
+    // From step 1 on (no springs to seed: one driving line) every step is predicted.
+    EXPECT_EQ(predictions, k >= 1 ? 1 : 0) << "step " << k;
+    EXPECT_NE(lines.back().find(name + "done: "), std::string::npos) << lines.back();
+  }
 }
 
 TEST(FoldSequence, ThreadCountDoesNotChangeABit) {
