@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
                  "report.json: a figure may also differ by this much")
       ->capture_default_str()
       ->check(non_negative());
+  app.add_option("--ignore", options.ignored_keys,
+                 "report.json: a key to leave out wherever it occurs (repeatable; e.g. iterations)")
+      ->allow_extra_args(false);
   app.add_option("--pixel-tolerance", options.pixel_tolerance, "EXR: largest difference of a channel value")
       ->capture_default_str()
       ->check(non_negative());

@@ -24,6 +24,10 @@ struct DiffOptions {
   double pixel_tolerance = 0;
   /// EXR: largest allowed root-mean-square difference of one channel.
   double pixel_rmse_tolerance = 0;
+  /// report.json: keys left out wherever they occur, besides those never
+  /// compared (wall-clock seconds, where the input lay); e.g. "iterations",
+  /// the solver's effort, which a change of rounding can move by one round.
+  std::vector<std::string> ignored_keys;
 };
 
 /// The largest difference of one kind and where it is ("step_012.obj vertex 7").

@@ -10,12 +10,17 @@ namespace {
 
 // What changes between identical runs (wall-clock times) or between machines
 // (where the input lay) is not a regression.
-bool skipped(const std::string& key) { return key == "seconds" || key == "run" || key == "input"; }
+bool never_compared(const std::string& key) { return key == "seconds" || key == "run" || key == "input"; }
 
 struct Walk {
   const DiffOptions& o;
   const std::string& name;
   DiffResult& r;
+
+  bool skipped(const std::string& key) const {
+    return never_compared(key) ||
+           std::find(o.ignored_keys.begin(), o.ignored_keys.end(), key) != o.ignored_keys.end();
+  }
 
   void differ(const std::string& path, const std::string& what) {
     r.equal = false;

@@ -53,3 +53,19 @@ TEST(ReportDiff, StatusAndStepCountExactly) {
   EXPECT_FALSE(n.equal);
   EXPECT_EQ(n.findings.at(0), "report.json: steps 3 vs 2 entries");
 }
+
+TEST(ReportDiff, IgnoredKeysAreLeftOutWhereverTheyOccur) {
+  // The same figures but another "converged" at step 1 and strain everywhere:
+  // ignoring "strain" leaves "converged" to be found, ignoring both passes.
+  std::string b = report("complete", 2e-3, 3, 0);
+  const auto at = b.find(R"("converged": true)", b.find(R"("step": 1)"));
+  b.replace(at, 17, R"("converged": false)");
+  cf::io::DiffOptions o;
+  o.ignored_keys = {"strain"};
+  const auto r = compare(report("complete", 1e-3, 3, 0), b, o);
+  EXPECT_FALSE(r.equal);
+  ASSERT_EQ(r.findings.size(), 1u) << r.findings[0];
+  EXPECT_EQ(r.findings[0], "report.json: steps[1].converged true vs false");
+  o.ignored_keys.push_back("converged");
+  EXPECT_TRUE(compare(report("complete", 1e-3, 3, 0), b, o).equal);
+}
