@@ -8,6 +8,8 @@ name=$1
 golden=$CF_SOURCE_DIR/tests/goldens/$name
 [ -f "$golden/report.json" ] || fail "no golden for $name (scripts/update-goldens writes it)"
 golden_fold "$name" "$work/new" "$CF_BIN_DIR" || fail "mesh or fold of $name failed"
+bad=$(unconverged_steps "$work/new/steps/report.json")
+[ -z "$bad" ] || fail "$name: steps $bad did not converge, so the comparison would measure rounding, not the fold"
 collect "$work/new" "$work/cmp"
 "$diff_tool" "$golden" "$work/cmp" "${golden_diff_args[@]}" >"$work/diff.txt" ||
   fail "$name differs from its golden: $(cat "$work/diff.txt")"
