@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -119,8 +120,57 @@ bool Accel::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double 
 // the CPU's width and traverses them together; without, it traces them one
 // by one with no call overhead between them. The rays are converted in a
 // per-thread scratch array, so a batch allocates nothing once warm.
+// Coherent rays in packets of 8 straight through rtcIntersect8: the stream
+// interface's gathering into packets costs more than filling them here.
+void intersect_packets(RTCScene scene, std::span<const Ray> rays, std::span<RayHit> hits) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  for (size_t begin = 0; begin < rays.size(); begin += 8) {
+    const size_t n = std::min<size_t>(8, rays.size() - begin);
+    alignas(32) int valid[8];
+    alignas(32) RTCRayHit8 rh;
+    for (size_t k = 0; k < 8; ++k) {
+      valid[k] = k < n ? -1 : 0;
+      const Ray& r = rays[begin + std::min(k, n - 1)];
+      rh.ray.org_x[k] = static_cast<float>(r.origin.x());
+      rh.ray.org_y[k] = static_cast<float>(r.origin.y());
+      rh.ray.org_z[k] = static_cast<float>(r.origin.z());
+      rh.ray.dir_x[k] = static_cast<float>(r.dir.x());
+      rh.ray.dir_y[k] = static_cast<float>(r.dir.y());
+      rh.ray.dir_z[k] = static_cast<float>(r.dir.z());
+      rh.ray.tnear[k] = static_cast<float>(r.tnear);
+      rh.ray.tfar[k] = static_cast<float>(r.tfar);
+      rh.ray.time[k] = 0;
+      rh.ray.mask[k] = 0xFFFFFFFFu;
+      rh.ray.id[k] = 0;
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect8(valid, scene, &ctx, &rh);
+    for (size_t k = 0; k < n; ++k) {
+      RayHit& h = hits[begin + k];
+      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+        h = RayHit{};
+        continue;
+      }
+      h.t = rh.ray.tfar[k];
+      h.geometry = static_cast<int>(rh.hit.geomID[k]);
+      h.primitive = static_cast<int>(rh.hit.primID[k]);
+      h.u = rh.hit.u[k];
+      h.v = rh.hit.v[k];
+    }
+  }
+}
+
 void Accel::intersect(std::span<const Ray> rays, std::span<RayHit> hits, bool coherent) const {
   CHECK_EQ(rays.size(), hits.size());
+  if (coherent) {
+    intersect_packets(m->scene, rays, hits);
+    return;
+  }
   thread_local std::vector<RTCRayHit> scratch;
   if (scratch.size() < rays.size()) scratch.resize(rays.size());
   for (size_t i = 0; i < rays.size(); ++i) {
