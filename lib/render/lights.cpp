@@ -259,10 +259,13 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       if (!(dist > 0)) return std::nullopt;
       ls.wi = d / dist;
       ls.distance = dist;
+      // quad_radiance_at and quad_pdf_at in one, inline.
       const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
-      ls.radiance = quad_radiance_at(e.index, cos_n);
-      if (!(ls.radiance > 0).any()) return std::nullopt;
-      ls.pdf = quad_pdf_at(e.index, cos_n, dist);
+      if ((!q.two_sided && cos_n >= 0) || !(q.radiance > 0).any()) return std::nullopt;
+      const double cos_l = std::abs(cos_n);
+      if (!(cos_l > 0)) return std::nullopt;
+      ls.radiance = q.radiance;
+      ls.pdf = dist * dist / (cos_l * m_quad_area[static_cast<size_t>(e.index)]) * e.probability;
       if (!(ls.pdf > 0)) return std::nullopt;
       return ls;
     }
