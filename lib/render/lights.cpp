@@ -80,6 +80,7 @@ Lights::Lights(const Scene& scene, LightChoice choice) : m_quads(scene.quads), m
     m_suns.push_back(sun);
     if ((s.irradiance > 0).any()) m_entries.push_back({Kind::kSun, static_cast<int>(m_suns.size() - 1)});
   }
+  m_env_constant = m_env.constant * m_env.intensity;
   const double rot = m_env.rotation_deg * std::numbers::pi / 180;
   m_cos_rot = std::cos(rot);
   m_sin_rot = std::sin(rot);
@@ -188,8 +189,7 @@ Eigen::Vector3d Lights::env_dir(const Eigen::Vector2d& uv) const {
   return {m_cos_rot * x - m_sin_rot * y, m_sin_rot * x + m_cos_rot * y, std::cos(theta)};
 }
 
-Color Lights::environment(const Eigen::Vector3d& dir) const {
-  if (!m_env.map) return m_env.constant * m_env.intensity;
+Color Lights::environment_map(const Eigen::Vector3d& dir) const {
   const Eigen::Vector2d uv = env_uv(dir);
   const Image& img = *m_env.map;
   const int x = std::clamp(static_cast<int>(uv.x() * img.width), 0, img.width - 1);

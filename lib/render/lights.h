@@ -44,7 +44,9 @@ class Lights {
   std::optional<LightSample> sample(const Eigen::Vector3d& p, double u_choice, const Eigen::Vector2d& u) const;
 
   /// Radiance of the environment alone along a direction that escaped the scene.
-  Color environment(const Eigen::Vector3d& dir) const;
+  Color environment(const Eigen::Vector3d& dir) const {
+    return m_env.map ? environment_map(dir) : m_env_constant;  // inline: most camera rays of a framed sheet escape
+  }
   /// Radiance of sun i along dir (0 outside its disc).
   Color sun(int i, const Eigen::Vector3d& dir) const;
   int sun_count() const { return static_cast<int>(m_suns.size()); }
@@ -80,6 +82,8 @@ class Lights {
   // Choice probability per quad, per sun and of the environment (0: not a light).
   std::vector<double> m_quad_choice, m_sun_choice;
   double m_env_choice = 0;
+  Color m_env_constant = Color::Zero();  // constant · intensity
+  Color environment_map(const Eigen::Vector3d& dir) const;
   std::vector<QuadLightDesc> m_quads;
   std::vector<Eigen::Vector3d> m_quad_normal;
   std::vector<double> m_quad_area;
