@@ -115,11 +115,11 @@ bool Accel::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double 
   return r.tfar < 0;  // Embree sets tfar to -inf on a hit
 }
 
-// Batches go through Embree's stream interface (rtcIntersect1M /
-// rtcOccluded1M): with the coherent flag it gathers the rays into packets of
-// the CPU's width and traverses them together; without, it traces them one
-// by one with no call overhead between them. The rays are converted in a
-// per-thread scratch array, so a batch allocates nothing once warm.
+// Incoherent batches go through Embree's stream interface (rtcIntersect1M /
+// rtcOccluded1M), which traces them one by one with no call overhead between
+// them (measured: as many instructions as a loop of rtcIntersect1), converted
+// in a per-thread scratch array, so a batch allocates nothing once warm.
+namespace {
 // Coherent rays in packets of 8 straight through rtcIntersect8: the stream
 // interface's gathering into packets costs more than filling them here.
 void intersect_packets(RTCScene scene, std::span<const Ray> rays, std::span<RayHit> hits) {
@@ -164,6 +164,8 @@ void intersect_packets(RTCScene scene, std::span<const Ray> rays, std::span<RayH
     }
   }
 }
+
+}  // namespace
 
 void Accel::intersect(std::span<const Ray> rays, std::span<RayHit> hits, bool coherent) const {
   CHECK_EQ(rays.size(), hits.size());
