@@ -16,6 +16,8 @@ class Camera {
   /// top-left corner of the image), lens sample u in [0,1)².
   void ray(double x, double y, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
            Eigen::Vector3d& direction) const;
+  /// Whether ray() uses its lens sample (a thin lens, not a pinhole).
+  bool has_lens() const { return m_lens_radius > 0; }
   /// Unit viewing direction (for camera-space depth).
   const Eigen::Vector3d& forward() const { return m_forward; }
 

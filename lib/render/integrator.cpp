@@ -433,7 +433,13 @@ struct Renderer::Impl {
     for (int s = 0; s < spp; ++s) {
       Path& p = w.paths.emplace_back(PixelSampler(seed_key, x, y, s));
       const Eigen::Vector2d jitter = p.rng.next2();
-      const Eigen::Vector2d lens = p.rng.next2();
+      // A pinhole ignores the lens numbers: passed over, not computed, so
+      // every later number of the path is the one drawing them would give.
+      Eigen::Vector2d lens(0, 0);
+      if (camera.has_lens())
+        lens = p.rng.next2();
+      else
+        p.rng.skip(2);
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
       w.active.push_back(s);
     }

@@ -44,6 +44,9 @@ class PixelSampler {
     const double a = next();
     return {a, next()};
   }
+  /// Passes over n numbers without computing them: the ones after are those
+  /// that drawing n would have left (the stream is counter-based).
+  void skip(std::uint64_t n) { m_dim += n; }
   /// How many numbers were drawn (the next dimension).
   std::uint64_t dimension() const { return m_dim; }
 
