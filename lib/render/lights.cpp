@@ -80,6 +80,7 @@ Lights::Lights(const Scene& scene, LightChoice choice) : m_quads(scene.quads), m
     m_suns.push_back(sun);
     if ((s.irradiance > 0).any()) m_entries.push_back({Kind::kSun, static_cast<int>(m_suns.size() - 1)});
   }
+  m_env_constant = m_env.constant * m_env.intensity;
   const double rot = m_env.rotation_deg * std::numbers::pi / 180;
   m_cos_rot = std::cos(rot);
   m_sin_rot = std::sin(rot);
@@ -188,8 +189,7 @@ Eigen::Vector3d Lights::env_dir(const Eigen::Vector2d& uv) const {
   return {m_cos_rot * x - m_sin_rot * y, m_sin_rot * x + m_cos_rot * y, std::cos(theta)};
 }
 
-Color Lights::environment(const Eigen::Vector3d& dir) const {
-  if (!m_env.map) return m_env.constant * m_env.intensity;
+Color Lights::environment_map(const Eigen::Vector3d& dir) const {
   const Eigen::Vector2d uv = env_uv(dir);
   const Image& img = *m_env.map;
   const int x = std::clamp(static_cast<int>(uv.x() * img.width), 0, img.width - 1);
@@ -259,10 +259,13 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       if (!(dist > 0)) return std::nullopt;
       ls.wi = d / dist;
       ls.distance = dist;
+      // quad_radiance_at and quad_pdf_at in one, inline.
       const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
-      ls.radiance = quad_radiance_at(e.index, cos_n);
-      if (!(ls.radiance > 0).any()) return std::nullopt;
-      ls.pdf = quad_pdf_at(e.index, cos_n, dist);
+      if ((!q.two_sided && cos_n >= 0) || !(q.radiance > 0).any()) return std::nullopt;
+      const double cos_l = std::abs(cos_n);
+      if (!(cos_l > 0)) return std::nullopt;
+      ls.radiance = q.radiance;
+      ls.pdf = dist * dist / (cos_l * m_quad_area[static_cast<size_t>(e.index)]) * e.probability;
       if (!(ls.pdf > 0)) return std::nullopt;
       return ls;
     }
