@@ -115,7 +115,9 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
       {Cleaning::Kind::Snapped, "dangling end(s) snapped onto the line they stopped short of"},
       {Cleaning::Kind::Alongside, "point(s) of a line running alongside another (near-tangent) moved onto it"},
-      {Cleaning::Kind::Joined, "junction(s) a hair from another joined to it"}};
+      {Cleaning::Kind::Joined, "junction(s) a hair from another joined to it"},
+      {Cleaning::Kind::Touching,
+       "point(s) of a curve touching a line tangentially moved onto the chord to where it touches"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -135,13 +137,16 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
 // 1. The arrangement and the sheet.
 SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) {
   const bool has_boundary = pat.has_boundary();
-  std::vector<char> toggles(pat.lines.size());
-  for (size_t l = 0; l < pat.lines.size(); ++l)
-    toggles[l] = !has_boundary || pat.lines[l].kind == LineKind::Boundary;
+  std::vector<char> toggles(pat.lines.size()), creases(pat.lines.size());
+  for (size_t l = 0; l < pat.lines.size(); ++l) {
+    const LineKind k = pat.lines[l].kind;
+    toggles[l] = !has_boundary || k == LineKind::Boundary;
+    creases[l] = k == LineKind::Mountain || k == LineKind::Valley || k == LineKind::Unassigned;
+  }
   // Lines meeting at a drawn hub reach as far as dangling ends do; the
   // arrangement's own crossings (below) only by the merge tolerance.
   SegmentSoup first = cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm,
-                                   sum.snap_tolerance_mm, toggles);
+                                   sum.snap_tolerance_mm, toggles, creases);
   std::vector<Cleaning> cleanings = first.cleanings;
   SheetPieces pieces = sheet_pieces(first, toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
@@ -152,7 +157,7 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
     again.points = pieces.points;
     for (size_t p = 0; p < pieces.pieces.size(); ++p)
       for (int l : pieces.lines[p]) again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
-    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles);
+    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles, creases);
     cleanings.insert(cleanings.end(), again.cleanings.begin(), again.cleanings.end());
     if (!again.changed) break;
     pieces = sheet_pieces(again, toggles, has_boundary);

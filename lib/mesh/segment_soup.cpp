@@ -140,7 +140,7 @@ struct Snaps {
 // it lands on is split there.
 Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& raw,
             const std::vector<Eigen::Vector2d>& pos, double tolerance, double snap, double hub_reach,
-            const std::vector<char>& boundary_line, bool& changed) {
+            const std::vector<char>& boundary_line, const std::vector<char>& crease_line, bool& changed) {
   std::vector<int> degree(raw.size(), 0), v_line(raw.size(), 0);
   for (const auto& s : segs) ++degree[s.a], ++degree[s.b], v_line[s.a] = v_line[s.b] = s.line;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
@@ -157,6 +157,86 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
       if (std::abs(d.x() * e.y() - d.y() * e.x()) < kParallelSine) return true;
     }
     return false;
+  };
+  // A point v of a crease within `band` (the merge tolerance) of another
+  // crease's segment t, on a curve that meets t's line tangentially: along
+  // the curve on both sides of v it stays on one side of the line and within
+  // the band until it either leaves the band or ends. Routing the line
+  // through every such point would make the two share a stretch and take
+  // the curve's length onto the line (scale's mountains end tangent to
+  // straight valleys: 0.68 mm each, once curves are flattened finely enough
+  // to have several points there). So the curve meets the line at one point:
+  // where it ends inside the band, or else its point nearest the line (routed
+  // as before, Touch::Route); the run's other points move onto the chord from
+  // there to where the curve leaves the band (`onto`, Touch::Move; Touch::Keep
+  // when they are on it already or it is further than `band`), which keeps
+  // the curve's length and leaves one wedge of the chord's angle. A line
+  // lying in the band from end to end, or crossing the line, is routed as
+  // before (Route).
+  enum class Touch { Route, Keep, Move };
+  auto tangent_touch = [&](size_t v, const Seg& t, double band, Eigen::Vector2d& onto) {
+    constexpr int kMaxSteps = 256;
+    const int vi = static_cast<int>(v);
+    if (degree[v] != 2) return Touch::Route;
+    const Eigen::Vector2d a = pos[t.a], e = (pos[t.b] - a).normalized();
+    auto dist = [&](int x) { return e.x() * (pos[x].y() - a.y()) - e.y() * (pos[x].x() - a.x()); };
+    const bool above = dist(vi) > 0;
+    auto crosses = [&](int x) { return std::abs(dist(x)) > tolerance && (dist(x) > 0) != above; };
+    // The point after `cur` coming from `prev` along v's line, -1 at its end
+    // (other lines may pass through it: the touching line once routed).
+    auto next = [&](int prev, int cur) {
+      int count = 0, out = -1;
+      for (int s : own[cur]) {
+        if (segs[s].line != v_line[v]) continue;
+        const int o = segs[s].a == cur ? segs[s].b : segs[s].a;
+        ++count;
+        if (o != prev) out = o;
+      }
+      return count == 2 ? out : -1;
+    };
+    if (next(-1, vi) < 0) return Touch::Route;
+    // The run within the band, in order along the line; the point where each
+    // side stops and whether it left the band there.
+    std::vector<int> side[2];
+    int stop[2];
+    bool left[2];
+    int k = 0;
+    for (int s : own[v]) {
+      int prev = vi, cur = segs[s].a == vi ? segs[s].b : segs[s].a;
+      for (int i = 0;; ++i) {
+        if (i == kMaxSteps || crosses(cur)) return Touch::Route;
+        if (std::abs(dist(cur)) > band) {
+          left[k] = true;
+          break;
+        }
+        const int nx = next(prev, cur);
+        if (nx < 0) {
+          left[k] = false;
+          break;
+        }
+        side[k].push_back(cur);
+        prev = cur, cur = nx;
+      }
+      stop[k++] = cur;
+    }
+    if (!left[0] && !left[1]) return Touch::Route;
+    int anchor, exit;
+    if (left[0] && left[1]) {
+      // The nearest point of the run, and the side of it v lies on.
+      int m = vi, m_side = -1;
+      for (int k2 = 0; k2 < 2; ++k2)
+        for (int x : side[k2])
+          if (std::abs(dist(x)) < std::abs(dist(m))) m = x, m_side = k2;
+      if (m == vi) return Touch::Route;
+      anchor = m, exit = stop[1 - m_side];
+    } else {
+      anchor = left[0] ? stop[1] : stop[0], exit = left[0] ? stop[0] : stop[1];
+    }
+    const Eigen::Vector2d p = pos[anchor], d = pos[exit] - p;
+    onto = p + std::clamp((pos[v] - p).dot(d) / d.squaredNorm(), 0.0, 1.0) * d;
+    // Already on it (a later round): nothing moves.
+    const double moved = (onto - pos[v]).norm();
+    return moved <= band && moved > 1e-6 * tolerance ? Touch::Move : Touch::Keep;
   };
   Snaps out;
   out.splits.resize(segs.size());
@@ -186,6 +266,29 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
     // A boundary's end looks for the boundary first: the outline must close
     // even where a crease passes nearer than the stroke it was meant to meet.
     const bool outline = dangling && boundary_line[v_line[v]];
+    // A dangling end's own line near it is no target: a finely flattened
+    // curve has points within the snap distance of its end, and snapping
+    // onto them cut the curve's last chords off, one more each round. The
+    // line's points within twice the reach along it are skipped (its other
+    // end, closing an outline, is further along).
+    std::vector<int> own_run;
+    if (dangling) {
+      int prev = -1, cur = static_cast<int>(v);
+      double along = 0;
+      for (int i = 0; i < 1024 && cur >= 0 && along <= 2 * reach; ++i) {
+        own_run.push_back(cur);
+        int nx = -1;
+        for (int s : own[cur]) {
+          if (segs[s].line != v_line[v]) continue;
+          const int o = segs[s].a == cur ? segs[s].b : segs[s].a;
+          if (o != prev) nx = o;
+        }
+        if (nx >= 0) along += (pos[nx] - pos[cur]).norm();
+        prev = cur, cur = nx;
+      }
+      std::sort(own_run.begin(), own_run.end());
+    }
+    auto near_on_own_line = [&](int x) { return std::binary_search(own_run.begin(), own_run.end(), x); };
     int best_end = -1, best_seg = -1;
     double best_d = INFINITY, best_t = 0;
     bool best_outline = false;
@@ -194,6 +297,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
       const bool target_outline = boundary_line[sg.line];
       if (outline && best_outline && !target_outline) continue;
       if (sg.a == static_cast<int>(v) || sg.b == static_cast<int>(v)) continue;
+      if (dangling && near_on_own_line(sg.a) && near_on_own_line(sg.b)) continue;
       const Eigen::Vector2d a = pos[sg.a], b = pos[sg.b], d = b - a;
       const double t = (p - a).dot(d) / d.squaredNorm();
       const Eigen::Vector2d foot = a + std::clamp(t, 0.0, 1.0) * d;
@@ -203,6 +307,15 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
       if (!dangling) {
         if (!inside) continue;
         if (dist <= pass_reach) {
+          Eigen::Vector2d onto;
+          const Touch touch = crease_line[v_line[v]] && crease_line[sg.line]
+                                  ? tangent_touch(v, sg, pass_reach, onto)
+                                  : Touch::Route;
+          if (touch == Touch::Move && !out.moves[v]) {
+            out.moved[v] = onto, out.moves[v] = 1;
+            out.move_notes[v] = {Cleaning::Kind::Touching, v_line[v], sg.line};
+          }
+          if (touch != Touch::Route) continue;
           out.splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
           out.cleanings.push_back({Cleaning::Kind::Routed, sg.line, v_line[v]});
         } else if (degree[v] == 2 && dist < best_d && alongside(v, sg) &&
@@ -308,7 +421,7 @@ SegmentSoup split_soup(const std::vector<Seg>& segs, const std::vector<Eigen::Ve
 }  // namespace
 
 SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, double hub_reach,
-                         const std::vector<char>& boundary_line) {
+                         const std::vector<char>& boundary_line, const std::vector<char>& crease_line) {
   const auto& raw = in.points;
   bool changed = false;
   std::vector<int> merged;
@@ -326,7 +439,7 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
   std::vector<Cleaning> joined = joined_junctions(segs, pos, 2 * tolerance);
   changed |= !joined.empty();
 
-  Snaps sn = snaps(segs, raw, pos, tolerance, snap, hub_reach, boundary_line, changed);
+  Snaps sn = snaps(segs, raw, pos, tolerance, snap, hub_reach, boundary_line, crease_line, changed);
   // Applied after all decisions, so they do not depend on the order; a point
   // landing on another that moved too is caught by the caller's next round.
   for (size_t v = 0; v < raw.size(); ++v)

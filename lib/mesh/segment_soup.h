@@ -19,8 +19,10 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 /// within `hub_reach` of a point where three or more segments end is split
 /// there too (routed through the hub). `changed` says whether anything
 /// moved. boundary_line[line]: the line bounds the sheet; its dangling ends
-/// snap to other such lines first.
+/// snap to other such lines first. crease_line[line]: a mountain, valley or
+/// unassigned crease, whose length a stretch shared with another crease
+/// would take (so near-tangent curves move onto a chord instead).
 SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,
-                         const std::vector<char>& boundary_line);
+                         const std::vector<char>& boundary_line, const std::vector<char>& crease_line);
 
 }  // namespace cf::mesh

@@ -23,6 +23,7 @@ struct Cleaning {
     Alongside,  ///< a line running within the snap tolerance of another, nearly parallel
                 ///< (near-tangent curve ends too), moved onto it
     Joined,     ///< two junctions joined by a segment under twice the merge tolerance made one
+    Touching,   ///< points of a curve touching a line tangentially moved onto the chord to where it touches
   };
   Kind kind;
   int line = -1;

@@ -19,13 +19,29 @@ double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b)
   return (p - (a + t * ab)).norm();
 }
 
+// A chord of a piece of curve turning through an angle θ is shorter than the
+// piece by about θ²/24 of it whatever the tolerance, which on a curve of
+// radius R is the sagitta s over 3R: a fixed tolerance makes small curves of a
+// large sheet short (HexSpiralTess, 0.138 mm on spirals of a few tens of mm:
+// -0.2%; -0.08% with this rule, which doubles its triangles). So a piece is also split until its chord is within
+// this share of its length, down to a sagitta of kLengthFloor times the tolerance (tiny curves, whose share of a
+// sheet's crease length is small, stop there).
+constexpr double kRelativeLength = 2.5e-4;
+constexpr double kLengthFloor = 1.0 / 16;
+
 // The curve lies in the hull of its control points, so when both inner
 // points are within tol of the chord the whole curve is, and (being a path
 // from one end of the chord to the other inside that band) it passes within
-// tol of every chord point too.
+// tol of every chord point too. A cubic's length lies between its chord c and
+// its control polygon p, about (c + p) / 2 (Gravesen), so p - c <= 2 ε c keeps
+// the chord within ε of the piece's length (exact to 0.1% on circle pieces).
 void flatten_cubic(const Vector2d& p0, const Vector2d& p1, const Vector2d& p2, const Vector2d& p3, double tol,
                    int depth, std::vector<Vector2d>& out) {
-  if (depth == 0 || std::max(segment_distance(p1, p0, p3), segment_distance(p2, p0, p3)) <= tol) {
+  const double flatness = std::max(segment_distance(p1, p0, p3), segment_distance(p2, p0, p3));
+  const double chord = (p3 - p0).norm();
+  const double polygon = (p1 - p0).norm() + (p2 - p1).norm() + (p3 - p2).norm();
+  if (depth == 0 ||
+      (flatness <= tol && (flatness <= kLengthFloor * tol || polygon - chord <= 2 * kRelativeLength * chord))) {
     out.push_back(p3);
     return;
   }
@@ -50,9 +66,15 @@ long arc_pieces(const PathSegment& s, double tolerance) {
   // deviates by at most R (1 - cos h), R its largest radius.
   Eigen::Matrix2d axes;
   axes << s.a, s.b;
-  const double r = Eigen::JacobiSVD<Eigen::Matrix2d>(axes).singularValues()(0);
+  const Eigen::Vector2d radii = Eigen::JacobiSVD<Eigen::Matrix2d>(axes).singularValues();
+  const double r = radii(0);
   double h = std::numbers::pi / 4;  // at least 4 pieces per half turn keeps the shape
   if (tolerance < r) h = std::min(h, std::acos(1 - tolerance / r));
+  // A step of 2h in the parameter turns the tangent by at most 2h r / r_min,
+  // and a chord turning through 2h is short by about h² / 6 of its piece.
+  const double h_length = std::sqrt(6 * kRelativeLength) * radii(1) / r;
+  const double floor = kLengthFloor * tolerance;
+  if (floor < r) h = std::min(h, std::max(h_length, std::acos(1 - floor / r)));
   h = std::max(h, 1e-6);
   return std::max(1L, static_cast<long>(std::ceil(std::abs(s.dt) / (2 * h))));
 }
@@ -67,8 +89,9 @@ double flattened_size_bound(const Vector2d& start, const PathSegment& s, double 
       // The inner control points lie within M = the largest second difference
       // of the chord's third points, so within M of the chord; each halving
       // divides the second differences by at least 4. So after
-      // ceil(log4(M / tol)) levels (at most 30) every piece is flat enough.
-      const double tol = cubic_tolerance(start, s, tolerance);
+      // ceil(log4(M / tol)) levels (at most 30) every piece is flat enough,
+      // tol here the floor of the length rule.
+      const double tol = kLengthFloor * cubic_tolerance(start, s, tolerance);
       const double m = std::max((start - 2 * s.c1 + s.c2).norm(), (s.c1 - 2 * s.c2 + s.end).norm());
       if (!(m > tol)) return 1;
       const double levels = std::min(30.0, std::ceil(std::log(m / tol) / std::log(4.0)));

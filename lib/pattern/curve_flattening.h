@@ -4,6 +4,9 @@
 // bound), arcs by uniform steps in angle sized from the ellipse's largest
 // radius. Either way every point of the polyline is within the tolerance of
 // the curve and every point of the curve within the tolerance of the polyline.
+// Pieces are split further until each chord is within 2.5e-4 of its piece's
+// length (down to a sagitta of 1/16 of the tolerance), so small curves on a
+// large sheet keep their length.
 
 #include <Eigen/Core>
 #include <vector>

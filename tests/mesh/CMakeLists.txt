@@ -10,17 +10,15 @@ target_link_libraries(mesh_tests PRIVATE cf_fold)
 add_dependencies(mesh_tests curvefold-mesh)
 # The independent length check: svgelements measures the SVGs' red and blue
 # strokes (less stretches drawn twice, plus the gaps the merge tolerance
-# closes), compared with mesh.fold's mountain and valley edges: within 0.1%,
-# except HexSpiralTess (-0.19% / -0.20%: its curves' chords at the default
-# curve tolerance, 0.138 mm on that sheet; -0.06% / -0.07% at 0.03 mm, the
-# rest the hooks its curve ends draw within the snap distance of a hub; a
-# finer default flattening glues other patterns' tangent curves together, see
+# closes), compared with mesh.fold's mountain and valley edges: within 0.1%
+# for every file (HexSpiralTess, the closest, -0.05% / -0.06%: the chords of
+# its small spirals, bounded by the flattening's length rule, and the hooks
+# its curve ends draw within the snap distance of a hub; see
 # the README's mesh section). The python3 on PATH, the one scripts/deps
 # installs svgelements for; exit 77 (skipped) without it.
 add_test(NAME mesh.svg_lengths
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/svg_lengths.py --mesh $<TARGET_FILE:curvefold-mesh>
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/svg_lengths --tolerance 0.001
-          --file-tolerance HexSpiralTess.svg=0.005
           ${PROJECT_SOURCE_DIR}/../shared/corpus ${PROJECT_SOURCE_DIR}/patterns
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(mesh.svg_lengths PROPERTIES SKIP_RETURN_CODE 77 LABELS mesh)

@@ -500,3 +500,50 @@ TEST(CreaseMesh, TrianglesNextToATightCurveAreSmaller) {
 
 }  // namespace
 }  // namespace cf::mesh
+
+namespace cf::mesh {
+namespace {
+
+// The length of a polyline.
+double polyline_length(const std::vector<Vec>& p) {
+  double l = 0;
+  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+// A mountain curve touching a straight valley tangentially, drawn in 1°
+// chords of R 1.5 mm, so that 7 of its points on each side lie within the
+// merge tolerance (0.0141 mm here) of the valley (the chord from the touch
+// point to the first point beyond makes 3.9° with it, so no line runs
+// alongside it): once ending on it (as scale's mountains do), once passing
+// it in its middle. Routing the valley through
+// each of those points made the two share a stretch and took it off the
+// mountain; now they meet at one point (the curve's end, or its point nearest
+// the valley), the curve's other points there move onto the chord to it, and
+// both creases keep their drawn length. (The curve's own points near its
+// free end are no snap target for that end either: snapping onto them cut
+// its last chords off.)
+TEST(CreaseMesh, CurveTouchingALineTangentiallyKeepsItsLength) {
+  for (const bool ends_on_it : {true, false}) {
+    std::vector<Vec> pts;
+    for (int i = ends_on_it ? 0 : -60; i <= 60; ++i) {
+      const double t = 1.0 * i * std::numbers::pi / 180;
+      pts.emplace_back(50 + 1.5 * std::sin(t), 50 + 1.5 * (1 - std::cos(t)));
+    }
+    auto p = pattern_of({square(0, 0, 100, "sheet"), line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "straight"),
+                         line(pts, LineKind::Mountain, -90, "touching")});
+    const auto m = checked_mesh(p, {}, ends_on_it ? "ending tangent" : "touching tangent");
+    EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 100, 1e-5) << ends_on_it;
+    std::string cleaned;
+    for (const auto& c : m.summary.cleaned) cleaned += c + "; ";
+    // Less only what the chord across the band saves: it spans the 8° the
+    // curve turns there, (8°)² / 24 of 0.21 mm, 1.7e-4 mm (once per side).
+    EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, polyline_length(pts), 4e-4) << cleaned;
+    bool named = false;
+    for (const auto& c : m.summary.cleaned) named |= c.find("tangentially") != std::string::npos;
+    EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned[0]);
+  }
+}
+
+}  // namespace
+}  // namespace cf::mesh

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
+#include <string>
 
 namespace cf::pattern {
 namespace {
@@ -61,8 +63,10 @@ TEST(CurveFlattening, RandomCubicsStayWithinTolerance) {
       // sampling can overstate poly-to-curve by half that.
       EXPECT_LE(c2p, tol) << trial;
       EXPECT_LE(p2c, tol + 0.015) << trial;
-      // And not over-refined: the worst chord is a fair fraction of the bound.
-      EXPECT_GT(c2p, tol / 16) << trial;
+      // And not over-refined: the worst chord is a fair fraction of the bound
+      // (at 0.5 on curves of radius 10-100 the length rule splits further:
+      // its chords stay within 2.5e-4 of their piece's length).
+      EXPECT_GT(c2p, tol > 0.1 ? tol / 64 : tol / 16) << trial;
     }
   }
 }
@@ -150,6 +154,53 @@ TEST(CurveFlattening, SizeBoundHoldsWithoutFlattening) {
   // A whole subpath: its start plus every segment's points.
   auto p = parse_path_data("M0 0 L 10 0 C 20 0 20 10 10 10 A 5 5 0 0 1 10 0");
   EXPECT_GE(flattened_size_bound(p[0], 0.01), static_cast<double>(flattened(p[0], 0.01).size()));
+}
+
+}  // namespace
+}  // namespace cf::pattern
+
+namespace cf::pattern {
+namespace {
+
+double length_of(const std::vector<Eigen::Vector2d>& p) {
+  double l = 0;
+  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+// A chord of sagitta s on a curve of radius R is short by about s / 3R of
+// it, so a tolerance fixed by the sheet's size made small curves short
+// (HexSpiralTess's spirals by 0.1-0.2%). The flattening also bounds that
+// share: here a circle of R 20 mm at the 0.138 mm tolerance of a 550 mm
+// sheet (0.23% short by the tolerance alone), as arcs and as the usual four
+// cubics, comes out within 2.5e-4 of its length.
+TEST(CurveFlattening, ChordsKeepTheLengthOfSmallCurves) {
+  const double r = 20, tol = 0.138;
+  auto arcs = parse_path_data("M20 0 A 20 20 0 0 1 -20 0 A 20 20 0 0 1 20 0");
+  const double k = 4.0 / 3 * (std::sqrt(2.0) - 1) * r;  // cubic quarter circles
+  auto cubics = parse_path_data("M20 0 C 20 " + std::to_string(k) + " " + std::to_string(k) + " 20 0 20 C " +
+                                std::to_string(-k) + " 20 -20 " + std::to_string(k) + " -20 0 C -20 " +
+                                std::to_string(-k) + " " + std::to_string(-k) + " -20 0 -20 C " +
+                                std::to_string(k) + " -20 20 " + std::to_string(-k) + " 20 0");
+  for (const auto* p : {&arcs, &cubics}) {
+    const Subpath& sub = (*p)[0];
+    // The curve's own length, from 20000 points a segment (the cubics are
+    // 1.4e-4 longer than the circle they approximate).
+    double exact = 0;
+    Vector2d cur = sub.start;
+    for (const auto& s : sub.segments) {
+      Vector2d prev = cur;
+      for (int i = 1; i <= 20000; ++i) {
+        const Vector2d q = segment_point(cur, s, i / 20000.0);
+        exact += (q - prev).norm(), prev = q;
+      }
+      cur = s.end;
+    }
+    EXPECT_NEAR(exact, 2 * std::numbers::pi * r, 2e-4 * exact);
+    const double l = length_of(flattened(sub, tol));
+    EXPECT_LE(l, exact) << (p == &arcs ? "arcs" : "cubics");
+    EXPECT_GT(l, exact * (1 - 2.5e-4)) << (p == &arcs ? "arcs" : "cubics");
+  }
 }
 
 }  // namespace

@@ -202,12 +202,16 @@ TEST(ReadPatternCorpus, CurvedLengthsConvergeAsTheToleranceShrinks) {
       auto cp = read_pattern(dir / name, o);
       lengths.push_back(cp.length(LineKind::Mountain) + cp.length(LineKind::Valley));
     }
-    // Inscribed polylines lengthen as they refine, by less each time
-    // (the error falls like the tolerance), and settle well within 0.1%.
+    // Inscribed polylines lengthen as they refine and settle well within
+    // 0.1%. The flattening's length rule (chords within 2.5e-4 of their
+    // piece, down to a sagitta of 1/16 of the tolerance) keeps every
+    // tolerance within 2.5e-4 of the finest once the floor is below the
+    // curves' own scale (0.1 mm and finer here), so the error no longer
+    // falls like the tolerance.
     for (size_t i = 1; i < lengths.size(); ++i) EXPECT_GE(lengths[i], lengths[i - 1] * (1 - 1e-9));
-    const double d1 = lengths[2] - lengths[1], d2 = lengths[3] - lengths[2];
-    EXPECT_LE(d2, d1 * 0.5 + 1e-9 * lengths[3]);
-    EXPECT_LT((lengths[3] - lengths[2]) / lengths[3], 1e-3);
+    for (size_t i = 1; i < lengths.size(); ++i)
+      EXPECT_LT((lengths[3] - lengths[i]) / lengths[3], 2.5e-4) << "tolerance " << i;
+    EXPECT_LT((lengths[3] - lengths[0]) / lengths[3], 1e-3);
   }
 }
 
