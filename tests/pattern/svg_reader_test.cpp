@@ -574,14 +574,15 @@ namespace {
 // cf::Error; nothing else escapes and nothing crashes.
 TEST(SvgReaderBounds, CurvesAtAnAbsurdPrecisionAreRefusedBeforeFlattening) {
   // A 1 mm sheet (so the tolerance is its floor, 0.005 mm) crossed by curves
-  // 10 km across: each would flatten into some 10^5 points.
+  // 10 km across: each would flatten into some 10^5 points (the bound, 4x
+  // that, allows for the length rule splitting down to 1/16 of the tolerance).
   std::string body =
       R"svg(<rect x="0" y="0" width="1" height="1" stroke="#000"/><path id="v" stroke="#00f" d="M0,0)svg";
   for (int i = 0; i < 100; ++i) body += " C9e6,9e6 -9e6,9e6 1,1";
   body += R"svg("/>)svg";
   EXPECT_EQ(
       error_of(sheet(body)),
-      "t.svg: flattening the curves needs about 1.31e+07 points, more than the limit of 1e+06 (raise it with "
+      "t.svg: flattening the curves needs about 5.24e+07 points, more than the limit of 1e+06 (raise it with "
       "CF_MAX_CURVE_POINTS=N)");
   // The same curves at a tolerance they can take are read.
   PatternOptions coarse;
