@@ -105,7 +105,7 @@ TEST(BadInput, Svg) {
       {"inf", "bad x2=\"1e999\" (v)"},
       {"huge-coordinates", "coordinate 1e+308 mm is out of range (|x| > 1e7 mm) (v)"},
       {"absurd-precision",
-       "flattening the curves needs about 1.31e+07 points, more than the limit of 1e+06 (raise it with "
+       "flattening the curves needs about 5.24e+07 points, more than the limit of 1e+06 (raise it with "
        "CF_MAX_CURVE_POINTS=N)"},
       {"wrong-encoding", "not valid UTF-8 (line 2)"},
       {"not-svg", "root element is <html>, not <svg>"},
