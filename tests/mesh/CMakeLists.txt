@@ -11,8 +11,8 @@ add_dependencies(mesh_tests curvefold-mesh)
 # The independent length check: svgelements measures the SVGs' red and blue
 # strokes (less stretches drawn twice, plus the gaps the merge tolerance
 # closes), compared with mesh.fold's mountain and valley edges: within 0.1%
-# for every file (HexSpiralTess, the closest, -0.05% / -0.06%: the chords of
-# its small spirals, bounded by the flattening's length rule, and the hooks
+# for every file (HexSpiralTess, the closest, -0.080% / -0.096%: the chords
+# of its small spirals, bounded by the flattening's length rule, and the hooks
 # its curve ends draw within the snap distance of a hub; see
 # the README's mesh section). The python3 on PATH, the one scripts/deps
 # installs svgelements for; exit 77 (skipped) without it.
