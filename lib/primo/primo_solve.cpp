@@ -99,6 +99,23 @@ void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is, std:
   is.local_s = t.seconds();
 }
 
+// exact_hessian: an exact factorisation that meets a non-positive pivot is
+// a whole factorisation spent for nothing (the step is then redone with the
+// clamp). Where the exact Hessian stays indefinite for many iterations (the
+// large corpus sheets in their slide along soft modes: 172 of 178
+// iterations on shell6 at 5° steps, README "Solving a step") that doubles
+// the cost of every iteration, so after a failure the next iterations of the
+// same problem go straight to the clamp: 1, then 2, 4, up to
+// kMaxExactSkip iterations after consecutive failures; one success resets it.
+void PrimoSolver::Impl::skip_exact(bool failed) {
+  if (!failed) {
+    run.exact_backoff = 0;
+    return;
+  }
+  run.exact_backoff = run.exact_backoff > 0 ? std::min(2 * run.exact_backoff, kMaxExactSkip) : 1;
+  run.exact_skip = run.exact_backoff;
+}
+
 // One global step from energy E: the lagged factor if allowed, else a fresh
 // one; then the line search. Returns whether a step lowered the energy (to
 // E1, state in trial); predicted is −gᵀu of the factor used.
@@ -118,6 +135,12 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
                           : run.near        ? Curvature::exact
                           : run.curvature   ? Curvature::clamped
                                             : Curvature::none;
+    // exact_hessian: while the exact Hessian keeps meeting non-positive
+    // pivots, skip it for a few iterations (see skip_exact).
+    if (o.exact_hessian && !lagged && run.exact_skip > 0) {
+      --run.exact_skip;
+      curvature = Curvature::clamped;
+    }
     assemble(!lagged, damping, curvature);
     is.assembly_s += t.seconds();
     if (!lagged) {
@@ -126,6 +149,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       // Away from a minimum the exact Hessian can be indefinite (the
       // factorisation stops at a non-positive pivot): this step drops the
       // negative curvature of each unit instead.
+      if (o.exact_hessian && curvature == Curvature::exact) skip_exact(chol.info() != Eigen::Success);
       if (chol.info() != Eigen::Success && curvature == Curvature::exact) {
         ++st.factorizations;
         ++is.indefinite;
