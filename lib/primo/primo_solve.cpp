@@ -104,16 +104,18 @@ void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is, std:
 // clamp). Where the exact Hessian stays indefinite for many iterations (the
 // large corpus sheets in their slide along soft modes: 172 of 178
 // iterations on shell6 at 5° steps, README "Solving a step") that doubles
-// the cost of every iteration, so after a failure the next iterations of the
-// same problem go straight to the clamp: 1, then 2, 4, up to
-// kMaxExactSkip iterations after consecutive failures; one success resets it.
+// the cost of every iteration, so after two consecutive failures the next
+// iterations of the same problem go straight to the clamp: 1, then 2, 4, up
+// to kMaxExactSkip after each further failure; one success resets it. A
+// single failure skips nothing: where exact and clamped steps alternate
+// (the curved pleat) the exact ones are what converges the step.
 void PrimoSolver::Impl::skip_exact(bool failed) {
   if (!failed) {
-    run.exact_backoff = 0;
+    run.exact_failures = 0;
     return;
   }
-  run.exact_backoff = run.exact_backoff > 0 ? std::min(2 * run.exact_backoff, kMaxExactSkip) : 1;
-  run.exact_skip = run.exact_backoff;
+  if (++run.exact_failures >= 2)
+    run.exact_skip = std::min(1 << std::min(run.exact_failures - 2, 8), kMaxExactSkip);
 }
 
 // One global step from energy E: the lagged factor if allowed, else a fresh

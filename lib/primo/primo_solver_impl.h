@@ -118,8 +118,9 @@ struct PrimoSolver::Impl {
     bool near = false;
     bool far = true;  // run local sweeps before the next global step
     // exact_hessian: iterations left that skip the exact Hessian, and the
-    // skip after the next failure (see skip_exact).
-    int exact_skip = 0, exact_backoff = 0;
+    // exact factorisations in a row that met a non-positive pivot (see
+    // skip_exact).
+    int exact_skip = 0, exact_failures = 0;
   } run;
   static constexpr int kMaxExactSkip = 8;
   // The caller changed the problem (poses, hinges, motions, fixed units):
