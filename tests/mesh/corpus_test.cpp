@@ -56,7 +56,7 @@ void expect_meshes(const fs::path& file) {
   // waterbomb 14.3°; the rule near each sharp vertex is in
   // expect_mesh_invariants). Not met yet on three drawings, where CGAL's
   // refinement stops short beside clusters of drawn lines (smallest against
-  // sharpest input: Sweet_Dreams 1.28° / 2.85°, comet 7.00° / 9.79°,
+  // sharpest input: Sweet_Dreams 1.53° / 2.85°, comet 7.00° / 9.79°,
   // huffmanTower 2.93° / 4.61°; see the README's mesh section).
   const std::set<std::string> not_yet = {"Sweet_Dreams_Opus_T-41.svg", "comet.svg", "huffmanTower.svg"};
   const double sharpest = testing::sharpest_input_angle(m);
