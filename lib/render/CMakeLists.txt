@@ -29,5 +29,9 @@ target_link_libraries(cf_render
   PUBLIC cf_io cf_util Eigen3::Eigen
   PRIVATE embree TBB::tbb PNG::PNG cf_warnings)
 # sqrt inlined as one instruction instead of a call guarded for errno (the
-# same correctly rounded result); nothing here reads errno.
-target_compile_options(cf_render PRIVATE -fno-math-errno)
+# same correctly rounded result); nothing here reads errno. The library is
+# built -fPIC (CMAKE_POSITION_INDEPENDENT_CODE) but only ever linked
+# statically, so no one interposes its symbols: -fno-semantic-interposition
+# lets GCC inline and clone its global functions within a file (the paper
+# BSDF's helpers), -2.3 % instructions on the paper scene, the same bits.
+target_compile_options(cf_render PRIVATE -fno-math-errno -fno-semantic-interposition)
