@@ -184,7 +184,7 @@ void Accel::intersect(std::span<const Ray> rays, std::span<RayHit> hits, bool co
   }
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;  // coherent batches went to intersect_packets
   rtcIntersect1M(m->scene, &ctx, scratch.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
   for (size_t i = 0; i < rays.size(); ++i) {
     const RTCRayHit& rh = scratch[i];
