@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(integer_in(1, 100000));
   app.add_option("--tolerance", o.tolerance,
-                 "a step stops when an iteration gains less than this fraction of its starting energy")
+                 "a step stops when a round of 2 iterations gains less than this fraction of the energy that "
+                 "posing the step's angles on the last solution cost, or at the solver's energy floor")
       ->capture_default_str()
       ->check(positive());
   app.add_option("--max-strain", o.max_strain,
