@@ -56,14 +56,24 @@ using SizeCriteria = CGAL::Delaunay_mesh_size_criteria_2<Tr>;
 class Criteria : public SizeCriteria {
  public:
   using Quality = SizeCriteria::Quality;
-  Criteria(double aspect_bound, double size_bound, const SizeField* field)
-      : CGAL::Delaunay_mesh_criteria_2<Tr>(aspect_bound), SizeCriteria(aspect_bound, size_bound), m_field(field) {}
+  Criteria(double aspect_bound, double size_bound, const SizeField* field, double imperative_bound)
+      : CGAL::Delaunay_mesh_criteria_2<Tr>(aspect_bound),
+        SizeCriteria(aspect_bound, size_bound),
+        m_field(field),
+        m_imperative(imperative_bound) {}
 
   class Is_bad : public SizeCriteria::Is_bad {
    public:
-    Is_bad(double aspect_bound, double size_bound, const Geom_traits& traits, const SizeField* field)
-        : SizeCriteria::Is_bad(aspect_bound, size_bound, traits), m_field(field), m_size(size_bound) {}
-    CGAL::Mesh_2::Face_badness operator()(const Quality q) const { return SizeCriteria::Is_bad::operator()(q); }
+    Is_bad(double aspect_bound, double size_bound, const Geom_traits& traits, const SizeField* field,
+           double imperative_bound)
+        : SizeCriteria::Is_bad(aspect_bound, size_bound, traits),
+          m_field(field),
+          m_size(size_bound),
+          m_imperative(imperative_bound) {}
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
+      if (q.sine() < m_imperative) return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      return SizeCriteria::Is_bad::operator()(q);
+    }
     CGAL::Mesh_2::Face_badness operator()(const Tr::Face_handle& fh, Quality& q) const {
       const auto &pa = fh->vertex(0)->point(), &pb = fh->vertex(1)->point(), &pc = fh->vertex(2)->point();
       double l[3] = {CGAL::squared_distance(pb, pc), CGAL::squared_distance(pc, pa),
@@ -82,17 +92,22 @@ class Criteria : public SizeCriteria {
       }
       const double area = 2 * CGAL::area(pa, pb, pc);
       q.first = area * area / (l[2] * l[1]);
+      if (q.sine() < m_imperative) return CGAL::Mesh_2::IMPERATIVELY_BAD;
       return q.sine() < this->B ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
     }
 
    private:
     const SizeField* m_field;
     double m_size;
+    double m_imperative;
   };
-  Is_bad is_bad_object() const { return Is_bad(this->bound(), this->size_bound(), this->traits, m_field); }
+  Is_bad is_bad_object() const {
+    return Is_bad(this->bound(), this->size_bound(), this->traits, m_field, m_imperative);
+  }
 
  private:
   const SizeField* m_field;
+  double m_imperative;
 };
 using Mesher = CGAL::Delaunay_mesher_2<Tr, Criteria>;
 }  // namespace ref
@@ -157,6 +172,26 @@ std::map<typename Tr::Face_handle, char> lined_regions(Tr& tr, Toggles toggles) 
       for (auto f : region) out[f] = 1;
   }
   return out;
+}
+
+// The smallest angle (radians) between two kept pieces at a shared point.
+double sharpest_angle(const SheetPieces& pieces) {
+  std::vector<std::vector<double>> dirs(pieces.points.size());
+  for (size_t p = 0; p < pieces.pieces.size(); ++p) {
+    if (pieces.side[p] == PieceSide::Outside) continue;
+    const auto [a, b] = pieces.pieces[p];
+    const Eigen::Vector2d d = pieces.points[b] - pieces.points[a];
+    dirs[a].push_back(std::atan2(d.y(), d.x()));
+    dirs[b].push_back(std::atan2(-d.y(), -d.x()));
+  }
+  double sharpest = std::numbers::pi;
+  for (auto& d : dirs) {
+    if (d.size() < 2) continue;
+    std::sort(d.begin(), d.end());
+    for (size_t i = 0; i < d.size(); ++i)
+      sharpest = std::min(sharpest, (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i]);
+  }
+  return sharpest;
 }
 
 bool lex_less(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -297,7 +332,22 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
 
   Triangulation out;
   const double s = std::sin(options.min_angle_deg * std::numbers::pi / 180);
-  Criteria criteria(s * s, options.max_edge, options.size);
+  // A triangle sharper than the drawing's sharpest angle (or the bound, if
+  // smaller) is refined imperatively, as an oversized one is: CGAL's
+  // terminator (Shewchuk's rule) drops a bad triangle whose circumcentre
+  // encroaches a segment of a reduced cluster (segments meeting at under
+  // 60°, split to equal lengths) when splitting it would insert a shorter
+  // edge than the triangle's shortest; beside clusters of drawn lines that
+  // left triangles of 1.53° (Sweet_Dreams), 7.00° (comet) and 2.93°
+  // (huffmanTower) where no input angle is that small. The terminator still
+  // governs every triangle at least as blunt as the sharpest input angle,
+  // which is where the ping-pong it guards against happens (a triangle
+  // filling a wedge of that very angle is not imperative: the factor below
+  // keeps rounding from making it so). Measured: no file of the corpus or
+  // patterns/ hits the vertex cap or stalls.
+  const double sharpest_sine =
+      std::sin(std::min(options.min_angle_deg * std::numbers::pi / 180, sharpest_angle(pieces)));
+  Criteria criteria(s * s, options.max_edge, options.size, sharpest_sine * sharpest_sine * (1 - 1e-9));
   mark_sheet();
   if (options.refine) {
     Mesher mesher(tr, criteria);

@@ -54,11 +54,10 @@ void expect_meshes(const fs::path& file) {
   // the angles of the triangle they split where a point on one of its sides
   // is no better than its incentre (HexSpiralTess 12.8° against 16.1°,
   // waterbomb 14.3°; the rule near each sharp vertex is in
-  // expect_mesh_invariants). Not met yet on three drawings, where CGAL's
-  // refinement stops short beside clusters of drawn lines (smallest against
-  // sharpest input: Sweet_Dreams 1.53° / 2.85°, comet 7.00° / 9.79°,
-  // huffmanTower 2.93° / 4.61°; see the README's mesh section).
-  const std::set<std::string> not_yet = {"Sweet_Dreams_Opus_T-41.svg", "comet.svg", "huffmanTower.svg"};
+  // expect_mesh_invariants). On every file, Sweet_Dreams, comet and
+  // huffmanTower too, whose clusters of drawn lines CGAL's terminator left
+  // at 1.53°, 7.00° and 2.93° before triangles sharper than the drawing were
+  // refined imperatively.
   const double sharpest = testing::sharpest_input_angle(m);
   double smallest = 180;
   const std::set<int> split(m.crease_split_vertices.begin(), m.crease_split_vertices.end());
@@ -71,9 +70,7 @@ void expect_meshes(const fs::path& file) {
                           std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
     }
   }
-  if (!not_yet.count(file.filename().string())) {
-    EXPECT_GE(smallest, std::min(sharpest, m.summary.min_angle_deg) - 1e-6) << "sharpest input angle " << sharpest;
-  }
+  EXPECT_GE(smallest, std::min(sharpest, m.summary.min_angle_deg) - 1e-6) << "sharpest input angle " << sharpest;
   testing::expect_mesh_invariants(p, o, m, file.filename().string());
 }
 

@@ -379,6 +379,29 @@ TEST(CreaseMesh, NoTriangleSharperThanTheBoundOrTheInput) {
   }
 }
 
+// A cluster of drawn lines (huffmanTower's two facet hubs 0.25 mm apart, each
+// a fan of lines 9° apart): CGAL's terminator leaves a triangle whose
+// circumcentre encroaches a reduced cluster's segment unrefined, and here
+// left one of 4.86° beside the 0.1 mm link between the hubs. A triangle
+// sharper than the drawing's sharpest angle is refined regardless, so none
+// is sharper than the fans' 9°.
+TEST(CreaseMesh, ClustersOfDrawnLinesLeaveNoTriangleSharperThanTheInput) {
+  const Vec a(50, 50), b(50.1, 50);
+  std::vector<Line> lines = {square(0, 0, 100, "sheet"), line({a, b}, LineKind::Facet, 0, "link"),
+                             line({b, b + Vec(0, -30)}, LineKind::Mountain, -90, "stem")};
+  for (int i = 0; i <= 10; ++i) {  // b's fan from 0° to 90°, a's from 99° to 180°
+    const double t = 9.0 * i * std::numbers::pi / 180;
+    const Vec d(std::cos(t), std::sin(t));
+    lines.push_back(line({b, b + 4.7 * d}, LineKind::Facet, 0, "b" + std::to_string(i)));
+    if (i > 0)
+      lines.push_back(line({a, a + 4.7 * Vec(-d.y(), d.x())}, LineKind::Facet, 0, "a" + std::to_string(i)));
+  }
+  const auto m = checked_mesh(pattern_of(lines), {}, "two fans");
+  const double input = sharpest_input_angle(m);
+  EXPECT_NEAR(input, 9.0, 1e-6);
+  EXPECT_GE(m.summary.smallest_angle_deg, input - 1e-6);
+}
+
 // A hub drawn as two junctions a hair apart (HexSpiralTess: a valley ends
 // 0.075 mm short of the hub of five other creases, on a mountain running on
 // to it) is one vertex: the junction with fewer lines moves onto the other,
