@@ -25,13 +25,21 @@ std::string mm(double x) {
   return buf;
 }
 
+// Four significant digits: a size to read, not to feed back (the exact
+// scaled size is --max-edge-scale).
+std::string size_mm(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
 void print_summary(const cf::mesh::MeshSummary& s) {
   using cf::pattern::LineKind;
   std::fprintf(stderr,
                "curvefold-mesh: %d vertices, %d triangles, smallest angle %.2f° (bound %s°, max "
                "edge %s mm)\n",
                s.vertices, s.triangles, s.smallest_angle_deg, cf::format_number(s.min_angle_deg).c_str(),
-               cf::format_number(s.max_edge_mm).c_str());
+               size_mm(s.max_edge_mm).c_str());
   const std::pair<LineKind, const char*> kinds[] = {
       {LineKind::Mountain, "mountain"}, {LineKind::Valley, "valley"}, {LineKind::Unassigned, "unassigned"},
       {LineKind::Cut, "cut"},           {LineKind::Facet, "facet"},   {LineKind::Boundary, "boundary"}};
@@ -40,7 +48,7 @@ void print_summary(const cf::mesh::MeshSummary& s) {
     std::fprintf(stderr,
                  "curvefold-mesh: triangles graded down to %s mm at %d crease points (curved, ends, "
                  "crossings)\n",
-                 cf::format_number(s.smallest_size_mm).c_str(), s.size_sources);
+                 size_mm(s.smallest_size_mm).c_str(), s.size_sources);
   std::string line = "curvefold-mesh: edges:";
   for (const auto& [k, name] : kinds) {
     const auto& t = s.of(k);
@@ -74,6 +82,10 @@ int main(int argc, char** argv) {
   app.add_option("--obj", obj, "also write the flat mesh as OBJ")->check(writable_file());
   app.add_option("--max-edge", mesh_options.max_edge_mm, "largest triangle edge, mm (0: diagonal / 40)")
       ->check(non_negative("mm"));
+  app.add_option("--max-edge-scale", mesh_options.max_edge_scale,
+                 "multiplies the largest edge, given or default (0.5: a mesh twice as fine)")
+      ->capture_default_str()
+      ->check(positive());
   app.add_option("--min-angle", mesh_options.min_angle_deg, "smallest triangle angle refinement aims for, degrees")
       ->capture_default_str()
       ->check(number_in(0, cf::mesh::kMaxMinAngleDeg, "degrees"));

@@ -453,7 +453,10 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   MeshSummary& sum = mesh.summary;
   sum.merge_tolerance_mm = options.merge_tolerance_mm > 0 ? options.merge_tolerance_mm : 1e-4 * diagonal;
   sum.snap_tolerance_mm = 10 * sum.merge_tolerance_mm;
-  sum.max_edge_mm = options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40;
+  if (!(options.max_edge_scale > 0 && std::isfinite(options.max_edge_scale)))
+    throw Error(pat.file,
+                "the max edge scale must be a positive number, not " + format_number(options.max_edge_scale));
+  sum.max_edge_mm = (options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40) * options.max_edge_scale;
   sum.min_angle_deg = options.min_angle_deg;
   if (!(sum.min_angle_deg >= 0 && sum.min_angle_deg <= kMaxMinAngleDeg))
     throw Error(pat.file, "the smallest-angle bound must lie in [0, " + format_number(kMaxMinAngleDeg) +

@@ -25,6 +25,9 @@ struct MeshOptions {
   /// Curves need no extra bound: their flattened vertices are mesh vertices and
   /// the angle bound grades triangles from those short segments outwards.
   double max_edge_mm = 0;
+  /// Multiplies the largest edge, given or default (scripts/corpus-fidelity's
+  /// MESH_SCALE: the default size scaled exactly, with no probe run).
+  double max_edge_scale = 1;
   /// Triangle size next to a curved crease: the chord strain a triangle of
   /// size h across a bend of radius R (the crease's radius of curvature)
   /// would have, (h / R)² / 24, so h = sqrt(24 × this) · R (0.155 R at the

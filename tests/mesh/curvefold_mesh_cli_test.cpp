@@ -160,6 +160,29 @@ TEST(CurvefoldMesh, BadOptionsExitTwo) {
   EXPECT_EQ(r.files, std::vector<std::string>{"one.svg"});
 }
 
+// The summary gives sizes to four significant digits (the 100 mm square's
+// diagonal / 40 is 3.5355... mm), and --max-edge-scale scales the default
+// size exactly, without reading it back (scripts/corpus-fidelity's
+// MESH_SCALE); a scale that is not positive is refused.
+TEST(CurvefoldMesh, MaxEdgeScaleScalesTheDefaultSize) {
+  const std::string valley =
+      std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#00f"/></svg>)";
+  const MeshRun plain = run_mesh("v.svg", valley);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(plain.err.find("max edge 3.536 mm"), std::string::npos) << plain.err;
+  const MeshRun half = run_mesh("v.svg", valley, "--max-edge-scale 0.5");
+  ASSERT_EQ(half.status, 0) << half.err;
+  EXPECT_NE(half.err.find("max edge 1.768 mm"), std::string::npos) << half.err;
+  const MeshRun given = run_mesh("v.svg", valley, "--max-edge 10 --max-edge-scale 0.25");
+  ASSERT_EQ(given.status, 0) << given.err;
+  EXPECT_NE(given.err.find("max edge 2.5 mm"), std::string::npos) << given.err;
+  for (const char* bad : {"--max-edge-scale 0", "--max-edge-scale -1"}) {
+    const MeshRun r = run_mesh("v.svg", valley, bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_EQ(r.files, std::vector<std::string>{"v.svg"}) << bad;
+  }
+}
+
 // The sizing options reach the mesher: a circular valley of radius 10 mm
 // asks for triangles of sqrt(0.024) R = 1.55 mm beside it by default (1.547
 // from the radius its polyline turns at; curvature strain 1e-3)
