@@ -167,15 +167,14 @@ TEST(CurvefoldMesh, BadOptionsExitTwo) {
 TEST(CurvefoldMesh, MaxEdgeScaleScalesTheDefaultSize) {
   const std::string valley =
       std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#00f"/></svg>)";
-  const MeshRun plain = run_mesh("v.svg", valley);
-  ASSERT_EQ(plain.status, 0) << plain.err;
-  EXPECT_NE(plain.err.find("max edge 3.536 mm"), std::string::npos) << plain.err;
-  const MeshRun half = run_mesh("v.svg", valley, "--max-edge-scale 0.5");
-  ASSERT_EQ(half.status, 0) << half.err;
-  EXPECT_NE(half.err.find("max edge 1.768 mm"), std::string::npos) << half.err;
-  const MeshRun given = run_mesh("v.svg", valley, "--max-edge 10 --max-edge-scale 0.25");
-  ASSERT_EQ(given.status, 0) << given.err;
-  EXPECT_NE(given.err.find("max edge 2.5 mm"), std::string::npos) << given.err;
+  const std::pair<const char*, const char*> runs[] = {{"", "max edge 3.536 mm"},
+                                                      {"--max-edge-scale 0.5", "max edge 1.768 mm"},
+                                                      {"--max-edge 10 --max-edge-scale 0.25", "max edge 2.5 mm"}};
+  for (const auto& [args, says] : runs) {
+    const MeshRun r = run_mesh("v.svg", valley, args);
+    ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  }
   for (const char* bad : {"--max-edge-scale 0", "--max-edge-scale -1"}) {
     const MeshRun r = run_mesh("v.svg", valley, bad);
     EXPECT_EQ(r.status, 2) << bad;
