@@ -382,24 +382,30 @@ TEST(CreaseMesh, NoTriangleSharperThanTheBoundOrTheInput) {
 // A cluster of drawn lines (huffmanTower's two facet hubs 0.25 mm apart, each
 // a fan of lines 9° apart): CGAL's terminator leaves a triangle whose
 // circumcentre encroaches a reduced cluster's segment unrefined, and here
-// left one of 4.86° beside the 0.1 mm link between the hubs. A triangle
-// sharper than the drawing's sharpest angle is refined regardless, so none
-// is sharper than the fans' 9°.
+// left ones of 2.44° (hubs 0.05 mm apart) and 4.86° (0.1 mm) beside the link
+// between the hubs, whatever the fans' angle (30°, 9°, 5°). A triangle
+// sharper than the drawing's sharpest angle, or than the bound, is refined
+// regardless, so none is sharper than the fans' angle or the bound.
 TEST(CreaseMesh, ClustersOfDrawnLinesLeaveNoTriangleSharperThanTheInput) {
-  const Vec a(50, 50), b(50.1, 50);
-  std::vector<Line> lines = {square(0, 0, 100, "sheet"), line({a, b}, LineKind::Facet, 0, "link"),
-                             line({b, b + Vec(0, -30)}, LineKind::Mountain, -90, "stem")};
-  for (int i = 0; i <= 10; ++i) {  // b's fan from 0° to 90°, a's from 99° to 180°
-    const double t = 9.0 * i * std::numbers::pi / 180;
-    const Vec d(std::cos(t), std::sin(t));
-    lines.push_back(line({b, b + 4.7 * d}, LineKind::Facet, 0, "b" + std::to_string(i)));
-    if (i > 0)
-      lines.push_back(line({a, a + 4.7 * Vec(-d.y(), d.x())}, LineKind::Facet, 0, "a" + std::to_string(i)));
-  }
-  const auto m = checked_mesh(pattern_of(lines), {}, "two fans");
-  const double input = sharpest_input_angle(m);
-  EXPECT_NEAR(input, 9.0, 1e-6);
-  EXPECT_GE(m.summary.smallest_angle_deg, input - 1e-6);
+  for (int lines_per_fan : {4, 11, 19})
+    for (double gap : {0.05, 0.1}) {
+      const double step = 90.0 / (lines_per_fan - 1);
+      const Vec a(50, 50), b(50 + gap, 50);
+      std::vector<Line> lines = {square(0, 0, 100, "sheet"), line({a, b}, LineKind::Facet, 0, "link"),
+                                 line({b, b + Vec(0, -30)}, LineKind::Mountain, -90, "stem")};
+      for (int i = 0; i < lines_per_fan; ++i) {  // b's fan from 0° to 90°, a's from 90° + step to 180°
+        const double t = step * i * std::numbers::pi / 180;
+        const Vec d(std::cos(t), std::sin(t));
+        lines.push_back(line({b, b + 4.7 * d}, LineKind::Facet, 0, "b" + std::to_string(i)));
+        if (i > 0)
+          lines.push_back(line({a, a + 4.7 * Vec(-d.y(), d.x())}, LineKind::Facet, 0, "a" + std::to_string(i)));
+      }
+      const std::string name = std::to_string(lines_per_fan) + " lines, " + std::to_string(gap) + " mm apart";
+      const auto m = checked_mesh(pattern_of(lines), {}, name);
+      const double input = sharpest_input_angle(m);
+      EXPECT_NEAR(input, step, 1e-6) << name;
+      EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6) << name;
+    }
 }
 
 // A hub drawn as two junctions a hair apart (HexSpiralTess: a valley ends
