@@ -117,7 +117,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Alongside, "point(s) of a line running alongside another (near-tangent) moved onto it"},
       {Cleaning::Kind::Joined, "junction(s) a hair from another joined to it"},
       {Cleaning::Kind::Touching,
-       "point(s) of a curve touching a line tangentially moved onto the chord to where it touches"}};
+       "point(s) of a curve touching a line tangentially moved onto the chord to where it touches"},
+      {Cleaning::Kind::Stub, "stub(s) a hair past a junction folded onto it"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <numeric>
 #include <unordered_map>
@@ -368,14 +369,25 @@ std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen
   std::vector<int> onto(pos.size(), -1);
   std::vector<char> took(pos.size(), 0);
   std::vector<Cleaning> out;
+  // Segments of each line at each point, for the stubs below.
+  std::map<std::pair<int, int>, int> line_at;
+  for (const auto& s : segs) ++line_at[{s.a, s.line}], ++line_at[{s.b, s.line}];
   for (const auto& s : segs) {
-    if (degree[s.a] < 3 || degree[s.b] < 3 || onto[s.a] >= 0 || onto[s.b] >= 0) continue;
+    if (onto[s.a] >= 0 || onto[s.b] >= 0) continue;
     if (!((pos[s.a] - pos[s.b]).norm() < reach)) continue;
     int keep = s.a, go = s.b;
     if (degree[go] > degree[keep] || (degree[go] == degree[keep] && go < keep)) std::swap(keep, go);
-    if (took[go]) continue;
+    if (took[go] || degree[keep] < 3) continue;
+    Cleaning::Kind kind = Cleaning::Kind::Joined;
+    if (degree[go] < 3) {
+      // A stub: the segment ends its line at `go`, where at most one other
+      // line ends (comet: two valleys crossing at a hub overshoot it by
+      // 0.033 mm, one onto a facet line's end).
+      if (line_at[{go, s.line}] != 1) continue;
+      kind = Cleaning::Kind::Stub;
+    }
     onto[go] = keep, took[keep] = 1;
-    out.push_back({Cleaning::Kind::Joined, s.line, -1});
+    out.push_back({kind, s.line, -1});
   }
   if (out.empty()) return out;
   std::vector<Seg> kept;

@@ -24,6 +24,7 @@ struct Cleaning {
                 ///< (near-tangent curve ends too), moved onto it
     Joined,     ///< two junctions joined by a segment under twice the merge tolerance made one
     Touching,   ///< points of a curve touching a line tangentially moved onto the chord to where it touches
+    Stub,       ///< a line's last segment, under twice the merge tolerance from a junction, folded onto it
   };
   Kind kind;
   int line = -1;

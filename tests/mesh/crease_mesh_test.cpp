@@ -434,6 +434,36 @@ TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
   EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
 }
 
+// Lines overshooting a junction by a hair (comet: two valleys crossing at a
+// hub run on 0.033 mm past it, one onto a facet line's end) end at it: a
+// line's last segment under twice the merge tolerance from a junction folds
+// onto it, with the other line ending there, and the summary names the
+// stubs. The valleys lose only the stubs' length.
+TEST(CreaseMesh, StubsAHairPastAJunctionFoldOntoIt) {
+  const Vec hub(50, 50);
+  const Vec d1 = Vec(1, 1).normalized(), d2 = Vec(1, -1).normalized();
+  const double stub = 0.02;  // merge tolerance 0.0141 mm here
+  auto p = pattern_of({square(0, 0, 100, "sheet"),
+                       line({hub - 30 * d1, hub, hub + stub * d1}, LineKind::Valley, 90, "x1"),
+                       line({hub - 30 * d2, hub, hub + stub * d2}, LineKind::Valley, 90, "x2"),
+                       line({hub, hub + Vec(0, 30)}, LineKind::Mountain, -90, "up"),
+                       line({hub + stub * d1, hub + stub * d1 + Vec(30, 0)}, LineKind::Facet, 0, "facet")});
+  const auto m = checked_mesh(p, {}, "stubs");
+  std::string stubs;
+  for (const auto& c : m.summary.cleaned)
+    if (c.find("stub(s) a hair past a junction folded onto it") != std::string::npos) stubs = c;
+  EXPECT_NE(stubs.find("2 stub(s)"), std::string::npos) << stubs;
+  EXPECT_NE(stubs.find("x1"), std::string::npos) << stubs;
+  EXPECT_NE(stubs.find("x2"), std::string::npos) << stubs;
+  int near = 0;
+  for (int v = 0; v < m.V.rows(); ++v) {
+    const double dist = (Vec(m.V.row(v).transpose()) - hub).norm();
+    near += dist >= 1e-9 && dist < 0.1;
+  }
+  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+  EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 60, 1e-9);
+}
+
 // Two creases meeting at a sharp angle inside the sheet (a mountain and a
 // valley leaving one vertex, as huffmanTower's 4.6° pairs): under twice the
 // bound the triangle filling the wedge between them is kept whole, so no
