@@ -361,8 +361,11 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
 // micrometre triangles that strain far more than the sheet around them. The
 // junction with fewer segments moves onto the other (the earlier point on a
 // tie); a point that moved takes no other, nor does one that took another
-// move, so clusters do not chain. Segments are rewritten in place and those
-// left of zero length dropped.
+// move, so clusters do not chain. A stub is joined the same way: a segment
+// under `reach` from a junction that ends its line at a point where at most
+// one other line ends, a line drawn a hair past the junction (that point
+// moves onto the junction). Segments are rewritten in place and those left
+// of zero length dropped.
 std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double reach) {
   std::vector<int> degree(pos.size(), 0);
   for (const auto& s : segs) ++degree[s.a], ++degree[s.b];
