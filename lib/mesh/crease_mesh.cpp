@@ -117,7 +117,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Alongside, "point(s) of a line running alongside another (near-tangent) moved onto it"},
       {Cleaning::Kind::Joined, "junction(s) a hair from another joined to it"},
       {Cleaning::Kind::Touching,
-       "point(s) of a curve touching a line tangentially moved onto the chord to where it touches"}};
+       "point(s) of a curve touching a line tangentially moved onto the chord to where it touches"},
+      {Cleaning::Kind::Stub, "stub(s) a hair past a junction folded onto it"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -453,7 +454,10 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   MeshSummary& sum = mesh.summary;
   sum.merge_tolerance_mm = options.merge_tolerance_mm > 0 ? options.merge_tolerance_mm : 1e-4 * diagonal;
   sum.snap_tolerance_mm = 10 * sum.merge_tolerance_mm;
-  sum.max_edge_mm = options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40;
+  if (!(options.max_edge_scale > 0 && std::isfinite(options.max_edge_scale)))
+    throw Error(pat.file,
+                "the max edge scale must be a positive number, not " + format_number(options.max_edge_scale));
+  sum.max_edge_mm = (options.max_edge_mm > 0 ? options.max_edge_mm : diagonal / 40) * options.max_edge_scale;
   sum.min_angle_deg = options.min_angle_deg;
   if (!(sum.min_angle_deg >= 0 && sum.min_angle_deg <= kMaxMinAngleDeg))
     throw Error(pat.file, "the smallest-angle bound must lie in [0, " + format_number(kMaxMinAngleDeg) +

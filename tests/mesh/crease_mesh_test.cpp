@@ -379,6 +379,35 @@ TEST(CreaseMesh, NoTriangleSharperThanTheBoundOrTheInput) {
   }
 }
 
+// A cluster of drawn lines (huffmanTower's two facet hubs 0.25 mm apart, each
+// a fan of lines 9° apart): CGAL's terminator leaves a triangle whose
+// circumcentre encroaches a reduced cluster's segment unrefined, and here
+// left ones of 2.44° (hubs 0.05 mm apart) and 4.86° (0.1 mm) beside the link
+// between the hubs, whatever the fans' angle (30°, 9°, 5°). A triangle
+// sharper than the drawing's sharpest angle, or than the bound, is refined
+// regardless, so none is sharper than the fans' angle or the bound.
+TEST(CreaseMesh, ClustersOfDrawnLinesLeaveNoTriangleSharperThanTheInput) {
+  for (int lines_per_fan : {4, 11, 19})
+    for (double gap : {0.05, 0.1}) {
+      const double step = 90.0 / (lines_per_fan - 1);
+      const Vec a(50, 50), b(50 + gap, 50);
+      std::vector<Line> lines = {square(0, 0, 100, "sheet"), line({a, b}, LineKind::Facet, 0, "link"),
+                                 line({b, b + Vec(0, -30)}, LineKind::Mountain, -90, "stem")};
+      for (int i = 0; i < lines_per_fan; ++i) {  // b's fan from 0° to 90°, a's from 90° + step to 180°
+        const double t = step * i * std::numbers::pi / 180;
+        const Vec d(std::cos(t), std::sin(t));
+        lines.push_back(line({b, b + 4.7 * d}, LineKind::Facet, 0, "b" + std::to_string(i)));
+        if (i > 0)
+          lines.push_back(line({a, a + 4.7 * Vec(-d.y(), d.x())}, LineKind::Facet, 0, "a" + std::to_string(i)));
+      }
+      const std::string name = std::to_string(lines_per_fan) + " lines, " + std::to_string(gap) + " mm apart";
+      const auto m = checked_mesh(pattern_of(lines), {}, name);
+      const double input = sharpest_input_angle(m);
+      EXPECT_NEAR(input, step, 1e-6) << name;
+      EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6) << name;
+    }
+}
+
 // A hub drawn as two junctions a hair apart (HexSpiralTess: a valley ends
 // 0.075 mm short of the hub of five other creases, on a mountain running on
 // to it) is one vertex: the junction with fewer lines moves onto the other,
@@ -403,6 +432,36 @@ TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
   }
   EXPECT_EQ(at_hub, 1);
   EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+}
+
+// Lines overshooting a junction by a hair (comet: two valleys crossing at a
+// hub run on 0.033 mm past it, one onto a facet line's end) end at it: a
+// line's last segment under twice the merge tolerance from a junction folds
+// onto it, with the other line ending there, and the summary names the
+// stubs. The valleys lose only the stubs' length.
+TEST(CreaseMesh, StubsAHairPastAJunctionFoldOntoIt) {
+  const Vec hub(50, 50);
+  const Vec d1 = Vec(1, 1).normalized(), d2 = Vec(1, -1).normalized();
+  const double stub = 0.02;  // merge tolerance 0.0141 mm here
+  auto p = pattern_of({square(0, 0, 100, "sheet"),
+                       line({hub - 30 * d1, hub, hub + stub * d1}, LineKind::Valley, 90, "x1"),
+                       line({hub - 30 * d2, hub, hub + stub * d2}, LineKind::Valley, 90, "x2"),
+                       line({hub, hub + Vec(0, 30)}, LineKind::Mountain, -90, "up"),
+                       line({hub + stub * d1, hub + stub * d1 + Vec(30, 0)}, LineKind::Facet, 0, "facet")});
+  const auto m = checked_mesh(p, {}, "stubs");
+  std::string stubs;
+  for (const auto& c : m.summary.cleaned)
+    if (c.find("stub(s) a hair past a junction folded onto it") != std::string::npos) stubs = c;
+  EXPECT_NE(stubs.find("2 stub(s)"), std::string::npos) << stubs;
+  EXPECT_NE(stubs.find("x1"), std::string::npos) << stubs;
+  EXPECT_NE(stubs.find("x2"), std::string::npos) << stubs;
+  int near = 0;
+  for (int v = 0; v < m.V.rows(); ++v) {
+    const double dist = (Vec(m.V.row(v).transpose()) - hub).norm();
+    near += dist >= 1e-9 && dist < 0.1;
+  }
+  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+  EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 60, 1e-9);
 }
 
 // Two creases meeting at a sharp angle inside the sheet (a mountain and a

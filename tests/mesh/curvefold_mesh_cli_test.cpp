@@ -160,6 +160,28 @@ TEST(CurvefoldMesh, BadOptionsExitTwo) {
   EXPECT_EQ(r.files, std::vector<std::string>{"one.svg"});
 }
 
+// The summary gives sizes to four significant digits (the 100 mm square's
+// diagonal / 40 is 3.5355... mm), and --max-edge-scale scales the default
+// size exactly, without reading it back (scripts/corpus-fidelity's
+// MESH_SCALE); a scale that is not positive is refused.
+TEST(CurvefoldMesh, MaxEdgeScaleScalesTheDefaultSize) {
+  const std::string valley =
+      std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#00f"/></svg>)";
+  const std::pair<const char*, const char*> runs[] = {{"", "max edge 3.536 mm"},
+                                                      {"--max-edge-scale 0.5", "max edge 1.768 mm"},
+                                                      {"--max-edge 10 --max-edge-scale 0.25", "max edge 2.5 mm"}};
+  for (const auto& [args, says] : runs) {
+    const MeshRun r = run_mesh("v.svg", valley, args);
+    ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  }
+  for (const char* bad : {"--max-edge-scale 0", "--max-edge-scale -1"}) {
+    const MeshRun r = run_mesh("v.svg", valley, bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_EQ(r.files, std::vector<std::string>{"v.svg"}) << bad;
+  }
+}
+
 // The sizing options reach the mesher: a circular valley of radius 10 mm
 // asks for triangles of sqrt(0.024) R = 1.55 mm beside it by default (1.547
 // from the radius its polyline turns at; curvature strain 1e-3)
