@@ -99,25 +99,6 @@ void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is, std:
   is.local_s = t.seconds();
 }
 
-// exact_hessian: an exact factorisation that meets a non-positive pivot is
-// a whole factorisation spent for nothing (the step is then redone with the
-// clamp). Where the exact Hessian stays indefinite for many iterations (the
-// large corpus sheets in their slide along soft modes: 172 of 178
-// iterations on shell6 at 5° steps, README "Solving a step") that doubles
-// the cost of every iteration, so after two consecutive failures the next
-// iterations of the same problem go straight to the clamp: 1, then 2, 4, up
-// to kMaxExactSkip after each further failure; one success resets it. A
-// single failure skips nothing: where exact and clamped steps alternate
-// (the curved pleat) the exact ones are what converges the step.
-void PrimoSolver::Impl::skip_exact(bool failed) {
-  if (!failed) {
-    run.exact_failures = 0;
-    return;
-  }
-  if (++run.exact_failures >= 2)
-    run.exact_skip = std::min(1 << std::min(run.exact_failures - 2, 8), kMaxExactSkip);
-}
-
 // One global step from energy E: the lagged factor if allowed, else a fresh
 // one; then the line search. Returns whether a step lowered the energy (to
 // E1, state in trial); predicted is −gᵀu of the factor used.
@@ -138,11 +119,8 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
                           : run.curvature   ? Curvature::clamped
                                             : Curvature::none;
     // exact_hessian: while the exact Hessian keeps meeting non-positive
-    // pivots, skip it for a few iterations (see skip_exact).
-    if (o.exact_hessian && !lagged && run.exact_skip > 0) {
-      --run.exact_skip;
-      curvature = Curvature::clamped;
-    }
+    // pivots, skip it for a few iterations (exact_skip.h).
+    if (o.exact_hessian && !lagged && run.exact_skip.skip()) curvature = Curvature::clamped;
     assemble(!lagged, damping, curvature);
     is.assembly_s += t.seconds();
     if (!lagged) {
@@ -151,7 +129,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       // Away from a minimum the exact Hessian can be indefinite (the
       // factorisation stops at a non-positive pivot): this step drops the
       // negative curvature of each unit instead.
-      if (o.exact_hessian && curvature == Curvature::exact) skip_exact(chol.info() != Eigen::Success);
+      if (o.exact_hessian && curvature == Curvature::exact) run.exact_skip.record(chol.info() != Eigen::Success);
       if (chol.info() != Eigen::Success && curvature == Curvature::exact) {
         ++st.factorizations;
         ++is.indefinite;
@@ -179,6 +157,8 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     is.solve_s += t.seconds();
     if (!u.allFinite()) throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
     predicted = -g.dot(u);  // decrease the quadratic model of this factor promises
+    is.decrement = predicted;
+    if (!lagged) is.curvature = int(curvature);
     // The Newton decrement falls fast under a fresh factor; when a lagged
     // one no longer halves it per iteration, convergence has slowed to a
     // crawl and a refactorisation pays for itself.

@@ -67,6 +67,8 @@ struct IterationStats {
   int halvings = 0;              ///< times λ was halved before the energy dropped
   bool refactored = false;       ///< a numeric factorisation was done this iteration
   int indefinite = 0;            ///< exact-Hessian factorisations that met a non-positive pivot
+  int curvature = 0;             ///< system of the accepted step: 0 Gauss–Newton, 1 exact, 2 clamped curvature
+  double decrement = 0;          ///< Newton decrement −gᵀu of the step's model
   bool lagged_rejected = false;  ///< a step with the lagged factor was tried first and rejected
   int local_sweeps = 0;          ///< local shape-matching sweeps kept before the global step
   double max_rotation = 0;       ///< radians: largest unit rotation of the accepted global step

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "primo/exact_skip.h"
 #include "primo/mesh_topology.h"
 #include "primo/primo_solver.h"
 #include "primo/rigid_motion.h"
@@ -117,12 +118,9 @@ struct PrimoSolver::Impl {
     // more than local_sweep_angle: close enough for the exact Hessian.
     bool near = false;
     bool far = true;  // run local sweeps before the next global step
-    // exact_hessian: iterations left that skip the exact Hessian, and the
-    // exact factorisations in a row that met a non-positive pivot (see
-    // skip_exact).
-    int exact_skip = 0, exact_failures = 0;
+    // exact_hessian: when to skip the exact Hessian (exact_skip.h).
+    ExactSkip exact_skip;
   } run;
-  static constexpr int kMaxExactSkip = 8;
   // The caller changed the problem (poses, hinges, motions, fixed units):
   // start step control afresh; the factor stays usable as a lagged one.
   void problem_changed() {
@@ -184,7 +182,6 @@ struct PrimoSolver::Impl {
   void local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial);
   bool global_step(int it, double E, IterationStats& is, SolveStats& st, std::vector<RigidMotion>& trial,
                    std::vector<RigidMotion>& trial2, double& E1, double& predicted);
-  void skip_exact(bool failed);
   bool step_control(double E_before, double E_after, double predicted, const IterationStats& is);
 };
 
