@@ -169,6 +169,10 @@ struct FoldSequence::Impl {
     // step"); on a rigid fold the curvature vanishes and this is Gauss–Newton.
     p.exact_hessian = true;
     p.reuse_factorization = false;
+    // The move along negative curvature was measured on deform's bars only
+    // (README "Solving a step"); folds keep the policy their figures were
+    // measured with.
+    p.negative_curvature = false;
     return p;
   }
 

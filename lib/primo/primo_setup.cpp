@@ -195,6 +195,7 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, c
   s.e_face.resize(nc);
   s.e_edge.resize(nc);
   s.diag.resize(size_t(nu));
+  if (options.negative_curvature) s.negative.assign(size_t(nu), Block6::Zero());
   s.centroid.resize(size_t(nu));
   s.g = Eigen::VectorXd::Zero(6 * nu);
   s.build_pattern();

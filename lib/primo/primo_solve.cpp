@@ -194,6 +194,8 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
         lambda *= 2;
       }
     }
+    if (accepted && !lagged && curvature == Curvature::clamped && o.negative_curvature)
+      negative_curvature_step(E1, u, lambda, is, trial, trial2, E1);
     is.projection_s += t.seconds();
     is.halvings = halvings;
     is.lambda = accepted ? lambda : 0;
@@ -202,6 +204,74 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     is.lagged_rejected = true;
   }
   return accepted;
+}
+
+// Negative curvature (PrimoOptions::negative_curvature). The clamped system
+// M is the exact Hessian H plus N, the per-unit curvature the clamp dropped
+// (block diagonal, PSD): H = M − N. A direction v with vᵀNv > vᵀMv has
+// negative exact curvature, and the largest such ratio is the top eigenvalue
+// of M⁻¹N, found by a few power iterations on the factor already at hand
+// (one solve each), warm-started from the last search's direction. Measured
+// on the 8.4k-face twisted bar: the harmonic start (consensus restart) lies
+// near a saddle, every exact factorisation there is indefinite, and clamped
+// steps leave it at a geometric rate (decrements 1.6e-6, 2e-6, 1.6e-6, 5e-6,
+// 2e-5, ... over ten iterations, two factorisations each); the clamp drops
+// exactly the curvature that points the way out. So after a clamped step λu
+// the state also moves along ±v (the descent sign) by τ, starting at the
+// step's own M-length, doubled while the energy keeps dropping (halved if
+// the first try does not): only energy evaluations, no factorisation. Kept
+// only if it lowers the energy below the clamped step's E1.
+bool PrimoSolver::Impl::negative_curvature_step(double E, const Eigen::VectorXd& u, double lambda,
+                                                IterationStats& is, std::vector<RigidMotion>& trial,
+                                                std::vector<RigidMotion>& trial2, double& E1) {
+  constexpr int kPowerIterations = 10, kDoublings = 12, kHalvings = 3;
+  const int n = 6 * num_units();
+  const auto times_N = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd y(n);
+    parallel(num_units(), [&](int k) { y.segment<6>(6 * k) = negative[size_t(k)] * x.segment<6>(6 * k); });
+    return y;
+  };
+  Eigen::VectorXd x = negative_dir.size() == n ? negative_dir : u;
+  for (int k = 0; k < kPowerIterations; ++k) {
+    const Eigen::VectorXd y = times_N(x);
+    if (!(y.squaredNorm() > 0)) return false;  // no curvature was dropped
+    x = chol.solve(y);
+    const double norm = x.norm();
+    if (!(norm > 0) || !std::isfinite(norm)) return false;
+    x /= norm;
+  }
+  const Eigen::VectorXd Mx = A.selfadjointView<Eigen::Lower>() * x;
+  const double xMx = x.dot(Mx), xNx = x.dot(times_N(x));
+  negative_dir = x;
+  if (!(xMx > 0)) return false;
+  is.negative_ratio = xNx / xMx;
+  if (!(is.negative_ratio > 1)) return false;  // no negative curvature found
+  if (g.dot(x) > 0) x = -x;
+  const Eigen::VectorXd base = lambda * u;
+  const double uMu = base.dot(A.selfadjointView<Eigen::Lower>() * base);
+  double tau = std::sqrt(uMu / xMx);
+  if (!(tau > 0)) return false;
+  double best = E1, best_tau = 0;
+  const auto try_tau = [&](double ta) {
+    project(base + ta * x, 1, trial2);
+    const double Et = energy_of(trial2).total();
+    if (!(Et < best)) return false;
+    best = Et;
+    best_tau = ta;
+    std::swap(trial, trial2);
+    return true;
+  };
+  if (try_tau(tau)) {
+    for (int k = 0; k < kDoublings && try_tau(2 * tau); ++k) tau *= 2;
+  } else {
+    for (int k = 0; k < kHalvings && !try_tau(tau *= 0.5); ++k) {
+    }
+  }
+  (void)E;
+  if (best_tau == 0) return false;
+  E1 = best;
+  is.negative_step = best_tau;
+  return true;
 }
 
 // After an accepted step from E_before to E_after: decides whether the next

@@ -57,6 +57,10 @@ struct PrimoOptions {
   /// Radians: largest rotation mismatch of coupled units that triggers the consensus restart; <= 0:
   /// never.
   double restart_angle = 1.0;
+  /// After a step on clamped curvature, also move along the exact Hessian's most negative
+  /// curvature direction (found by power iteration on the clamped factor), as far as the energy
+  /// keeps dropping: a saddle is left in one iteration instead of at a geometric rate.
+  bool negative_curvature = true;
 };
 
 /// Figures of one Newton-type iteration.
@@ -69,6 +73,8 @@ struct IterationStats {
   int indefinite = 0;            ///< exact-Hessian factorisations that met a non-positive pivot
   int curvature = 0;             ///< system of the accepted step: 0 Gauss–Newton, 1 exact, 2 clamped curvature
   double decrement = 0;          ///< Newton decrement −gᵀu of the step's model
+  double negative_step = 0;      ///< length τ of the accepted move along negative curvature (0: none)
+  double negative_ratio = 0;     ///< vᵀNv / vᵀMv of that direction (> 1: negative curvature)
   bool lagged_rejected = false;  ///< a step with the lagged factor was tried first and rejected
   int local_sweeps = 0;          ///< local shape-matching sweeps kept before the global step
   double max_rotation = 0;       ///< radians: largest unit rotation of the accepted global step

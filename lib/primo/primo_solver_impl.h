@@ -99,6 +99,8 @@ struct PrimoSolver::Impl {
   // Scratch, sized once.
   std::vector<CouplingTerms> terms;
   std::vector<Block6> diag;
+  std::vector<Block6> negative;  // per unit: the curvature the clamp dropped (PSD), clamped systems only
+  Eigen::VectorXd negative_dir;  // last negative-curvature direction, warm start of the next search
   std::vector<Vector3d> centroid;
   Eigen::VectorXd g;
   std::vector<double> e_face, e_edge;
@@ -161,7 +163,8 @@ struct PrimoSolver::Impl {
   PrimoEnergy energy_of(const std::vector<RigidMotion>& mo);
   void compute_terms();
   enum class Curvature { none, exact, clamped };
-  void unit_block(int u, Block6& H, Vector6& gu, Curvature curvature = Curvature::none) const;
+  void unit_block(int u, Block6& H, Vector6& gu, Curvature curvature = Curvature::none,
+                  Block6* dropped = nullptr) const;
   Block6 pair_block(const PairBlock& b) const;
   void assemble(bool with_matrix, double damping, Curvature curvature);
 
@@ -182,6 +185,8 @@ struct PrimoSolver::Impl {
   void local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial);
   bool global_step(int it, double E, IterationStats& is, SolveStats& st, std::vector<RigidMotion>& trial,
                    std::vector<RigidMotion>& trial2, double& E1, double& predicted);
+  bool negative_curvature_step(double E, const Eigen::VectorXd& u, double lambda, IterationStats& is,
+                               std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
   bool step_control(double E_before, double E_after, double predicted, const IterationStats& is);
 };
 

@@ -115,7 +115,7 @@ void PrimoSolver::Impl::compute_terms() {
 // the screw motion a point a moves by ω×a + v + ½ ω×(ω×a) + ½ ω×v to second
 // order: the first half-term gives the rotation block K, the second the
 // rotation–translation block −½[Σ α d]×.
-void PrimoSolver::Impl::unit_block(int u, Block6& H, Vector6& gu, Curvature curvature) const {
+void PrimoSolver::Impl::unit_block(int u, Block6& H, Vector6& gu, Curvature curvature, Block6* dropped) const {
   H.setZero();
   gu.setZero();
   Matrix3d K = Matrix3d::Zero();
@@ -147,6 +147,10 @@ void PrimoSolver::Impl::unit_block(int u, Block6& H, Vector6& gu, Curvature curv
     Eigen::SelfAdjointEigenSolver<Block6> eig(C);
     const Vector6 lam = eig.eigenvalues().cwiseMax(0.0);
     H += eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+    if (dropped) {
+      const Vector6 neg = (-eig.eigenvalues()).cwiseMax(0.0);
+      *dropped = eig.eigenvectors() * neg.asDiagonal() * eig.eigenvectors().transpose();
+    }
   }
 }
 
@@ -172,8 +176,12 @@ void PrimoSolver::Impl::assemble(bool with_matrix, double damping, Curvature cur
   const int nu = num_units();
   parallel(nu, [&](int u) {
     Vector6 gu;
-    unit_block(u, diag[size_t(u)], gu, curvature);
-    if (units[size_t(u)].fixed) gu.setZero();
+    const bool keep = with_matrix && curvature == Curvature::clamped && !negative.empty();
+    unit_block(u, diag[size_t(u)], gu, curvature, keep ? &negative[size_t(u)] : nullptr);
+    if (units[size_t(u)].fixed) {
+      gu.setZero();
+      if (keep) negative[size_t(u)].setZero();
+    }
     g.segment<6>(6 * u) = gu;
   });
   if (!with_matrix) return;

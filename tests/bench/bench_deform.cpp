@@ -120,6 +120,9 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
   cf::primo::PrimoOptions o;
   o.max_iterations = 10;
   o.tolerance = 1e-12;
+  if (const char* e = std::getenv("XP_EXPANSIONS")) o.max_expansions = std::atoi(e);
+  if (const char* e = std::getenv("XP_EXACT")) o.exact_hessian = std::atoi(e) != 0;
+  if (const char* e = std::getenv("XP_NEG")) o.negative_curvature = std::atoi(e) != 0;
   Outcome out;
   Eigen::MatrixX3d reference;
   {
@@ -142,9 +145,10 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
         for (const auto& it : st.iterations)
           std::printf(
               "    it %3d  E %.6e  lambda %-6g halvings %d  sweeps %d  refactored %d  max rotation "
-              "%.3g\n",
+              "%.3g  curv %d  indef %d  decrement %.3g  neg %.3g/%.3g\n",
               split.iterations - static_cast<int>(st.iterations.size()) + it.iteration, it.energy, it.lambda,
-              it.halvings, it.local_sweeps, it.refactored ? 1 : 0, it.max_rotation);
+              it.halvings, it.local_sweeps, it.refactored ? 1 : 0, it.max_rotation, it.curvature, it.indefinite,
+              it.decrement, it.negative_ratio, it.negative_step);
       if (st.iterations.empty()) break;
     }
     reference = s.vertices();
@@ -321,6 +325,7 @@ int main(int argc, char** argv) {
       last_iter = per_iter;
       print_outcome("PriMo", primo);
       std::fflush(stdout);
+      if (std::getenv("XP_NO_CGAL")) continue;
       const int cap = 3000;
       const Outcome arap = run_cgal<CGAL::ORIGINAL_ARAP>(t, cap);
       print_outcome("ARAP", arap);
