@@ -120,9 +120,6 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
   cf::primo::PrimoOptions o;
   o.max_iterations = 10;
   o.tolerance = 1e-12;
-  if (const char* e = std::getenv("XP_EXPANSIONS")) o.max_expansions = std::atoi(e);
-  if (const char* e = std::getenv("XP_EXACT")) o.exact_hessian = std::atoi(e) != 0;
-  if (const char* e = std::getenv("XP_NEG")) o.negative_curvature = std::atoi(e) != 0;
   Outcome out;
   Eigen::MatrixX3d reference;
   {
@@ -325,7 +322,6 @@ int main(int argc, char** argv) {
       last_iter = per_iter;
       print_outcome("PriMo", primo);
       std::fflush(stdout);
-      if (std::getenv("XP_NO_CGAL")) continue;
       const int cap = 3000;
       const Outcome arap = run_cgal<CGAL::ORIGINAL_ARAP>(t, cap);
       print_outcome("ARAP", arap);

@@ -317,6 +317,56 @@ TEST(PrimoSolver, AcceptedStepsNeverRaiseTheEnergyAndFixedUnitsStayBitwise) {
   }
 }
 
+// A flat strip whose ends are pushed together comes to rest flat first (by
+// symmetry the out-of-plane gradient is zero but for rounding), at a saddle:
+// buckling lowers the energy. Clamped steps drop the negative curvature that
+// points out of it and leave only at a geometric rate, on rounding's
+// asymmetry (measured: E stays at 0.235648 for iterations 16-23, then 7 more
+// to the buckled minimum 0.0865, 39 in all); the move along negative
+// curvature (PrimoOptions::negative_curvature) leaves at once (33 in all),
+// to the same minimum.
+TEST(PrimoSolver, NegativeCurvatureMoveLeavesASaddle) {
+  const int nx = 24;
+  const Mesh m = grid(nx, 2);
+  double energy[2] = {0, 0}, height[2] = {0, 0};
+  int moves[2] = {0, 0}, iterations[2] = {0, 0};
+  for (const int negative : {0, 1}) {
+    PrimoOptions o;
+    o.negative_curvature = negative == 1;
+    o.max_iterations = 60;
+    PrimoSolver s(m.V, m.F, o);
+    const RigidMotion pushed{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)};
+    for (int f = 0; f < s.num_faces(); ++f) {
+      const int column = (f / 2) % nx;
+      if (column == 0) s.set_fixed(s.unit_of_face(f), true);
+      if (column == nx - 1) {
+        s.set_fixed(s.unit_of_face(f), true);
+        s.set_motion(s.unit_of_face(f), pushed);
+      }
+    }
+    const SolveStats st = s.solve();
+    EXPECT_TRUE(st.converged) << "negative_curvature " << negative;
+    double prev = st.energy_start;
+    for (const IterationStats& it : st.iterations) {
+      EXPECT_LE(it.energy, prev) << "iteration " << it.iteration;
+      prev = it.energy;
+      if (it.negative_step > 0) {
+        ++moves[negative];
+        EXPECT_GT(it.negative_ratio, 1);  // only along negative curvature
+      }
+    }
+    energy[negative] = st.energy_end;
+    iterations[negative] = int(st.iterations.size());
+    height[negative] = s.vertices().col(2).cwiseAbs().maxCoeff();
+  }
+  EXPECT_EQ(moves[0], 0);
+  EXPECT_GT(moves[1], 0);
+  EXPECT_GT(height[0], 1.0);  // both buckled
+  EXPECT_GT(height[1], 1.0);
+  EXPECT_NEAR(energy[1], energy[0], 1e-6 * energy[0]);  // to the same minimum
+  EXPECT_LT(iterations[1], iterations[0]);
+}
+
 TEST(PrimoSolver, LaggedFactorisationReachesTheSameShape) {
   const int nx = 12;
   const Mesh m = grid(nx, 2);
