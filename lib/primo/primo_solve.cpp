@@ -195,7 +195,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       }
     }
     if (accepted && !lagged && curvature == Curvature::clamped && o.negative_curvature)
-      negative_curvature_step(E1, u, lambda, is, trial, trial2, E1);
+      negative_curvature_step(u, lambda, is, trial, trial2, E1);
     is.projection_s += t.seconds();
     is.halvings = halvings;
     is.lambda = accepted ? lambda : 0;
@@ -221,9 +221,9 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
 // step's own M-length, doubled while the energy keeps dropping (halved if
 // the first try does not): only energy evaluations, no factorisation. Kept
 // only if it lowers the energy below the clamped step's E1.
-bool PrimoSolver::Impl::negative_curvature_step(double E, const Eigen::VectorXd& u, double lambda,
-                                                IterationStats& is, std::vector<RigidMotion>& trial,
-                                                std::vector<RigidMotion>& trial2, double& E1) {
+bool PrimoSolver::Impl::negative_curvature_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
+                                                std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2,
+                                                double& E1) {
   constexpr int kPowerIterations = 10, kDoublings = 12, kHalvings = 3;
   const int n = 6 * num_units();
   const auto times_N = [&](const Eigen::VectorXd& x) {
@@ -267,7 +267,6 @@ bool PrimoSolver::Impl::negative_curvature_step(double E, const Eigen::VectorXd&
     for (int k = 0; k < kHalvings && !try_tau(tau *= 0.5); ++k) {
     }
   }
-  (void)E;
   if (best_tau == 0) return false;
   E1 = best;
   is.negative_step = best_tau;

@@ -185,7 +185,7 @@ struct PrimoSolver::Impl {
   void local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial);
   bool global_step(int it, double E, IterationStats& is, SolveStats& st, std::vector<RigidMotion>& trial,
                    std::vector<RigidMotion>& trial2, double& E1, double& predicted);
-  bool negative_curvature_step(double E, const Eigen::VectorXd& u, double lambda, IterationStats& is,
+  bool negative_curvature_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
                                std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
   bool step_control(double E_before, double E_after, double predicted, const IterationStats& is);
 };
