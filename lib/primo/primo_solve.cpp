@@ -99,25 +99,6 @@ void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is, std:
   is.local_s = t.seconds();
 }
 
-// exact_hessian: an exact factorisation that meets a non-positive pivot is
-// a whole factorisation spent for nothing (the step is then redone with the
-// clamp). Where the exact Hessian stays indefinite for many iterations (the
-// large corpus sheets in their slide along soft modes: 172 of 178
-// iterations on shell6 at 5° steps, README "Solving a step") that doubles
-// the cost of every iteration, so after two consecutive failures the next
-// iterations of the same problem go straight to the clamp: 1, then 2, 4, up
-// to kMaxExactSkip after each further failure; one success resets it. A
-// single failure skips nothing: where exact and clamped steps alternate
-// (the curved pleat) the exact ones are what converges the step.
-void PrimoSolver::Impl::skip_exact(bool failed) {
-  if (!failed) {
-    run.exact_failures = 0;
-    return;
-  }
-  if (++run.exact_failures >= 2)
-    run.exact_skip = std::min(1 << std::min(run.exact_failures - 2, 8), kMaxExactSkip);
-}
-
 // One global step from energy E: the lagged factor if allowed, else a fresh
 // one; then the line search. Returns whether a step lowered the energy (to
 // E1, state in trial); predicted is −gᵀu of the factor used.
@@ -138,11 +119,8 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
                           : run.curvature   ? Curvature::clamped
                                             : Curvature::none;
     // exact_hessian: while the exact Hessian keeps meeting non-positive
-    // pivots, skip it for a few iterations (see skip_exact).
-    if (o.exact_hessian && !lagged && run.exact_skip > 0) {
-      --run.exact_skip;
-      curvature = Curvature::clamped;
-    }
+    // pivots, skip it for a few iterations (exact_skip.h).
+    if (o.exact_hessian && !lagged && run.exact_skip.skip()) curvature = Curvature::clamped;
     assemble(!lagged, damping, curvature);
     is.assembly_s += t.seconds();
     if (!lagged) {
@@ -151,7 +129,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       // Away from a minimum the exact Hessian can be indefinite (the
       // factorisation stops at a non-positive pivot): this step drops the
       // negative curvature of each unit instead.
-      if (o.exact_hessian && curvature == Curvature::exact) skip_exact(chol.info() != Eigen::Success);
+      if (o.exact_hessian && curvature == Curvature::exact) run.exact_skip.record(chol.info() != Eigen::Success);
       if (chol.info() != Eigen::Success && curvature == Curvature::exact) {
         ++st.factorizations;
         ++is.indefinite;
@@ -179,6 +157,8 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     is.solve_s += t.seconds();
     if (!u.allFinite()) throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
     predicted = -g.dot(u);  // decrease the quadratic model of this factor promises
+    is.decrement = predicted;
+    if (!lagged) is.curvature = int(curvature);
     // The Newton decrement falls fast under a fresh factor; when a lagged
     // one no longer halves it per iteration, convergence has slowed to a
     // crawl and a refactorisation pays for itself.
@@ -214,6 +194,8 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
         lambda *= 2;
       }
     }
+    if (accepted && !lagged && curvature == Curvature::clamped && o.negative_curvature)
+      negative_curvature_step(u, lambda, is, trial, trial2, E1);
     is.projection_s += t.seconds();
     is.halvings = halvings;
     is.lambda = accepted ? lambda : 0;
@@ -222,6 +204,73 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     is.lagged_rejected = true;
   }
   return accepted;
+}
+
+// Negative curvature (PrimoOptions::negative_curvature). The clamped system
+// M is the exact Hessian H plus N, the per-unit curvature the clamp dropped
+// (block diagonal, PSD): H = M − N. A direction v with vᵀNv > vᵀMv has
+// negative exact curvature, and the largest such ratio is the top eigenvalue
+// of M⁻¹N, found by a few power iterations on the factor already at hand
+// (one solve each), warm-started from the last search's direction. Measured
+// on the 8.4k-face twisted bar: the harmonic start (consensus restart) lies
+// near a saddle, every exact factorisation there is indefinite, and clamped
+// steps leave it at a geometric rate (decrements 1.6e-6, 2e-6, 1.6e-6, 5e-6,
+// 2e-5, ... over ten iterations, two factorisations each); the clamp drops
+// exactly the curvature that points the way out. So after a clamped step λu
+// the state also moves along ±v (the descent sign) by τ, starting at the
+// step's own M-length, doubled while the energy keeps dropping (halved if
+// the first try does not): only energy evaluations, no factorisation. Kept
+// only if it lowers the energy below the clamped step's E1.
+bool PrimoSolver::Impl::negative_curvature_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
+                                                std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2,
+                                                double& E1) {
+  constexpr int kPowerIterations = 10, kDoublings = 12, kHalvings = 3;
+  const int n = 6 * num_units();
+  const auto times_N = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd y(n);
+    parallel(num_units(), [&](int k) { y.segment<6>(6 * k) = negative[size_t(k)] * x.segment<6>(6 * k); });
+    return y;
+  };
+  Eigen::VectorXd x = negative_dir.size() == n ? negative_dir : u;
+  for (int k = 0; k < kPowerIterations; ++k) {
+    const Eigen::VectorXd y = times_N(x);
+    if (!(y.squaredNorm() > 0)) return false;  // no curvature was dropped
+    x = chol.solve(y);
+    const double norm = x.norm();
+    if (!(norm > 0) || !std::isfinite(norm)) return false;
+    x /= norm;
+  }
+  const Eigen::VectorXd Mx = A.selfadjointView<Eigen::Lower>() * x;
+  const double xMx = x.dot(Mx), xNx = x.dot(times_N(x));
+  negative_dir = x;
+  if (!(xMx > 0)) return false;
+  is.negative_ratio = xNx / xMx;
+  if (!(is.negative_ratio > 1)) return false;  // no negative curvature found
+  if (g.dot(x) > 0) x = -x;
+  const Eigen::VectorXd base = lambda * u;
+  const double uMu = base.dot(A.selfadjointView<Eigen::Lower>() * base);
+  double tau = std::sqrt(uMu / xMx);
+  if (!(tau > 0)) return false;
+  double best = E1, best_tau = 0;
+  const auto try_tau = [&](double ta) {
+    project(base + ta * x, 1, trial2);
+    const double Et = energy_of(trial2).total();
+    if (!(Et < best)) return false;
+    best = Et;
+    best_tau = ta;
+    std::swap(trial, trial2);
+    return true;
+  };
+  if (try_tau(tau)) {
+    for (int k = 0; k < kDoublings && try_tau(2 * tau); ++k) tau *= 2;
+  } else {
+    for (int k = 0; k < kHalvings && !try_tau(tau *= 0.5); ++k) {
+    }
+  }
+  if (best_tau == 0) return false;
+  E1 = best;
+  is.negative_step = best_tau;
+  return true;
 }
 
 // After an accepted step from E_before to E_after: decides whether the next

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "primo/exact_skip.h"
 #include "primo/mesh_topology.h"
 #include "primo/primo_solver.h"
 #include "primo/rigid_motion.h"
@@ -98,6 +99,8 @@ struct PrimoSolver::Impl {
   // Scratch, sized once.
   std::vector<CouplingTerms> terms;
   std::vector<Block6> diag;
+  std::vector<Block6> negative;  // per unit: the curvature the clamp dropped (PSD), clamped systems only
+  Eigen::VectorXd negative_dir;  // last negative-curvature direction, warm start of the next search
   std::vector<Vector3d> centroid;
   Eigen::VectorXd g;
   std::vector<double> e_face, e_edge;
@@ -117,12 +120,9 @@ struct PrimoSolver::Impl {
     // more than local_sweep_angle: close enough for the exact Hessian.
     bool near = false;
     bool far = true;  // run local sweeps before the next global step
-    // exact_hessian: iterations left that skip the exact Hessian, and the
-    // exact factorisations in a row that met a non-positive pivot (see
-    // skip_exact).
-    int exact_skip = 0, exact_failures = 0;
+    // exact_hessian: when to skip the exact Hessian (exact_skip.h).
+    ExactSkip exact_skip;
   } run;
-  static constexpr int kMaxExactSkip = 8;
   // The caller changed the problem (poses, hinges, motions, fixed units):
   // start step control afresh; the factor stays usable as a lagged one.
   void problem_changed() {
@@ -163,7 +163,8 @@ struct PrimoSolver::Impl {
   PrimoEnergy energy_of(const std::vector<RigidMotion>& mo);
   void compute_terms();
   enum class Curvature { none, exact, clamped };
-  void unit_block(int u, Block6& H, Vector6& gu, Curvature curvature = Curvature::none) const;
+  void unit_block(int u, Block6& H, Vector6& gu, Curvature curvature = Curvature::none,
+                  Block6* dropped = nullptr) const;
   Block6 pair_block(const PairBlock& b) const;
   void assemble(bool with_matrix, double damping, Curvature curvature);
 
@@ -184,7 +185,8 @@ struct PrimoSolver::Impl {
   void local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial);
   bool global_step(int it, double E, IterationStats& is, SolveStats& st, std::vector<RigidMotion>& trial,
                    std::vector<RigidMotion>& trial2, double& E1, double& predicted);
-  void skip_exact(bool failed);
+  bool negative_curvature_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
+                               std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
   bool step_control(double E_before, double E_after, double predicted, const IterationStats& is);
 };
 

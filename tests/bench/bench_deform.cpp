@@ -142,9 +142,10 @@ Outcome run_primo(const Task& t, PrimoSplit& split, double budget_s) {
         for (const auto& it : st.iterations)
           std::printf(
               "    it %3d  E %.6e  lambda %-6g halvings %d  sweeps %d  refactored %d  max rotation "
-              "%.3g\n",
+              "%.3g  curv %d  indef %d  decrement %.3g  neg %.3g/%.3g\n",
               split.iterations - static_cast<int>(st.iterations.size()) + it.iteration, it.energy, it.lambda,
-              it.halvings, it.local_sweeps, it.refactored ? 1 : 0, it.max_rotation);
+              it.halvings, it.local_sweeps, it.refactored ? 1 : 0, it.max_rotation, it.curvature, it.indefinite,
+              it.decrement, it.negative_ratio, it.negative_step);
       if (st.iterations.empty()) break;
     }
     reference = s.vertices();
