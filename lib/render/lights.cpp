@@ -226,21 +226,6 @@ double Lights::quad_pdf(int i, const Eigen::Vector3d& dir, double distance) cons
   return quad_pdf_at(i, dir.dot(m_quad_normal[static_cast<size_t>(i)]), distance);
 }
 
-Color Lights::quad_radiance_at(int i, double cos_n) const {
-  const auto& q = m_quads[static_cast<size_t>(i)];
-  if (!q.two_sided && cos_n >= 0) return Color::Zero();
-  return q.radiance;
-}
-
-double Lights::quad_pdf_at(int i, double cos_n, double distance) const {
-  const auto& q = m_quads[static_cast<size_t>(i)];
-  if (!(q.radiance > 0).any()) return 0;
-  const double cos_l = std::abs(cos_n);
-  if (cos_l <= 0) return 0;
-  return distance * distance / (cos_l * m_quad_area[static_cast<size_t>(i)]) *
-         m_quad_choice[static_cast<size_t>(i)];
-}
-
 std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_choice,
                                           const Eigen::Vector2d& u) const {
   if (m_entries.empty()) return std::nullopt;
@@ -259,13 +244,11 @@ std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_cho
       if (!(dist > 0)) return std::nullopt;
       ls.wi = d / dist;
       ls.distance = dist;
-      // quad_radiance_at and quad_pdf_at in one, inline.
+      // One cosine for both (e.probability is m_quad_choice[e.index]).
       const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
-      if ((!q.two_sided && cos_n >= 0) || !(q.radiance > 0).any()) return std::nullopt;
-      const double cos_l = std::abs(cos_n);
-      if (!(cos_l > 0)) return std::nullopt;
-      ls.radiance = q.radiance;
-      ls.pdf = dist * dist / (cos_l * m_quad_area[static_cast<size_t>(e.index)]) * e.probability;
+      ls.radiance = quad_radiance_at(e.index, cos_n);
+      if (!(ls.radiance > 0).any()) return std::nullopt;
+      ls.pdf = quad_pdf_at(e.index, cos_n, dist);
       if (!(ls.pdf > 0)) return std::nullopt;
       return ls;
     }

@@ -9,6 +9,7 @@
 // like with like.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -62,9 +63,20 @@ class Lights {
 
  private:
   // quad_radiance() and quad_pdf() from cos_n, dir · the quad's normal
-  // (sample() takes it once for both).
-  Color quad_radiance_at(int i, double cos_n) const;
-  double quad_pdf_at(int i, double cos_n, double distance) const;
+  // (sample() takes it once for both). Inline: sample() is on the hot path.
+  Color quad_radiance_at(int i, double cos_n) const {
+    const auto& q = m_quads[static_cast<size_t>(i)];
+    if (!q.two_sided && cos_n >= 0) return Color::Zero();
+    return q.radiance;
+  }
+  double quad_pdf_at(int i, double cos_n, double distance) const {
+    // A quad is chosen (choice > 0) exactly when some channel of its radiance is positive.
+    const double choice = m_quad_choice[static_cast<size_t>(i)];
+    if (!(choice > 0)) return 0;
+    const double cos_l = std::abs(cos_n);
+    if (cos_l <= 0) return 0;
+    return distance * distance / (cos_l * m_quad_area[static_cast<size_t>(i)]) * choice;
+  }
   struct Distribution2D;
   enum class Kind { kQuad, kSun, kEnvironment };
   struct Entry {
