@@ -430,8 +430,10 @@ struct Renderer::Impl {
     const int spp = scene.film.spp;
     w.paths.clear();
     w.active.clear();
+    // The pixel's part of the samplers' keys, mixed once for its spp samples.
+    const PixelSampler::PixelKey pixel_key = PixelSampler::pixel_key(seed_key, x, y);
     for (int s = 0; s < spp; ++s) {
-      Path& p = w.paths.emplace_back(PixelSampler(seed_key, x, y, s));
+      Path& p = w.paths.emplace_back(PixelSampler(pixel_key, s));
       const Eigen::Vector2d jitter = p.rng.next2();
       // A pinhole ignores the lens numbers: passed over, not computed, so
       // every later number of the path is the one drawing them would give.

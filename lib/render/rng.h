@@ -27,11 +27,19 @@ class PixelSampler {
     std::uint64_t value;
   };
   static SeedKey seed_key(std::uint64_t seed) { return {mix64(seed)}; }
+  /// The image's and the pixel's part of every sample's key: mixed once per pixel.
+  struct PixelKey {
+    std::uint64_t value;
+  };
+  static PixelKey pixel_key(SeedKey key, int x, int y) {
+    return {mix64(key.value ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) |
+                               static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32))};
+  }
   /// The same sampler as PixelSampler(seed, x, y, sample) for key = seed_key(seed).
-  PixelSampler(SeedKey key, int x, int y, int sample)
-      : m_key(mix64(mix64(key.value ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) |
-                                       static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32)) ^
-                    static_cast<std::uint64_t>(static_cast<std::uint32_t>(sample)))) {}
+  PixelSampler(SeedKey key, int x, int y, int sample) : PixelSampler(pixel_key(key, x, y), sample) {}
+  /// The same sampler as PixelSampler(key, x, y, sample) for pixel = pixel_key(key, x, y).
+  PixelSampler(PixelKey pixel, int sample)
+      : m_key(mix64(pixel.value ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(sample)))) {}
 
   /// Next number in [0, 1) (53 random bits).
   double next() {

@@ -43,8 +43,12 @@ TEST(Sampling, SinCosOfTurnsMatchesLibmToTheLastBits) {
 
 TEST(Sampling, PremixedSeedKeyGivesTheSameNumbers) {
   const auto key = PixelSampler::seed_key(42);
-  PixelSampler a(42, 3, -7, 11), b(key, 3, -7, 11);
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(a.next(), b.next());
+  PixelSampler a(42, 3, -7, 11), b(key, 3, -7, 11), c(PixelSampler::pixel_key(key, 3, -7), 11);
+  for (int i = 0; i < 8; ++i) {
+    const double x = a.next();
+    EXPECT_EQ(x, b.next());
+    EXPECT_EQ(x, c.next());
+  }
 }
 
 TEST(Camera, PinholeCentreRayIsTheViewAxisAndCornersSpanTheFov) {
