@@ -250,43 +250,53 @@ std::optional<Eigen::Vector3d> PaperBsdf::sample_lobe(Lobe lobe, const Eigen::Ve
   }
 }
 
-// The path tracer asks at one wo for the albedo (first hit), the light
-// sample's density and a BSDF sample: the table lookups are remembered per
-// thread for the last (BSDF, wo). The id, not only the address, names the
-// BSDF: a per-hit one may be rebuilt with other parameters where the last was.
-std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_albedos(const Eigen::Vector3d& wo) const {
+// The id, not only the address, names the BSDF in the memo: a per-hit one
+// may be rebuilt with other parameters where the last was.
+const PaperBsdf::WoTerms& PaperBsdf::wo_terms(const Eigen::Vector3d& wo) const {
   struct Memo {
     std::uint64_t id = 0;
     Eigen::Vector3d wo;
-    std::array<double, kLobeCount> albedos;
+    WoTerms terms;
   };
   thread_local Memo memo;
-  if (memo.id == m_id && memo.wo == wo) return memo.albedos;
-  memo.albedos = compute_lobe_albedos(wo);
+  if (memo.id == m_id && memo.wo == wo) return memo.terms;
+  memo.terms = compute_wo_terms(wo);
   memo.id = m_id;
   memo.wo = wo;
-  return memo.albedos;
+  return memo.terms;
 }
 
-std::array<double, PaperBsdf::kLobeCount> PaperBsdf::compute_lobe_albedos(const Eigen::Vector3d& wo) const {
-  std::array<double, kLobeCount> a{};
-  if (wo.z() == 0) return a;
-  const int s = side_of(wo);
-  const detail::MuCell mu = PaperTable::cell_of(std::abs(wo.z()));
-  a[s == 0 ? kSpecularFront : kSpecularBack] = m_table->specular_albedo(s, mu);
-  a[kSingleReflect] = table_value(m_table->ss_r[s], mu);
-  a[kSingleTransmit] = table_value(m_table->ss_t[s], mu);
-  const double k = multiple_in(s, mu);
-  a[kDiffuseReflect] = m_ms_r[s] * k;
-  a[kDiffuseTransmit] = (m_k_max > 0 ? m_ms_t * k * m_k[1 - s] / m_k_max : 0) +
-                        (m_u_max > 0 ? table_value(m_table->u_in[s], mu) * m_u[1 - s] / m_u_max : 0);
-  return a;
+std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_albedos(const Eigen::Vector3d& wo) const {
+  return wo_terms(wo).albedos;
 }
 
 std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_probabilities(const Eigen::Vector3d& wo) const {
-  auto p = lobe_albedos(wo);
-  if (wo.z() == 0) return p;
+  return wo_terms(wo).prob;
+}
+
+PaperBsdf::WoTerms PaperBsdf::compute_wo_terms(const Eigen::Vector3d& wo) const {
+  WoTerms w;
+  if (wo.z() == 0) return w;
   const int s = side_of(wo);
+  const detail::MuCell mu = PaperTable::cell_of(std::abs(wo.z()));
+  auto& a = w.albedos;
+  const Lobe spec = s == 0 ? kSpecularFront : kSpecularBack;
+  a[spec] = m_table->specular_albedo(s, mu);
+  a[kSingleReflect] = table_value(m_table->ss_r[s], mu);
+  a[kSingleTransmit] = table_value(m_table->ss_t[s], mu);
+  const double k = multiple_in(s, mu);
+  const double u = table_value(m_table->u_in[s], mu);
+  a[kDiffuseReflect] = m_ms_r[s] * k;
+  a[kDiffuseTransmit] =
+      (m_k_max > 0 ? m_ms_t * k * m_k[1 - s] / m_k_max : 0) + (m_u_max > 0 ? u * m_u[1 - s] / m_u_max : 0);
+  w.cell = mu;
+  w.t = std::max(0.0, 1 - a[spec]);  // m_table->transmittance(s, mu)
+  w.k = k;
+  w.u = u;
+
+  // The lobe choice: albedos times the tints' means, normalised.
+  auto& p = w.prob;
+  p = a;
   const double tr = mean(s == 0 ? m_p.tint_front : m_p.tint_back), tt = mean(m_tint_t);
   p[kSingleReflect] *= tr;
   p[kDiffuseReflect] *= tr;
@@ -294,15 +304,18 @@ std::array<double, PaperBsdf::kLobeCount> PaperBsdf::lobe_probabilities(const Ei
   p[kDiffuseTransmit] *= tt;
   double sum = 0;
   for (double& x : p) sum += (x = std::max(0.0, x));
-  if (!(sum > 0)) return {};
+  if (!(sum > 0)) {
+    p = {};
+    return w;
+  }
   for (double& x : p) x /= sum;
-  return p;
+  return w;
 }
 
 // The sum of eval_lobe over the lobes, sharing the per-direction lookups
 // (the path tracer calls this once per light sample and bounce).
 Color PaperBsdf::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
-  return eval_pdf(nullptr, wo, wi, nullptr);
+  return eval_pdf(wo_terms(wo), wo, wi, nullptr);
 }
 
 double PaperBsdf::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
@@ -310,32 +323,33 @@ double PaperBsdf::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) cons
 }
 
 Color PaperBsdf::eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
-  const auto prob = lobe_probabilities(wo);
-  return eval_pdf(&prob, wo, wi, &pdf);
+  return eval_pdf(wo_terms(wo), wo, wi, &pdf);
 }
 
-// eval(), and with prob also mixture_pdf() into *pdf (the same expressions),
-// the cells, transmittances and the face's GGX half vector computed once.
-Color PaperBsdf::eval_pdf(const std::array<double, kLobeCount>* prob, const Eigen::Vector3d& wo,
-                          const Eigen::Vector3d& wi, double* pdf) const {
+// eval(), and with pdf also mixture_pdf() into *pdf (the same expressions):
+// wo's cell and lookups from at_wo, wi's and the face's GGX half vector
+// computed once.
+Color PaperBsdf::eval_pdf(const WoTerms& at_wo, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi,
+                          double* pdf) const {
   if (pdf) *pdf = 0;
   if (wo.z() == 0 || wi.z() == 0) return Color::Zero();
   const int so = side_of(wo), si = side_of(wi);
   const Optics& o = m_table->key;
-  const double mo = std::abs(wo.z()), mi = std::abs(wi.z());
-  const detail::MuCell co = PaperTable::cell_of(mo), ci = PaperTable::cell_of(mi);
-  const double to = m_table->transmittance(so, co), ti = m_table->transmittance(si, ci);
-  const double ko = multiple_in(so, co), ki = multiple_in(si, ci);
+  const double mi = std::abs(wi.z());
+  const detail::MuCell ci = PaperTable::cell_of(mi);
+  const double to = at_wo.t, ti = m_table->transmittance(si, ci);
+  const double ko = at_wo.k, ki = multiple_in(si, ci);
+  const auto& prob = at_wo.prob;
   if (so == si) {
     const Eigen::Vector3d a = to_face(wo, so), b = to_face(wi, so);
     const GgxReflection ggx(o.alpha[so], o.eta[so]);
     double spec;
-    if (prob) {
+    if (pdf) {
       double spec_pdf = 0;
       spec = ggx.eval_pdf(a, b, spec_pdf);
       const Lobe spec_lobe = so == 0 ? kSpecularFront : kSpecularBack;
-      *pdf = ((*prob)[kSingleReflect] + (*prob)[kDiffuseReflect]) * (mi / kPi);
-      if ((*prob)[spec_lobe] > 0) *pdf += (*prob)[spec_lobe] * spec_pdf;
+      *pdf = (prob[kSingleReflect] + prob[kDiffuseReflect]) * (mi / kPi);
+      if (prob[spec_lobe] > 0) *pdf += prob[spec_lobe] * spec_pdf;
     } else {
       spec = ggx.eval(a, b);
     }
@@ -343,11 +357,10 @@ Color PaperBsdf::eval_pdf(const std::array<double, kLobeCount>* prob, const Eige
     if (m_k[so] > 0) sub += m_ms_r[so] * ko * ki / (kPi * m_k[so]);
     return spec + (so == 0 ? m_p.tint_front : m_p.tint_back) * sub;
   }
-  if (prob) *pdf = ((*prob)[kSingleTransmit] + (*prob)[kDiffuseTransmit]) * (mi / kPi);
+  if (pdf) *pdf = (prob[kSingleTransmit] + prob[kDiffuseTransmit]) * (mi / kPi);
   double sub = single_transmission(o, m_tau, wo, wi, to, ti);
   if (m_k_max > 0) sub += m_ms_t * ko * ki / (kPi * m_k_max);
-  if (m_u_max > 0)
-    sub += table_value(m_table->u_in[so], co) * table_value(m_table->u_in[si], ci) / (kPi * m_u_max);
+  if (m_u_max > 0) sub += at_wo.u * table_value(m_table->u_in[si], ci) / (kPi * m_u_max);
   return m_tint_t * sub;
 }
 
@@ -368,7 +381,8 @@ double PaperBsdf::mixture_pdf(const std::array<double, kLobeCount>& prob, const 
 
 std::optional<BsdfSample> PaperBsdf::sample(const Eigen::Vector3d& wo, double u_lobe,
                                             const Eigen::Vector2d& u) const {
-  const auto prob = lobe_probabilities(wo);
+  const WoTerms& at_wo = wo_terms(wo);  // nothing below asks the memo again
+  const auto& prob = at_wo.prob;
   int lobe = -1;
   double acc = 0;
   for (int l = 0; l < kLobeCount; ++l) {
@@ -382,14 +396,14 @@ std::optional<BsdfSample> PaperBsdf::sample(const Eigen::Vector3d& wo, double u_
   if (!wi || wi->z() == 0) return std::nullopt;
   BsdfSample s;
   s.wi = *wi;
-  const Color f = eval_pdf(&prob, wo, *wi, &s.pdf);
+  const Color f = eval_pdf(at_wo, wo, *wi, &s.pdf);
   if (!(s.pdf > 0)) return std::nullopt;
   s.weight = f * std::abs(wi->z()) / s.pdf;
   return s;
 }
 
 Color PaperBsdf::albedo(const Eigen::Vector3d& wo) const {
-  const auto a = lobe_albedos(wo);
+  const auto& a = wo_terms(wo).albedos;
   if (wo.z() == 0) return Color::Zero();
   const Color& tint = side_of(wo) == 0 ? m_p.tint_front : m_p.tint_back;
   return Color::Constant(a[kSpecularFront] + a[kSpecularBack]) + tint * (a[kSingleReflect] + a[kDiffuseReflect]) +

@@ -89,12 +89,22 @@ class PaperBsdf final : public Bsdf {
   // pdf() for lobe probabilities already computed for wo.
   double mixture_pdf(const std::array<double, kLobeCount>& prob, const Eigen::Vector3d& wo,
                      const Eigen::Vector3d& wi) const;
-  // eval(), and with prob (lobe_probabilities(wo)) also mixture_pdf() into
-  // *pdf, sharing the lookups and the GGX terms.
-  Color eval_pdf(const std::array<double, kLobeCount>* prob, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi,
-                 double* pdf) const;
-  // lobe_albedos() without the memo.
-  std::array<double, kLobeCount> compute_lobe_albedos(const Eigen::Vector3d& wo) const;
+  // What depends on wo alone: the lobe albedos and probabilities, and wo's
+  // table cell with the lookups eval_pdf() needs there (zero when wo.z() == 0).
+  struct WoTerms {
+    std::array<double, kLobeCount> albedos{};  // lobe_albedos(wo)
+    std::array<double, kLobeCount> prob{};     // lobe_probabilities(wo)
+    detail::MuCell cell;                       // of |wo.z()|
+    double t = 0, k = 0, u = 0;                // transmittance, multiple_in, u_in on wo's side there
+  };
+  // The terms at wo, remembered per thread for the last (BSDF, wo): the path
+  // tracer asks at one wo for the albedo, the light sample's value and
+  // density, and a BSDF sample. Valid until the thread's next call.
+  const WoTerms& wo_terms(const Eigen::Vector3d& wo) const;
+  WoTerms compute_wo_terms(const Eigen::Vector3d& wo) const;
+  // eval(), and with pdf also mixture_pdf() into *pdf, from the terms at wo
+  // (wo_terms(wo)), sharing the lookups at wi and the GGX terms.
+  Color eval_pdf(const WoTerms& at_wo, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double* pdf) const;
   // K(μ): the part of light entering side `side` at cosine mu that scatters
   // more than once (feeds the diffusion lobes, also their exit distribution).
   double multiple_in(int side, double mu) const;
