@@ -315,23 +315,29 @@ struct Renderer::Impl {
     HitBsdf bsdf;  // the BSDF at the hit being shaded
   };
 
-  // Continues path p after its ray: adds what the ray found when it found a
-  // light or nothing, queues at most one shadow ray (next-event estimation)
-  // in w, and samples the next direction. false: the path has ended.
-  bool shade(Path& p, int index, const RayHit& h, const RenderOptions& opt, Wavefront& w) const {
+  // Path p's ray escaped the scene: adds what the environment and the suns
+  // send along it. Inline: most camera rays of a framed sheet escape.
+  void escaped(Path& p, const RenderOptions& opt) const {
+    const Eigen::Vector3d& d = p.d;
+    const bool mis = opt.next_event && lights.count() > 0 && p.bounce > 0;
+    const Color env = lights.environment(d);
+    if ((env > 0).any())
+      p.L += p.beta * env * (mis ? power_heuristic(p.prev_pdf, lights.environment_pdf(d)) : 1.0);
+    for (int i = 0; i < lights.sun_count(); ++i) {
+      const Color ls = lights.sun(i, d);
+      if ((ls > 0).any()) p.L += p.beta * ls * (mis ? power_heuristic(p.prev_pdf, lights.sun_pdf(i, d)) : 1.0);
+    }
+  }
+
+  // Continues path p after its ray hit something: adds what it found when it
+  // found a light, queues at most one shadow ray (next-event estimation) in
+  // w, and samples the next direction. false: the path has ended. Not
+  // inlined into trace_pixel (measured: with Lights::sample inline in it,
+  // fewer instructions on both scenes than GCC's own choice of inlining).
+  [[gnu::noinline]] bool shade(Path& p, int index, const RayHit& h, const RenderOptions& opt, Wavefront& w) const {
     const Eigen::Vector3d d = p.d;
     const bool nee = opt.next_event && lights.count() > 0;
     const bool mis = nee && p.bounce > 0;
-    if (h.geometry < 0) {
-      const Color env = lights.environment(d);
-      if ((env > 0).any())
-        p.L += p.beta * env * (mis ? power_heuristic(p.prev_pdf, lights.environment_pdf(d)) : 1.0);
-      for (int i = 0; i < lights.sun_count(); ++i) {
-        const Color ls = lights.sun(i, d);
-        if ((ls > 0).any()) p.L += p.beta * ls * (mis ? power_heuristic(p.prev_pdf, lights.sun_pdf(i, d)) : 1.0);
-      }
-      return false;
-    }
     const GeometryInfo& g = geometry[static_cast<size_t>(h.geometry)];
     if (p.bounce == 0) {
       p.aov.hit = true;
@@ -425,8 +431,10 @@ struct Renderer::Impl {
   // bounce's shadow rays cost more instructions than one by one). A batch holds one pixel's paths only, so what
   // Embree sees, and every bit of the pixel, is the same whatever the tiling, threads or crop. Each path draws its
   // numbers from its own sampler, in the order a path-at-a-time tracer would.
-  void trace_pixel(int x, int y, const RenderOptions& opt, Wavefront& w, PathStats& st,
-                   std::vector<RawRay>* record) const {
+  // Not inlined into the tile, calling shade() only for rays that hit
+  // something (escaped rays inline): the split measured best (callgrind).
+  [[gnu::noinline]] void trace_pixel(int x, int y, const RenderOptions& opt, Wavefront& w, PathStats& st,
+                                     std::vector<RawRay>* record) const {
     const int spp = scene.film.spp;
     w.paths.clear();
     w.active.clear();
@@ -468,7 +476,11 @@ struct Renderer::Impl {
       for (size_t k = 0; k < w.active.size(); ++k) {
         const int i = w.active[k];
         Path& p = w.paths[static_cast<size_t>(i)];
-        if (shade(p, i, w.hits[k], opt, w)) w.next.push_back(i);
+        const RayHit& h = w.hits[k];
+        if (h.geometry < 0)
+          escaped(p, opt);
+        else if (shade(p, i, h, opt, w))
+          w.next.push_back(i);
       }
       if (!w.shadow_rays.empty()) {
         w.blocked.resize(w.shadow_rays.size());

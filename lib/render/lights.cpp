@@ -226,32 +226,11 @@ double Lights::quad_pdf(int i, const Eigen::Vector3d& dir, double distance) cons
   return quad_pdf_at(i, dir.dot(m_quad_normal[static_cast<size_t>(i)]), distance);
 }
 
-std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_choice,
-                                          const Eigen::Vector2d& u) const {
-  if (m_entries.empty()) return std::nullopt;
-  const size_t n = m_entries.size();
-  const size_t k = static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
-                                       m_choice_cdf.begin()) -
-                   1;
-  const Entry& e = m_entries[std::min(n - 1, k)];
+std::optional<LightSample> Lights::sample_distant(const Entry& e, const Eigen::Vector2d& u) const {
   LightSample ls;
   switch (e.kind) {
-    case Kind::kQuad: {
-      const auto& q = m_quads[static_cast<size_t>(e.index)];
-      const Eigen::Vector3d x = q.corner + u.x() * q.u + u.y() * q.v;
-      const Eigen::Vector3d d = x - p;
-      const double dist = d.norm();
-      if (!(dist > 0)) return std::nullopt;
-      ls.wi = d / dist;
-      ls.distance = dist;
-      // One cosine for both (e.probability is m_quad_choice[e.index]).
-      const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
-      ls.radiance = quad_radiance_at(e.index, cos_n);
-      if (!(ls.radiance > 0).any()) return std::nullopt;
-      ls.pdf = quad_pdf_at(e.index, cos_n, dist);
-      if (!(ls.pdf > 0)) return std::nullopt;
-      return ls;
-    }
+    case Kind::kQuad:
+      break;  // sample() takes quads inline
     case Kind::kSun: {
       const Sun& s = m_suns[static_cast<size_t>(e.index)];
       ls.distance = INFINITY;

@@ -9,6 +9,7 @@
 // like with like.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -84,6 +85,8 @@ class Lights {
     int index;
     double probability = 0;  // of being chosen
   };
+  // sample() for a sun or the environment (quads are sampled inline).
+  std::optional<LightSample> sample_distant(const Entry& e, const Eigen::Vector2d& u) const;
   struct Sun {
     Eigen::Vector3d dir, s, t;
     Color radiance, irradiance;
@@ -108,5 +111,32 @@ class Lights {
   Eigen::Vector2d env_uv(const Eigen::Vector3d& dir) const;
   Eigen::Vector3d env_dir(const Eigen::Vector2d& uv) const;
 };
+
+// Inline: one call per path vertex, and the quad's case is short.
+inline std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_choice,
+                                                 const Eigen::Vector2d& u) const {
+  if (m_entries.empty()) return std::nullopt;
+  const size_t n = m_entries.size();
+  const size_t k = static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
+                                       m_choice_cdf.begin()) -
+                   1;
+  const Entry& e = m_entries[std::min(n - 1, k)];
+  if (e.kind != Kind::kQuad) return sample_distant(e, u);
+  const auto& q = m_quads[static_cast<size_t>(e.index)];
+  const Eigen::Vector3d x = q.corner + u.x() * q.u + u.y() * q.v;
+  const Eigen::Vector3d d = x - p;
+  const double dist = d.norm();
+  if (!(dist > 0)) return std::nullopt;
+  LightSample ls;
+  ls.wi = d / dist;
+  ls.distance = dist;
+  // One cosine for both (e.probability is m_quad_choice[e.index]).
+  const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
+  ls.radiance = quad_radiance_at(e.index, cos_n);
+  if (!(ls.radiance > 0).any()) return std::nullopt;
+  ls.pdf = quad_pdf_at(e.index, cos_n, dist);
+  if (!(ls.pdf > 0)) return std::nullopt;
+  return ls;
+}
 
 }  // namespace cf::render
