@@ -197,19 +197,11 @@ Color Lights::environment_map(const Eigen::Vector3d& dir) const {
   return img.at(x, y) * m_env.intensity;
 }
 
-double Lights::environment_pdf(const Eigen::Vector3d& dir) const {
-  if (!m_env_on) return 0;
-  if (!m_env_dist) return uniform_sphere_pdf() * m_env_choice;
+double Lights::environment_map_pdf(const Eigen::Vector3d& dir) const {
   const Eigen::Vector2d uv = env_uv(dir);
   const double sin_theta = std::sin(std::numbers::pi * uv.y());
   if (sin_theta <= 0) return 0;
   return m_env_dist->pdf(uv) / (2 * std::numbers::pi * std::numbers::pi * sin_theta) * m_env_choice;
-}
-
-Color Lights::sun(int i, const Eigen::Vector3d& dir) const {
-  const Sun& s = m_suns[static_cast<size_t>(i)];
-  if (s.cos_max >= 1 || dir.dot(s.dir) < s.cos_max) return Color::Zero();
-  return s.radiance;
 }
 
 double Lights::sun_pdf(int i, const Eigen::Vector3d& dir) const {

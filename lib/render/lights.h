@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "render/sampling.h"
 #include "render/scene.h"
 
 namespace cf::render {
@@ -50,10 +51,18 @@ class Lights {
     return m_env.map ? environment_map(dir) : m_env_constant;  // inline: most camera rays of a framed sheet escape
   }
   /// Radiance of sun i along dir (0 outside its disc).
-  Color sun(int i, const Eigen::Vector3d& dir) const;
+  Color sun(int i, const Eigen::Vector3d& dir) const {  // inline: asked for every escaped ray
+    const Sun& s = m_suns[static_cast<size_t>(i)];
+    if (s.cos_max >= 1 || dir.dot(s.dir) < s.cos_max) return Color::Zero();
+    return s.radiance;
+  }
   int sun_count() const { return static_cast<int>(m_suns.size()); }
   /// Densities with which sample() would pick dir (incl. the light choice).
-  double environment_pdf(const Eigen::Vector3d& dir) const;
+  double environment_pdf(const Eigen::Vector3d& dir) const {  // inline when constant
+    if (!m_env_on) return 0;
+    if (!m_env_dist) return uniform_sphere_pdf() * m_env_choice;
+    return environment_map_pdf(dir);
+  }
   double sun_pdf(int i, const Eigen::Vector3d& dir) const;
 
   /// Quad i: emitted radiance towards -dir at a point hit by a ray with
@@ -99,6 +108,7 @@ class Lights {
   double m_env_choice = 0;
   Color m_env_constant = Color::Zero();  // constant · intensity
   Color environment_map(const Eigen::Vector3d& dir) const;
+  double environment_map_pdf(const Eigen::Vector3d& dir) const;  // environment_pdf() of a map
   std::vector<QuadLightDesc> m_quads;
   std::vector<Eigen::Vector3d> m_quad_normal;
   std::vector<double> m_quad_area;
