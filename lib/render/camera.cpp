@@ -20,17 +20,8 @@ Camera::Camera(const CameraDesc& d, int width, int height) : m_eye(d.eye), m_wid
   m_sy = 2 * m_tan_half / height;
 }
 
-void Camera::ray(double x, double y, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
-                 Eigen::Vector3d& direction) const {
-  // Precomputed scales: no division per ray.
-  const double sx = x * m_sx - m_tan_half * m_aspect;
-  const double sy = m_tan_half - y * m_sy;
-  const Eigen::Vector3d d = m_forward + sx * m_right + sy * m_up;  // at unit forward distance
-  if (m_lens_radius <= 0) {
-    origin = m_eye;
-    direction = d.normalized();
-    return;
-  }
+void Camera::lens_ray(const Eigen::Vector3d& d, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
+                      Eigen::Vector3d& direction) const {
   // The point at the focus plane stays sharp; the origin moves on the lens.
   const Eigen::Vector3d focus = m_eye + d * m_focus;
   const Eigen::Vector2d disk = square_to_disk_concentric(u) * m_lens_radius;

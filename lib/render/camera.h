@@ -14,14 +14,29 @@ class Camera {
 
   /// The ray through film position (x, y) in pixels (y down, (0,0) the
   /// top-left corner of the image), lens sample u in [0,1)².
+  /// Inline: one call per camera sample; a thin lens goes on out of line.
   void ray(double x, double y, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
-           Eigen::Vector3d& direction) const;
+           Eigen::Vector3d& direction) const {
+    // Precomputed scales: no division per ray.
+    const double sx = x * m_sx - m_tan_half * m_aspect;
+    const double sy = m_tan_half - y * m_sy;
+    const Eigen::Vector3d d = m_forward + sx * m_right + sy * m_up;  // at unit forward distance
+    if (m_lens_radius <= 0) {
+      origin = m_eye;
+      direction = d.normalized();
+      return;
+    }
+    lens_ray(d, u, origin, direction);
+  }
   /// Whether ray() uses its lens sample (a thin lens, not a pinhole).
   bool has_lens() const { return m_lens_radius > 0; }
   /// Unit viewing direction (for camera-space depth).
   const Eigen::Vector3d& forward() const { return m_forward; }
 
  private:
+  // ray() through a thin lens, for d the pinhole's direction at unit forward distance.
+  void lens_ray(const Eigen::Vector3d& d, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
+                Eigen::Vector3d& direction) const;
   Eigen::Vector3d m_eye, m_forward, m_right, m_up;
   double m_tan_half, m_aspect, m_lens_radius, m_focus;
   double m_sx, m_sy;  // film offset per pixel at unit forward distance
