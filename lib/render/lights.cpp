@@ -197,19 +197,11 @@ Color Lights::environment_map(const Eigen::Vector3d& dir) const {
   return img.at(x, y) * m_env.intensity;
 }
 
-double Lights::environment_pdf(const Eigen::Vector3d& dir) const {
-  if (!m_env_on) return 0;
-  if (!m_env_dist) return uniform_sphere_pdf() * m_env_choice;
+double Lights::environment_map_pdf(const Eigen::Vector3d& dir) const {
   const Eigen::Vector2d uv = env_uv(dir);
   const double sin_theta = std::sin(std::numbers::pi * uv.y());
   if (sin_theta <= 0) return 0;
   return m_env_dist->pdf(uv) / (2 * std::numbers::pi * std::numbers::pi * sin_theta) * m_env_choice;
-}
-
-Color Lights::sun(int i, const Eigen::Vector3d& dir) const {
-  const Sun& s = m_suns[static_cast<size_t>(i)];
-  if (s.cos_max >= 1 || dir.dot(s.dir) < s.cos_max) return Color::Zero();
-  return s.radiance;
 }
 
 double Lights::sun_pdf(int i, const Eigen::Vector3d& dir) const {
@@ -226,49 +218,11 @@ double Lights::quad_pdf(int i, const Eigen::Vector3d& dir, double distance) cons
   return quad_pdf_at(i, dir.dot(m_quad_normal[static_cast<size_t>(i)]), distance);
 }
 
-Color Lights::quad_radiance_at(int i, double cos_n) const {
-  const auto& q = m_quads[static_cast<size_t>(i)];
-  if (!q.two_sided && cos_n >= 0) return Color::Zero();
-  return q.radiance;
-}
-
-double Lights::quad_pdf_at(int i, double cos_n, double distance) const {
-  const auto& q = m_quads[static_cast<size_t>(i)];
-  if (!(q.radiance > 0).any()) return 0;
-  const double cos_l = std::abs(cos_n);
-  if (cos_l <= 0) return 0;
-  return distance * distance / (cos_l * m_quad_area[static_cast<size_t>(i)]) *
-         m_quad_choice[static_cast<size_t>(i)];
-}
-
-std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_choice,
-                                          const Eigen::Vector2d& u) const {
-  if (m_entries.empty()) return std::nullopt;
-  const size_t n = m_entries.size();
-  const size_t k = static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
-                                       m_choice_cdf.begin()) -
-                   1;
-  const Entry& e = m_entries[std::min(n - 1, k)];
+std::optional<LightSample> Lights::sample_distant(const Entry& e, const Eigen::Vector2d& u) const {
   LightSample ls;
   switch (e.kind) {
-    case Kind::kQuad: {
-      const auto& q = m_quads[static_cast<size_t>(e.index)];
-      const Eigen::Vector3d x = q.corner + u.x() * q.u + u.y() * q.v;
-      const Eigen::Vector3d d = x - p;
-      const double dist = d.norm();
-      if (!(dist > 0)) return std::nullopt;
-      ls.wi = d / dist;
-      ls.distance = dist;
-      // quad_radiance_at and quad_pdf_at in one, inline.
-      const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
-      if ((!q.two_sided && cos_n >= 0) || !(q.radiance > 0).any()) return std::nullopt;
-      const double cos_l = std::abs(cos_n);
-      if (!(cos_l > 0)) return std::nullopt;
-      ls.radiance = q.radiance;
-      ls.pdf = dist * dist / (cos_l * m_quad_area[static_cast<size_t>(e.index)]) * e.probability;
-      if (!(ls.pdf > 0)) return std::nullopt;
-      return ls;
-    }
+    case Kind::kQuad:
+      break;  // sample() takes quads inline
     case Kind::kSun: {
       const Sun& s = m_suns[static_cast<size_t>(e.index)];
       ls.distance = INFINITY;

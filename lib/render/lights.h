@@ -9,9 +9,12 @@
 // like with like.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <vector>
 
+#include "render/sampling.h"
 #include "render/scene.h"
 
 namespace cf::render {
@@ -48,10 +51,18 @@ class Lights {
     return m_env.map ? environment_map(dir) : m_env_constant;  // inline: most camera rays of a framed sheet escape
   }
   /// Radiance of sun i along dir (0 outside its disc).
-  Color sun(int i, const Eigen::Vector3d& dir) const;
+  Color sun(int i, const Eigen::Vector3d& dir) const {  // inline: asked for every escaped ray
+    const Sun& s = m_suns[static_cast<size_t>(i)];
+    if (s.cos_max >= 1 || dir.dot(s.dir) < s.cos_max) return Color::Zero();
+    return s.radiance;
+  }
   int sun_count() const { return static_cast<int>(m_suns.size()); }
   /// Densities with which sample() would pick dir (incl. the light choice).
-  double environment_pdf(const Eigen::Vector3d& dir) const;
+  double environment_pdf(const Eigen::Vector3d& dir) const {  // inline when constant
+    if (!m_env_on) return 0;
+    if (!m_env_dist) return uniform_sphere_pdf() * m_env_choice;
+    return environment_map_pdf(dir);
+  }
   double sun_pdf(int i, const Eigen::Vector3d& dir) const;
 
   /// Quad i: emitted radiance towards -dir at a point hit by a ray with
@@ -62,9 +73,20 @@ class Lights {
 
  private:
   // quad_radiance() and quad_pdf() from cos_n, dir · the quad's normal
-  // (sample() takes it once for both).
-  Color quad_radiance_at(int i, double cos_n) const;
-  double quad_pdf_at(int i, double cos_n, double distance) const;
+  // (sample() takes it once for both). Inline: sample() is on the hot path.
+  Color quad_radiance_at(int i, double cos_n) const {
+    const auto& q = m_quads[static_cast<size_t>(i)];
+    if (!q.two_sided && cos_n >= 0) return Color::Zero();
+    return q.radiance;
+  }
+  double quad_pdf_at(int i, double cos_n, double distance) const {
+    // A quad is chosen (choice > 0) exactly when some channel of its radiance is positive.
+    const double choice = m_quad_choice[static_cast<size_t>(i)];
+    if (!(choice > 0)) return 0;
+    const double cos_l = std::abs(cos_n);
+    if (cos_l <= 0) return 0;
+    return distance * distance / (cos_l * m_quad_area[static_cast<size_t>(i)]) * choice;
+  }
   struct Distribution2D;
   enum class Kind { kQuad, kSun, kEnvironment };
   struct Entry {
@@ -72,6 +94,8 @@ class Lights {
     int index;
     double probability = 0;  // of being chosen
   };
+  // sample() for a sun or the environment (quads are sampled inline).
+  std::optional<LightSample> sample_distant(const Entry& e, const Eigen::Vector2d& u) const;
   struct Sun {
     Eigen::Vector3d dir, s, t;
     Color radiance, irradiance;
@@ -84,6 +108,7 @@ class Lights {
   double m_env_choice = 0;
   Color m_env_constant = Color::Zero();  // constant · intensity
   Color environment_map(const Eigen::Vector3d& dir) const;
+  double environment_map_pdf(const Eigen::Vector3d& dir) const;  // environment_pdf() of a map
   std::vector<QuadLightDesc> m_quads;
   std::vector<Eigen::Vector3d> m_quad_normal;
   std::vector<double> m_quad_area;
@@ -96,5 +121,32 @@ class Lights {
   Eigen::Vector2d env_uv(const Eigen::Vector3d& dir) const;
   Eigen::Vector3d env_dir(const Eigen::Vector2d& uv) const;
 };
+
+// Inline: one call per path vertex, and the quad's case is short.
+inline std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_choice,
+                                                 const Eigen::Vector2d& u) const {
+  if (m_entries.empty()) return std::nullopt;
+  const size_t n = m_entries.size();
+  const size_t k = static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
+                                       m_choice_cdf.begin()) -
+                   1;
+  const Entry& e = m_entries[std::min(n - 1, k)];
+  if (e.kind != Kind::kQuad) return sample_distant(e, u);
+  const auto& q = m_quads[static_cast<size_t>(e.index)];
+  const Eigen::Vector3d x = q.corner + u.x() * q.u + u.y() * q.v;
+  const Eigen::Vector3d d = x - p;
+  const double dist = d.norm();
+  if (!(dist > 0)) return std::nullopt;
+  LightSample ls;
+  ls.wi = d / dist;
+  ls.distance = dist;
+  // One cosine for both (e.probability is m_quad_choice[e.index]).
+  const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
+  ls.radiance = quad_radiance_at(e.index, cos_n);
+  if (!(ls.radiance > 0).any()) return std::nullopt;
+  ls.pdf = quad_pdf_at(e.index, cos_n, dist);
+  if (!(ls.pdf > 0)) return std::nullopt;
+  return ls;
+}
 
 }  // namespace cf::render
