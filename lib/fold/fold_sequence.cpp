@@ -165,13 +165,13 @@ struct FoldSequence::Impl {
     p.threads = o.threads;
     // Exact Newton with a fresh factor every iteration: a curved fold is a
     // stressed equilibrium on which Gauss–Newton and a lagged factor converge
-    // linearly, too slowly to finish a step within the cap (README "Solving a
-    // step"); on a rigid fold the curvature vanishes and this is Gauss–Newton.
+    // linearly, too slowly to finish a step within the cap (lib/primo/README.md
+    // "Solving a step"); on a rigid fold the curvature vanishes and this is Gauss–Newton.
     p.exact_hessian = true;
     p.reuse_factorization = false;
     // The move along negative curvature was measured on deform's bars only
-    // (README "Solving a step"); folds keep the policy their figures were
-    // measured with.
+    // (lib/primo/README.md "The solver"); folds keep the policy their figures
+    // were measured with.
     p.negative_curvature = false;
     return p;
   }

@@ -4,8 +4,8 @@
 // that meets a non-positive pivot is a whole factorisation spent for nothing
 // (the step is then redone with the clamp). Where the exact Hessian stays
 // indefinite for many iterations (the large corpus sheets sliding along soft
-// modes: 172 of 178 iterations on shell6 at 5° steps, README "Solving a
-// step") that doubles the cost of every iteration, so after two consecutive
+// modes: 172 of 178 iterations on shell6 at 5° steps, lib/primo/README.md
+// "Solving a step") that doubles the cost of every iteration, so after two consecutive
 // failures the next 1 iteration skips the exact Hessian, after a third 2,
 // then 4, then kMax after each further failure; one success resets it. A
 // single failure skips nothing: where exact and clamped steps alternate (the

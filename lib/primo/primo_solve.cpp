@@ -46,7 +46,7 @@
 // that curvature, some of it negative: clamped curvature overestimates it
 // and Gauss–Newton ignores it, and both then converge linearly at a rate that
 // leaves every step at the iteration cap (measured on the curved pleat,
-// README "Solving a step").
+// lib/primo/README.md "Solving a step").
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -4,7 +4,7 @@
 // coupling energy. Built once per mesh, then stepped: callers change
 // handles, fixed units, face poses and hinges between solve() calls and
 // every solve starts from the last state. How a solve works:
-// primo_solve.cpp and README "Solving a step".
+// primo_solve.cpp and lib/primo/README.md "Solving a step".
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

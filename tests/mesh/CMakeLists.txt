@@ -14,7 +14,7 @@ add_dependencies(mesh_tests curvefold-mesh)
 # for every file (HexSpiralTess, the closest, -0.080% / -0.096%: the chords
 # of its small spirals, bounded by the flattening's length rule, and the hooks
 # its curve ends draw within the snap distance of a hub; see
-# the README's mesh section). The python3 on PATH, the one scripts/deps
+# lib/mesh/README.md, "Sheet"). The python3 on PATH, the one scripts/deps
 # installs svgelements for; exit 77 (skipped) without it.
 add_test(NAME mesh.svg_lengths
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/svg_lengths.py --mesh $<TARGET_FILE:curvefold-mesh>
