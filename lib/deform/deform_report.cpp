@@ -31,6 +31,7 @@ std::string deform_report_json(const DeformResult& r, const DeformReportInfo& in
       // One line per iteration keeps the file short and greppable.
       w.begin_object(Layout::kInline);
       w.key("iteration").integer(it.iteration);
+      if (it.restart) w.key("restart").boolean(true);
       w.key("energy").number(it.energy);
       w.key("lambda").number(it.lambda);
       w.key("halvings").integer(it.halvings);

@@ -81,19 +81,30 @@ void PrimoSolver::Impl::build_pattern() {
       b.offset[size_t(j)] = offset_of(6 * b.q, 6 * b.p + j);
       CHECK_EQ(offset_of(6 * b.q + 5, 6 * b.p + j), b.offset[size_t(j)] + 5);
     }
-  // Fill-reducing ordering: AMD and CHOLMOD's nested dissection (METIS on
-  // the graph, then constrained AMD), the one with the sparser factor kept.
-  // CHOLMOD's default tries nested dissection only when AMD's fill is
-  // extreme, which the prism systems never reach; measured on the curved
-  // pleat (numbers are the factorisation's flops): AMD stays at 2.5k
-  // triangles (9.3e7), nested dissection takes 10k (1.15e9 → 7.8e8) and 40k
-  // (1.05e10 → 6.2e9, nnz(L) 2.29e7 → 1.89e7).
+}
+
+// Fill-reducing ordering, run before the first numeric factorisation (not
+// when the solver is built: a solve the restart or the energy floor settles
+// never needs it). Below kNestedDissectionUnits units AMD alone; from there
+// on AMD and CHOLMOD's nested dissection (METIS on the graph, then
+// constrained AMD), the one with the sparser factor kept. CHOLMOD's default
+// tries nested dissection only when AMD's fill is extreme, which the prism
+// systems never reach. Measured (CHOLMOD's flop count of the factorisation):
+// the 10×1×1 bench bar at 2.1k faces AMD 1.23e8 against nested dissection
+// 1.27e8 (CHOLMOD would keep nested dissection there for 0.1% fewer
+// nonzeros, at 3× the analysis time: 0.031 s against 0.010 s), at 8.4k
+// 1.52e9 against 1.17e9, at 33.6k 1.55e10 against 1.02e10; the curved pleat
+// keeps AMD at 2.5k triangles (9.3e7), nested dissection takes 10k (1.15e9 →
+// 7.8e8) and 40k (1.05e10 → 6.2e9, nnz(L) 2.29e7 → 1.89e7).
+void PrimoSolver::Impl::analyse() {
+  constexpr int kNestedDissectionUnits = 4000;
   cholmod_common& c = chol.cholmod();
-  c.nmethods = 2;
+  c.nmethods = num_units() < kNestedDissectionUnits ? 1 : 2;
   c.method[0].ordering = CHOLMOD_AMD;
   c.method[1].ordering = CHOLMOD_NESDIS;
   chol.analyzePattern(A);
   CHECK(chol.info() == Eigen::Success);
+  analysed = true;
 }
 
 PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const PrimoOptions& options,

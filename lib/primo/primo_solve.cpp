@@ -81,9 +81,10 @@ void PrimoSolver::Impl::try_restart(double& E, SolveStats& st, std::vector<Rigid
 // whose neighbouring units disagree by more than local_sweep_angle on
 // average, or after a global step that turned some unit that far. A sweep is
 // kept only if the energy drops.
-void PrimoSolver::Impl::local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial) {
+void PrimoSolver::Impl::local_sweeps(int it, bool first, double& E, IterationStats& is,
+                                     std::vector<RigidMotion>& trial) {
   bool& far = run.far;
-  if (it == 1 && far) far = rotation_mismatch(true) > opt.local_sweep_angle;
+  if (first && far) far = rotation_mismatch(true) > opt.local_sweep_angle;
   if (!far || opt.local_sweeps <= 0) return;
   Timer t;
   trial = motion;
@@ -125,6 +126,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     is.assembly_s += t.seconds();
     if (!lagged) {
       t.reset();
+      if (!analysed) analyse();
       chol.factorize(A);
       // Away from a minimum the exact Hessian can be indefinite (the
       // factorisation stops at a non-positive pivot): this step drops the
@@ -324,10 +326,24 @@ SolveStats PrimoSolver::solve() {
     return st;
   }
   s.try_restart(E, st, trial);
-  for (int it = 1; it <= s.opt.max_iterations; ++it) {
+  // A kept restart is the solve's first iteration: one global solve (two on
+  // the units' Laplacian), like a Newton step, and like one it counts
+  // against max_iterations, so a caller stepping one iteration per solve()
+  // sees its shape before any factorisation of the 6×6-block system.
+  int first = 1;
+  if (st.restarted && s.opt.max_iterations > 0) {
+    IterationStats is;
+    is.iteration = 1;
+    is.restart = true;
+    is.energy = E;
+    st.iterations.push_back(is);
+    first = 2;
+    if (E <= s.energy_floor) st.converged = true;
+  }
+  for (int it = first; it <= s.opt.max_iterations && !st.converged; ++it) {
     IterationStats is;
     is.iteration = it;
-    s.local_sweeps(it, E, is, trial);
+    s.local_sweeps(it, it == first, E, is, trial);
     double E1 = E, predicted = 0;
     if (!s.global_step(it, E, is, st, trial, trial2, E1, predicted)) {
       // No descent along a fresh Newton direction even at λ = 2^-max_halvings:

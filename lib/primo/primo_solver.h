@@ -23,7 +23,7 @@ struct PrimoOptions {
   double face_weight = 1;
   /// Weight of the mid-surface edge (stretch) term; 0 in plain PriMo, large for curved folding.
   double edge_weight = 0;
-  /// Newton-type iterations per solve() at most.
+  /// Newton-type iterations per solve() at most; a kept consensus restart counts as the first.
   int max_iterations = 50;
   /// Relative energy decrease below which solve() stops; also sets the floor (tolerance·ℓ/10)²·Σw.
   double tolerance = 1e-9;
@@ -55,7 +55,7 @@ struct PrimoOptions {
   /// false: Gauss–Newton until a step overshoots, the exact Hessian only near a minimum.
   bool exact_hessian = false;
   /// Radians: largest rotation mismatch of coupled units that triggers the consensus restart; <= 0:
-  /// never.
+  /// never. A kept restart is reported and counted as the solve's first iteration.
   double restart_angle = 1.0;
   /// After a step on clamped curvature, also move along the exact Hessian's most negative
   /// curvature direction (found by power iteration on the clamped factor), as far as the energy
@@ -66,6 +66,7 @@ struct PrimoOptions {
 /// Figures of one Newton-type iteration.
 struct IterationStats {
   int iteration = 0;
+  bool restart = false;          ///< the rotation consensus restart, not a Newton step (see restart_angle)
   double energy = 0;             ///< after the iteration
   double lambda = 0;             ///< accepted step size (0 when no step was accepted)
   int halvings = 0;              ///< times λ was halved before the energy dropped

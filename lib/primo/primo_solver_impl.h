@@ -95,6 +95,7 @@ struct PrimoSolver::Impl {
   SparseLower A;  // lower triangle of the damped system, fixed pattern
   Eigen::CholmodSupernodalLLT<SparseLower, Eigen::Lower> chol;
   bool factor_valid = false;
+  bool analysed = false;  // symbolic analysis of A's pattern done (on first factorisation)
 
   // Scratch, sized once.
   std::vector<CouplingTerms> terms;
@@ -179,10 +180,11 @@ struct PrimoSolver::Impl {
 
   // primo_setup.cpp.
   void build_pattern();
+  void analyse();
 
   // primo_solve.cpp: the stages of one solve() iteration.
   void try_restart(double& E, SolveStats& st, std::vector<RigidMotion>& trial);
-  void local_sweeps(int it, double& E, IterationStats& is, std::vector<RigidMotion>& trial);
+  void local_sweeps(int it, bool first, double& E, IterationStats& is, std::vector<RigidMotion>& trial);
   bool global_step(int it, double E, IterationStats& is, SolveStats& st, std::vector<RigidMotion>& trial,
                    std::vector<RigidMotion>& trial2, double& E1, double& predicted);
   bool negative_curvature_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
