@@ -578,6 +578,32 @@ TEST(PrimoSolver, RecoversScrambleAroundAFixedUnit) {
   EXPECT_LE((s.vertices() - m.V).rowwise().norm().maxCoeff(), 1e-6 * bbox_diagonal(m.V));
 }
 
+// A kept consensus restart is the solve's first iteration: one iteration
+// per solve() shows the restart's shape before any factorisation, and the
+// next call takes the Newton step.
+TEST(PrimoSolver, KeptRestartIsTheFirstIterationAndNeedsNoFactorisation) {
+  const Mesh m = ellipsoid(8);
+  PrimoOptions o;
+  o.max_iterations = 1;
+  PrimoSolver s(m.V, m.F, o);
+  scramble(s, m, 99);
+  s.set_fixed(0, true);
+  s.set_motion(0, RigidMotion{});
+  const SolveStats first = s.solve();
+  ASSERT_TRUE(first.restarted);
+  ASSERT_EQ(first.iterations.size(), 1u);
+  EXPECT_TRUE(first.iterations[0].restart);
+  EXPECT_EQ(first.factorizations, 0);
+  EXPECT_LT(first.energy_end, first.energy_start);
+  EXPECT_EQ(first.iterations[0].energy, first.energy_end);
+  const SolveStats second = s.solve();
+  EXPECT_FALSE(second.restarted);
+  ASSERT_EQ(second.iterations.size(), 1u);
+  EXPECT_FALSE(second.iterations[0].restart);
+  EXPECT_EQ(second.factorizations, 1);
+  EXPECT_LT(second.energy_end, first.energy_end);
+}
+
 TEST(PrimoSolver, LocalSweepsLowerTheEnergyBeforeTheGlobalStep) {
   const int nx = 10;
   const Mesh m = grid(nx, 3);
