@@ -169,9 +169,18 @@ struct FoldSequence::Impl {
     // "Solving a step"); on a rigid fold the curvature vanishes and this is Gauss–Newton.
     p.exact_hessian = true;
     p.reuse_factorization = false;
-    // The move along negative curvature was measured on deform's bars only
-    // (lib/primo/README.md "The solver"); folds keep the policy their figures
-    // were measured with.
+    // No move along negative curvature (lib/primo/README.md "The solver"):
+    // measured on folds it costs and does not converge a step. Under the
+    // exact Hessian a clamped step (so a try of the move) follows only an
+    // indefinite exact factorisation. shell6 at 3x edge, --step 5
+    // --max-angle 15: still no step converged, iterations/factorisations
+    // 110/140, 60/73, 60/73 unchanged (138 instead of 140 at step 1), the
+    // energy at the cap lower (0.042/0.165/0.395 instead of 0.060/0.215/
+    // 0.478), 98 CPU s instead of 70. Improvisation-62 at 3x, --step 5
+    // --max-angle 10: no try was kept (same bytes), 165 CPU s instead of
+    // 113. patterns/curved-pleat.svg to 15 degrees, default options: steps
+    // 1-5 no longer converge within the cap, 446 iterations and 544
+    // factorisations instead of 158 and 197, 72 CPU s instead of 19.
     p.negative_curvature = false;
     return p;
   }
