@@ -181,6 +181,10 @@ struct FoldSequence::Impl {
     // 113. patterns/curved-pleat.svg to 15 degrees, default options: steps
     // 1-5 no longer converge within the cap, 446 iterations and 544
     // factorisations instead of 158 and 197, 72 CPU s instead of 19.
+    // The plain solver given that CPU does as well on shell6 (--iterations
+    // 70: 0.025/0.145/0.411 in 107 CPU s). Trying the move only for a
+    // ratio vᵀNv/vᵀMv > 2 keeps curved-pleat converging but leaves shell6
+    // where it was (0.062/0.217/0.471) at 97 CPU s.
     p.negative_curvature = false;
     return p;
   }
