@@ -108,9 +108,8 @@ double aligned_max_deviation(const Eigen::MatrixX3d& X, const Eigen::MatrixX3d& 
   return ((x * R.transpose()) - y).rowwise().norm().maxCoeff();
 }
 
-// Bend a strip: the first column of squares fixed, the last rotated about the y axis.
-void bend_strip(PrimoSolver& s, int nx, double angle) {
-  const RigidMotion end = RigidMotion::about_axis(Eigen::Vector3d(nx, 0, 0), Eigen::Vector3d::UnitY(), angle);
+// A strip's first column of squares fixed where it is, its last fixed at `end`.
+void hold_strip_ends(PrimoSolver& s, int nx, const RigidMotion& end) {
   for (int f = 0; f < s.num_faces(); ++f) {
     const int column = (f / 2) % nx;
     if (column == 0) s.set_fixed(s.unit_of_face(f), true);
@@ -119,6 +118,11 @@ void bend_strip(PrimoSolver& s, int nx, double angle) {
       s.set_motion(s.unit_of_face(f), end);
     }
   }
+}
+
+// Bend a strip: the first column of squares fixed, the last rotated about the y axis.
+void bend_strip(PrimoSolver& s, int nx, double angle) {
+  hold_strip_ends(s, nx, RigidMotion::about_axis(Eigen::Vector3d(nx, 0, 0), Eigen::Vector3d::UnitY(), angle));
 }
 
 TEST(PrimoSolver, EnergyZeroAtRestAndInvariantUnderRigidMotion) {
@@ -335,15 +339,7 @@ TEST(PrimoSolver, NegativeCurvatureMoveLeavesASaddle) {
     o.negative_curvature = negative == 1;
     o.max_iterations = 60;
     PrimoSolver s(m.V, m.F, o);
-    const RigidMotion pushed{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)};
-    for (int f = 0; f < s.num_faces(); ++f) {
-      const int column = (f / 2) % nx;
-      if (column == 0) s.set_fixed(s.unit_of_face(f), true);
-      if (column == nx - 1) {
-        s.set_fixed(s.unit_of_face(f), true);
-        s.set_motion(s.unit_of_face(f), pushed);
-      }
-    }
+    hold_strip_ends(s, nx, RigidMotion{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)});
     const SolveStats st = s.solve();
     EXPECT_TRUE(st.converged) << "negative_curvature " << negative;
     double prev = st.energy_start;
