@@ -5,11 +5,11 @@
 // (the step is then redone with the clamp). Where the exact Hessian stays
 // indefinite for many iterations (the large corpus sheets sliding along soft
 // modes: 172 of 178 iterations on shell6 at 5° steps, lib/primo/README.md
-// "Solving a step") that doubles the cost of every iteration, so after two consecutive
-// failures the next 1 iteration skips the exact Hessian, after a third 2,
-// then 4, then kMax after each further failure; one success resets it. A
-// single failure skips nothing: where exact and clamped steps alternate (the
-// curved pleat) the exact ones are what converges the step.
+// "Solving a step") that doubles the cost of every iteration, so after two
+// consecutive failures the next 1 iteration skips the exact Hessian, after a
+// third 2, then 4, then kMax after each further failure; one success resets
+// it. A single failure skips nothing: where exact and clamped steps alternate
+// (the curved pleat) the exact ones are what converges the step.
 
 #include <algorithm>
 

@@ -174,9 +174,9 @@ Block6 PrimoSolver::Impl::pair_block(const PairBlock& b) const {
 void PrimoSolver::Impl::assemble(bool with_matrix, double damping, Curvature curvature) {
   compute_terms();
   const int nu = num_units();
+  const bool keep = with_matrix && curvature == Curvature::clamped && !negative.empty();
   parallel(nu, [&](int u) {
     Vector6 gu;
-    const bool keep = with_matrix && curvature == Curvature::clamped && !negative.empty();
     unit_block(u, diag[size_t(u)], gu, curvature, keep ? &negative[size_t(u)] : nullptr);
     if (units[size_t(u)].fixed) {
       gu.setZero();
