@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -39,8 +41,18 @@ constexpr ResourceLimit kMaxCurvePoints{"CF_MAX_CURVE_POINTS", 1e6};
 constexpr int kMaxDepth = 1000;
 
 // Offset of the first byte that is not part of well-formed UTF-8, or npos.
+// Runs of ASCII are skipped eight bytes at a time (a file is mostly ASCII, and
+// the fuzz build pays for every comparison).
 size_t first_invalid_utf8(const std::string& t) {
   for (size_t i = 0; i < t.size();) {
+    std::uint64_t word;
+    if (i + sizeof word <= t.size()) {
+      std::memcpy(&word, t.data() + i, sizeof word);
+      if ((word & 0x8080808080808080ULL) == 0) {
+        i += sizeof word;
+        continue;
+      }
+    }
     const auto c = static_cast<unsigned char>(t[i]);
     const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
     if (n == 0 || (n == 2 && c < 0xC2) || i + n > t.size()) return i;
@@ -49,6 +61,19 @@ size_t first_invalid_utf8(const std::string& t) {
     i += n;
   }
   return std::string::npos;
+}
+
+// The 1-based line of byte `offset` of `t` (memchr from one newline to the
+// next: std::count compares every byte, which the fuzz build instruments).
+long line_at(const std::string& t, size_t offset) {
+  long line = 1;
+  const char* const end = t.data() + std::min(offset, t.size());
+  for (const char* p = t.data(); p < end; ++line) {
+    p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    if (!p) break;
+    ++p;
+  }
+  return line;
 }
 
 // The deepest element nesting below `root` (iteratively, whatever the depth).
@@ -554,15 +579,12 @@ pugi::xml_node SvgReader::parsed_root(pugi::xml_document& doc) const {
   const bool wide = m_text.size() >= 2 &&
                     (static_cast<unsigned char>(m_text[0]) >= 0xFE || m_text[0] == '\0' || m_text[1] == '\0');
   if (const size_t bad = wide ? std::string::npos : first_invalid_utf8(m_text); bad != std::string::npos)
-    fail("not valid UTF-8",
-         "line " + std::to_string(
-                       1 + std::count(m_text.begin(), m_text.begin() + static_cast<std::ptrdiff_t>(bad), '\n')));
+    fail("not valid UTF-8", "line " + std::to_string(line_at(m_text, bad)));
   pugi::xml_parse_result r =
       doc.load_buffer(m_text.data(), m_text.size(), pugi::parse_default | pugi::parse_declaration);
   if (!r) {
     const auto offset = static_cast<size_t>(std::max<std::ptrdiff_t>(0, r.offset));
-    const long line = 1 + std::count(m_text.begin(), m_text.begin() + std::min(offset, m_text.size()), '\n');
-    fail(std::string("malformed XML: ") + r.description(), "line " + std::to_string(line));
+    fail(std::string("malformed XML: ") + r.description(), "line " + std::to_string(line_at(m_text, offset)));
   }
   pugi::xml_node root = doc.document_element();
   if (!root) throw Error(m_name, "no XML element");

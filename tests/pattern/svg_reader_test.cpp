@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -588,6 +589,29 @@ TEST(SvgReaderBounds, CurvesAtAnAbsurdPrecisionAreRefusedBeforeFlattening) {
   PatternOptions coarse;
   coarse.curve_tolerance_mm = 1000;
   EXPECT_EQ(error_of(sheet(body), coarse), "");
+}
+
+TEST(SvgReaderEncoding, Utf8IsCheckedAtEveryAlignment) {
+  // The check skips ASCII eight bytes at a time: sequences straddling those
+  // words and bad bytes anywhere in one are still told apart, with their line.
+  const std::string line = R"svg(<line x1="0" y1="0" x2="10" y2="10" stroke="#f00"/>)svg";
+  const std::string valid[] = {"\xC3\xA9", "\xE2\x82\xAC", "\xF0\x9F\x98\x80",
+                               "\xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80"};
+  const std::string invalid[] = {"\x80", "\xC0\x80", "\xE2\x82", "\xE2\x28\xA1", "\xF8\x88\x80\x80\x80", "\xFF"};
+  for (size_t k = 0; k < 17; ++k) {
+    for (const std::string& pad : {std::string(k, 'a'), std::string(k, '\n')}) {
+      const std::string where = "line " + std::to_string(2 + std::count(pad.begin(), pad.end(), '\n'));
+      for (const std::string& v : valid)
+        EXPECT_EQ(error_of(sheet("<!--" + pad + v + "-->" + line)), "") << k << " " << v.size();
+      for (const std::string& v : invalid) {
+        EXPECT_EQ(error_of(sheet("<!--" + pad + v + "-->" + line)), "t.svg: not valid UTF-8 (" + where + ")")
+            << k << " " << v.size();
+      }
+    }
+    // A sequence cut short by the end of the file.
+    const std::string text = sheet(line) + std::string(k, 'a') + "\xE2\x82";
+    EXPECT_EQ(error_of(text), "t.svg: not valid UTF-8 (line 4)") << k;
+  }
 }
 
 TEST(SvgReaderFuzz, DamagedFilesReadOrFailWithAnError) {
