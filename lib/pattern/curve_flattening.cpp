@@ -12,11 +12,26 @@ namespace {
 
 using Eigen::Vector2d;
 
-double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
-  const Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+// A point as two doubles: flatten_cubic() is the reader's innermost loop, and
+// the fuzz build (UBSan) does not inline Eigen's 2-vector expressions, which
+// made them most of its time on curves. The operations are Eigen's, in its
+// order (a squared norm is x² + y²), so the points are the same to the bit.
+struct Point {
+  double x, y;
+};
+
+Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
+
+double distance(const Point& a, const Point& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+// The distance from p to the segment from a to a + ab (len2 = |ab|²).
+double segment_distance(const Point& p, const Point& a, double abx, double aby, double len2) {
+  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * abx + (p.y - a.y) * aby) / len2, 0.0, 1.0) : 0.0;
+  const double dx = p.x - (a.x + t * abx), dy = p.y - (a.y + t * aby);
+  return std::sqrt(dx * dx + dy * dy);
 }
 
 // A chord of a piece of curve turning through an angle θ is shorter than the
@@ -35,19 +50,22 @@ constexpr double kLengthFloor = 1.0 / 16;
 // tol of every chord point too. A cubic's length lies between its chord c and
 // its control polygon p, about (c + p) / 2 (Gravesen), so p - c <= 2 ε c keeps
 // the chord within ε of the piece's length (exact to 0.1% on circle pieces).
-void flatten_cubic(const Vector2d& p0, const Vector2d& p1, const Vector2d& p2, const Vector2d& p3, double tol,
-                   int depth, std::vector<Vector2d>& out) {
-  const double flatness = std::max(segment_distance(p1, p0, p3), segment_distance(p2, p0, p3));
-  const double chord = (p3 - p0).norm();
-  const double polygon = (p1 - p0).norm() + (p2 - p1).norm() + (p3 - p2).norm();
+void flatten_cubic(const Point& p0, const Point& p1, const Point& p2, const Point& p3, double tol, int depth,
+                   std::vector<Vector2d>& out) {
+  const double abx = p3.x - p0.x, aby = p3.y - p0.y;  // the chord, measured once
+  const double len2 = abx * abx + aby * aby;
+  const double flatness =
+      std::max(segment_distance(p1, p0, abx, aby, len2), segment_distance(p2, p0, abx, aby, len2));
+  const double chord = std::sqrt(len2);
+  const double polygon = distance(p0, p1) + distance(p1, p2) + distance(p2, p3);
   if (depth == 0 ||
       (flatness <= tol && (flatness <= kLengthFloor * tol || polygon - chord <= 2 * kRelativeLength * chord))) {
-    out.push_back(p3);
+    out.emplace_back(p3.x, p3.y);
     return;
   }
-  const Vector2d p01 = (p0 + p1) / 2, p12 = (p1 + p2) / 2, p23 = (p2 + p3) / 2;
-  const Vector2d p012 = (p01 + p12) / 2, p123 = (p12 + p23) / 2;
-  const Vector2d mid = (p012 + p123) / 2;
+  const Point p01 = midpoint(p0, p1), p12 = midpoint(p1, p2), p23 = midpoint(p2, p3);
+  const Point p012 = midpoint(p01, p12), p123 = midpoint(p12, p23);
+  const Point mid = midpoint(p012, p123);
   flatten_cubic(p0, p01, p012, mid, tol, depth - 1, out);
   flatten_cubic(mid, p123, p23, p3, tol, depth - 1, out);
 }
@@ -120,7 +138,8 @@ void append_flattened(const Vector2d& start, const PathSegment& s, double tolera
       out.push_back(s.end);
       return;
     case PathSegment::Kind::Cubic:
-      flatten_cubic(start, s.c1, s.c2, s.end, cubic_tolerance(start, s, tolerance), 30, out);
+      flatten_cubic({start.x(), start.y()}, {s.c1.x(), s.c1.y()}, {s.c2.x(), s.c2.y()}, {s.end.x(), s.end.y()},
+                    cubic_tolerance(start, s, tolerance), 30, out);
       return;
     case PathSegment::Kind::Arc: {
       const long n = arc_pieces(s, tolerance);
