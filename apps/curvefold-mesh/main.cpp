@@ -104,6 +104,11 @@ int main(int argc, char** argv) {
                  "points closer than this are merged, mm; dangling line ends snap to lines 10 times as far "
                  "(0: 1e-4 of the diagonal)")
       ->check(non_negative("mm"));
+  app.add_option("--gather-ends", mesh_options.gather_ends,
+                 "ends of 3 or more lines within this x the merge tolerance of each other become one point (0: "
+                 "off; 10 gathers a vertex drawn as scattered ends)")
+      ->capture_default_str()
+      ->check(non_negative());
   app.add_option("--width-mm", pattern_options.width_mm, "physical width of the drawing, mm (0: from the file)")
       ->check(non_negative("mm"));
   app.add_flag("--snap-colors", pattern_options.snap_colors,

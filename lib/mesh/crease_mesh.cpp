@@ -118,7 +118,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Joined, "junction(s) a hair from another joined to it"},
       {Cleaning::Kind::Touching,
        "point(s) of a curve touching a line tangentially moved onto the chord to where it touches"},
-      {Cleaning::Kind::Stub, "stub(s) a hair past a junction folded onto it"}};
+      {Cleaning::Kind::Stub, "stub(s) a hair past a junction folded onto it"},
+      {Cleaning::Kind::Gathered, "line end(s) of a vertex drawn as scattered points gathered onto one"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -136,7 +137,7 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
 }
 
 // 1. The arrangement and the sheet.
-SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) {
+SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions& options, MeshSummary& sum) {
   const bool has_boundary = pat.has_boundary();
   std::vector<char> toggles(pat.lines.size()), creases(pat.lines.size());
   for (size_t l = 0; l < pat.lines.size(); ++l) {
@@ -146,8 +147,10 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, MeshSummary& sum) 
   }
   // Lines meeting at a drawn hub reach as far as dangling ends do; the
   // arrangement's own crossings (below) only by the merge tolerance.
-  SegmentSoup first = cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm,
-                                   sum.snap_tolerance_mm, toggles, creases);
+  // Only the drawing's own line ends are gathered (the first round).
+  SegmentSoup first =
+      cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm,
+                   toggles, creases, std::max(0.0, options.gather_ends) * sum.merge_tolerance_mm);
   std::vector<Cleaning> cleanings = first.cleanings;
   SheetPieces pieces = sheet_pieces(first, toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
@@ -465,7 +468,7 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   for (const auto& l : pat.lines)
     mesh.sources.push_back(l.source), mesh.source_assignment += static_cast<char>(l.kind);
 
-  const SheetPieces pieces = arranged_sheet(pat, sum);
+  const SheetPieces pieces = arranged_sheet(pat, options, sum);
   warn_outside(pat, pieces, sum);
   const KeptPieces kept = kept_pieces(pat, pieces, sum);
   // Refused before refinement when the size bound alone asks for more

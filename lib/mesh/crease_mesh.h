@@ -50,6 +50,15 @@ struct MeshOptions {
   /// files leave gaps of a few tenths of a mm between strokes meant to meet,
   /// while genuine features can be that small. <= 0: 1e-4 of the diagonal.
   double merge_tolerance_mm = 0;
+  /// The ends of three or more lines lying within this × merge_tolerance_mm
+  /// of each other are one vertex drawn as scattered ends (a drawing whose
+  /// coordinates were rounded coarser than the merge tolerance) and move to
+  /// one point: where most of them already meet, else their mean. Only a
+  /// group no wider than that, of distinct lines each at least 4 times that
+  /// long, is gathered. <= 0: none (the default: at 10, Sweet_Dreams loses
+  /// 0.2% of its valley length, the overshoot of lines drawn past the vertex,
+  /// more than the 0.1% its crease lengths are held to).
+  double gather_ends = 0;
   /// Split each triangle that has an edge on one crease and its third vertex
   /// on another (a triangle spanning the strip between nearby creases), so
   /// that such strips have triangles on no crease: the folder moves the two

@@ -21,8 +21,12 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 /// moved. boundary_line[line]: the line bounds the sheet; its dangling ends
 /// snap to other such lines first. crease_line[line]: a mountain, valley or
 /// unassigned crease, whose length a stretch shared with another crease
-/// would take (so near-tangent curves move onto a chord instead).
+/// would take (so near-tangent curves move onto a chord instead). Before
+/// all that, the ends of three or more lines lying within `gather` of each
+/// other (0: none) become one point, their mean: a vertex drawn as scattered
+/// ends (coordinates rounded coarser than the merge tolerance).
 SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,
-                         const std::vector<char>& boundary_line, const std::vector<char>& crease_line);
+                         const std::vector<char>& boundary_line, const std::vector<char>& crease_line,
+                         double gather = 0);
 
 }  // namespace cf::mesh

@@ -604,5 +604,70 @@ TEST(CreaseMesh, CurveTouchingALineTangentiallyKeepsItsLength) {
   }
 }
 
+// Lines meeting at one vertex drawn as scattered ends (Sweet_Dreams: seven
+// lines end at points 0.026-0.13 mm apart, Illustrator's coordinates rounded
+// to 0.1 unit, where the merge tolerance is 0.0135 mm) meet at one point,
+// and the summary names them; without gathering the same drawing leaves a
+// cluster of junctions a few hundredths of a mm apart.
+std::vector<Line> vertex_drawn_scattered(double scale, double length) {
+  const Vec hub(50, 50);
+  const Vec off[] = {{0, 0}, {0.05, 0}, {0, 0.06}, {-0.04, -0.03}, {0.03, -0.05}};
+  std::vector<Line> lines{square(0, 0, 100, "sheet")};
+  for (int i = 0; i < 5; ++i) {
+    const double a = (2 * i + 1) * std::numbers::pi / 5;
+    const Vec end = hub + scale * off[i];
+    lines.push_back(line({end, end + length * Vec(std::cos(a), std::sin(a))},
+                         i % 2 ? LineKind::Valley : LineKind::Mountain, i % 2 ? 90 : -90,
+                         "l" + std::to_string(i)));
+  }
+  return lines;
+}
+
+int vertices_near(const CreaseMesh& m, Vec c, double r) {
+  int n = 0;
+  for (int v = 0; v < m.V.rows(); ++v) n += (Vec(m.V.row(v).transpose()) - c).norm() < r;
+  return n;
+}
+
+std::string gathered_line(const CreaseMesh& m) {
+  for (const auto& c : m.summary.cleaned)
+    if (c.find("gathered onto one") != std::string::npos) return c;
+  return "";
+}
+
+TEST(CreaseMesh, EndsOfAVertexDrawnScatteredAreGathered) {
+  const auto p = pattern_of(vertex_drawn_scattered(1, 30));  // merge tolerance 0.0141 mm
+  MeshOptions on;
+  on.gather_ends = 10;  // reach 0.141 mm
+  const auto m = checked_mesh(p, on, "scattered vertex");
+  const std::string g = gathered_line(m);
+  EXPECT_NE(g.find("5 line end(s)"), std::string::npos) << g;
+  for (const char* l : {"l0", "l1", "l2", "l3", "l4"}) EXPECT_NE(g.find(l), std::string::npos) << g;
+  EXPECT_EQ(vertices_near(m, {50, 50}, 0.2), 1);
+  const auto raw = checked_mesh(p, {}, "scattered vertex, not gathered");
+  EXPECT_EQ(gathered_line(raw), "");
+  EXPECT_GT(vertices_near(raw, {50, 50}, 0.2), 2);
+}
+
+// What is not a vertex drawn scattered meshes as without gathering: ends
+// further apart than the reach (three times as scattered, 0.29-0.34 mm
+// apart), and a small drawn feature (the same five ends on lines 0.5 mm
+// long, under four reaches; its dangling ends still snap one by one onto
+// the nearest line, which changes its lengths by more than the invariants
+// allow, so it is meshed unchecked).
+TEST(CreaseMesh, EndsFurtherApartOrOfShortLinesAreNotGathered) {
+  MeshOptions on;
+  on.gather_ends = 10;
+  for (const auto& [scale, length] : {std::pair{3.0, 30.0}, std::pair{1.0, 0.5}}) {
+    const auto p = pattern_of(vertex_drawn_scattered(scale, length));
+    const auto m = length > 1 ? checked_mesh(p, on, "not gathered") : crease_mesh(p, on);
+    EXPECT_EQ(gathered_line(m), "") << scale << " " << length;
+    const auto raw = crease_mesh(p, {});
+    ASSERT_EQ(m.V.rows(), raw.V.rows()) << scale << " " << length;
+    EXPECT_EQ(m.V, raw.V) << scale << " " << length;
+    EXPECT_EQ(m.F, raw.F) << scale << " " << length;
+  }
+}
+
 }  // namespace
 }  // namespace cf::mesh

@@ -219,4 +219,30 @@ TEST(CurvefoldMesh, SummaryNamesWhatCleaningChanged) {
       << r.err;
 }
 
+// A vertex drawn as scattered ends (five lines ending at points up to
+// 0.11 mm apart, as a drawing rounded to 0.1 of a unit draws them) is
+// gathered into one point with --gather-ends, and the summary names the
+// lines; without it nothing is gathered, and a negative reach is refused.
+TEST(CurvefoldMesh, GatherEndsNamesTheLinesItGathered) {
+  const std::string svg = std::string(kSquare) +
+                          R"(<line id="l0" x1="50" y1="50" x2="74.271" y2="67.634" stroke="#f00"/>)"
+                          R"(<line id="l1" x1="50.05" y1="50" x2="40.779" y2="78.532" stroke="#00f"/>)"
+                          R"(<line id="l2" x1="50" y1="50.06" x2="20.000" y2="50.060" stroke="#f00"/>)"
+                          R"(<line id="l3" x1="49.96" y1="49.97" x2="40.689" y2="21.438" stroke="#00f"/>)"
+                          R"(<line id="l4" x1="50.03" y1="49.95" x2="74.301" y2="32.316" stroke="#f00"/>)"
+                          "</svg>";
+  const MeshRun on = run_mesh("vertex.svg", svg, "--gather-ends 10");
+  ASSERT_EQ(on.status, 0) << on.err;
+  EXPECT_NE(on.err.find("curvefold-mesh: cleaned: 5 line end(s) of a vertex drawn as scattered points gathered "
+                        "onto one: l0, l1, l2, l3, l4"),
+            std::string::npos)
+      << on.err;
+  const MeshRun off = run_mesh("vertex.svg", svg);
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_EQ(off.err.find("gathered"), std::string::npos) << off.err;
+  const MeshRun bad = run_mesh("vertex.svg", svg, "--gather-ends -1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.files, std::vector<std::string>{"vertex.svg"});
+}
+
 }  // namespace
