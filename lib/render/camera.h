@@ -28,6 +28,16 @@ class Camera {
     }
     lens_ray(d, u, origin, direction);
   }
+  /// Where the pinhole's ray towards point p crosses the film, in pixels (as
+  /// ray() takes x, y); false when p is not in front of the eye.
+  bool film_position(const Eigen::Vector3d& p, double& x, double& y) const {
+    const Eigen::Vector3d q = p - m_eye;
+    const double depth = q.dot(m_forward);
+    if (!(depth > 0)) return false;
+    x = (q.dot(m_right) / depth + m_tan_half * m_aspect) / m_sx;
+    y = (m_tan_half - q.dot(m_up) / depth) / m_sy;
+    return true;
+  }
   /// Whether ray() uses its lens sample (a thin lens, not a pinhole).
   bool has_lens() const { return m_lens_radius > 0; }
   /// Unit viewing direction (for camera-space depth).

@@ -7,6 +7,7 @@
 #include <xmmintrin.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -144,6 +145,86 @@ struct Renderer::Impl {
   std::vector<std::unique_ptr<Bsdf>> fixed_bsdf;
   double offset_scale;  // self-intersection offsets grow with coordinates
   PixelSampler::SeedKey seed_key;
+  // Pixels some camera ray of which may meet a triangle (row-major over
+  // the film); empty with a thin lens or a triangle reaching behind the eye:
+  // then every camera ray is traced.
+  std::vector<std::uint8_t> camera_mask;
+
+  // The pixels (inclusive) whose camera rays may meet what lies in the box
+  // [lo, hi] (widened far above Embree's single-precision error, and by one
+  // pixel); false when the box reaches behind the eye. The box's projection
+  // is the convex hull of its corners' projections, so the corners' bounding
+  // rectangle covers it.
+  bool film_rect(Eigen::Vector3d lo, Eigen::Vector3d hi, int& x0, int& x1, int& y0, int& y1) const {
+    const double margin = 1e-4 * (offset_scale + std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()));
+    lo.array() -= margin;
+    hi.array() += margin;
+    double fx0 = INFINITY, fx1 = -INFINITY, fy0 = INFINITY, fy1 = -INFINITY;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z());
+      double x = 0, y = 0;
+      if (!camera.film_position(corner, x, y) || !std::isfinite(x) || !std::isfinite(y)) return false;
+      fx0 = std::min(fx0, x);
+      fx1 = std::max(fx1, x);
+      fy0 = std::min(fy0, y);
+      fy1 = std::max(fy1, y);
+    }
+    // Pixel x holds film positions [x, x + 1).
+    const double w = scene.film.width, h = scene.film.height;
+    x0 = static_cast<int>(std::floor(std::clamp(fx0 - 1, -1.0, w)));
+    x1 = static_cast<int>(std::floor(std::clamp(fx1 + 1, -1.0, w)));
+    y0 = static_cast<int>(std::floor(std::clamp(fy0 - 1, -1.0, h)));
+    y1 = static_cast<int>(std::floor(std::clamp(fy1 + 1, -1.0, h)));
+    return true;
+  }
+
+  // camera_mask from the film rectangles of every triangle and quad light
+  // (summed by differences: constant work per triangle however many pixels
+  // it covers). Left empty for a thin lens, or when one reaches behind the eye.
+  void build_camera_mask() {
+    if (camera.has_lens()) return;
+    const int w = scene.film.width, h = scene.film.height;
+    std::vector<int> diff(static_cast<size_t>(w + 1) * static_cast<size_t>(h + 1), 0);
+    auto at = [&](int x, int y) -> int& { return diff[static_cast<size_t>(y) * (w + 1) + x]; };
+    auto add = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+      int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+      if (!film_rect(lo, hi, x0, x1, y0, y1)) return false;
+      x0 = std::max(x0, 0);
+      y0 = std::max(y0, 0);
+      x1 = std::min(x1, w - 1);
+      y1 = std::min(y1, h - 1);
+      if (x0 <= x1 && y0 <= y1) {
+        ++at(x0, y0);
+        --at(x1 + 1, y0);
+        --at(x0, y1 + 1);
+        ++at(x1 + 1, y1 + 1);
+      }
+      return true;
+    };
+    for (const auto& list : tris)
+      for (const Triangle& t : list)
+        if (!add(t.v0.cwiseMin(t.v1).cwiseMin(t.v2), t.v0.cwiseMax(t.v1).cwiseMax(t.v2))) return;
+    for (const QuadLightDesc& q : scene.quads) {
+      const Eigen::Vector3d a = q.corner, b = q.corner + q.u, c = q.corner + q.u + q.v, d = q.corner + q.v;
+      if (!add(a.cwiseMin(b).cwiseMin(c).cwiseMin(d), a.cwiseMax(b).cwiseMax(c).cwiseMax(d))) return;
+    }
+    camera_mask.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
+    std::vector<int> column(static_cast<size_t>(w), 0);
+    for (int y = 0; y < h; ++y) {
+      int run = 0;
+      for (int x = 0; x < w; ++x) {
+        run += at(x, y);
+        column[static_cast<size_t>(x)] += run;
+        camera_mask[static_cast<size_t>(y) * w + x] = column[static_cast<size_t>(x)] > 0;
+      }
+    }
+  }
+
+  // Whether no camera ray of pixel (x, y) can meet anything: then Embree
+  // would find nothing, and is not asked.
+  bool camera_misses(int x, int y) const {
+    return !camera_mask.empty() && !camera_mask[static_cast<size_t>(y) * scene.film.width + x];
+  }
 
   Impl(const Scene& s, LightChoice light_choice)
       : scene(s), lights(s, light_choice), camera(s.camera, s.film.width, s.film.height) {
@@ -186,6 +267,7 @@ struct Renderer::Impl {
     }
     offset_scale = s.bounds_center.cwiseAbs().maxCoeff() + s.bounds_radius;
     seed_key = PixelSampler::seed_key(s.film.seed);
+    build_camera_mask();
   }
 
   // Ray origin moved off the surface at p (geometric normal n) to the side
@@ -424,6 +506,13 @@ struct Renderer::Impl {
     return true;
   }
 
+  static void record_ray(const Path& p, std::vector<RawRay>& record) {
+    record.push_back({{static_cast<float>(p.o.x()), static_cast<float>(p.o.y()), static_cast<float>(p.o.z())},
+                      {static_cast<float>(p.d.x()), static_cast<float>(p.d.y()), static_cast<float>(p.d.z())},
+                      0.f,
+                      INFINITY});
+  }
+
   // The spp paths of pixel (x, y), traced together: each round sends the
   // live paths' rays as one batch (camera rays coherent, as packets), shades
   // every hit in sample order, then sends the shadow rays those hits queued
@@ -453,17 +542,22 @@ struct Renderer::Impl {
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
       w.active.push_back(s);
     }
+    if (camera_misses(x, y)) {
+      // Every camera ray escapes, as Embree would have answered.
+      for (Path& p : w.paths) {
+        if (record) record_ray(p, *record);
+        escaped(p, opt);
+        if (!p.L.allFinite()) p.L = Color::Zero();
+      }
+      st.rays += spp;
+      return;
+    }
     for (bool camera_rays = true; !w.active.empty(); camera_rays = false) {
       w.rays.clear();
       for (const int i : w.active) {
         const Path& p = w.paths[static_cast<size_t>(i)];
         w.rays.push_back({p.o, p.d, 0, INFINITY});
-        if (record)
-          record->push_back(
-              {{static_cast<float>(p.o.x()), static_cast<float>(p.o.y()), static_cast<float>(p.o.z())},
-               {static_cast<float>(p.d.x()), static_cast<float>(p.d.y()), static_cast<float>(p.d.z())},
-               0.f,
-               INFINITY});
+        if (record) record_ray(p, *record);
       }
       w.hits.resize(w.rays.size());
       accel.intersect(w.rays, w.hits, camera_rays);

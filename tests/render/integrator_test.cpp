@@ -12,7 +12,9 @@
 #include <numbers>
 #include <string>
 
+#include "render/camera.h"
 #include "render/exr_output.h"
+#include "render/rng.h"
 #include "render/scene.h"
 #include "test_dir.h"
 #include "test_meshes.h"
@@ -221,6 +223,48 @@ TEST_F(IntegratorTest, SeedChangesTheNoiseButNotTheGeometry) {
   s.film.seed = 12;
   const Film b = Renderer(s).render(quiet());
   EXPECT_NE(a.rgb, b.rgb);
+}
+
+// A pinhole view with the sheet off-centre and the light in view: the
+// renderer does not send Embree the camera rays of pixels its triangles'
+// film rectangles leave out.
+const char* kOffCentre = R"({
+  "camera": {"eye": [230, -180, 160], "target": [110, 50, 10], "up": [0, 0, 1], "fov_deg": 34},
+  "film": {"width": 48, "height": 36, "spp": 4, "seed": 5, "max_depth": 4},
+  "environment": {"constant": [0.3, 0.35, 0.4]},
+  "lights": [{"type": "quad", "corner": [40, 150, 90], "u": [40, 0, 0], "v": [0, 30, 0],
+              "radiance": [8, 8, 8], "two_sided": true}],
+  "materials": {"p": {"type": "diffuse", "albedo": 0.8}},
+  "objects": [{"mesh": "sheet.obj", "material": "p"}]})";
+
+TEST_F(IntegratorTest, CameraRaysLeftUntracedWouldHaveFoundNothing) {
+  // Every pixel's camera rays, drawn as the renderer draws them, traced here
+  // one by one: the pixel's coverage must count exactly the ones that hit.
+  const Scene s = scene(kOffCentre);
+  const Renderer r(s);
+  const Film film = r.render(quiet());
+  const Camera camera(s.camera, s.film.width, s.film.height);
+  int empty = 0, covered = 0, mismatched = 0;
+  for (int y = 0; y < s.film.height; ++y)
+    for (int x = 0; x < s.film.width; ++x) {
+      int hits = 0;
+      for (int k = 0; k < s.film.spp; ++k) {
+        PixelSampler rng(s.film.seed, x, y, k);
+        const Eigen::Vector2d jitter = rng.next2();
+        Eigen::Vector3d o, d;
+        camera.ray(x + jitter.x(), y + jitter.y(), Eigen::Vector2d::Zero(), o, d);
+        RayHit h;
+        hits += r.accel().intersect(o, d, 0, INFINITY, h);
+      }
+      const float alpha = film.alpha[film.index(x, y)];
+      mismatched += alpha != static_cast<float>(hits) / static_cast<float>(s.film.spp);
+      empty += hits == 0;
+      covered += hits > 0;
+    }
+  EXPECT_EQ(mismatched, 0);
+  // The view must leave pixels out and keep others for the check to mean anything.
+  EXPECT_GT(empty, s.film.width * s.film.height / 4);
+  EXPECT_GT(covered, s.film.width * s.film.height / 10);
 }
 
 const char* kBacklit = R"({
