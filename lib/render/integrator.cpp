@@ -149,6 +149,9 @@ struct Renderer::Impl {
   // the film); empty with a thin lens or a triangle reaching behind the eye:
   // then every camera ray is traced.
   std::vector<std::uint8_t> camera_mask;
+  // What escapes sees is the same along every direction (a constant
+  // environment, no sun).
+  bool uniform_sky = false;
 
   // The pixels (inclusive) whose camera rays may meet what lies in the box
   // [lo, hi] (widened far above Embree's single-precision error, and by one
@@ -268,6 +271,7 @@ struct Renderer::Impl {
     offset_scale = s.bounds_center.cwiseAbs().maxCoeff() + s.bounds_radius;
     seed_key = PixelSampler::seed_key(s.film.seed);
     build_camera_mask();
+    uniform_sky = !s.environment.map && s.suns.empty();
   }
 
   // Ray origin moved off the surface at p (geometric normal n) to the side
@@ -529,6 +533,18 @@ struct Renderer::Impl {
     w.active.clear();
     // The pixel's part of the samplers' keys, mixed once for its spp samples.
     const PixelSampler::PixelKey pixel_key = PixelSampler::pixel_key(seed_key, x, y);
+    const bool misses = camera_misses(x, y);
+    if (misses && uniform_sky && !record) {
+      // Every camera ray escapes to the same radiance: each path is the one
+      // escaped() makes, whatever its numbers and direction, so none are drawn.
+      Path p{PixelSampler(pixel_key, 0)};
+      p.d = camera.forward();
+      escaped(p, opt);
+      if (!p.L.allFinite()) p.L = Color::Zero();
+      w.paths.assign(static_cast<size_t>(spp), p);
+      st.rays += spp;
+      return;
+    }
     for (int s = 0; s < spp; ++s) {
       Path& p = w.paths.emplace_back(PixelSampler(pixel_key, s));
       const Eigen::Vector2d jitter = p.rng.next2();
@@ -542,7 +558,7 @@ struct Renderer::Impl {
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
       w.active.push_back(s);
     }
-    if (camera_misses(x, y)) {
+    if (misses) {
       // Every camera ray escapes, as Embree would have answered.
       for (Path& p : w.paths) {
         if (record) record_ray(p, *record);

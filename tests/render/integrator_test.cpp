@@ -265,6 +265,15 @@ TEST_F(IntegratorTest, CameraRaysLeftUntracedWouldHaveFoundNothing) {
   // The view must leave pixels out and keep others for the check to mean anything.
   EXPECT_GT(empty, s.film.width * s.film.height / 4);
   EXPECT_GT(covered, s.film.width * s.film.height / 10);
+  // Under a constant sky such pixels skip their samples' numbers and rays
+  // altogether, except when the rays are recorded: the same bits either way.
+  std::vector<RawRay> rays;
+  RenderOptions recording = quiet();
+  recording.record = &rays;
+  const Film drawn = r.render(recording);
+  // Every camera ray is recorded (then the bounce rays), traced or not.
+  EXPECT_GT(rays.size(), static_cast<size_t>(s.film.width * s.film.height * s.film.spp));
+  expect_same_pixels(film, drawn, film.window());
 }
 
 const char* kBacklit = R"({
