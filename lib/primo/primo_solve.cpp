@@ -221,8 +221,9 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
 // exactly the curvature that points the way out. So after a clamped step λu
 // the state also moves along ±v (the descent sign) by τ, starting at the
 // step's own M-length, doubled while the energy keeps dropping (halved if
-// the first try does not): only energy evaluations, no factorisation. Kept
-// only if it lowers the energy below the clamped step's E1.
+// the first try does not), each trial also relaxed by one step on the same
+// factor: no factorisation. Kept only if it lowers the energy below the
+// clamped step's E1.
 bool PrimoSolver::Impl::negative_curvature_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
                                                 std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2,
                                                 double& E1) {
@@ -254,9 +255,29 @@ bool PrimoSolver::Impl::negative_curvature_step(const Eigen::VectorXd& u, double
   double tau = std::sqrt(uMu / xMx);
   if (!(tau > 0)) return false;
   double best = E1, best_tau = 0;
+  // Each trial is also tried relaxed by one step on the factor at hand with
+  // the gradient at the trial (assembly and one solve, no factorisation),
+  // and the lower of the two counts: the buckling path bends away from the
+  // straight line ±τv, whose energy soon rises for want of the other units
+  // following; relaxed, the search goes on far further along it (the 8.4k
+  // twist: τ 11.8 instead of 2.95 at its first move).
+  const std::vector<Vector3d> centroid_here = centroid;
+  const Eigen::VectorXd g_here = g;
+  std::vector<RigidMotion> relaxed(motion.size());
   const auto try_tau = [&](double ta) {
     project(base + ta * x, 1, trial2);
-    const double Et = energy_of(trial2).total();
+    double Et = energy_of(trial2).total();
+    std::swap(motion, trial2);  // assemble and project work from `motion`
+    assemble(false, 0, Curvature::none);
+    project(chol.solve(-g), 1, relaxed);
+    std::swap(motion, trial2);
+    centroid = centroid_here;
+    g = g_here;
+    const double Er = energy_of(relaxed).total();
+    if (Er < Et) {
+      Et = Er;
+      std::swap(trial2, relaxed);
+    }
     if (!(Et < best)) return false;
     best = Et;
     best_tau = ta;
@@ -339,6 +360,11 @@ SolveStats PrimoSolver::solve() {
     st.iterations.push_back(is);
     first = 2;
     if (E <= s.energy_floor) st.converged = true;
+    // The harmonic field can be a saddle (a twisted tube, which lowers its
+    // energy by caving in): the first Newton step is then on clamped
+    // curvature, so the move along negative curvature can leave it at
+    // once instead of after Gauss–Newton steps have converged onto it.
+    if (s.opt.negative_curvature) s.run.curvature = true;
   }
   for (int it = first; it <= s.opt.max_iterations && !st.converged; ++it) {
     IterationStats is;

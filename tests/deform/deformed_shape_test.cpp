@@ -151,3 +151,53 @@ TEST(DeformedShape, ScrambleIsDeterministicAcrossThreadCounts) {
   const auto c = cf::deform::deformed_shape(cyl, DeformConstraints{}, o);
   EXPECT_NE(a.V, c.V);
 }
+
+// The bench's twist (scripts/bench deform): a 10 × 1 × 1 tube of 2,100
+// faces, x <= 0.5 fixed, x >= 9.5 turned 90° about the axis, with the
+// thinner prisms of its 8.4k-face bar (h = 0.057 instead of 0.114). The
+// restart's harmonic twist is then a saddle: the tube lowers its energy by
+// caving in at mid-length. Starting on clamped curvature after the restart,
+// with the negative-curvature move relaxed at every trial, the solve
+// converges in 18 iterations and 9 factorisations; before, Gauss–Newton first
+// converged onto the saddle and the move went by straight lines only (30
+// and 17, measured when written).
+TEST(DeformedShape, TwistedTubeLeavesTheRestartsSaddleInFewIterations) {
+  const TriangleMesh bar = cf::deform::demo_mesh(
+      {cf::deform::DemoShape::kBar, Eigen::Vector3d(10, 1, 1), 1, Eigen::Vector3i(50, 5, 5)});
+  const cf::primo::RigidMotion handle =
+      cf::primo::RigidMotion::about_axis(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), std::numbers::pi / 2);
+  Eigen::MatrixX3d shape[2];
+  for (const int threads : {1, 2}) {
+    cf::primo::PrimoOptions o;
+    o.prism_half_height = 0.057;
+    o.tolerance = 1e-12;
+    o.max_iterations = 100;
+    o.threads = threads;
+    cf::primo::PrimoSolver s(bar.V, bar.F, o);
+    for (Eigen::Index f = 0; f < bar.F.rows(); ++f) {
+      double lo = 1e9, hi = -1e9;
+      for (int k = 0; k < 3; ++k) {
+        lo = std::min(lo, bar.V(bar.F(f, k), 0));
+        hi = std::max(hi, bar.V(bar.F(f, k), 0));
+      }
+      const int u = s.unit_of_face(static_cast<int>(f));
+      if (lo >= 9.5) s.set_motion(u, handle);
+      if (hi <= 0.5 || lo >= 9.5) s.set_fixed(u, true);
+    }
+    const cf::primo::SolveStats st = s.solve();
+    ASSERT_TRUE(st.converged);
+    ASSERT_TRUE(st.restarted);
+    EXPECT_LE(st.iterations.size(), 22u);
+    EXPECT_LE(st.factorizations, 12);
+    for (size_t i = 1; i < st.iterations.size(); ++i)
+      EXPECT_LE(st.iterations[i].energy, st.iterations[i - 1].energy) << "iteration " << i + 1;
+    shape[threads - 1] = s.vertices();
+  }
+  EXPECT_EQ(shape[0], shape[1]);
+  // Caved in: at mid-length some wall point has come well inside the rest
+  // section's inscribed circle (radius 0.5).
+  double closest = 1;
+  for (Eigen::Index v = 0; v < bar.V.rows(); ++v)
+    if (std::abs(bar.V(v, 0) - 5) < 0.15) closest = std::min(closest, shape[0].row(v).tail<2>().norm());
+  EXPECT_LT(closest, 0.4);
+}
