@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   std::optional<std::uint64_t> seed;
   double exposure = 0;
   int threads = 0;
-  bool half = false;
+  bool half = false, trace_all = false;
   using namespace cf::app;
   app.add_option("SCENE", scene_file, "scene JSON")->required()->check(existing_file());
   // Outputs are checked before rendering, so a bad path fails in a second, not after the render.
@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
       ->check(integer_in(0, 1024));
   app.add_option("--max-depth", max_depth, "scattering events per path")->check(integer_in(1, 10000));
   app.add_flag("--half", half, "write 16-bit half floats instead of 32-bit floats");
+  app.add_flag("--trace-all-camera-rays", trace_all,
+               "send Embree even the camera rays of pixels nothing can be seen in (same image; for comparisons)");
   return run_app("curvefold-render", app, argc, argv, [&] {
     cf::render::SceneOverrides ov;
     if (!mesh.empty()) ov.mesh = mesh;
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
     const cf::render::Scene scene = cf::render::load_scene(scene_file, ov);
     cf::render::RenderOptions options;
     options.threads = threads;
+    options.trace_all_camera_rays = trace_all;
     if (!crop.empty()) options.crop = cf::render::parse_crop(crop, scene.film.width, scene.film.height, "--crop");
 
     // A killed render of these outputs left its temporary files; a live one keeps its own.
@@ -106,10 +109,13 @@ int main(int argc, char** argv) {
     }
     const double s = std::max(stats.seconds, 1e-9);
     std::fprintf(stderr,
-                 "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s; %.4g samples/CPU-s\n",
+                 "curvefold-render: %lld samples in %.2f s: %.4g samples/s, %.4g rays/s; %.4g samples/CPU-s; "
+                 "%.4f of camera rays untraced\n",
                  static_cast<long long>(stats.samples), stats.seconds, static_cast<double>(stats.samples) / s,
                  static_cast<double>(stats.rays) / s,
-                 static_cast<double>(stats.samples) / std::max(stats.cpu_seconds, 1e-9));
+                 static_cast<double>(stats.samples) / std::max(stats.cpu_seconds, 1e-9),
+                 static_cast<double>(stats.camera_rays_untraced) /
+                     static_cast<double>(std::max<std::int64_t>(stats.samples, 1)));
     return 0;
   });
 }

@@ -366,7 +366,7 @@ struct Renderer::Impl {
   }
 
   struct PathStats {
-    std::int64_t rays = 0, shadow = 0;
+    std::int64_t rays = 0, shadow = 0, untraced = 0;
   };
 
   struct Aov {
@@ -533,7 +533,7 @@ struct Renderer::Impl {
     w.active.clear();
     // The pixel's part of the samplers' keys, mixed once for its spp samples.
     const PixelSampler::PixelKey pixel_key = PixelSampler::pixel_key(seed_key, x, y);
-    const bool misses = camera_misses(x, y);
+    const bool misses = !opt.trace_all_camera_rays && camera_misses(x, y);
     if (misses && uniform_sky && !record) {
       // Every camera ray escapes to the same radiance: each path is the one
       // escaped() makes, whatever its numbers and direction, so none are drawn.
@@ -543,6 +543,7 @@ struct Renderer::Impl {
       if (!p.L.allFinite()) p.L = Color::Zero();
       w.paths.assign(static_cast<size_t>(spp), p);
       st.rays += spp;
+      st.untraced += spp;
       return;
     }
     for (int s = 0; s < spp; ++s) {
@@ -566,6 +567,7 @@ struct Renderer::Impl {
         if (!p.L.allFinite()) p.L = Color::Zero();
       }
       st.rays += spp;
+      st.untraced += spp;
       return;
     }
     for (bool camera_rays = true; !w.active.empty(); camera_rays = false) {
@@ -621,7 +623,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
   const int tiles_x = (window.width() + ts - 1) / ts, tiles_y = (window.height() + ts - 1) / ts;
   const int tiles = tiles_x * tiles_y;
   const int spp = scene.film.spp;
-  std::atomic<std::int64_t> rays{0}, shadow{0};
+  std::atomic<std::int64_t> rays{0}, shadow{0}, untraced{0};
   std::atomic<int> done{0};
   std::mutex record_mutex;
   std::optional<Progress> progress;
@@ -668,6 +670,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
       }
     rays += st.rays;
     shadow += st.shadow;
+    untraced += st.untraced;
     if (rec) {
       const std::lock_guard<std::mutex> lock(record_mutex);
       opt.record->insert(opt.record->end(), local.begin(), local.end());
@@ -699,6 +702,7 @@ Film Renderer::render(const RenderOptions& opt, RenderStats* stats) const {
     stats->samples = samples;
     stats->rays = rays.load();
     stats->shadow_rays = shadow.load();
+    stats->camera_rays_untraced = untraced.load();
   }
   return film;
 }

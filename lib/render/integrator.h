@@ -28,6 +28,9 @@ struct RenderOptions {
   /// When set, camera and bounce rays (not shadow rays) are appended here,
   /// for the benchmark's replay through Embree alone.
   std::vector<RawRay>* record = nullptr;
+  /// Send every camera ray to Embree, as Mitsuba does, even those of pixels
+  /// no triangle or light can reach (same image bits; for the comparison).
+  bool trace_all_camera_rays = false;
 };
 
 struct RenderStats {
@@ -36,6 +39,9 @@ struct RenderStats {
   std::int64_t samples = 0;  ///< pixel samples (pixels · spp)
   std::int64_t rays = 0;     ///< all rays traced: camera, bounce and shadow
   std::int64_t shadow_rays = 0;
+  /// Camera rays answered without Embree (their pixels cannot meet
+  /// anything); counted in rays and samples all the same.
+  std::int64_t camera_rays_untraced = 0;
 };
 
 /// The BVH, lights and camera of one scene, built once and rendered any

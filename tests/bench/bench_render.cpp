@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
 
   double pt[2] = {0, 0}, pt_isect[2] = {0, 0}, raw[2] = {0, 0}, pt_cpu[2] = {0, 0}, raw_cpu[2] = {0, 0};
   const int counts[2] = {1, all};
+  // Camera rays answered without Embree (pixels nothing can be seen in),
+  // counted in the rays above: their share says how much of the figure they make.
+  double untraced_share = 0;
   for (int k = 0; k < 2; ++k) {
     // Best of three runs each: the machine may be shared, and the best run is
     // the one least disturbed.
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
       pt[k] = std::max(pt[k], static_cast<double>(st.rays) / st.seconds);
       pt_isect[k] = std::max(pt_isect[k], static_cast<double>(st.rays - st.shadow_rays) / st.seconds);
       pt_cpu[k] = std::max(pt_cpu[k], static_cast<double>(st.rays) / std::max(st.cpu_seconds, 1e-9));
+      untraced_share = static_cast<double>(st.camera_rays_untraced) / static_cast<double>(st.samples);
       std::int64_t hits = 0;
       double cpu_rate = 0;
       raw[k] = std::max(raw[k], raw_rays_per_s(renderer.accel(), recorded, counts[k], hits, cpu_rate));
@@ -120,6 +124,7 @@ int main(int argc, char** argv) {
     std::printf("threads %d, per CPU-second: path tracer %.4g rays, rtcIntersect1 alone %.4g rays, ratio %.3f\n",
                 counts[k], pt_cpu[k], raw_cpu[k], pt_cpu[k] / raw_cpu[k]);
   }
+  std::printf("camera rays answered without Embree: %.4f\n", untraced_share);
   std::printf("scaling 1 -> %d threads: path tracer %.2fx, raw Embree %.2fx\n", all, pt[1] / pt[0],
               raw[1] / raw[0]);
 
@@ -156,9 +161,9 @@ int main(int argc, char** argv) {
       "\"threads\":%d,\"rays_per_s_1_thread\":%.6g,\"embree_raw_rays_per_s_1_thread\":%.6g,"
       "\"camera_bounce_rays_per_s\":%.6g,\"scaling\":%.3f,\"over_embree_raw_diffuse\":%.4f,"
       "\"over_embree_raw_cpu\":%.4f,\"over_embree_raw_cpu_1_thread\":%.4f,\"over_embree_raw_diffuse_cpu\":%.4f,"
-      "\"load_1min\":%.2f,\"triangles\":%lld}\n",
+      "\"camera_rays_untraced_share\":%.4f,\"load_1min\":%.2f,\"triangles\":%lld}\n",
       pt[1], raw[1], pt[1] / raw[1], all, pt[0], raw[0], pt_isect[1], pt[1] / pt[0], pt_diffuse / raw_diffuse,
-      pt_cpu[1] / raw_cpu[1], pt_cpu[0] / raw_cpu[0], pt_diffuse_cpu / raw_diffuse_cpu, load,
+      pt_cpu[1] / raw_cpu[1], pt_cpu[0] / raw_cpu[0], pt_diffuse_cpu / raw_diffuse_cpu, untraced_share, load,
       static_cast<long long>(sheet.F.rows()));
   return 0;
 }

@@ -14,6 +14,15 @@ process's threads (curvefold-render reports its own; Mitsuba renders in this
 process, measured by getrusage): on cores shared with other work the CPU
 figures are the steadier ones. The last line is JSON.
 
+Most of this view's pixels see only the background: curvefold answers their
+camera rays without Embree (camera_rays_untraced_share), Mitsuba traces them.
+So curvefold also renders every round with --trace-all-camera-rays (the same
+image, bit for bit, checked), and over_mitsuba_*_all_traced compares that
+with Mitsuba: both renderers doing the same work. A ratio restricted to the
+pixels where the sheet is cannot be had from these runs: Mitsuba's time is
+one figure for the whole film, not split by pixel, and guessing its share
+for background pixels would be inventing it.
+
 usage: render_vs_mitsuba.py BIN_DIR MITSUBA_DIR [--threads N] [--spp N] [--rounds N] [--keep DIR]
 """
 
@@ -78,16 +87,22 @@ def curvefold_scene(path, mesh, spp, seed):
         json.dump(scene, out)
 
 
-def run_curvefold(bin_dir, scene, exr, threads):
+def run_curvefold(bin_dir, scene, exr, threads, trace_all=False):
     """Renders; returns the samples per second and per CPU-second the tool
-    reports for the render alone."""
-    proc = subprocess.run([os.path.join(bin_dir, "curvefold-render"), scene, "-o", exr, "--threads", str(threads)],
-                          capture_output=True, text=True, check=True)
+    reports for the render alone, and the share of camera rays it answered
+    without Embree."""
+    cmd = [os.path.join(bin_dir, "curvefold-render"), scene, "-o", exr, "--threads", str(threads)]
+    if trace_all:
+        cmd.append("--trace-all-camera-rays")
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=True)
     m = re.search(r"([0-9.e+]+) samples/s", proc.stderr)
     if not m:
         sys.exit("render_vs_mitsuba: curvefold-render reported no samples/s: " + proc.stderr[-300:])
     c = re.search(r"([0-9.e+]+) samples/CPU-s", proc.stderr)  # absent from older builds
-    return float(m.group(1)), float(c.group(1)) if c else float("nan")
+    u = re.search(r"([0-9.e+]+) of camera rays untraced", proc.stderr)
+    if not u:
+        sys.exit("render_vs_mitsuba: curvefold-render reported no untraced share: " + proc.stderr[-300:])
+    return float(m.group(1)), float(c.group(1)) if c else float("nan"), float(u.group(1))
 
 
 def cross(a, b):
@@ -179,11 +194,11 @@ def main():
         mesh = os.path.join(tmp, "sheet.obj")
         triangles = folded_sheet(mesh)
 
-        def curvefold_run(seed):
+        def curvefold_run(seed, trace_all=False):
             scene = os.path.join(tmp, "scene%d.json" % seed)
             curvefold_scene(scene, mesh, args.spp, seed)
-            exr = os.path.join(tmp, "cf%d.exr" % seed)
-            rates = run_curvefold(args.bin_dir, scene, exr, args.threads)
+            exr = os.path.join(tmp, "cf%d%s.exr" % (seed, "all" if trace_all else ""))
+            rates = run_curvefold(args.bin_dir, scene, exr, args.threads, trace_all)
             mi.set_variant("scalar_rgb")
             return rates, exr_rgb(mi, exr)
 
@@ -210,13 +225,19 @@ def main():
 
         # Rounds interleave the renderers, so a change in the machine's load
         # hits all of them alike; each throughput is the best of its runs.
-        cf_img, cf_rate, cf_cpu = [], [], []
+        cf_img, cf_rate, cf_cpu, shares = [], [], [], []
+        all_rate, all_cpu, all_same = [], [], True
         results = {v: ([], [], []) for v in variants}
         for r in range(args.rounds):
             for seed in (0, 1):
-                (rate, cpu), img = curvefold_run(seed)
+                (rate, cpu, share), img = curvefold_run(seed)
                 cf_rate.append(rate)
                 cf_cpu.append(cpu)
+                shares.append(share)
+                (rate, cpu, share), all_img = curvefold_run(seed, trace_all=True)
+                all_rate.append(rate)
+                all_cpu.append(cpu)
+                all_same = all_same and share == 0 and all_img == img
                 if r == 0:
                     cf_img.append(img)
                 for variant in variants:
@@ -240,6 +261,14 @@ def main():
     cf_cpu_best = max(cf_cpu) if all(c == c for c in cf_cpu) else None  # NaN: not reported
     if cf_cpu_best:
         out["curvefold_samples_per_cpu_s"] = round(cf_cpu_best, 1)
+    out["camera_rays_untraced_share"] = round(max(shares), 4)
+    out["curvefold_all_traced_samples_per_s"] = round(max(all_rate), 1)
+    all_cpu_best = max(all_cpu) if all(c == c for c in all_cpu) else None
+    if all_cpu_best:
+        out["curvefold_all_traced_samples_per_cpu_s"] = round(all_cpu_best, 1)
+    print("curvefold answers %.1f%% of camera rays without Embree; tracing them all (same image%s): %.4g samples/s"
+          % (100 * max(shares), "" if all_same else " NOT", max(all_rate)))
+    print("no ratio restricted to the sheet's pixels: Mitsuba's render time is not split by pixel")
     ok = True
     for variant, (imgs, rates, cpus) in results.items():
         m_mean = mean(imgs[0] + imgs[1])
@@ -260,12 +289,16 @@ def main():
         out["mitsuba_%s_samples_per_cpu_s" % short] = round(max(cpus), 1)
         if cf_cpu_best:
             out["over_mitsuba_%s_cpu" % short] = round(cf_cpu_best / max(cpus), 3)
+        out["over_mitsuba_%s_all_traced" % short] = round(max(all_rate) / max(rates), 3)
+        if all_cpu_best:
+            out["over_mitsuba_%s_all_traced_cpu" % short] = round(all_cpu_best / max(cpus), 3)
         out["mean_ratio_%s" % short] = round(mean_ratio, 4)
         out["error_over_noise_%s" % short] = round(noise_ratio, 3)
         ok = ok and abs(mean_ratio - 1) <= 0.02 and noise_ratio <= 1.15
+    out["all_traced_same_image"] = all_same
     out["images_agree"] = ok
     print(json.dumps(out, separators=(",", ":")))
-    return 0 if ok else 1
+    return 0 if ok and all_same else 1
 
 
 if __name__ == "__main__":

@@ -242,7 +242,8 @@ TEST_F(IntegratorTest, CameraRaysLeftUntracedWouldHaveFoundNothing) {
   // one by one: the pixel's coverage must count exactly the ones that hit.
   const Scene s = scene(kOffCentre);
   const Renderer r(s);
-  const Film film = r.render(quiet());
+  RenderStats stats;
+  const Film film = r.render(quiet(), &stats);
   const Camera camera(s.camera, s.film.width, s.film.height);
   int empty = 0, covered = 0, mismatched = 0;
   for (int y = 0; y < s.film.height; ++y)
@@ -265,6 +266,19 @@ TEST_F(IntegratorTest, CameraRaysLeftUntracedWouldHaveFoundNothing) {
   // The view must leave pixels out and keep others for the check to mean anything.
   EXPECT_GT(empty, s.film.width * s.film.height / 4);
   EXPECT_GT(covered, s.film.width * s.film.height / 10);
+  // The stats count the untraced camera rays: whole pixels' worth, some but
+  // at most the empty pixels' (a pixel is left untraced only when none hits).
+  EXPECT_EQ(stats.camera_rays_untraced % s.film.spp, 0);
+  EXPECT_GT(stats.camera_rays_untraced, 0);
+  EXPECT_LE(stats.camera_rays_untraced, static_cast<std::int64_t>(empty) * s.film.spp);
+  // Tracing them all, as Mitsuba does, leaves none untraced and every bit as it was.
+  RenderOptions all = quiet();
+  all.trace_all_camera_rays = true;
+  RenderStats all_stats;
+  const Film traced = r.render(all, &all_stats);
+  EXPECT_EQ(all_stats.camera_rays_untraced, 0);
+  EXPECT_EQ(all_stats.rays, stats.rays);
+  expect_same_pixels(film, traced, film.window());
   // Under a constant sky such pixels skip their samples' numbers and rays
   // altogether, except when the rays are recorded: the same bits either way.
   std::vector<RawRay> rays;
