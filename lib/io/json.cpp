@@ -248,8 +248,7 @@ JsonValue parse_json(const std::string& text, const std::string& file) {
     const std::string message = e.what();
     const size_t q1 = message.find('\''), q2 = message.rfind('\'');
     const size_t at = q1 < q2 ? text.find(message.substr(q1 + 1, q2 - q1 - 1)) : std::string::npos;
-    const long line =
-        at == std::string::npos ? 1 : 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    const long line = at == std::string::npos ? 1 : line_at(text, at);
     const size_t bracket = message.find("] ");
     throw Error(file, "malformed JSON: " + message.substr(bracket == std::string::npos ? 0 : bracket + 2),
                 "line " + std::to_string(line));

@@ -63,19 +63,6 @@ size_t first_invalid_utf8(const std::string& t) {
   return std::string::npos;
 }
 
-// The 1-based line of byte `offset` of `t` (memchr from one newline to the
-// next: std::count compares every byte, which the fuzz build instruments).
-long line_at(const std::string& t, size_t offset) {
-  long line = 1;
-  const char* const end = t.data() + std::min(offset, t.size());
-  for (const char* p = t.data(); p < end; ++line) {
-    p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
-    if (!p) break;
-    ++p;
-  }
-  return line;
-}
-
 // The deepest element nesting below `root` (iteratively, whatever the depth).
 int nesting_depth(const pugi::xml_node& root) {
   int depth = 0, deepest = 0;

@@ -1,6 +1,7 @@
 #include "util/text.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace cf {
 
@@ -28,6 +29,19 @@ std::string short_list(const std::vector<std::string>& names, size_t shown) {
   for (size_t i = 0; i < shown; ++i) s += (i ? ", " : "") + names[i];
   if (names.size() > shown) s += " and " + std::to_string(names.size() - shown) + " more";
   return s;
+}
+
+// memchr from one newline to the next: std::count compares every byte, which
+// the fuzz build instruments (it was 3% of the svg target's time).
+long line_at(std::string_view text, size_t offset) {
+  long line = 1;
+  const char* const end = text.data() + std::min(offset, text.size());
+  for (const char* p = text.data(); p < end; ++line) {
+    p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    if (!p) break;
+    ++p;
+  }
+  return line;
 }
 
 }  // namespace cf

@@ -32,5 +32,16 @@ TEST(Text, ShortListNamesTheFirstFewAndCountsTheRest) {
   EXPECT_EQ(short_list({"1", "2", "3", "4", "5", "6", "7"}), "1, 2, 3, 4, 5 and 2 more");
 }
 
+TEST(Text, LineAtCountsTheNewlinesBeforeTheOffset) {
+  const std::string t = "a\nbc\n\nd";
+  EXPECT_EQ(line_at(t, 0), 1);
+  EXPECT_EQ(line_at(t, 1), 1);  // the newline itself is on its line
+  EXPECT_EQ(line_at(t, 2), 2);
+  EXPECT_EQ(line_at(t, 5), 3);
+  EXPECT_EQ(line_at(t, 6), 4);
+  EXPECT_EQ(line_at(t, 1000), 4);  // past the end: the last line
+  EXPECT_EQ(line_at("", 0), 1);
+}
+
 }  // namespace
 }  // namespace cf
