@@ -25,7 +25,7 @@ struct Cleaning {
     Joined,     ///< two junctions joined by a segment under twice the merge tolerance made one
     Touching,   ///< points of a curve touching a line tangentially moved onto the chord to where it touches
     Stub,       ///< a line's last segment, under twice the merge tolerance from a junction, folded onto it
-    Gathered,   ///< the ends of three or more lines scattered within the snap tolerance, made one point
+    Gathered,   ///< the ends of three or more lines within --gather-ends merge tolerances, made one point
   };
   Kind kind;
   int line = -1;

@@ -560,15 +560,15 @@ struct Renderer::Impl {
       w.active.push_back(s);
     }
     if (misses) {
-      // Every camera ray escapes, as Embree would have answered.
+      // Every camera ray escapes, as Embree would have answered: nothing is
+      // left to trace.
       for (Path& p : w.paths) {
         if (record) record_ray(p, *record);
         escaped(p, opt);
-        if (!p.L.allFinite()) p.L = Color::Zero();
       }
       st.rays += spp;
       st.untraced += spp;
-      return;
+      w.active.clear();
     }
     for (bool camera_rays = true; !w.active.empty(); camera_rays = false) {
       w.rays.clear();
