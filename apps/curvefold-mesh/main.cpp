@@ -105,8 +105,8 @@ int main(int argc, char** argv) {
                  "(0: 1e-4 of the diagonal)")
       ->check(non_negative("mm"));
   app.add_option("--gather-ends", mesh_options.gather_ends,
-                 "ends of 3 or more lines within this x the merge tolerance of each other become one point (0: "
-                 "off; 10 gathers a vertex drawn as scattered ends)")
+                 "ends of 3 or more lines within this x the merge tolerance of each other become one point, a "
+                 "vertex drawn as scattered ends (0: off)")
       ->capture_default_str()
       ->check(non_negative());
   app.add_option("--width-mm", pattern_options.width_mm, "physical width of the drawing, mm (0: from the file)")

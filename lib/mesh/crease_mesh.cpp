@@ -1,7 +1,9 @@
 #include "mesh/crease_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <numbers>
@@ -108,6 +110,30 @@ double checked_diagonal(const pattern::CreasePattern& pat) {
   return diagonal;
 }
 
+// Per line kind (kind_slot), how far gathering moved its lines' ends in
+// all (mm): moving an end by d changes a line's length by at most d.
+std::array<double, 6> gathered_moved(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all) {
+  std::array<double, 6> moved{};
+  for (const auto& c : all)
+    if (c.kind == Cleaning::Kind::Gathered && c.line >= 0) moved[kind_slot(pat.lines[c.line].kind)] += c.moved_mm;
+  return moved;
+}
+
+// " (ends moved: M 0.0812 mm, V 0.0903 mm)": the moves by kind, rounded up to
+// 0.1 µm so that a check reading them as a bound never gets less.
+std::string gathered_moves(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all) {
+  const std::array<double, 6> moved = gathered_moved(pat, all);
+  std::string out;
+  for (size_t k = 0; k < moved.size(); ++k) {
+    if (moved[k] <= 0) continue;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%c %.4f mm", out.empty() ? " (ends moved: " : ", ",
+                  pattern::kLineKindLetters[k], std::ceil(moved[k] * 1e4) / 1e4);
+    out += buf;
+  }
+  return out.empty() ? out : out + ")";
+}
+
 // One line per kind of repair: how many, and which lines moved onto which.
 std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all) {
   const std::pair<Cleaning::Kind, const char*> kinds[] = {
@@ -131,7 +157,9 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       if (c.onto >= 0 && c.onto != c.line) p += " onto " + pat.lines[c.onto].source;
       if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
     }
-    if (n) out.push_back(std::to_string(n) + " " + what + ": " + short_list(pairs));
+    std::string moved;
+    if (kind == Cleaning::Kind::Gathered) moved = gathered_moves(pat, all);
+    if (n) out.push_back(std::to_string(n) + " " + what + moved + ": " + short_list(pairs));
   }
   return out;
 }
@@ -172,6 +200,8 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
     throw Error(pat.file, has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
   sum.sheet_area_mm2 = pieces.area;
   sum.cleaned = cleaning_report(pat, cleanings);
+  const std::array<double, 6> moved = gathered_moved(pat, cleanings);
+  std::copy(moved.begin(), moved.end(), sum.gathered_moved_mm);
   return pieces;
 }
 

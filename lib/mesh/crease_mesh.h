@@ -53,12 +53,17 @@ struct MeshOptions {
   /// The ends of three or more lines lying within this × merge_tolerance_mm
   /// of each other are one vertex drawn as scattered ends (a drawing whose
   /// coordinates were rounded coarser than the merge tolerance) and move to
-  /// one point: where most of them already meet, else their mean. Only a
+  /// one point: the end where most drawn segments already meet (lines
+  /// passing through count twice), else their mean. Only a
   /// group no wider than that, of distinct lines each at least 4 times that
-  /// long, is gathered. <= 0: none (the default: at 10, Sweet_Dreams loses
-  /// 0.2% of its valley length, the overshoot of lines drawn past the vertex,
-  /// more than the 0.1% its crease lengths are held to).
-  double gather_ends = 0;
+  /// long, is gathered. <= 0: none. The default, 10 (a reach of 1e-3 of the
+  /// diagonal at the default merge tolerance), gathers vertices scattered by
+  /// coordinates rounded to a few hundredths of a mm on a sheet of 200 mm
+  /// (Sweet_Dreams: 0.026 mm) while a vertex that is drawn as one point is
+  /// left alone. A line's length changes by at most the distance its ends
+  /// moved (MeshSummary::gathered_moved_mm): Sweet_Dreams's valleys lose 0.2%
+  /// of their drawn length so, the overshoot of lines drawn past the vertex.
+  double gather_ends = 10;
   /// Split each triangle that has an edge on one crease and its third vertex
   /// on another (a triangle spanning the strip between nearby creases), so
   /// that such strips have triangles on no crease: the folder moves the two
@@ -109,6 +114,11 @@ struct MeshSummary {
   /// What cleaning changed in the drawing, one line per kind of repair, with
   /// the elements involved ("3 dangling end(s) snapped: path7 onto sheet, …").
   std::vector<std::string> cleaned;
+  /// Per line kind (indexed as kinds), how far gathering (gather_ends) moved
+  /// the ends of its lines, in all (mm). Moving a line's end by d changes
+  /// its length by at most d, so a kind's length may differ from the
+  /// drawing's by this much more than cleaning otherwise allows.
+  double gathered_moved_mm[6] = {};
   /// Problems that did not stop meshing (lines outside the sheet, a capped refinement).
   std::vector<std::string> warnings;
   const KindTotals& of(pattern::LineKind k) const;

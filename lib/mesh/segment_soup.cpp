@@ -112,7 +112,10 @@ std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double t
 // at a hub of seven lines, 0.1 of an Illustrator unit), and merging and
 // snapping them one by one onto each other's lines leaves a cluster of
 // junctions joined by hundredth-of-a-mm edges. They all move to one point:
-// where most of them already meet (within `tolerance`), else their mean.
+// the end where most drawn segments already meet (within `tolerance`; lines
+// passing through count twice, so ends overshooting a crossing of two lines
+// come back to it, and as junctions a hair apart are joined, the one with
+// fewer segments moves), else their mean.
 // Only a tight group is gathered: ends linked within `reach` whose group is
 // no wider than `reach`, of distinct lines each at least `kGatherLength`
 // times `reach` long and with one end in the group (so no line collapses and
@@ -133,8 +136,10 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
   std::vector<int> ends;
   for (size_t i = 0; i < raw.size(); ++i)
     if (degree[i] == 1) ends.push_back(static_cast<int>(i));
-  Grid grid(reach);
+  Grid grid(reach), points(tolerance);
   for (size_t k = 0; k < ends.size(); ++k) grid.add_box(raw[ends[k]], raw[ends[k]], static_cast<int>(k));
+  for (size_t i = 0; i < raw.size(); ++i)
+    if (degree[i] > 0) points.add_box(raw[i], raw[i], static_cast<int>(i));
   DisjointSets uf(ends.size());
   for (size_t k = 0; k < ends.size(); ++k)
     grid.near(raw[ends[k]], reach, [&](int j) {
@@ -159,14 +164,17 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
     int most = 1;
     for (int v : g) {
       int n = 0;
-      for (int w : g) n += (raw[v] - raw[w]).norm() <= tolerance;
+      points.near(raw[v], tolerance, [&](int w) { n += (raw[v] - raw[w]).norm() <= tolerance ? degree[w] : 0; });
       if (n > most) most = n, at = raw[v];
     }
     double spread = 0;
     for (int v : g) spread = std::max(spread, (raw[v] - at).norm());
     if (spread <= tolerance) continue;
     for (int v : g)
-      if (raw[v] != at) raw[v] = at, out.push_back({Cleaning::Kind::Gathered, v_line[v], -1});
+      if (raw[v] != at) {
+        out.push_back({Cleaning::Kind::Gathered, v_line[v], -1, (raw[v] - at).norm()});
+        raw[v] = at;
+      }
   }
   return out;
 }

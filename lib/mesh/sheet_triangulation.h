@@ -30,6 +30,9 @@ struct Cleaning {
   Kind kind;
   int line = -1;
   int onto = -1;
+  /// How far the point moved (mm), for Gathered: moving a line's end by d
+  /// changes its length by at most d, which bounds what gathering can take.
+  double moved_mm = 0;
 };
 
 /// Straight segments between shared points, each from one pattern line.

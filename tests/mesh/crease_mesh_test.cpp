@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <set>
 
@@ -411,7 +412,9 @@ TEST(CreaseMesh, ClustersOfDrawnLinesLeaveNoTriangleSharperThanTheInput) {
 // A hub drawn as two junctions a hair apart (HexSpiralTess: a valley ends
 // 0.075 mm short of the hub of five other creases, on a mountain running on
 // to it) is one vertex: the junction with fewer lines moves onto the other,
-// and the summary names the line that joined them.
+// and the summary names the line that joined them. By default the ends
+// there are gathered first, onto the same junction (the one where more
+// segments meet), and the summary names them as gathered.
 TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
   const Vec hub(50, 50), near_hub = hub + Vec(0.02, 0);  // merge tolerance 0.0141 mm here
   auto p =
@@ -420,25 +423,35 @@ TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
                   line({hub, {50, 10}}, LineKind::Mountain, -90, "down"),
                   line({near_hub, {90, 80}}, LineKind::Valley, 90, "a"),
                   line({near_hub, {90, 20}}, LineKind::Valley, 90, "b")});
-  const auto m = checked_mesh(p, {}, "two junctions");
-  bool named = false;
-  for (const auto& c : m.summary.cleaned) named |= c.find("joined to it: link") != std::string::npos;
-  EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned.back());
-  int at_hub = 0, near = 0;
-  for (int v = 0; v < m.V.rows(); ++v) {
-    const double d = (Vec(m.V.row(v).transpose()) - hub).norm();
-    at_hub += d < 1e-9;
-    near += d >= 1e-9 && d < 0.1;
+  MeshOptions no_gathering;
+  no_gathering.gather_ends = 0;
+  for (const bool gathering : {false, true}) {
+    SCOPED_TRACE(gathering ? "gathering" : "not gathering");
+    const auto m = checked_mesh(p, gathering ? MeshOptions{} : no_gathering, "two junctions");
+    bool named = false;
+    for (const auto& c : m.summary.cleaned)
+      named |= c.find(gathering ? "gathered onto one (ends moved: M 0.0201 mm, V 0.0401 mm): link, a, b"
+                                : "joined to it: link") != std::string::npos;
+    EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned.back());
+    int at_hub = 0, near = 0;
+    for (int v = 0; v < m.V.rows(); ++v) {
+      const double d = (Vec(m.V.row(v).transpose()) - hub).norm();
+      at_hub += d < 1e-9;
+      near += d >= 1e-9 && d < 0.1;
+    }
+    EXPECT_EQ(at_hub, 1);
+    EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
   }
-  EXPECT_EQ(at_hub, 1);
-  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
 }
 
 // Lines overshooting a junction by a hair (comet: two valleys crossing at a
 // hub run on 0.033 mm past it, one onto a facet line's end) end at it: a
 // line's last segment under twice the merge tolerance from a junction folds
 // onto it, with the other line ending there, and the summary names the
-// stubs. The valleys lose only the stubs' length.
+// stubs. The valleys lose only the stubs' length. By default the stubs'
+// ends and the facet's are a vertex drawn as scattered ends and are
+// gathered first, onto the crossing, where most drawn points meet: the same
+// mesh around the hub, named as gathered.
 TEST(CreaseMesh, StubsAHairPastAJunctionFoldOntoIt) {
   const Vec hub(50, 50);
   const Vec d1 = Vec(1, 1).normalized(), d2 = Vec(1, -1).normalized();
@@ -448,20 +461,30 @@ TEST(CreaseMesh, StubsAHairPastAJunctionFoldOntoIt) {
                        line({hub - 30 * d2, hub, hub + stub * d2}, LineKind::Valley, 90, "x2"),
                        line({hub, hub + Vec(0, 30)}, LineKind::Mountain, -90, "up"),
                        line({hub + stub * d1, hub + stub * d1 + Vec(30, 0)}, LineKind::Facet, 0, "facet")});
-  const auto m = checked_mesh(p, {}, "stubs");
-  std::string stubs;
-  for (const auto& c : m.summary.cleaned)
-    if (c.find("stub(s) a hair past a junction folded onto it") != std::string::npos) stubs = c;
-  EXPECT_NE(stubs.find("2 stub(s)"), std::string::npos) << stubs;
-  EXPECT_NE(stubs.find("x1"), std::string::npos) << stubs;
-  EXPECT_NE(stubs.find("x2"), std::string::npos) << stubs;
-  int near = 0;
-  for (int v = 0; v < m.V.rows(); ++v) {
-    const double dist = (Vec(m.V.row(v).transpose()) - hub).norm();
-    near += dist >= 1e-9 && dist < 0.1;
+  MeshOptions no_gathering;
+  no_gathering.gather_ends = 0;
+  for (const bool gathering : {false, true}) {
+    SCOPED_TRACE(gathering ? "gathering" : "not gathering");
+    const auto m = checked_mesh(p, gathering ? MeshOptions{} : no_gathering, "stubs");
+    std::string stubs, gathered;
+    for (const auto& c : m.summary.cleaned) {
+      if (c.find("stub(s) a hair past a junction folded onto it") != std::string::npos) stubs = c;
+      if (c.find("gathered onto one") != std::string::npos) gathered = c;
+    }
+    const std::string& named = gathering ? gathered : stubs;
+    EXPECT_NE(named.find(gathering ? "3 line end(s)" : "2 stub(s)"), std::string::npos) << named;
+    EXPECT_NE(named.find("x1"), std::string::npos) << named;
+    EXPECT_NE(named.find("x2"), std::string::npos) << named;
+    int at_hub = 0, near = 0;
+    for (int v = 0; v < m.V.rows(); ++v) {
+      const double dist = (Vec(m.V.row(v).transpose()) - hub).norm();
+      at_hub += dist < 1e-9;
+      near += dist >= 1e-9 && dist < 0.1;
+    }
+    EXPECT_EQ(at_hub, 1);
+    EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+    EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 60, 1e-9);
   }
-  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
-  EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 60, 1e-9);
 }
 
 // Two creases meeting at a sharp angle inside the sheet (a mountain and a
@@ -635,18 +658,91 @@ std::string gathered_line(const CreaseMesh& m) {
   return "";
 }
 
+MeshOptions not_gathering() {
+  MeshOptions o;
+  o.gather_ends = 0;
+  return o;
+}
+
+// The drawn length of the lines of `kind`.
+double drawn_length(const CreasePattern& p, LineKind kind) {
+  double out = 0;
+  for (const auto& l : p.lines)
+    if (l.kind == kind)
+      for (size_t i = 0; i + 1 < l.points.size(); ++i) out += (l.points[i + 1] - l.points[i]).norm();
+  return out;
+}
+
+// The length of the mesh edges drawn from lines of `kind`.
+double mesh_length(const CreasePattern& p, const CreaseMesh& m, LineKind kind) {
+  double out = 0;
+  for (int e = 0; e < m.E.rows(); ++e)
+    if (m.edge_source[e] >= 0 && p.lines[m.edge_source[e]].kind == kind)
+      out += (m.V.row(m.E(e, 0)) - m.V.row(m.E(e, 1))).norm();
+  return out;
+}
+
+double moved_of(const CreaseMesh& m, LineKind kind) {
+  return m.summary.gathered_moved_mm[pattern::kLineKindLetters.find(static_cast<char>(kind))];
+}
+
+// By default: the five ends become one vertex, the summary names them and
+// says how far they moved, which is what their lines' lengths changed by at
+// most (the triangle inequality) and here exactly (each line's end moves
+// along no line but its own, straight). With gathering off the same drawing
+// leaves a cluster.
 TEST(CreaseMesh, EndsOfAVertexDrawnScatteredAreGathered) {
-  const auto p = pattern_of(vertex_drawn_scattered(1, 30));  // merge tolerance 0.0141 mm
-  MeshOptions on;
-  on.gather_ends = 10;  // reach 0.141 mm
-  const auto m = checked_mesh(p, on, "scattered vertex");
+  const auto p = pattern_of(vertex_drawn_scattered(1, 30));  // merge tolerance 0.0141 mm, reach 0.141 mm
+  const auto m = checked_mesh(p, {}, "scattered vertex");
   const std::string g = gathered_line(m);
   EXPECT_NE(g.find("5 line end(s)"), std::string::npos) << g;
+  EXPECT_NE(g.find("(ends moved: M "), std::string::npos) << g;
   for (const char* l : {"l0", "l1", "l2", "l3", "l4"}) EXPECT_NE(g.find(l), std::string::npos) << g;
   EXPECT_EQ(vertices_near(m, {50, 50}, 0.2), 1);
-  const auto raw = checked_mesh(p, {}, "scattered vertex, not gathered");
+  int hub = -1;
+  for (int v = 0; v < m.V.rows(); ++v)
+    if ((Vec(m.V.row(v).transpose()) - Vec(50, 50)).norm() < 0.2) hub = v;
+  ASSERT_GE(hub, 0);
+  const Vec at = m.V.row(hub).transpose();
+  for (LineKind k : {LineKind::Mountain, LineKind::Valley}) {
+    double moved = 0, change = 0;
+    for (const auto& l : p.lines)
+      if (l.kind == k) {
+        moved += (l.points[0] - at).norm();
+        change += (l.points[1] - at).norm() - (l.points[1] - l.points[0]).norm();
+      }
+    EXPECT_NEAR(moved_of(m, k), moved, 1e-12) << static_cast<char>(k);
+    EXPECT_GT(moved_of(m, k), 0.01) << static_cast<char>(k);
+    const double diff = mesh_length(p, m, k) - drawn_length(p, k);
+    EXPECT_NEAR(diff, change, 1e-9) << static_cast<char>(k);
+    EXPECT_LE(std::abs(diff), moved_of(m, k) + 1e-12) << static_cast<char>(k);
+  }
+  const auto raw = checked_mesh(p, not_gathering(), "scattered vertex, not gathered");
   EXPECT_EQ(gathered_line(raw), "");
   EXPECT_GT(vertices_near(raw, {50, 50}, 0.2), 2);
+  for (double x : raw.summary.gathered_moved_mm) EXPECT_EQ(x, 0);
+}
+
+// Triangle f's smallest angle, degrees.
+double smallest_angle_of(const CreaseMesh& m, int f) {
+  double a = 180;
+  for (int k = 0; k < 3; ++k) {
+    const Vec x = m.V.row(m.F(f, k)).transpose(), u = Vec(m.V.row(m.F(f, (k + 1) % 3)).transpose()) - x,
+              w = Vec(m.V.row(m.F(f, (k + 2) % 3)).transpose()) - x;
+    a = std::min(a, std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
+  }
+  return a;
+}
+
+// Meshes `p` with and without gathering and expects the same mesh.
+void expect_not_gathered(const CreasePattern& p, const std::string& name, bool check = true) {
+  SCOPED_TRACE(name);
+  const auto m = check ? checked_mesh(p, {}, name) : crease_mesh(p, {});
+  EXPECT_EQ(gathered_line(m), "");
+  const auto raw = crease_mesh(p, not_gathering());
+  ASSERT_EQ(m.V.rows(), raw.V.rows());
+  EXPECT_EQ(m.V, raw.V);
+  EXPECT_EQ(m.F, raw.F);
 }
 
 // What is not a vertex drawn scattered meshes as without gathering: ends
@@ -656,16 +752,147 @@ TEST(CreaseMesh, EndsOfAVertexDrawnScatteredAreGathered) {
 // the nearest line, which changes its lengths by more than the invariants
 // allow, so it is meshed unchecked).
 TEST(CreaseMesh, EndsFurtherApartOrOfShortLinesAreNotGathered) {
-  MeshOptions on;
-  on.gather_ends = 10;
-  for (const auto& [scale, length] : {std::pair{3.0, 30.0}, std::pair{1.0, 0.5}}) {
-    const auto p = pattern_of(vertex_drawn_scattered(scale, length));
-    const auto m = length > 1 ? checked_mesh(p, on, "not gathered") : crease_mesh(p, on);
-    EXPECT_EQ(gathered_line(m), "") << scale << " " << length;
-    const auto raw = crease_mesh(p, {});
-    ASSERT_EQ(m.V.rows(), raw.V.rows()) << scale << " " << length;
-    EXPECT_EQ(m.V, raw.V) << scale << " " << length;
-    EXPECT_EQ(m.F, raw.F) << scale << " " << length;
+  expect_not_gathered(pattern_of(vertex_drawn_scattered(3, 30)), "3x scattered");
+  expect_not_gathered(pattern_of(vertex_drawn_scattered(1, 0.5)), "short lines", false);
+}
+
+// Two distinct vertices of a fine design 0.1 mm apart (under the 0.141 mm
+// reach), joined by a drawn 0.1 mm crease with three long lines at each: the
+// group of ends has a line with both ends in it, which is no scattered
+// vertex, so both vertices stay where they are drawn. And a vertex whose
+// lines end exactly at one point is left as it is.
+TEST(CreaseMesh, DistinctNearbyVerticesAndExactVerticesAreNotGathered) {
+  const Vec a(50, 50), b(50.1, 50);
+  std::vector<Line> lines{square(0, 0, 100, "sheet"), line({a, b}, LineKind::Valley, 90, "link")};
+  for (int i = 0; i < 3; ++i) {
+    const double t = (i - 1) * 0.9;
+    lines.push_back(line({a, a + 30 * Vec(-std::cos(t), std::sin(t))}, LineKind::Mountain, -90, "a" + std::to_string(i)));
+    lines.push_back(line({b, b + 30 * Vec(std::cos(t), std::sin(t))}, LineKind::Mountain, -90, "b" + std::to_string(i)));
+  }
+  const auto p = pattern_of(lines);
+  expect_not_gathered(p, "two vertices 0.1 mm apart");
+  const auto m = crease_mesh(p, {});
+  EXPECT_EQ(vertices_near(m, a, 1e-12), 1);
+  EXPECT_EQ(vertices_near(m, b, 1e-12), 1);
+  expect_not_gathered(pattern_of(vertex_drawn_scattered(0, 30)), "one exact vertex");
+}
+
+// Issue 12's angle rule at a gathered vertex whose own drawing is sharp: two
+// of the scattered lines 12° apart. Once gathered, every triangle within
+// 2 mm of the vertex keeps at least the bound or that vertex's drawn angle,
+// and the wedge between the two lines is one triangle whose smallest angle
+// is exactly the drawn angle there.
+TEST(CreaseMesh, AGatheredVertexKeepsItsDrawnAngle) {
+  const Vec hub(50, 50);
+  const Vec off[] = {{0, 0}, {0.05, 0}, {0, 0.06}, {-0.04, -0.03}};
+  const double dir[] = {0.2, 0.2 + 12 * std::numbers::pi / 180, 2.2, 4.2};
+  std::vector<Line> lines{square(0, 0, 100, "sheet")};
+  for (int i = 0; i < 4; ++i)
+    lines.push_back(line({hub + off[i], hub + off[i] + 30 * Vec(std::cos(dir[i]), std::sin(dir[i]))},
+                         i % 2 ? LineKind::Valley : LineKind::Mountain, i % 2 ? 90 : -90, "l" + std::to_string(i)));
+  const auto p = pattern_of(lines);
+  const auto m = checked_mesh(p, {}, "sharp scattered vertex");
+  ASSERT_NE(gathered_line(m), "");
+  int v0 = -1;
+  for (int v = 0; v < m.V.rows(); ++v)
+    if ((Vec(m.V.row(v).transpose()) - hub).norm() < 0.2) v0 = v;
+  ASSERT_GE(v0, 0);
+  const double drawn = testing::sharpest_drawn_angle_at(m)[v0];
+  EXPECT_NEAR(drawn, 12, 0.5);  // the gathered ends turn the lines by a little
+  double at_hub = 180, near = 180;
+  for (int f = 0; f < m.F.rows(); ++f) {
+    const double a = smallest_angle_of(m, f);
+    double dist = INFINITY;
+    for (int k = 0; k < 3; ++k) dist = std::min(dist, (Vec(m.V.row(m.F(f, k)).transpose()) - hub).norm());
+    if (m.F(f, 0) == v0 || m.F(f, 1) == v0 || m.F(f, 2) == v0) at_hub = std::min(at_hub, a);
+    if (dist < 2) near = std::min(near, a);
+  }
+  EXPECT_NEAR(at_hub, drawn, 1e-9);
+  EXPECT_GE(near, std::min(drawn, m.summary.min_angle_deg) - 1e-9);
+}
+
+// A value in [0, 1) from an integer, the same on every platform (a
+// splitmix64 step): the jitter below must not depend on the library.
+double unit_hash(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return static_cast<double>((x ^ (x >> 31)) >> 11) / 9007199254740992.0;
+}
+
+// A Miura patch drawn as a vector editor exports it: every crease segment its
+// own line, each line end displaced by up to `jitter` mm from the vertex and
+// rounded to a grid of 0.025 mm (the class of drawing Sweet_Dreams is, not
+// a copy of it: 6 x 6 panels of 30 x 22.5 mm on a sheet of about 190 mm).
+std::vector<Line> jittered_miura(double jitter) {
+  constexpr int n = 6;
+  constexpr double a = 30, b = 22.5, shift = 10, grid = 0.025;
+  auto P = [&](int i, int j) { return Vec(i * a + (j % 2 ? shift : 0), j * b); };
+  std::vector<Vec> outline;
+  for (int j = 0; j <= n; ++j) outline.push_back(P(0, j));
+  for (int j = n; j >= 0; --j) outline.push_back(P(n, j));
+  std::vector<Line> lines{line(outline, LineKind::Boundary, 0, "sheet", true)};
+  int k = 0;
+  auto add = [&](Vec p, Vec q, bool valley) {
+    for (Vec* e : {&p, &q}) {
+      const double t = 2 * std::numbers::pi * unit_hash(k++), r = jitter * std::sqrt(unit_hash(k++));
+      *e += r * Vec(std::cos(t), std::sin(t));
+      *e = (*e / grid).array().round().matrix() * grid;
+    }
+    lines.push_back(line({p, q}, valley ? LineKind::Valley : LineKind::Mountain, valley ? 180 : -180,
+                         "m" + std::to_string(lines.size())));
+  };
+  for (int i = 1; i < n; ++i)
+    for (int j = 0; j < n; ++j) add(P(i, j), P(i, j + 1), i % 2);
+  for (int j = 1; j < n; ++j)
+    for (int i = 0; i < n; ++i) add(P(i, j), P(i + 1, j), (i + j) % 2);
+  return lines;
+}
+
+double smallest_angle_away_from_splits(const CreaseMesh& m) {
+  const std::set<int> split(m.crease_split_vertices.begin(), m.crease_split_vertices.end());
+  double out = 180;
+  for (int f = 0; f < m.F.rows(); ++f) {
+    if (split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2))) continue;
+    out = std::min(out, smallest_angle_of(m, f));
+  }
+  return out;
+}
+
+// On that drawing, ends scattered by up to 0.07 mm (the merge tolerance is
+// 0.0191 mm): without gathering the mesher leaves clusters of junctions and
+// triangles down to about 13°; by default every interior vertex is one point,
+// no triangle is under the 25° bound but beside the vertices that split
+// triangles on two creases, which are as sharp as on the drawing without
+// scatter, and each kind's length differs from the
+// drawing by no more than the moves the summary reports plus the 0.1% the
+// other cleaning is held to (the ends on the outline snap onto it).
+TEST(CreaseMesh, AJitteredMiuraMeshesCleanlyByDefault) {
+  const auto p = pattern_of(jittered_miura(0.07));
+  const auto raw = checked_mesh(p, not_gathering(), "jittered Miura, not gathered");
+  const auto m = checked_mesh(p, {}, "jittered Miura");
+  // Away from the vertices inserted after refinement to split triangles on
+  // two creases, the bound; beside them as on the drawing without scatter
+  // (24.18° there), within 0.1°.
+  EXPECT_GE(smallest_angle_away_from_splits(m), m.summary.min_angle_deg - 1e-9);
+  const auto exact = checked_mesh(pattern_of(jittered_miura(0)), {}, "Miura drawn exactly");
+  EXPECT_GE(m.summary.smallest_angle_deg, exact.summary.smallest_angle_deg - 0.1);
+  EXPECT_LT(raw.summary.smallest_angle_deg, 20);
+  EXPECT_LT(m.F.rows(), raw.F.rows());
+  // Every interior vertex of the design: one mesh vertex within 0.2 mm, where
+  // without gathering most are clusters.
+  int clusters = 0;
+  for (int i = 1; i < 6; ++i)
+    for (int j = 1; j < 6; ++j) {
+      const Vec v(i * 30 + (j % 2 ? 10 : 0), j * 22.5);
+      EXPECT_EQ(vertices_near(m, v, 0.2), 1) << i << " " << j;
+      clusters += vertices_near(raw, v, 0.2) > 1;
+    }
+  EXPECT_GT(clusters, 12);
+  for (LineKind k : {LineKind::Mountain, LineKind::Valley}) {
+    EXPECT_GT(moved_of(m, k), 0) << static_cast<char>(k);
+    EXPECT_LE(std::abs(mesh_length(p, m, k) - drawn_length(p, k)), moved_of(m, k) + 1e-3 * drawn_length(p, k))
+        << static_cast<char>(k);
   }
 }
 

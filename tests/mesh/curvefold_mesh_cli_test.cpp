@@ -221,8 +221,9 @@ TEST(CurvefoldMesh, SummaryNamesWhatCleaningChanged) {
 
 // A vertex drawn as scattered ends (five lines ending at points up to
 // 0.11 mm apart, as a drawing rounded to 0.1 of a unit draws them) is
-// gathered into one point with --gather-ends, and the summary names the
-// lines; without it nothing is gathered, and a negative reach is refused.
+// gathered into one point by default, and the summary names the lines and
+// how far their ends moved by kind; --gather-ends 0 gathers nothing, a
+// reach three times smaller none of these, and a negative reach is refused.
 TEST(CurvefoldMesh, GatherEndsNamesTheLinesItGathered) {
   const std::string svg = std::string(kSquare) +
                           R"(<line id="l0" x1="50" y1="50" x2="74.271" y2="67.634" stroke="#f00"/>)"
@@ -231,15 +232,20 @@ TEST(CurvefoldMesh, GatherEndsNamesTheLinesItGathered) {
                           R"(<line id="l3" x1="49.96" y1="49.97" x2="40.689" y2="21.438" stroke="#00f"/>)"
                           R"(<line id="l4" x1="50.03" y1="49.95" x2="74.301" y2="32.316" stroke="#f00"/>)"
                           "</svg>";
-  const MeshRun on = run_mesh("vertex.svg", svg, "--gather-ends 10");
+  const MeshRun on = run_mesh("vertex.svg", svg);
   ASSERT_EQ(on.status, 0) << on.err;
+  // The ends move to their mean (50.008, 49.996): l0, l2, l4 (M) by 0.0089,
+  // 0.0645 and 0.0510 mm, l1, l3 (V) by 0.0422 and 0.0546 mm, each sum
+  // (0.124433, 0.096779) rounded up to 0.1 µm.
   EXPECT_NE(on.err.find("curvefold-mesh: cleaned: 5 line end(s) of a vertex drawn as scattered points gathered "
-                        "onto one: l0, l1, l2, l3, l4"),
+                        "onto one (ends moved: M 0.1245 mm, V 0.0968 mm): l0, l1, l2, l3, l4"),
             std::string::npos)
       << on.err;
-  const MeshRun off = run_mesh("vertex.svg", svg);
-  ASSERT_EQ(off.status, 0) << off.err;
-  EXPECT_EQ(off.err.find("gathered"), std::string::npos) << off.err;
+  for (const char* off_option : {"--gather-ends 0", "--gather-ends 3"}) {
+    const MeshRun off = run_mesh("vertex.svg", svg, off_option);
+    ASSERT_EQ(off.status, 0) << off.err;
+    EXPECT_EQ(off.err.find("gathered"), std::string::npos) << off_option << ": " << off.err;
+  }
   const MeshRun bad = run_mesh("vertex.svg", svg, "--gather-ends -1");
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(bad.files, std::vector<std::string>{"vertex.svg"});

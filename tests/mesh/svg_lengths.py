@@ -20,6 +20,13 @@ drawn length is corrected for them, each figure printed on its own:
 The merge tolerance is curvefold-mesh's default, 1e-4 of the diagonal of the
 drawing's bounding box.
 
+A third is bounded rather than measured: where curvefold-mesh gathers a vertex
+drawn as scattered line ends into one point (--gather-ends), its summary says
+how far it moved the ends of each kind in all ("ends moved: M 0.0812 mm, ..."),
+and moving a line's end by d changes its length by at most d (the triangle
+inequality). So a kind's mesh length may differ from the corrected drawn one
+by the tolerance plus that sum, and no more; the sum is printed beside it.
+
 usage: svg_lengths.py --mesh PATH/curvefold-mesh [--workdir DIR] [--tolerance F]
                       [--file-tolerance NAME=F ...] SVG_OR_FOLDER...
 Exit 0 when all agree, 1 when one does not, 77 (skipped) when svgelements or
@@ -30,6 +37,7 @@ import argparse
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -157,12 +165,24 @@ def svg_lengths(path):
     return drawn, twice, gaps
 
 
+def gathered_moves(summary):
+    """Per kind, how far curvefold-mesh's summary says gathering moved line ends (mm)."""
+    moved = {"M": 0.0, "V": 0.0}
+    m = re.search(r"gathered onto one \(ends moved: ([^)]*)\)", summary)
+    if m:
+        for kind, mm in re.findall(r"([BMVCFU]) ([0-9.]+) mm", m.group(1)):
+            if kind in moved:
+                moved[kind] = float(mm)
+    return moved
+
+
 def mesh_lengths(mesh_tool, path, workdir):
-    """Mountain and valley lengths of mesh.fold, by the kind each edge was drawn as."""
+    """Mountain and valley lengths of mesh.fold, by the kind each edge was drawn as,
+    and how far gathering moved the ends of each kind."""
     out = os.path.join(workdir, "mesh.fold")
     run = subprocess.run([mesh_tool, path, "-o", out], capture_output=True, text=True)
     if run.returncode != 0:
-        return None, run.stderr.strip()
+        return None, run.stderr.strip(), None
     with open(out) as f:
         doc = json.load(f)
     xy = doc["vertices_coords"]
@@ -171,7 +191,7 @@ def mesh_lengths(mesh_tool, path, workdir):
     for (a, b), s in zip(doc["edges_vertices"], doc["curvefold:edges_source"]):
         if s >= 0 and drawn[s] in totals:
             totals[drawn[s]] += math.dist(xy[a], xy[b])
-    return totals, ""
+    return totals, "", gathered_moves(run.stderr)
 
 
 def main():
@@ -211,7 +231,7 @@ def main():
     with tempfile.TemporaryDirectory(dir=args.workdir) as work:
         for path in files:
             drawn, twice, gaps = svg_lengths(path)
-            got, err = mesh_lengths(args.mesh, path, work)
+            got, err, moved = mesh_lengths(args.mesh, path, work)
             name = os.path.relpath(path)
             if got is None:
                 print(f"FAIL {name}: curvefold-mesh refused it: {err}")
@@ -220,7 +240,8 @@ def main():
             tolerance = file_tolerance.get(os.path.basename(path), args.tolerance)
             for kind in ("M", "V"):
                 w, g = drawn[kind] - twice[kind] + gaps[kind], got[kind]
-                ok = abs(g - w) <= tolerance * w + 1e-6
+                # The tolerance, plus the bound on what gathered ends can change.
+                ok = abs(g - w) <= tolerance * w + moved[kind] + 1e-6
                 failed += not ok
                 rel = (g - w) / w * 100 if w > 0 else 0.0
                 raw = (g - drawn[kind]) / drawn[kind] * 100 if drawn[kind] > 0 else 0.0
@@ -228,6 +249,12 @@ def main():
                     f"{'ok  ' if ok else 'FAIL'} {name} {kind}: svgelements {drawn[kind]:.3f} mm drawn, "
                     f"{twice[kind]:.3f} drawn twice, {gaps[kind]:+.3f} closing gaps; mesh {g:.3f} mm "
                     f"({rel:+.3f}%; {raw:+.3f}% against the drawn length)"
+                    + (
+                        f"; gathering moved ends {moved[kind]:.4f} mm, allowed "
+                        f"{(tolerance * w + moved[kind]) / w * 100:.3f}%"
+                        if moved[kind] > 0 and w > 0
+                        else ""
+                    )
                 )
     print(f"svg_lengths: {len(files)} files, {failed} disagreements")
     return 1 if failed else 0
