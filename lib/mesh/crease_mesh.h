@@ -53,8 +53,7 @@ struct MeshOptions {
   /// The ends of three or more lines lying within this × merge_tolerance_mm
   /// of each other are one vertex drawn as scattered ends (a drawing whose
   /// coordinates were rounded coarser than the merge tolerance) and move to
-  /// one point: the end where most drawn segments already meet (lines
-  /// passing through count twice), else their mean. Only a
+  /// one point: where most of them already meet, else their mean. Only a
   /// group no wider than that, of distinct lines each at least 4 times that
   /// long, is gathered. <= 0: none. The default, 10 (a reach of 1e-3 of the
   /// diagonal at the default merge tolerance), gathers vertices scattered by

@@ -112,10 +112,14 @@ std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double t
 // at a hub of seven lines, 0.1 of an Illustrator unit), and merging and
 // snapping them one by one onto each other's lines leaves a cluster of
 // junctions joined by hundredth-of-a-mm edges. They all move to one point:
-// the end where most drawn segments already meet (within `tolerance`; lines
-// passing through count twice, so ends overshooting a crossing of two lines
-// come back to it, and as junctions a hair apart are joined, the one with
-// fewer segments moves), else their mean.
+// where most of them already meet (within `tolerance`), else their mean.
+// (Counting the points of lines passing there too, or the last point before
+// each end, so that ends overshooting a crossing come back to it, moved
+// HexSpiralTess's hubs onto points of the 0.5 mm curls its spirals start
+// with: 19 edges under 0.01 mm instead of 4, a 12.9° triangle instead of
+// 16.3°. The cost: a vertex drawn as two junctions a hair apart whose
+// lines' ends are on both can gather onto the one fewer lines pass, leaving
+// the line that passes the other with a last segment a hair long.)
 // Only a tight group is gathered: ends linked within `reach` whose group is
 // no wider than `reach`, of distinct lines each at least `kGatherLength`
 // times `reach` long and with one end in the group (so no line collapses and
@@ -136,10 +140,8 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
   std::vector<int> ends;
   for (size_t i = 0; i < raw.size(); ++i)
     if (degree[i] == 1) ends.push_back(static_cast<int>(i));
-  Grid grid(reach), points(tolerance);
+  Grid grid(reach);
   for (size_t k = 0; k < ends.size(); ++k) grid.add_box(raw[ends[k]], raw[ends[k]], static_cast<int>(k));
-  for (size_t i = 0; i < raw.size(); ++i)
-    if (degree[i] > 0) points.add_box(raw[i], raw[i], static_cast<int>(i));
   DisjointSets uf(ends.size());
   for (size_t k = 0; k < ends.size(); ++k)
     grid.near(raw[ends[k]], reach, [&](int j) {
@@ -164,7 +166,7 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
     int most = 1;
     for (int v : g) {
       int n = 0;
-      points.near(raw[v], tolerance, [&](int w) { n += (raw[v] - raw[w]).norm() <= tolerance ? degree[w] : 0; });
+      for (int w : g) n += (raw[v] - raw[w]).norm() <= tolerance;
       if (n > most) most = n, at = raw[v];
     }
     double spread = 0;

@@ -23,7 +23,7 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 /// unassigned crease, whose length a stretch shared with another crease
 /// would take (so near-tangent curves move onto a chord instead). Before
 /// all that, the ends of three or more lines lying within `gather` of each
-/// other (0: none) become one point, the end where most drawn segments already meet, else
+/// other (0: none) become one point, where most of them already meet, else
 /// their mean: a vertex drawn as scattered ends (coordinates rounded coarser
 /// than the merge tolerance).
 SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,

@@ -412,9 +412,10 @@ TEST(CreaseMesh, ClustersOfDrawnLinesLeaveNoTriangleSharperThanTheInput) {
 // A hub drawn as two junctions a hair apart (HexSpiralTess: a valley ends
 // 0.075 mm short of the hub of five other creases, on a mountain running on
 // to it) is one vertex: the junction with fewer lines moves onto the other,
-// and the summary names the line that joined them. By default the ends
-// there are gathered first, onto the same junction (the one where more
-// segments meet), and the summary names them as gathered.
+// and the summary names the line that joined them. (Gathering off: by
+// default the five ends there are gathered first, onto near_hub where three
+// of them meet, and `link`'s last segment, from the hub it passes to
+// near_hub, is left 0.02 mm long; see gathered_ends.)
 TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
   const Vec hub(50, 50), near_hub = hub + Vec(0.02, 0);  // merge tolerance 0.0141 mm here
   auto p =
@@ -425,33 +426,28 @@ TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
                   line({near_hub, {90, 20}}, LineKind::Valley, 90, "b")});
   MeshOptions no_gathering;
   no_gathering.gather_ends = 0;
-  for (const bool gathering : {false, true}) {
-    SCOPED_TRACE(gathering ? "gathering" : "not gathering");
-    const auto m = checked_mesh(p, gathering ? MeshOptions{} : no_gathering, "two junctions");
-    bool named = false;
-    for (const auto& c : m.summary.cleaned)
-      named |= c.find(gathering ? "gathered onto one (ends moved: M 0.0201 mm, V 0.0401 mm): link, a, b"
-                                : "joined to it: link") != std::string::npos;
-    EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned.back());
-    int at_hub = 0, near = 0;
-    for (int v = 0; v < m.V.rows(); ++v) {
-      const double d = (Vec(m.V.row(v).transpose()) - hub).norm();
-      at_hub += d < 1e-9;
-      near += d >= 1e-9 && d < 0.1;
-    }
-    EXPECT_EQ(at_hub, 1);
-    EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+  const auto m = checked_mesh(p, no_gathering, "two junctions");
+  bool named = false;
+  for (const auto& c : m.summary.cleaned) named |= c.find("joined to it: link") != std::string::npos;
+  EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned.back());
+  int at_hub = 0, near = 0;
+  for (int v = 0; v < m.V.rows(); ++v) {
+    const double d = (Vec(m.V.row(v).transpose()) - hub).norm();
+    at_hub += d < 1e-9;
+    near += d >= 1e-9 && d < 0.1;
   }
+  EXPECT_EQ(at_hub, 1);
+  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
 }
 
 // Lines overshooting a junction by a hair (comet: two valleys crossing at a
 // hub run on 0.033 mm past it, one onto a facet line's end) end at it: a
 // line's last segment under twice the merge tolerance from a junction folds
 // onto it, with the other line ending there, and the summary names the
-// stubs. The valleys lose only the stubs' length. By default the stubs'
-// ends and the facet's are a vertex drawn as scattered ends and are
-// gathered first, onto the crossing, where most drawn points meet: the same
-// mesh around the hub, named as gathered.
+// stubs. The valleys lose only the stubs' length. By default the ends there
+// are a vertex drawn as scattered ends and are gathered first (`up` and
+// `x2` onto x1's end, where the facet starts), and the stub left joins the
+// crossing: the same vertex at the hub, the same valley length.
 TEST(CreaseMesh, StubsAHairPastAJunctionFoldOntoIt) {
   const Vec hub(50, 50);
   const Vec d1 = Vec(1, 1).normalized(), d2 = Vec(1, -1).normalized();
@@ -471,10 +467,14 @@ TEST(CreaseMesh, StubsAHairPastAJunctionFoldOntoIt) {
       if (c.find("stub(s) a hair past a junction folded onto it") != std::string::npos) stubs = c;
       if (c.find("gathered onto one") != std::string::npos) gathered = c;
     }
-    const std::string& named = gathering ? gathered : stubs;
-    EXPECT_NE(named.find(gathering ? "3 line end(s)" : "2 stub(s)"), std::string::npos) << named;
-    EXPECT_NE(named.find("x1"), std::string::npos) << named;
-    EXPECT_NE(named.find("x2"), std::string::npos) << named;
+    if (gathering) {
+      EXPECT_NE(gathered.find("2 line end(s)"), std::string::npos) << gathered;
+      EXPECT_NE(gathered.find("x2, up"), std::string::npos) << gathered;
+    } else {
+      EXPECT_NE(stubs.find("2 stub(s)"), std::string::npos) << stubs;
+      EXPECT_NE(stubs.find("x1"), std::string::npos) << stubs;
+      EXPECT_NE(stubs.find("x2"), std::string::npos) << stubs;
+    }
     int at_hub = 0, near = 0;
     for (int v = 0; v < m.V.rows(); ++v) {
       const double dist = (Vec(m.V.row(v).transpose()) - hub).norm();
