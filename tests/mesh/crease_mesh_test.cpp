@@ -409,6 +409,18 @@ TEST(CreaseMesh, ClustersOfDrawnLinesLeaveNoTriangleSharperThanTheInput) {
     }
 }
 
+// One mesh vertex exactly at `hub` and no other within 0.1 mm of it.
+void expect_one_vertex_at(const CreaseMesh& m, Vec hub) {
+  int at_hub = 0, near = 0;
+  for (int v = 0; v < m.V.rows(); ++v) {
+    const double d = (Vec(m.V.row(v).transpose()) - hub).norm();
+    at_hub += d < 1e-9;
+    near += d >= 1e-9 && d < 0.1;
+  }
+  EXPECT_EQ(at_hub, 1);
+  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+}
+
 // A hub drawn as two junctions a hair apart (HexSpiralTess: a valley ends
 // 0.075 mm short of the hub of five other creases, on a mountain running on
 // to it) is one vertex: the junction with fewer lines moves onto the other,
@@ -430,14 +442,7 @@ TEST(CreaseMesh, JunctionsAHairApartAreJoined) {
   bool named = false;
   for (const auto& c : m.summary.cleaned) named |= c.find("joined to it: link") != std::string::npos;
   EXPECT_TRUE(named) << (m.summary.cleaned.empty() ? "nothing cleaned" : m.summary.cleaned.back());
-  int at_hub = 0, near = 0;
-  for (int v = 0; v < m.V.rows(); ++v) {
-    const double d = (Vec(m.V.row(v).transpose()) - hub).norm();
-    at_hub += d < 1e-9;
-    near += d >= 1e-9 && d < 0.1;
-  }
-  EXPECT_EQ(at_hub, 1);
-  EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+  expect_one_vertex_at(m, hub);
 }
 
 // Lines overshooting a junction by a hair (comet: two valleys crossing at a
@@ -475,14 +480,7 @@ TEST(CreaseMesh, StubsAHairPastAJunctionFoldOntoIt) {
       EXPECT_NE(stubs.find("x1"), std::string::npos) << stubs;
       EXPECT_NE(stubs.find("x2"), std::string::npos) << stubs;
     }
-    int at_hub = 0, near = 0;
-    for (int v = 0; v < m.V.rows(); ++v) {
-      const double dist = (Vec(m.V.row(v).transpose()) - hub).norm();
-      at_hub += dist < 1e-9;
-      near += dist >= 1e-9 && dist < 0.1;
-    }
-    EXPECT_EQ(at_hub, 1);
-    EXPECT_EQ(near, 0) << "vertices within 0.1 mm of the hub";
+    expect_one_vertex_at(m, hub);
     EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 60, 1e-9);
   }
 }
@@ -766,8 +764,10 @@ TEST(CreaseMesh, DistinctNearbyVerticesAndExactVerticesAreNotGathered) {
   std::vector<Line> lines{square(0, 0, 100, "sheet"), line({a, b}, LineKind::Valley, 90, "link")};
   for (int i = 0; i < 3; ++i) {
     const double t = (i - 1) * 0.9;
-    lines.push_back(line({a, a + 30 * Vec(-std::cos(t), std::sin(t))}, LineKind::Mountain, -90, "a" + std::to_string(i)));
-    lines.push_back(line({b, b + 30 * Vec(std::cos(t), std::sin(t))}, LineKind::Mountain, -90, "b" + std::to_string(i)));
+    lines.push_back(
+        line({a, a + 30 * Vec(-std::cos(t), std::sin(t))}, LineKind::Mountain, -90, "a" + std::to_string(i)));
+    lines.push_back(
+        line({b, b + 30 * Vec(std::cos(t), std::sin(t))}, LineKind::Mountain, -90, "b" + std::to_string(i)));
   }
   const auto p = pattern_of(lines);
   expect_not_gathered(p, "two vertices 0.1 mm apart");
@@ -789,7 +789,8 @@ TEST(CreaseMesh, AGatheredVertexKeepsItsDrawnAngle) {
   std::vector<Line> lines{square(0, 0, 100, "sheet")};
   for (int i = 0; i < 4; ++i)
     lines.push_back(line({hub + off[i], hub + off[i] + 30 * Vec(std::cos(dir[i]), std::sin(dir[i]))},
-                         i % 2 ? LineKind::Valley : LineKind::Mountain, i % 2 ? 90 : -90, "l" + std::to_string(i)));
+                         i % 2 ? LineKind::Valley : LineKind::Mountain, i % 2 ? 90 : -90,
+                         "l" + std::to_string(i)));
   const auto p = pattern_of(lines);
   const auto m = checked_mesh(p, {}, "sharp scattered vertex");
   ASSERT_NE(gathered_line(m), "");
