@@ -113,6 +113,13 @@ std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double t
 // snapping them one by one onto each other's lines leaves a cluster of
 // junctions joined by hundredth-of-a-mm edges. They all move to one point:
 // where most of them already meet (within `tolerance`), else their mean.
+// (Counting the points of lines passing there too, or the last point before
+// each end, so that ends overshooting a crossing come back to it, moved
+// HexSpiralTess's hubs onto points of the 0.5 mm curls its spirals start
+// with: 19 edges under 0.01 mm instead of 4, a 12.9° triangle instead of
+// 16.3°. The cost: a vertex drawn as two junctions a hair apart whose
+// lines' ends are on both can gather onto the one fewer lines pass, leaving
+// the line that passes the other with a last segment a hair long.)
 // Only a tight group is gathered: ends linked within `reach` whose group is
 // no wider than `reach`, of distinct lines each at least `kGatherLength`
 // times `reach` long and with one end in the group (so no line collapses and
@@ -166,7 +173,10 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
     for (int v : g) spread = std::max(spread, (raw[v] - at).norm());
     if (spread <= tolerance) continue;
     for (int v : g)
-      if (raw[v] != at) raw[v] = at, out.push_back({Cleaning::Kind::Gathered, v_line[v], -1});
+      if (raw[v] != at) {
+        out.push_back({Cleaning::Kind::Gathered, v_line[v], -1, (raw[v] - at).norm()});
+        raw[v] = at;
+      }
   }
   return out;
 }
