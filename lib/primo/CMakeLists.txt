@@ -20,11 +20,13 @@ add_library(cf_primo STATIC
   mesh_topology.cpp
   primo_consensus_restart.cpp
   primo_local_steps.cpp
+  primo_quasi_newton.cpp
   primo_rest_geometry.cpp
   primo_setup.cpp
   primo_solve.cpp
   primo_solver.cpp
-  primo_system.cpp)
+  primo_system.cpp
+  secant_history.cpp)
 target_include_directories(cf_primo PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(cf_primo SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cf_primo

@@ -108,8 +108,9 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
                                     double& predicted) {
   const PrimoOptions& o = opt;
   const bool gain_rule = o.lag_min_gain > 0;
+  const bool quasi = o.quasi_newton > 0;
   Eigen::VectorXd u;
-  bool lagged = o.reuse_factorization && factor_valid && !run.need_refactor;
+  bool lagged = (o.reuse_factorization || quasi) && factor_valid && !run.need_refactor;
   bool accepted = false;
   for (;;) {
     Timer t;
@@ -123,6 +124,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     // pivots, skip it for a few iterations (exact_skip.h).
     if (o.exact_hessian && !lagged && run.exact_skip.skip()) curvature = Curvature::clamped;
     assemble(!lagged, damping, curvature);
+    add_secant_pair();
     is.assembly_s += t.seconds();
     if (!lagged) {
       t.reset();
@@ -155,7 +157,16 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       factor_valid = true;
     }
     t.reset();
-    u = chol.solve(-g);
+    is.secant_pairs = 0;
+    if (quasi && run.secants.size() > 0) {
+      // L-BFGS on the factor; a direction that is not a descent one gives way to the factor's own.
+      u = run.secants.apply(-g, [&](const Eigen::VectorXd& r) { return Eigen::VectorXd(chol.solve(r)); });
+      if (u.allFinite() && -g.dot(u) > 0)
+        is.secant_pairs = run.secants.size();
+      else
+        run.secants.clear();
+    }
+    if (is.secant_pairs == 0) u = chol.solve(-g);
     is.solve_s += t.seconds();
     if (!u.allFinite()) throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
     predicted = -g.dot(u);  // decrease the quadratic model of this factor promises
@@ -164,7 +175,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     // The Newton decrement falls fast under a fresh factor; when a lagged
     // one no longer halves it per iteration, convergence has slowed to a
     // crawl and a refactorisation pays for itself.
-    if (lagged && !gain_rule && predicted > 0.5 * run.prev_decrement) {
+    if (lagged && !gain_rule && !quasi && predicted > 0.5 * run.prev_decrement) {
       lagged = false;
       is.lagged_rejected = true;
       continue;
@@ -196,8 +207,10 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
         lambda *= 2;
       }
     }
+    bool moved_off = false;
     if (accepted && !lagged && curvature == Curvature::clamped && o.negative_curvature)
-      negative_curvature_step(u, lambda, is, trial, trial2, E1);
+      moved_off = negative_curvature_step(u, lambda, is, trial, trial2, E1);
+    if (accepted && !moved_off) record_step(u, lambda);
     is.projection_s += t.seconds();
     is.halvings = halvings;
     is.lambda = accepted ? lambda : 0;
@@ -327,11 +340,28 @@ bool PrimoSolver::Impl::step_control(double E_before, double E_after, double pre
     good_step = is.halvings == 0 && decrease >= 0.5 * predicted;
   }
   run.need_refactor = !good_step;
+  if (o.quasi_newton > 0) {
+    // Quasi-Newton on a kept factor: refactor after quasi_newton_lag
+    // iterations on it, or after a step whose line search struggled.
+    run.lag_count = is.refactored ? 0 : run.lag_count + 1;
+    run.need_refactor = is.halvings > 1 || run.lag_count >= o.quasi_newton_lag;
+    // A step that removed more than half the energy is a transient (a fold
+    // step's prediction corrected, 1.6e5 -> 341 -> 21.5 on shell6), where
+    // fresh Newton steps converge fast and secant pairs describe nothing
+    // that lasts: refactor, and start the history afresh.
+    if (rel > 0.5) {
+      run.need_refactor = true;
+      run.secants.clear();
+      run.step_pending = false;
+    }
+    if (!is.refactored && rel < o.tolerance) run.need_refactor = true;
+  }
   run.prev_decrement = predicted;
   // Under lag_min_gain only a fresh factor may declare convergence: a
   // stale one's tiny steps would fake it, so it hands over to a fresh one.
   if (gain_rule && !is.refactored && rel < o.tolerance) run.need_refactor = true;
-  return E_after <= energy_floor || (rel < o.tolerance && (is.refactored || (!gain_rule && good_step)));
+  return E_after <= energy_floor ||
+         (rel < o.tolerance && (is.refactored || (!gain_rule && o.quasi_newton <= 0 && good_step)));
 }
 
 SolveStats PrimoSolver::solve() {

@@ -29,6 +29,8 @@ double PrimoSolver::prism_half_height() const { return m->h; }
 void PrimoSolver::drop_factorization() {
   m->factor_valid = false;
   m->run.need_refactor = false;
+  m->run.secants.clear();
+  m->run.step_pending = false;
 }
 
 void PrimoSolver::set_fixed(int unit, bool fixed) {

@@ -61,6 +61,12 @@ struct PrimoOptions {
   /// curvature direction (found by power iteration on the clamped factor), as far as the energy
   /// keeps dropping: a saddle is left in one iteration instead of at a geometric rate.
   bool negative_curvature = true;
+  /// > 0: quasi-Newton steps on a kept factor. The last fresh factor is the initial inverse Hessian
+  /// of an L-BFGS update from the last quasi_newton steps' secant pairs (secant_history.h), kept for
+  /// up to quasi_newton_lag iterations while its steps need at most one halving. 0: off.
+  int quasi_newton = 0;
+  /// Iterations at most on one factor under quasi_newton (then a fresh factorisation).
+  int quasi_newton_lag = 8;
 };
 
 /// Figures of one Newton-type iteration.
@@ -77,6 +83,7 @@ struct IterationStats {
   double negative_step = 0;      ///< length τ of the accepted move along negative curvature (0: none)
   double negative_ratio = 0;     ///< vᵀNv / vᵀMv of that direction (> 1: negative curvature)
   bool lagged_rejected = false;  ///< a step with the lagged factor was tried first and rejected
+  int secant_pairs = 0;          ///< quasi_newton: secant pairs that corrected the step (0: a plain factor step)
   int local_sweeps = 0;          ///< local shape-matching sweeps kept before the global step
   double max_rotation = 0;       ///< radians: largest unit rotation of the accepted global step
   double local_s = 0;            ///< seconds in local sweeps

@@ -20,6 +20,7 @@
 #include "primo/mesh_topology.h"
 #include "primo/primo_solver.h"
 #include "primo/rigid_motion.h"
+#include "primo/secant_history.h"
 
 namespace cf::primo {
 
@@ -123,6 +124,14 @@ struct PrimoSolver::Impl {
     bool far = true;  // run local sweeps before the next global step
     // exact_hessian: when to skip the exact Hessian (exact_skip.h).
     ExactSkip exact_skip;
+    // quasi_newton: the secant pairs, the last accepted step (twists at the
+    // centroids it started from) with the gradient and centroids there, and
+    // the iterations taken on the current factor.
+    SecantHistory secants;
+    bool step_pending = false;
+    Eigen::VectorXd step, step_g;
+    std::vector<Vector3d> step_centroid;
+    int lag_count = 0;
   } run;
   // The caller changed the problem (poses, hinges, motions, fixed units):
   // start step control afresh; the factor stays usable as a lagged one.
@@ -130,7 +139,12 @@ struct PrimoSolver::Impl {
     const bool stale = run.need_refactor;
     run = RunState{};
     run.need_refactor = stale;
+    run.secants = SecantHistory(opt.quasi_newton);
   }
+  // quasi_newton: the secant pair of the last accepted step, from the
+  // gradient just assembled at its end (primo_quasi_newton.cpp).
+  void add_secant_pair();
+  void record_step(const Eigen::VectorXd& u, double lambda);
 
   // Rotation consensus restart: a scalar weighted graph Laplacian over the
   // units, lower triangle, pattern and symbolic analysis built on first use.

@@ -2,4 +2,5 @@ cf_add_module_test(primo
   bilinear_energy_test.cpp
   exact_skip_test.cpp
   horn_fit_test.cpp
+  secant_history_test.cpp
   primo_solver_test.cpp)

@@ -397,6 +397,38 @@ TEST(PrimoSolver, LaggedFactorisationReachesTheSameShape) {
   EXPECT_LE(factorizations[1], factorizations[0]);
 }
 
+TEST(PrimoSolver, QuasiNewtonOnAKeptFactorReachesTheSameShape) {
+  const int nx = 12;
+  const Mesh m = grid(nx, 2);
+  // Exact Newton on a fresh factor every iteration (what folding used), then
+  // L-BFGS on a factor kept for up to 8 iterations.
+  Eigen::MatrixX3d shapes[2];
+  int factorizations[2], secant_steps = 0;
+  for (int mode = 0; mode < 2; ++mode) {
+    PrimoOptions o;
+    o.exact_hessian = true;
+    o.reuse_factorization = false;
+    o.quasi_newton = mode == 1 ? 8 : 0;
+    o.tolerance = 1e-12;
+    o.max_iterations = 200;
+    o.edge_weight = 100;  // a stiff stretch term: the bend is a soft mode
+    PrimoSolver s(m.V, m.F, o);
+    bend_strip(s, nx, 1.2);
+    const SolveStats st = s.solve();
+    EXPECT_TRUE(st.converged) << "mode " << mode;
+    for (const IterationStats& it : st.iterations) {
+      if (mode == 0) EXPECT_EQ(it.secant_pairs, 0);
+      if (it.secant_pairs > 0) ++secant_steps;
+      if (mode == 0 || it.lambda == 0) EXPECT_TRUE(it.refactored || it.lambda == 0);
+    }
+    shapes[mode] = s.vertices();
+    factorizations[mode] = st.factorizations;
+  }
+  EXPECT_GT(secant_steps, 0);
+  EXPECT_LT((shapes[0] - shapes[1]).cwiseAbs().maxCoeff(), 1e-5 * bbox_diagonal(m.V));
+  EXPECT_LT(factorizations[1], factorizations[0]);
+}
+
 TEST(PrimoSolver, UnitsMoveRigidly) {
   const int nx = 10;
   const Mesh m = grid(nx, 2);
@@ -535,6 +567,35 @@ TEST(PrimoSolver, ThreadCountDoesNotChangeABit) {
     for (const IterationStats& it : st.iterations) energies[t - 1].push_back(it.energy);
     out[t - 1] = s.vertices();
   }
+  for (int t = 1; t < 3; ++t) {
+    ASSERT_EQ(energies[t], energies[0]);
+    EXPECT_EQ(std::memcmp(out[t].data(), out[0].data(), sizeof(double) * size_t(out[0].size())), 0);
+  }
+}
+
+TEST(PrimoSolver, QuasiNewtonThreadCountDoesNotChangeABit) {
+  const int nx = 48;
+  const Mesh m = grid(nx, 4);  // 384 faces, above the parallel threshold
+  Eigen::MatrixX3d out[3];
+  std::vector<double> energies[3];
+  int secant_steps = 0;
+  for (int t = 1; t <= 3; ++t) {
+    PrimoOptions o;
+    o.threads = t;
+    o.max_iterations = 12;
+    o.edge_weight = 100;
+    o.exact_hessian = true;
+    o.quasi_newton = 8;
+    PrimoSolver s(m.V, m.F, o);
+    bend_strip(s, nx, 1.2);
+    const SolveStats st = s.solve();
+    for (const IterationStats& it : st.iterations) {
+      energies[t - 1].push_back(it.energy);
+      if (it.secant_pairs > 0) ++secant_steps;
+    }
+    out[t - 1] = s.vertices();
+  }
+  EXPECT_GT(secant_steps, 0);
   for (int t = 1; t < 3; ++t) {
     ASSERT_EQ(energies[t], energies[0]);
     EXPECT_EQ(std::memcmp(out[t].data(), out[0].data(), sizeof(double) * size_t(out[0].size())), 0);
