@@ -122,7 +122,8 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
                                             : Curvature::none;
     // exact_hessian: while the exact Hessian keeps meeting non-positive
     // pivots, skip it for a few iterations (exact_skip.h).
-    if (o.exact_hessian && !lagged && run.exact_skip.skip()) curvature = Curvature::clamped;
+    const bool skipped = o.exact_hessian && !lagged && run.exact_skip.skip();
+    if (skipped) curvature = Curvature::clamped;
     assemble(!lagged, damping, curvature);
     add_secant_pair();
     is.assembly_s += t.seconds();
@@ -157,8 +158,14 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       factor_valid = true;
     }
     t.reset();
+    // quasi_newton: only a factor of the slide (clamped after the exact
+    // Hessian met non-positive pivots twice in a row, exact_skip.h) is kept
+    // and corrected; where exact and clamped steps alternate (the curved
+    // pleat) the exact ones converge the step and are left alone.
+    if (!lagged)
+      run.factor_clamped = curvature == Curvature::clamped && (skipped || run.exact_skip.pending() > 0);
     is.secant_pairs = 0;
-    if (quasi && run.secants.size() > 0) {
+    if (quasi && run.factor_clamped && run.secants.size() > 0) {
       // L-BFGS on the factor; a direction that is not a descent one gives way to the factor's own.
       u = run.secants.apply(-g, [&](const Eigen::VectorXd& r) { return Eigen::VectorXd(chol.solve(r)); });
       if (u.allFinite() && -g.dot(u) > 0)
@@ -344,7 +351,7 @@ bool PrimoSolver::Impl::step_control(double E_before, double E_after, double pre
     // Quasi-Newton on a kept factor: refactor after quasi_newton_lag
     // iterations on it, or after a step whose line search struggled.
     run.lag_count = is.refactored ? 0 : run.lag_count + 1;
-    run.need_refactor = is.halvings > 1 || run.lag_count >= o.quasi_newton_lag;
+    run.need_refactor = is.halvings > 1 || run.lag_count >= o.quasi_newton_lag || !run.factor_clamped;
     // A step that removed more than half the energy is a transient (a fold
     // step's prediction corrected, 1.6e5 -> 341 -> 21.5 on shell6), where
     // fresh Newton steps converge fast and secant pairs describe nothing

@@ -132,6 +132,7 @@ struct PrimoSolver::Impl {
     Eigen::VectorXd step, step_g;
     std::vector<Vector3d> step_centroid;
     int lag_count = 0;
+    bool factor_clamped = false;  // the factor at hand is of clamped curvature
   } run;
   // The caller changed the problem (poses, hinges, motions, fixed units):
   // start step control afresh; the factor stays usable as a lagged one.

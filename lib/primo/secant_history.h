@@ -22,7 +22,8 @@ class SecantHistory {
   bool add(const Eigen::VectorXd& s, const Eigen::VectorXd& y);
   /// H·g by the two-loop recursion: H the inverse-Hessian approximation that applies h0 (the
   /// initial inverse, a symmetric positive definite map) corrected by the kept pairs, newest last.
-  Eigen::VectorXd apply(const Eigen::VectorXd& g, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& h0) const;
+  Eigen::VectorXd apply(const Eigen::VectorXd& g,
+                        const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& h0) const;
 
   int size() const { return int(pairs_.size()); }
   void clear() { pairs_.clear(); }

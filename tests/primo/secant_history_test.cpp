@@ -91,7 +91,7 @@ TEST(SecantHistory, SkipsPairsOfNonPositiveCurvatureAndFallsBackToH0) {
   const auto h0 = [](const Vec& r) { return Vec(2 * r); };
   SecantHistory history(4);
   const Vec s = Vec::Unit(3, 0), g(Vec::LinSpaced(3, 1, 3));
-  EXPECT_FALSE(history.add(s, -s));             // sᵀy < 0: a negative curvature
+  EXPECT_FALSE(history.add(s, -s));               // sᵀy < 0: a negative curvature
   EXPECT_FALSE(history.add(s, Vec::Unit(3, 1)));  // sᵀy = 0
   EXPECT_EQ(history.size(), 0);
   EXPECT_EQ(history.apply(g, h0), 2 * g);  // no pair: the initial inverse alone
