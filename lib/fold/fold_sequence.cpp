@@ -116,7 +116,8 @@ void trace_solve(const std::function<void(const std::string&)>& trace, int step,
                      (st.restarted ? ", restart" : "") + " |";
   for (const primo::IterationStats& it : st.iterations)
     line += " [" + format_number(it.energy) + " l" + format_number(it.lambda) + " h" +
-            std::to_string(it.halvings) + " i" + std::to_string(it.indefinite) + (it.refactored ? " f" : "") + "]";
+            std::to_string(it.halvings) + " i" + std::to_string(it.indefinite) + (it.refactored ? " f" : "") +
+            (it.secant_pairs > 0 ? " q" + std::to_string(it.secant_pairs) : "") + "]";
   trace(line);
 }
 
@@ -186,6 +187,14 @@ struct FoldSequence::Impl {
     // ratio vᵀNv/vᵀMv > 2 keeps curved-pleat converging but leaves shell6
     // where it was (0.062/0.217/0.471) at 97 CPU s.
     p.negative_curvature = false;
+    // No quasi-Newton steps on a kept factor (PrimoOptions::quasi_newton,
+    // lib/primo/README.md "Solving a step"): memory 8, 3 iterations a factor,
+    // shell6 at 3x edge, --step 5 --max-angle 15: 69/42/51 factorisations a
+    // step instead of 140/73/73 and step 1 lower (0.0556 against 0.0600), but
+    // the predictions of steps 2-3 were then rejected and the energy at the
+    // cap rose to 0.91 and 10.4 (against 0.215 and 0.478); the bench's pleat
+    // took 20.8/33.6 iterations a step at 2.5k/10k instead of 12.2/15.6 (a
+    // step 17.4/27.8 factorisations' worth against 17.5/21.8).
     return p;
   }
 

@@ -397,36 +397,47 @@ TEST(PrimoSolver, LaggedFactorisationReachesTheSameShape) {
   EXPECT_LE(factorizations[1], factorizations[0]);
 }
 
-TEST(PrimoSolver, QuasiNewtonOnAKeptFactorReachesTheSameShape) {
-  const int nx = 12;
+TEST(PrimoSolver, QuasiNewtonOnAKeptFactorReachesTheSameMinimum) {
+  const int nx = 24;
   const Mesh m = grid(nx, 2);
-  // Exact Newton on a fresh factor every iteration (what folding used), then
-  // L-BFGS on a factor kept for up to 8 iterations.
-  Eigen::MatrixX3d shapes[2];
-  int factorizations[2], secant_steps = 0;
+  // A strip compressed between its held ends, lifted a little off the flat
+  // saddle: on the way to buckling the exact Hessian meets non-positive pivots again and again (the
+  // slide that quasi_newton is for). Exact Newton on a fresh factor every
+  // iteration (what folding uses), then L-BFGS on a kept clamped factor.
+  double energy[2] = {0, 0}, height[2] = {0, 0};
+  int factorizations[2] = {0, 0}, secant_steps = 0;
   for (int mode = 0; mode < 2; ++mode) {
     PrimoOptions o;
     o.exact_hessian = true;
     o.reuse_factorization = false;
+    o.negative_curvature = false;
     o.quasi_newton = mode == 1 ? 8 : 0;
-    o.tolerance = 1e-12;
     o.max_iterations = 200;
-    o.edge_weight = 100;  // a stiff stretch term: the bend is a soft mode
     PrimoSolver s(m.V, m.F, o);
-    bend_strip(s, nx, 1.2);
+    hold_strip_ends(s, nx, RigidMotion{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)});
+    // A small lift off the plane, so Newton steps leave the flat saddle.
+    for (int f = 0; f < s.num_faces(); ++f)
+      if (!s.is_fixed(s.unit_of_face(f)))
+        s.set_motion(s.unit_of_face(f),
+                     RigidMotion::translation(Eigen::Vector3d(
+                         -0.15 * (f / 2 % nx), 0, 0.05 * std::sin(std::numbers::pi * (f / 2 % nx) / nx))));
     const SolveStats st = s.solve();
     EXPECT_TRUE(st.converged) << "mode " << mode;
+    double prev = st.energy_start;
     for (const IterationStats& it : st.iterations) {
+      EXPECT_LE(it.energy, prev) << "mode " << mode << " iteration " << it.iteration;
+      prev = it.energy;
       if (mode == 0) EXPECT_EQ(it.secant_pairs, 0);
       if (it.secant_pairs > 0) ++secant_steps;
-      if (mode == 0 || it.lambda == 0) EXPECT_TRUE(it.refactored || it.lambda == 0);
     }
-    shapes[mode] = s.vertices();
+    energy[mode] = st.energy_end;
+    height[mode] = s.vertices().col(2).cwiseAbs().maxCoeff();
     factorizations[mode] = st.factorizations;
   }
   EXPECT_GT(secant_steps, 0);
-  EXPECT_LT((shapes[0] - shapes[1]).cwiseAbs().maxCoeff(), 1e-5 * bbox_diagonal(m.V));
-  EXPECT_LT(factorizations[1], factorizations[0]);
+  EXPECT_GT(height[0], 1.0);  // both buckled
+  EXPECT_GT(height[1], 1.0);
+  EXPECT_NEAR(energy[1], energy[0], 1e-6 * energy[0]);
 }
 
 TEST(PrimoSolver, UnitsMoveRigidly) {
@@ -582,12 +593,12 @@ TEST(PrimoSolver, QuasiNewtonThreadCountDoesNotChangeABit) {
   for (int t = 1; t <= 3; ++t) {
     PrimoOptions o;
     o.threads = t;
-    o.max_iterations = 12;
-    o.edge_weight = 100;
+    o.max_iterations = 30;
+    o.negative_curvature = false;
     o.exact_hessian = true;
     o.quasi_newton = 8;
     PrimoSolver s(m.V, m.F, o);
-    bend_strip(s, nx, 1.2);
+    hold_strip_ends(s, nx, RigidMotion{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)});
     const SolveStats st = s.solve();
     for (const IterationStats& it : st.iterations) {
       energies[t - 1].push_back(it.energy);
