@@ -162,8 +162,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     // Hessian met non-positive pivots twice in a row, exact_skip.h) is kept
     // and corrected; where exact and clamped steps alternate (the curved
     // pleat) the exact ones converge the step and are left alone.
-    if (!lagged)
-      run.factor_clamped = curvature == Curvature::clamped && (skipped || run.exact_skip.pending() > 0);
+    if (!lagged) run.factor_clamped = curvature == Curvature::clamped && (skipped || run.exact_skip.pending() > 0);
     is.secant_pairs = 0;
     if (quasi && run.factor_clamped && run.secants.size() > 0) {
       // L-BFGS on the factor; a direction that is not a descent one gives way to the factor's own.
