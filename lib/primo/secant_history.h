@@ -14,7 +14,8 @@ namespace cf::primo {
 class SecantHistory {
  public:
   /// memory: secant pairs kept at most (the oldest is dropped first); 0 keeps none.
-  explicit SecantHistory(int memory = 0) : memory_(memory) {}
+  explicit SecantHistory(int memory) : memory_(memory) {}
+  SecantHistory() = default;
 
   /// Adds the pair of one step: s the step taken, y the change of the gradient over it (both n).
   /// A pair whose curvature sᵀy is not positive (≤ 1e-12·|s||y|) would make the update indefinite
