@@ -397,6 +397,49 @@ TEST(PrimoSolver, LaggedFactorisationReachesTheSameShape) {
   EXPECT_LE(factorizations[1], factorizations[0]);
 }
 
+TEST(PrimoSolver, QuasiNewtonOnAKeptFactorReachesTheSameMinimum) {
+  const int nx = 24;
+  const Mesh m = grid(nx, 2);
+  // A strip compressed between its held ends, lifted a little off the flat
+  // saddle: on the way to buckling the exact Hessian meets non-positive pivots again and again (the
+  // slide that quasi_newton is for). Exact Newton on a fresh factor every
+  // iteration (what folding uses), then L-BFGS on a kept clamped factor.
+  double energy[2] = {0, 0}, height[2] = {0, 0};
+  int factorizations[2] = {0, 0}, secant_steps = 0;
+  for (int mode = 0; mode < 2; ++mode) {
+    PrimoOptions o;
+    o.exact_hessian = true;
+    o.reuse_factorization = false;
+    o.negative_curvature = false;
+    o.quasi_newton = mode == 1 ? 8 : 0;
+    o.max_iterations = 200;
+    PrimoSolver s(m.V, m.F, o);
+    hold_strip_ends(s, nx, RigidMotion{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)});
+    // A small lift off the plane, so Newton steps leave the flat saddle.
+    for (int f = 0; f < s.num_faces(); ++f)
+      if (!s.is_fixed(s.unit_of_face(f)))
+        s.set_motion(s.unit_of_face(f),
+                     RigidMotion::translation(Eigen::Vector3d(
+                         -0.15 * (f / 2 % nx), 0, 0.05 * std::sin(std::numbers::pi * (f / 2 % nx) / nx))));
+    const SolveStats st = s.solve();
+    EXPECT_TRUE(st.converged) << "mode " << mode;
+    double prev = st.energy_start;
+    for (const IterationStats& it : st.iterations) {
+      EXPECT_LE(it.energy, prev) << "mode " << mode << " iteration " << it.iteration;
+      prev = it.energy;
+      if (mode == 0) EXPECT_EQ(it.secant_pairs, 0);
+      if (it.secant_pairs > 0) ++secant_steps;
+    }
+    energy[mode] = st.energy_end;
+    height[mode] = s.vertices().col(2).cwiseAbs().maxCoeff();
+    factorizations[mode] = st.factorizations;
+  }
+  EXPECT_GT(secant_steps, 0);
+  EXPECT_GT(height[0], 1.0);  // both buckled
+  EXPECT_GT(height[1], 1.0);
+  EXPECT_NEAR(energy[1], energy[0], 1e-6 * energy[0]);
+}
+
 TEST(PrimoSolver, UnitsMoveRigidly) {
   const int nx = 10;
   const Mesh m = grid(nx, 2);
@@ -535,6 +578,35 @@ TEST(PrimoSolver, ThreadCountDoesNotChangeABit) {
     for (const IterationStats& it : st.iterations) energies[t - 1].push_back(it.energy);
     out[t - 1] = s.vertices();
   }
+  for (int t = 1; t < 3; ++t) {
+    ASSERT_EQ(energies[t], energies[0]);
+    EXPECT_EQ(std::memcmp(out[t].data(), out[0].data(), sizeof(double) * size_t(out[0].size())), 0);
+  }
+}
+
+TEST(PrimoSolver, QuasiNewtonThreadCountDoesNotChangeABit) {
+  const int nx = 48;
+  const Mesh m = grid(nx, 4);  // 384 faces, above the parallel threshold
+  Eigen::MatrixX3d out[3];
+  std::vector<double> energies[3];
+  int secant_steps = 0;
+  for (int t = 1; t <= 3; ++t) {
+    PrimoOptions o;
+    o.threads = t;
+    o.max_iterations = 30;
+    o.negative_curvature = false;
+    o.exact_hessian = true;
+    o.quasi_newton = 8;
+    PrimoSolver s(m.V, m.F, o);
+    hold_strip_ends(s, nx, RigidMotion{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)});
+    const SolveStats st = s.solve();
+    for (const IterationStats& it : st.iterations) {
+      energies[t - 1].push_back(it.energy);
+      if (it.secant_pairs > 0) ++secant_steps;
+    }
+    out[t - 1] = s.vertices();
+  }
+  EXPECT_GT(secant_steps, 0);
   for (int t = 1; t < 3; ++t) {
     ASSERT_EQ(energies[t], energies[0]);
     EXPECT_EQ(std::memcmp(out[t].data(), out[0].data(), sizeof(double) * size_t(out[0].size())), 0);
