@@ -121,8 +121,7 @@ std::array<double, 6> gathered_moved(const pattern::CreasePattern& pat, const st
 
 // " (ends moved: M 0.0812 mm, V 0.0903 mm)": the moves by kind, rounded up to
 // 0.1 µm so that a check reading them as a bound never gets less.
-std::string gathered_moves(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all) {
-  const std::array<double, 6> moved = gathered_moved(pat, all);
+std::string gathered_moves(const std::array<double, 6>& moved) {
   std::string out;
   for (size_t k = 0; k < moved.size(); ++k) {
     if (moved[k] <= 0) continue;
@@ -134,8 +133,11 @@ std::string gathered_moves(const pattern::CreasePattern& pat, const std::vector<
   return out.empty() ? out : out + ")";
 }
 
-// One line per kind of repair: how many, and which lines moved onto which.
-std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all) {
+// One line per kind of repair: how many, and which lines moved onto which;
+// for gathering also how far it moved the ends of each kind (`moved`, from
+// gathered_moved).
+std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all,
+                                         const std::array<double, 6>& moved) {
   const std::pair<Cleaning::Kind, const char*> kinds[] = {
       {Cleaning::Kind::Merged, "near-coincident point(s) merged"},
       {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
@@ -157,9 +159,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       if (c.onto >= 0 && c.onto != c.line) p += " onto " + pat.lines[c.onto].source;
       if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
     }
-    std::string moved;
-    if (kind == Cleaning::Kind::Gathered) moved = gathered_moves(pat, all);
-    if (n) out.push_back(std::to_string(n) + " " + what + moved + ": " + short_list(pairs));
+    const std::string how_far = kind == Cleaning::Kind::Gathered ? gathered_moves(moved) : "";
+    if (n) out.push_back(std::to_string(n) + " " + what + how_far + ": " + short_list(pairs));
   }
   return out;
 }
@@ -199,9 +200,9 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
   if (!(pieces.area > 0))
     throw Error(pat.file, has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
   sum.sheet_area_mm2 = pieces.area;
-  sum.cleaned = cleaning_report(pat, cleanings);
   const std::array<double, 6> moved = gathered_moved(pat, cleanings);
   std::copy(moved.begin(), moved.end(), sum.gathered_moved_mm);
+  sum.cleaned = cleaning_report(pat, cleanings, moved);
   return pieces;
 }
 
