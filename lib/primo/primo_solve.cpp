@@ -357,17 +357,16 @@ bool PrimoSolver::Impl::step_control(double E_before, double E_after, double pre
     // that lasts: refactor, and start the history afresh.
     if (rel > 0.5) {
       run.need_refactor = true;
-      run.secants.clear();
-      run.step_pending = false;
+      forget_secants();
     }
-    if (!is.refactored && rel < o.tolerance) run.need_refactor = true;
   }
   run.prev_decrement = predicted;
-  // Under lag_min_gain only a fresh factor may declare convergence: a
-  // stale one's tiny steps would fake it, so it hands over to a fresh one.
-  if (gain_rule && !is.refactored && rel < o.tolerance) run.need_refactor = true;
-  return E_after <= energy_floor ||
-         (rel < o.tolerance && (is.refactored || (!gain_rule && o.quasi_newton <= 0 && good_step)));
+  // Under lag_min_gain or quasi_newton only a fresh factor may declare
+  // convergence: a stale one's tiny steps would fake it, so it hands over
+  // to a fresh one.
+  const bool fresh_converges_only = gain_rule || o.quasi_newton > 0;
+  if (fresh_converges_only && !is.refactored && rel < o.tolerance) run.need_refactor = true;
+  return E_after <= energy_floor || (rel < o.tolerance && (is.refactored || (!fresh_converges_only && good_step)));
 }
 
 SolveStats PrimoSolver::solve() {

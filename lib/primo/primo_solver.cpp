@@ -29,8 +29,7 @@ double PrimoSolver::prism_half_height() const { return m->h; }
 void PrimoSolver::drop_factorization() {
   m->factor_valid = false;
   m->run.need_refactor = false;
-  m->run.secants.clear();
-  m->run.step_pending = false;
+  m->forget_secants();
 }
 
 void PrimoSolver::set_fixed(int unit, bool fixed) {

@@ -146,6 +146,11 @@ struct PrimoSolver::Impl {
   // gradient just assembled at its end (primo_quasi_newton.cpp).
   void add_secant_pair();
   void record_step(const Eigen::VectorXd& u, double lambda);
+  // quasi_newton: drop the secant pairs and the step not yet paired.
+  void forget_secants() {
+    run.secants.clear();
+    run.step_pending = false;
+  }
 
   // Rotation consensus restart: a scalar weighted graph Laplacian over the
   // units, lower triangle, pattern and symbolic analysis built on first use.
