@@ -152,6 +152,9 @@ struct Renderer::Impl {
   // What escapes sees is the same along every direction (a constant
   // environment, no sun).
   bool uniform_sky = false;
+  // Under a uniform sky, the L of a path whose camera ray escaped (escaped()
+  // once, the same bits for every such path; at the camera there is no MIS).
+  Color camera_escape = Color::Zero();
 
   // The pixels (inclusive) whose camera rays may meet what lies in the box
   // [lo, hi] (widened far above Embree's single-precision error, and by one
@@ -272,6 +275,12 @@ struct Renderer::Impl {
     seed_key = PixelSampler::seed_key(s.film.seed);
     build_camera_mask();
     uniform_sky = !s.environment.map && s.suns.empty();
+    if (uniform_sky) {
+      Path p{PixelSampler(PixelSampler::PixelKey{0}, 0)};
+      p.d = camera.forward();
+      escaped(p, RenderOptions{});
+      camera_escape = p.L;
+    }
   }
 
   // Ray origin moved off the surface at p (geometric normal n) to the side
@@ -529,8 +538,6 @@ struct Renderer::Impl {
   [[gnu::noinline]] void trace_pixel(int x, int y, const RenderOptions& opt, Wavefront& w, PathStats& st,
                                      std::vector<RawRay>* record) const {
     const int spp = scene.film.spp;
-    w.paths.clear();
-    w.active.clear();
     // The pixel's part of the samplers' keys, mixed once for its spp samples.
     const PixelSampler::PixelKey pixel_key = PixelSampler::pixel_key(seed_key, x, y);
     const bool misses = !opt.trace_all_camera_rays && camera_misses(x, y);
@@ -538,16 +545,22 @@ struct Renderer::Impl {
       // Every camera ray escapes to the same radiance: each path is the one
       // escaped() makes, whatever its numbers and direction, so none are drawn.
       Path p{PixelSampler(pixel_key, 0)};
-      p.d = camera.forward();
-      escaped(p, opt);
+      p.L = camera_escape;
       if (!p.L.allFinite()) p.L = Color::Zero();
       w.paths.assign(static_cast<size_t>(spp), p);
       st.rays += spp;
       st.untraced += spp;
       return;
     }
+    // Every path is set afresh below: the vectors are sized once, not regrown.
+    if (w.paths.size() != static_cast<size_t>(spp))
+      w.paths.assign(static_cast<size_t>(spp), Path(PixelSampler(pixel_key, 0)));
+    w.active.resize(static_cast<size_t>(spp));
+    Path* const camera_paths = w.paths.data();
+    int* const camera_active = w.active.data();
     for (int s = 0; s < spp; ++s) {
-      Path& p = w.paths.emplace_back(PixelSampler(pixel_key, s));
+      Path& p = camera_paths[s];
+      p = Path(PixelSampler(pixel_key, s));
       const Eigen::Vector2d jitter = p.rng.next2();
       // A pinhole ignores the lens numbers: passed over, not computed, so
       // every later number of the path is the one drawing them would give.
@@ -557,7 +570,7 @@ struct Renderer::Impl {
       else
         p.rng.skip(2);
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
-      w.active.push_back(s);
+      camera_active[s] = s;
     }
     if (misses) {
       // Every camera ray escapes, as Embree would have answered: nothing is
@@ -571,27 +584,37 @@ struct Renderer::Impl {
       w.active.clear();
     }
     for (bool camera_rays = true; !w.active.empty(); camera_rays = false) {
-      w.rays.clear();
-      for (const int i : w.active) {
-        const Path& p = w.paths[static_cast<size_t>(i)];
-        w.rays.push_back({p.o, p.d, 0, INFINITY});
+      // The batch through plain pointers: w is the thread's own, and through
+      // the vectors GCC reloads it and their bounds at every element.
+      const size_t n = w.active.size();
+      const int* active = w.active.data();
+      Path* paths = w.paths.data();
+      w.rays.resize(n);
+      w.hits.resize(n);
+      Ray* rays = w.rays.data();
+      for (size_t k = 0; k < n; ++k) {
+        const Path& p = paths[active[k]];
+        rays[k] = {p.o, p.d, 0, INFINITY};
         if (record) record_ray(p, *record);
       }
-      w.hits.resize(w.rays.size());
       accel.intersect(w.rays, w.hits, camera_rays);
-      st.rays += static_cast<std::int64_t>(w.rays.size());
+      st.rays += static_cast<std::int64_t>(n);
 
       w.shadow_rays.clear();
       w.shadow_path.clear();
       w.shadow_value.clear();
       w.next.clear();
-      for (size_t k = 0; k < w.active.size(); ++k) {
-        const int i = w.active[k];
-        Path& p = w.paths[static_cast<size_t>(i)];
-        const RayHit& h = w.hits[k];
-        if (h.geometry < 0)
-          escaped(p, opt);
-        else if (shade(p, i, h, opt, w))
+      const RayHit* hits = w.hits.data();
+      for (size_t k = 0; k < n; ++k) {
+        const int i = active[k];
+        Path& p = paths[i];
+        const RayHit& h = hits[k];
+        if (h.geometry < 0) {
+          if (camera_rays && uniform_sky)
+            p.L = camera_escape;  // p.L was zero: what escaped() would add
+          else
+            escaped(p, opt);
+        } else if (shade(p, i, h, opt, w))
           w.next.push_back(i);
       }
       if (!w.shadow_rays.empty()) {
