@@ -130,6 +130,27 @@ std::vector<CornerNormals> corner_normals(const Eigen::MatrixX3d& N) {
   return out;
 }
 
+// An axis-aligned box, and how far along a ray it reaches.
+struct Box {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+  void add(const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // The distance along o + t·d (d unit) past which the ray is outside the
+  // box for good (not positive when it is behind the ray).
+  double exit(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
+    double t = INFINITY;
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] > 0)
+        t = std::min(t, (hi[a] - o[a]) / d[a]);
+      else if (d[a] < 0)
+        t = std::min(t, (lo[a] - o[a]) / d[a]);
+    }
+    return t;
+  }
+};
+
 bool textured(const MaterialDesc& m) { return m.front_texture || m.back_texture || m.thickness_texture; }
 
 struct Renderer::Impl {
@@ -152,6 +173,10 @@ struct Renderer::Impl {
   // What escapes sees is the same along every direction (a constant
   // environment, no sun).
   bool uniform_sky = false;
+  // Per quad light: the box of every triangle but that quad's own, widened
+  // far above Embree's single-precision error. A shadow ray aimed at the
+  // quad cannot be blocked beyond it (the quad itself lies past its end).
+  std::vector<Box> quad_occluders;
   // Under a uniform sky, the L of a path whose camera ray escaped (escaped()
   // once, the same bits for every such path; at the camera there is no MIS).
   Color camera_escape = Color::Zero();
@@ -232,6 +257,34 @@ struct Renderer::Impl {
     return !camera_mask.empty() && !camera_mask[static_cast<size_t>(y) * scene.film.width + x];
   }
 
+  void build_quad_occluders() {
+    Box meshes;
+    for (const auto& list : tris)
+      for (const Triangle& t : list) {
+        meshes.add(t.v0);
+        meshes.add(t.v1);
+        meshes.add(t.v2);
+      }
+    for (size_t i = 0; i < scene.quads.size(); ++i) {
+      Box b = meshes;
+      for (size_t j = 0; j < scene.quads.size(); ++j) {
+        if (j == i) continue;
+        const QuadLightDesc& q = scene.quads[j];
+        b.add(q.corner);
+        b.add(q.corner + q.u);
+        b.add(q.corner + q.u + q.v);
+        b.add(q.corner + q.v);
+      }
+      if (b.lo.x() <= b.hi.x()) {
+        const double margin =
+            1e-4 * (offset_scale + std::max(b.lo.cwiseAbs().maxCoeff(), b.hi.cwiseAbs().maxCoeff()));
+        b.lo.array() -= margin;
+        b.hi.array() += margin;
+      }
+      quad_occluders.push_back(b);
+    }
+  }
+
   Impl(const Scene& s, LightChoice light_choice)
       : scene(s), lights(s, light_choice), camera(s.camera, s.film.width, s.film.height) {
     for (size_t i = 0; i < s.meshes.size(); ++i) {
@@ -274,6 +327,7 @@ struct Renderer::Impl {
     offset_scale = s.bounds_center.cwiseAbs().maxCoeff() + s.bounds_radius;
     seed_key = PixelSampler::seed_key(s.film.seed);
     build_camera_mask();
+    build_quad_occluders();
     uniform_sky = !s.environment.map && s.suns.empty();
     if (uniform_sky) {
       Path p{PixelSampler(PixelSampler::PixelKey{0}, 0)};
@@ -492,6 +546,10 @@ struct Renderer::Impl {
             const double len = sd.norm();
             sd /= len;
             tfar = len * (1 - 1e-4);
+            // Past the other triangles' box nothing can block it: Embree then
+            // need not reach the quad's own box, which the ray ends in.
+            const double out = quad_occluders[static_cast<size_t>(ls->quad)].exit(so, sd);
+            if (out > 0 && out < tfar) tfar = out;
           }
           const double mis_w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf_pdf);
           w.shadow_rays.push_back({so, sd, 0, tfar});

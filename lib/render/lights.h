@@ -25,6 +25,7 @@ struct LightSample {
   Color radiance;       ///< emitted radiance (irradiance for a delta sun)
   double pdf = 0;       ///< solid-angle density incl. the light choice (choice probability when delta)
   bool delta = false;   ///< no BSDF sample can find it (no MIS)
+  int quad = -1;        ///< the quad light sampled; -1 for a distant light
 };
 
 /// How next-event estimation picks one light.
@@ -140,6 +141,7 @@ inline std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, doubl
   LightSample ls;
   ls.wi = d / dist;
   ls.distance = dist;
+  ls.quad = e.index;
   // One cosine for both (e.probability is m_quad_choice[e.index]).
   const double cos_n = ls.wi.dot(m_quad_normal[static_cast<size_t>(e.index)]);
   ls.radiance = quad_radiance_at(e.index, cos_n);

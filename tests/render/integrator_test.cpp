@@ -138,6 +138,27 @@ TEST_F(IntegratorTest, LightSamplingAgreesWithBsdfSamplingForQuadLights) {
   EXPECT_NEAR(a, b, 0.03 * a);
 }
 
+TEST_F(IntegratorTest, AQuadLightShadowsTheOtherQuadsShadowRays) {
+  // Shadow rays aimed at a quad end at the box of every other triangle
+  // (nothing beyond can block them): that box must hold the other quads too.
+  // A dim quad between the ground and a bright one shadows the ground.
+  const std::string common = R"(
+    "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 10},
+    "film": {"width": 8, "height": 8, "spp": 64, "max_depth": 1},
+    "materials": {"g": {"type": "diffuse", "albedo": 0.5}},
+    "objects": [{"mesh": "sphere.obj", "material": "g"}],
+    "ground": {"material": "g"},)";
+  const std::string bright =
+      R"({"type": "quad", "corner": [-10, -10, 10], "u": [0, 20, 0], "v": [20, 0, 0], "radiance": [1, 1, 1]})";
+  const std::string dim =
+      R"({"type": "quad", "corner": [-4, -4, 5], "u": [0, 8, 0], "v": [8, 0, 0], "radiance": [0.001, 0.001, 0.001]})";
+  const double open = image_mean(Renderer(scene("{" + common + R"("lights": [)" + bright + "]}")).render(quiet()));
+  const double shadowed =
+      image_mean(Renderer(scene("{" + common + R"("lights": [)" + bright + ", " + dim + "]}")).render(quiet()));
+  EXPECT_GT(open, 0.05);
+  EXPECT_LT(shadowed, 0.5 * open);
+}
+
 TEST_F(IntegratorTest, LightSamplingAgreesWithBsdfSamplingForEnvironmentMaps) {
   // A lat-long map with a bright band: written as an EXR through the film.
   Film map(32, 16, {0, 0, 32, 16});
