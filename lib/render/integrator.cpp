@@ -137,17 +137,15 @@ struct Box {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  // The distance along o + t·d (d unit) past which the ray is outside the
-  // box for good (not positive when it is behind the ray).
+  // The distance along o + t·d past which the ray is outside the box for
+  // good. Not positive when the box is behind the ray; an axis the ray runs
+  // along gives -inf or NaN (then so may the answer): callers treat any
+  // answer that is not positive as none.
   double exit(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
-    double t = INFINITY;
-    for (int a = 0; a < 3; ++a) {
-      if (d[a] > 0)
-        t = std::min(t, (hi[a] - o[a]) / d[a]);
-      else if (d[a] < 0)
-        t = std::min(t, (lo[a] - o[a]) / d[a]);
-    }
-    return t;
+    const double tx = ((d.x() > 0 ? hi.x() : lo.x()) - o.x()) / d.x();
+    const double ty = ((d.y() > 0 ? hi.y() : lo.y()) - o.y()) / d.y();
+    const double tz = ((d.z() > 0 ? hi.z() : lo.z()) - o.z()) / d.z();
+    return std::min(tx, std::min(ty, tz));
   }
 };
 
