@@ -612,8 +612,10 @@ struct Renderer::Impl {
     if (w.paths.size() != static_cast<size_t>(spp))
       w.paths.assign(static_cast<size_t>(spp), Path(PixelSampler(pixel_key, 0)));
     w.active.resize(static_cast<size_t>(spp));
+    w.rays.resize(static_cast<size_t>(spp));
     Path* const camera_paths = w.paths.data();
     int* const camera_active = w.active.data();
+    Ray* const camera_rays = w.rays.data();  // the first batch, filled here
     for (int s = 0; s < spp; ++s) {
       Path& p = camera_paths[s];
       p = Path(PixelSampler(pixel_key, s));
@@ -627,33 +629,34 @@ struct Renderer::Impl {
         p.rng.skip(2);
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
       camera_active[s] = s;
+      camera_rays[s] = {p.o, p.d, 0, INFINITY};
+      if (record) record_ray(p, *record);
     }
     if (misses) {
       // Every camera ray escapes, as Embree would have answered: nothing is
       // left to trace.
-      for (Path& p : w.paths) {
-        if (record) record_ray(p, *record);
-        escaped(p, opt);
-      }
+      for (Path& p : w.paths) escaped(p, opt);
       st.rays += spp;
       st.untraced += spp;
       w.active.clear();
     }
-    for (bool camera_rays = true; !w.active.empty(); camera_rays = false) {
+    for (bool camera_round = true; !w.active.empty(); camera_round = false) {
       // The batch through plain pointers: w is the thread's own, and through
       // the vectors GCC reloads it and their bounds at every element.
       const size_t n = w.active.size();
       const int* active = w.active.data();
       Path* paths = w.paths.data();
-      w.rays.resize(n);
       w.hits.resize(n);
-      Ray* rays = w.rays.data();
-      for (size_t k = 0; k < n; ++k) {
-        const Path& p = paths[active[k]];
-        rays[k] = {p.o, p.d, 0, INFINITY};
-        if (record) record_ray(p, *record);
+      if (!camera_round) {  // the camera rays were written with their paths
+        w.rays.resize(n);
+        Ray* rays = w.rays.data();
+        for (size_t k = 0; k < n; ++k) {
+          const Path& p = paths[active[k]];
+          rays[k] = {p.o, p.d, 0, INFINITY};
+          if (record) record_ray(p, *record);
+        }
       }
-      accel.intersect(w.rays, w.hits, camera_rays);
+      accel.intersect(w.rays, w.hits, camera_round);
       st.rays += static_cast<std::int64_t>(n);
 
       w.shadow_rays.clear();
@@ -666,7 +669,7 @@ struct Renderer::Impl {
         Path& p = paths[i];
         const RayHit& h = hits[k];
         if (h.geometry < 0) {
-          if (camera_rays && uniform_sky)
+          if (camera_round && uniform_sky)
             p.L = camera_escape;  // p.L was zero: what escaped() would add
           else
             escaped(p, opt);
