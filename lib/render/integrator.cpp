@@ -130,6 +130,25 @@ std::vector<CornerNormals> corner_normals(const Eigen::MatrixX3d& N) {
   return out;
 }
 
+// An axis-aligned box, and how far along a ray it reaches.
+struct Box {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+  void add(const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // The distance along o + t·d past which the ray is outside the box for
+  // good. Not positive when the box is behind the ray; an axis the ray runs
+  // along gives -inf or NaN (then so may the answer): callers treat any
+  // answer that is not positive as none.
+  double exit(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
+    const double tx = ((d.x() > 0 ? hi.x() : lo.x()) - o.x()) / d.x();
+    const double ty = ((d.y() > 0 ? hi.y() : lo.y()) - o.y()) / d.y();
+    const double tz = ((d.z() > 0 ? hi.z() : lo.z()) - o.z()) / d.z();
+    return std::min(tx, std::min(ty, tz));
+  }
+};
+
 bool textured(const MaterialDesc& m) { return m.front_texture || m.back_texture || m.thickness_texture; }
 
 struct Renderer::Impl {
@@ -152,6 +171,13 @@ struct Renderer::Impl {
   // What escapes sees is the same along every direction (a constant
   // environment, no sun).
   bool uniform_sky = false;
+  // Per quad light: the box of every triangle but that quad's own, widened
+  // far above Embree's single-precision error. A shadow ray aimed at the
+  // quad cannot be blocked beyond it (the quad itself lies past its end).
+  std::vector<Box> quad_occluders;
+  // Under a uniform sky, the L of a path whose camera ray escaped (escaped()
+  // once, the same bits for every such path; at the camera there is no MIS).
+  Color camera_escape = Color::Zero();
 
   // The pixels (inclusive) whose camera rays may meet what lies in the box
   // [lo, hi] (widened far above Embree's single-precision error, and by one
@@ -229,6 +255,34 @@ struct Renderer::Impl {
     return !camera_mask.empty() && !camera_mask[static_cast<size_t>(y) * scene.film.width + x];
   }
 
+  void build_quad_occluders() {
+    Box meshes;
+    for (const auto& list : tris)
+      for (const Triangle& t : list) {
+        meshes.add(t.v0);
+        meshes.add(t.v1);
+        meshes.add(t.v2);
+      }
+    for (size_t i = 0; i < scene.quads.size(); ++i) {
+      Box b = meshes;
+      for (size_t j = 0; j < scene.quads.size(); ++j) {
+        if (j == i) continue;
+        const QuadLightDesc& q = scene.quads[j];
+        b.add(q.corner);
+        b.add(q.corner + q.u);
+        b.add(q.corner + q.u + q.v);
+        b.add(q.corner + q.v);
+      }
+      if (b.lo.x() <= b.hi.x()) {
+        const double margin =
+            1e-4 * (offset_scale + std::max(b.lo.cwiseAbs().maxCoeff(), b.hi.cwiseAbs().maxCoeff()));
+        b.lo.array() -= margin;
+        b.hi.array() += margin;
+      }
+      quad_occluders.push_back(b);
+    }
+  }
+
   Impl(const Scene& s, LightChoice light_choice)
       : scene(s), lights(s, light_choice), camera(s.camera, s.film.width, s.film.height) {
     for (size_t i = 0; i < s.meshes.size(); ++i) {
@@ -271,7 +325,14 @@ struct Renderer::Impl {
     offset_scale = s.bounds_center.cwiseAbs().maxCoeff() + s.bounds_radius;
     seed_key = PixelSampler::seed_key(s.film.seed);
     build_camera_mask();
+    build_quad_occluders();
     uniform_sky = !s.environment.map && s.suns.empty();
+    if (uniform_sky) {
+      Path p{PixelSampler(PixelSampler::PixelKey{0}, 0)};
+      p.d = camera.forward();
+      escaped(p, RenderOptions{});
+      camera_escape = p.L;
+    }
   }
 
   // Ray origin moved off the surface at p (geometric normal n) to the side
@@ -483,6 +544,10 @@ struct Renderer::Impl {
             const double len = sd.norm();
             sd /= len;
             tfar = len * (1 - 1e-4);
+            // Past the other triangles' box nothing can block it: Embree then
+            // need not reach the quad's own box, which the ray ends in.
+            const double out = quad_occluders[static_cast<size_t>(ls->quad)].exit(so, sd);
+            if (out > 0 && out < tfar) tfar = out;
           }
           const double mis_w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf_pdf);
           w.shadow_rays.push_back({so, sd, 0, tfar});
@@ -529,8 +594,6 @@ struct Renderer::Impl {
   [[gnu::noinline]] void trace_pixel(int x, int y, const RenderOptions& opt, Wavefront& w, PathStats& st,
                                      std::vector<RawRay>* record) const {
     const int spp = scene.film.spp;
-    w.paths.clear();
-    w.active.clear();
     // The pixel's part of the samplers' keys, mixed once for its spp samples.
     const PixelSampler::PixelKey pixel_key = PixelSampler::pixel_key(seed_key, x, y);
     const bool misses = !opt.trace_all_camera_rays && camera_misses(x, y);
@@ -538,16 +601,24 @@ struct Renderer::Impl {
       // Every camera ray escapes to the same radiance: each path is the one
       // escaped() makes, whatever its numbers and direction, so none are drawn.
       Path p{PixelSampler(pixel_key, 0)};
-      p.d = camera.forward();
-      escaped(p, opt);
+      p.L = camera_escape;
       if (!p.L.allFinite()) p.L = Color::Zero();
       w.paths.assign(static_cast<size_t>(spp), p);
       st.rays += spp;
       st.untraced += spp;
       return;
     }
+    // Every path is set afresh below: the vectors are sized once, not regrown.
+    if (w.paths.size() != static_cast<size_t>(spp))
+      w.paths.assign(static_cast<size_t>(spp), Path(PixelSampler(pixel_key, 0)));
+    w.active.resize(static_cast<size_t>(spp));
+    w.rays.resize(static_cast<size_t>(spp));
+    Path* const camera_paths = w.paths.data();
+    int* const camera_active = w.active.data();
+    Ray* const camera_rays = w.rays.data();  // the first batch, filled here
     for (int s = 0; s < spp; ++s) {
-      Path& p = w.paths.emplace_back(PixelSampler(pixel_key, s));
+      Path& p = camera_paths[s];
+      p = Path(PixelSampler(pixel_key, s));
       const Eigen::Vector2d jitter = p.rng.next2();
       // A pinhole ignores the lens numbers: passed over, not computed, so
       // every later number of the path is the one drawing them would give.
@@ -557,41 +628,52 @@ struct Renderer::Impl {
       else
         p.rng.skip(2);
       camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
-      w.active.push_back(s);
+      camera_active[s] = s;
+      camera_rays[s] = {p.o, p.d, 0, INFINITY};
+      if (record) record_ray(p, *record);
     }
     if (misses) {
       // Every camera ray escapes, as Embree would have answered: nothing is
       // left to trace.
-      for (Path& p : w.paths) {
-        if (record) record_ray(p, *record);
-        escaped(p, opt);
-      }
+      for (Path& p : w.paths) escaped(p, opt);
       st.rays += spp;
       st.untraced += spp;
       w.active.clear();
     }
-    for (bool camera_rays = true; !w.active.empty(); camera_rays = false) {
-      w.rays.clear();
-      for (const int i : w.active) {
-        const Path& p = w.paths[static_cast<size_t>(i)];
-        w.rays.push_back({p.o, p.d, 0, INFINITY});
-        if (record) record_ray(p, *record);
+    for (bool camera_round = true; !w.active.empty(); camera_round = false) {
+      // The batch through plain pointers: w is the thread's own, and through
+      // the vectors GCC reloads it and their bounds at every element.
+      const size_t n = w.active.size();
+      const int* active = w.active.data();
+      Path* paths = w.paths.data();
+      w.hits.resize(n);
+      if (!camera_round) {  // the camera rays were written with their paths
+        w.rays.resize(n);
+        Ray* rays = w.rays.data();
+        for (size_t k = 0; k < n; ++k) {
+          const Path& p = paths[active[k]];
+          rays[k] = {p.o, p.d, 0, INFINITY};
+          if (record) record_ray(p, *record);
+        }
       }
-      w.hits.resize(w.rays.size());
-      accel.intersect(w.rays, w.hits, camera_rays);
-      st.rays += static_cast<std::int64_t>(w.rays.size());
+      accel.intersect(w.rays, w.hits, camera_round);
+      st.rays += static_cast<std::int64_t>(n);
 
       w.shadow_rays.clear();
       w.shadow_path.clear();
       w.shadow_value.clear();
       w.next.clear();
-      for (size_t k = 0; k < w.active.size(); ++k) {
-        const int i = w.active[k];
-        Path& p = w.paths[static_cast<size_t>(i)];
-        const RayHit& h = w.hits[k];
-        if (h.geometry < 0)
-          escaped(p, opt);
-        else if (shade(p, i, h, opt, w))
+      const RayHit* hits = w.hits.data();
+      for (size_t k = 0; k < n; ++k) {
+        const int i = active[k];
+        Path& p = paths[i];
+        const RayHit& h = hits[k];
+        if (h.geometry < 0) {
+          if (camera_round && uniform_sky)
+            p.L = camera_escape;  // p.L was zero: what escaped() would add
+          else
+            escaped(p, opt);
+        } else if (shade(p, i, h, opt, w))
           w.next.push_back(i);
       }
       if (!w.shadow_rays.empty()) {
