@@ -117,7 +117,8 @@ void trace_solve(const std::function<void(const std::string&)>& trace, int step,
   for (const primo::IterationStats& it : st.iterations)
     line += " [" + format_number(it.energy) + " l" + format_number(it.lambda) + " h" +
             std::to_string(it.halvings) + " i" + std::to_string(it.indefinite) + (it.refactored ? " f" : "") +
-            (it.secant_pairs > 0 ? " q" + std::to_string(it.secant_pairs) : "") + "]";
+            (it.secant_pairs > 0 ? " q" + std::to_string(it.secant_pairs) : "") +
+            (it.anderson_columns > 0 ? " a" + std::to_string(it.anderson_columns) : "") + "]";
   trace(line);
 }
 
@@ -195,6 +196,13 @@ struct FoldSequence::Impl {
     // cap rose to 0.91 and 10.4 (against 0.215 and 0.478); the bench's pleat
     // took 20.8/33.6 iterations a step at 2.5k/10k instead of 12.2/15.6 (a
     // step 17.4/27.8 factorisations' worth against 17.5/21.8).
+    // No Anderson acceleration (PrimoOptions::anderson, lib/primo/README.md
+    // "Solving a step"): memory 3, shell6 at 3x edge, --step 5 --max-angle
+    // 15: the energy at the cap falls to 0.0372/0.158/0.387 (from 0.0600/
+    // 0.215/0.478) at 78.5 CPU s instead of 74.8, but still no step
+    // converges; patterns/curved-pleat.svg to 15 degrees, all steps
+    // converging either way, took 164 iterations and 204 factorisations
+    // instead of 158 and 197.
     return p;
   }
 

@@ -15,9 +15,11 @@ find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
 find_library(LAPACK_LIBRARY NAMES lapack REQUIRED)
 
 add_library(cf_primo STATIC
+  anderson_history.cpp
   bilinear_energy.cpp
   horn_fit.cpp
   mesh_topology.cpp
+  primo_anderson.cpp
   primo_consensus_restart.cpp
   primo_local_steps.cpp
   primo_quasi_newton.cpp

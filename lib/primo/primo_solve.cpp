@@ -47,6 +47,10 @@
 // and Gauss–Newton ignores it, and both then converge linearly at a rate that
 // leaves every step at the iteration cap (measured on the curved pleat,
 // lib/primo/README.md "Solving a step").
+//
+// anderson (off by default, primo_anderson.cpp): after each accepted step
+// the Anderson mixing of the last steps is tried too and kept only if it
+// ends lower still.
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -217,6 +221,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     if (accepted && !lagged && curvature == Curvature::clamped && o.negative_curvature)
       moved_off = negative_curvature_step(u, lambda, is, trial, trial2, E1);
     if (accepted && !moved_off) record_step(u, lambda);
+    if (accepted && o.anderson > 0) anderson_step(u, lambda, moved_off, is, trial, trial2, E1);
     is.projection_s += t.seconds();
     is.halvings = halvings;
     is.lambda = accepted ? lambda : 0;

@@ -67,6 +67,11 @@ struct PrimoOptions {
   int quasi_newton = 0;
   /// Iterations at most on one factor under quasi_newton (then a fresh factorisation).
   int quasi_newton_lag = 8;
+  /// > 0: Anderson acceleration (type II) of the Newton iteration with this many past steps
+  /// (anderson_history.h): after each accepted step the mixed step of the last steps and their
+  /// Newton directions is tried too and kept if it lowers the energy further; else the history
+  /// restarts. 0: off.
+  int anderson = 0;
 };
 
 /// Figures of one Newton-type iteration.
@@ -84,6 +89,7 @@ struct IterationStats {
   double negative_ratio = 0;     ///< vᵀNv / vᵀMv of that direction (> 1: negative curvature)
   bool lagged_rejected = false;  ///< a step with the lagged factor was tried first and rejected
   int secant_pairs = 0;          ///< quasi_newton: secant pairs that corrected the step (0: a plain factor step)
+  int anderson_columns = 0;      ///< anderson: past steps mixed into the kept accelerated step (0: none kept)
   int local_sweeps = 0;          ///< local shape-matching sweeps kept before the global step
   double max_rotation = 0;       ///< radians: largest unit rotation of the accepted global step
   double local_s = 0;            ///< seconds in local sweeps

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "primo/anderson_history.h"
 #include "primo/exact_skip.h"
 #include "primo/mesh_topology.h"
 #include "primo/primo_solver.h"
@@ -133,6 +134,12 @@ struct PrimoSolver::Impl {
     std::vector<Vector3d> step_centroid;
     int lag_count = 0;
     bool factor_clamped = false;  // the factor at hand is of clamped curvature
+    // anderson: the column pairs, and the last iterate's Newton direction and
+    // the step taken from it (twists at that iterate's centroids).
+    AndersonHistory anderson;
+    bool anderson_pending = false;
+    Eigen::VectorXd anderson_f, anderson_dx;
+    std::vector<Vector3d> anderson_centroid;
   } run;
   // The caller changed the problem (poses, hinges, motions, fixed units):
   // start step control afresh; the factor stays usable as a lagged one.
@@ -141,6 +148,7 @@ struct PrimoSolver::Impl {
     run = RunState{};
     run.need_refactor = stale;
     run.secants = SecantHistory(opt.quasi_newton);
+    run.anderson = AndersonHistory(opt.anderson);
   }
   // quasi_newton: the secant pair of the last accepted step, from the
   // gradient just assembled at its end (primo_quasi_newton.cpp).
@@ -209,6 +217,9 @@ struct PrimoSolver::Impl {
                    std::vector<RigidMotion>& trial2, double& E1, double& predicted);
   bool negative_curvature_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
                                std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
+  // primo_anderson.cpp: the accelerated step after an accepted one.
+  void anderson_step(const Eigen::VectorXd& u, double lambda, bool moved_off, IterationStats& is,
+                     std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
   bool step_control(double E_before, double E_after, double predicted, const IterationStats& is);
 };
 

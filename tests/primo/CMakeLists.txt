@@ -1,4 +1,5 @@
 cf_add_module_test(primo
+  anderson_history_test.cpp
   bilinear_energy_test.cpp
   exact_skip_test.cpp
   horn_fit_test.cpp

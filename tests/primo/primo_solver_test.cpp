@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <random>
@@ -397,22 +398,27 @@ TEST(PrimoSolver, LaggedFactorisationReachesTheSameShape) {
   EXPECT_LE(factorizations[1], factorizations[0]);
 }
 
-TEST(PrimoSolver, QuasiNewtonOnAKeptFactorReachesTheSameMinimum) {
+// Switches an acceleration on in the options, and tells whether an iteration used it.
+using Accelerate = std::function<void(PrimoOptions&)>;
+using Accelerated = std::function<bool(const IterationStats&)>;
+
+// A strip compressed between its held ends, lifted a little off the flat
+// saddle: on the way to buckling the exact Hessian meets non-positive pivots
+// again and again (the slide that quasi_newton and anderson are for). Exact
+// Newton on a fresh factor every iteration (what folding uses), then with the
+// acceleration: both must buckle to the same minimum, never raising the energy.
+void expect_same_buckled_minimum(const Accelerate& accelerate, const Accelerated& accelerated) {
   const int nx = 24;
   const Mesh m = grid(nx, 2);
-  // A strip compressed between its held ends, lifted a little off the flat
-  // saddle: on the way to buckling the exact Hessian meets non-positive pivots again and again (the
-  // slide that quasi_newton is for). Exact Newton on a fresh factor every
-  // iteration (what folding uses), then L-BFGS on a kept clamped factor.
   double energy[2] = {0, 0}, height[2] = {0, 0};
-  int factorizations[2] = {0, 0}, secant_steps = 0;
+  int accelerated_steps = 0;
   for (int mode = 0; mode < 2; ++mode) {
     PrimoOptions o;
     o.exact_hessian = true;
     o.reuse_factorization = false;
     o.negative_curvature = false;
-    o.quasi_newton = mode == 1 ? 8 : 0;
     o.max_iterations = 200;
+    if (mode == 1) accelerate(o);
     PrimoSolver s(m.V, m.F, o);
     hold_strip_ends(s, nx, RigidMotion{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)});
     // A small lift off the plane, so Newton steps leave the flat saddle.
@@ -427,17 +433,28 @@ TEST(PrimoSolver, QuasiNewtonOnAKeptFactorReachesTheSameMinimum) {
     for (const IterationStats& it : st.iterations) {
       EXPECT_LE(it.energy, prev) << "mode " << mode << " iteration " << it.iteration;
       prev = it.energy;
-      if (mode == 0) EXPECT_EQ(it.secant_pairs, 0);
-      if (it.secant_pairs > 0) ++secant_steps;
+      if (mode == 0) {
+        EXPECT_FALSE(accelerated(it));
+      }
+      if (accelerated(it)) ++accelerated_steps;
     }
     energy[mode] = st.energy_end;
     height[mode] = s.vertices().col(2).cwiseAbs().maxCoeff();
-    factorizations[mode] = st.factorizations;
   }
-  EXPECT_GT(secant_steps, 0);
+  EXPECT_GT(accelerated_steps, 0);
   EXPECT_GT(height[0], 1.0);  // both buckled
   EXPECT_GT(height[1], 1.0);
   EXPECT_NEAR(energy[1], energy[0], 1e-6 * energy[0]);
+}
+
+TEST(PrimoSolver, QuasiNewtonOnAKeptFactorReachesTheSameMinimum) {
+  expect_same_buckled_minimum([](PrimoOptions& o) { o.quasi_newton = 8; },
+                              [](const IterationStats& it) { return it.secant_pairs > 0; });
+}
+
+TEST(PrimoSolver, AndersonAccelerationReachesTheSameMinimum) {
+  expect_same_buckled_minimum([](PrimoOptions& o) { o.anderson = 3; },
+                              [](const IterationStats& it) { return it.anderson_columns > 0; });
 }
 
 TEST(PrimoSolver, UnitsMoveRigidly) {
@@ -584,33 +601,49 @@ TEST(PrimoSolver, ThreadCountDoesNotChangeABit) {
   }
 }
 
-TEST(PrimoSolver, QuasiNewtonThreadCountDoesNotChangeABit) {
+// The compressed strip under exact Newton with an acceleration, for 1, 2 and
+// 3 threads: the same energies and vertices to the bit.
+void expect_thread_count_bitwise(const Accelerate& accelerate, const Accelerated& accelerated) {
   const int nx = 48;
   const Mesh m = grid(nx, 4);  // 384 faces, above the parallel threshold
   Eigen::MatrixX3d out[3];
   std::vector<double> energies[3];
-  int secant_steps = 0;
+  int accelerated_steps = 0;
   for (int t = 1; t <= 3; ++t) {
     PrimoOptions o;
     o.threads = t;
     o.max_iterations = 30;
     o.negative_curvature = false;
     o.exact_hessian = true;
-    o.quasi_newton = 8;
+    accelerate(o);
     PrimoSolver s(m.V, m.F, o);
     hold_strip_ends(s, nx, RigidMotion{Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.15 * nx, 0, 0)});
     const SolveStats st = s.solve();
     for (const IterationStats& it : st.iterations) {
       energies[t - 1].push_back(it.energy);
-      if (it.secant_pairs > 0) ++secant_steps;
+      if (accelerated(it)) ++accelerated_steps;
     }
     out[t - 1] = s.vertices();
   }
-  EXPECT_GT(secant_steps, 0);
+  EXPECT_GT(accelerated_steps, 0);
   for (int t = 1; t < 3; ++t) {
     ASSERT_EQ(energies[t], energies[0]);
     EXPECT_EQ(std::memcmp(out[t].data(), out[0].data(), sizeof(double) * size_t(out[0].size())), 0);
   }
+}
+
+TEST(PrimoSolver, QuasiNewtonThreadCountDoesNotChangeABit) {
+  expect_thread_count_bitwise([](PrimoOptions& o) { o.quasi_newton = 8; },
+                              [](const IterationStats& it) { return it.secant_pairs > 0; });
+}
+
+TEST(PrimoSolver, AndersonThreadCountDoesNotChangeABit) {
+  expect_thread_count_bitwise(
+      [](PrimoOptions& o) {
+        o.anderson = 3;
+        o.reuse_factorization = false;
+      },
+      [](const IterationStats& it) { return it.anderson_columns > 0; });
 }
 
 TEST(PrimoSolver, RecoversScrambledClosedMesh) {

@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
-#include <Eigen/QR>
 #include <random>
+
+#include "slow_modes_problem.h"
 
 namespace cf::primo {
 namespace {
@@ -12,32 +13,9 @@ namespace {
 using Vec = Eigen::VectorXd;
 using Mat = Eigen::MatrixXd;
 
-// An SPD matrix A and an initial inverse Hessian H0 = A0⁻¹ that is exact but
-// for `wrong` directions, along which A0 is 20, 40, 60, ... times stiffer
-// than A: the clamped factor along a sheet's soft modes.
-struct Problem {
-  Mat A, A0;
-  Vec b;
-};
-Problem problem(int n, int wrong, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> nd(0, 1);
-  Mat Q = Mat::NullaryExpr(n, n, [&] { return nd(rng); });
-  Q = Eigen::HouseholderQR<Mat>(Q).householderQ();
-  Vec lam(n), lam0(n);
-  for (int i = 0; i < n; ++i) lam(i) = 1 + 9.0 * i / (n - 1);
-  lam0 = lam;
-  for (int i = 0; i < wrong; ++i) lam0(i) = 20.0 * (i + 1) * lam(i);
-  Problem p;
-  p.A = Q * lam.asDiagonal() * Q.transpose();
-  p.A0 = Q * lam0.asDiagonal() * Q.transpose();
-  p.b = Vec::NullaryExpr(n, [&] { return nd(rng); });
-  return p;
-}
-
 // Iterations of x ← x + α d, d = −H g with exact line search on ½xᵀAx − bᵀx,
 // until |g| ≤ 1e-10 |b| (or 200); memory 0 is the plain preconditioned descent.
-int iterations_to_converge(const Problem& p, int memory, Vec& x) {
+int iterations_to_converge(const SlowModesProblem& p, int memory, Vec& x) {
   const Eigen::LLT<Mat> h0(p.A0);
   SecantHistory history(memory);
   x = Vec::Zero(p.b.size());
@@ -56,7 +34,7 @@ int iterations_to_converge(const Problem& p, int memory, Vec& x) {
 }
 
 TEST(SecantHistory, CorrectsAFactorThatIsWrongAlongAFewDirections) {
-  const Problem p = problem(60, 3, 11);
+  const SlowModesProblem p = slow_modes_problem(60, 3, 11);
   Vec x_plain, x_qn;
   const int plain = iterations_to_converge(p, 0, x_plain);
   const int qn = iterations_to_converge(p, 8, x_qn);
@@ -71,7 +49,7 @@ TEST(SecantHistory, CorrectsAFactorThatIsWrongAlongAFewDirections) {
 }
 
 TEST(SecantHistory, SatisfiesTheNewestSecantEquation) {
-  const Problem p = problem(20, 2, 5);
+  const SlowModesProblem p = slow_modes_problem(20, 2, 5);
   const Eigen::LLT<Mat> h0(p.A0);
   const auto apply_h0 = [&](const Vec& r) { return Vec(h0.solve(r)); };
   SecantHistory history(3);
