@@ -130,24 +130,23 @@ std::vector<CornerNormals> corner_normals(const Eigen::MatrixX3d& N) {
   return out;
 }
 
-// An axis-aligned box, and how far along a ray it reaches.
-struct Box {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
-  void add(const Eigen::Vector3d& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  // The distance along o + t·d past which the ray is outside the box for
-  // good. Not positive when the box is behind the ray; an axis the ray runs
-  // along gives -inf or NaN (then so may the answer): callers treat any
-  // answer that is not positive as none.
-  double exit(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
-    const double tx = ((d.x() > 0 ? hi.x() : lo.x()) - o.x()) / d.x();
-    const double ty = ((d.y() > 0 ? hi.y() : lo.y()) - o.y()) / d.y();
-    const double tz = ((d.z() > 0 ? hi.z() : lo.z()) - o.z()) / d.z();
-    return std::min(tx, std::min(ty, tz));
-  }
-};
+// The axis-aligned boxes of a triangle and of a quad light.
+Eigen::AlignedBox3d box_of(const Triangle& t) { return Eigen::AlignedBox3d(t.v0).extend(t.v1).extend(t.v2); }
+Eigen::AlignedBox3d box_of(const QuadLightDesc& q) {
+  return Eigen::AlignedBox3d(q.corner).extend(q.corner + q.u).extend(q.corner + q.u + q.v).extend(q.corner + q.v);
+}
+
+// The distance along o + t·d past which the ray is outside box b for good.
+// Not positive when the box is behind the ray or empty; an axis the ray runs
+// along gives -inf or NaN (then so may the answer): callers treat any answer
+// that is not positive as none.
+double box_exit(const Eigen::AlignedBox3d& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  const Eigen::Vector3d &lo = b.min(), &hi = b.max();
+  const double tx = ((d.x() > 0 ? hi.x() : lo.x()) - o.x()) / d.x();
+  const double ty = ((d.y() > 0 ? hi.y() : lo.y()) - o.y()) / d.y();
+  const double tz = ((d.z() > 0 ? hi.z() : lo.z()) - o.z()) / d.z();
+  return std::min(tx, std::min(ty, tz));
+}
 
 bool textured(const MaterialDesc& m) { return m.front_texture || m.back_texture || m.thickness_texture; }
 
@@ -174,20 +173,28 @@ struct Renderer::Impl {
   // Per quad light: the box of every triangle but that quad's own, widened
   // far above Embree's single-precision error. A shadow ray aimed at the
   // quad cannot be blocked beyond it (the quad itself lies past its end).
-  std::vector<Box> quad_occluders;
+  std::vector<Eigen::AlignedBox3d> quad_occluders;
   // Under a uniform sky, the L of a path whose camera ray escaped (escaped()
   // once, the same bits for every such path; at the camera there is no MIS).
   Color camera_escape = Color::Zero();
 
+  // Widens a box that is not empty far above Embree's single-precision
+  // error, so that what Embree finds inside the box stays inside.
+  void widen(Eigen::AlignedBox3d& b) const {
+    if (b.isEmpty()) return;
+    const double margin =
+        1e-4 * (offset_scale + std::max(b.min().cwiseAbs().maxCoeff(), b.max().cwiseAbs().maxCoeff()));
+    b.min().array() -= margin;
+    b.max().array() += margin;
+  }
+
   // The pixels (inclusive) whose camera rays may meet what lies in the box
-  // [lo, hi] (widened far above Embree's single-precision error, and by one
-  // pixel); false when the box reaches behind the eye. The box's projection
+  // (widened, and by one pixel); false when the box reaches behind the eye. The box's projection
   // is the convex hull of its corners' projections, so the corners' bounding
   // rectangle covers it.
-  bool film_rect(Eigen::Vector3d lo, Eigen::Vector3d hi, int& x0, int& x1, int& y0, int& y1) const {
-    const double margin = 1e-4 * (offset_scale + std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()));
-    lo.array() -= margin;
-    hi.array() += margin;
+  bool film_rect(Eigen::AlignedBox3d box, int& x0, int& x1, int& y0, int& y1) const {
+    widen(box);
+    const Eigen::Vector3d &lo = box.min(), &hi = box.max();
     double fx0 = INFINITY, fx1 = -INFINITY, fy0 = INFINITY, fy1 = -INFINITY;
     for (int c = 0; c < 8; ++c) {
       const Eigen::Vector3d corner(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z());
@@ -215,9 +222,9 @@ struct Renderer::Impl {
     const int w = scene.film.width, h = scene.film.height;
     std::vector<int> diff(static_cast<size_t>(w + 1) * static_cast<size_t>(h + 1), 0);
     auto at = [&](int x, int y) -> int& { return diff[static_cast<size_t>(y) * (w + 1) + x]; };
-    auto add = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    auto add = [&](const Eigen::AlignedBox3d& box) {
       int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-      if (!film_rect(lo, hi, x0, x1, y0, y1)) return false;
+      if (!film_rect(box, x0, x1, y0, y1)) return false;
       x0 = std::max(x0, 0);
       y0 = std::max(y0, 0);
       x1 = std::min(x1, w - 1);
@@ -232,11 +239,9 @@ struct Renderer::Impl {
     };
     for (const auto& list : tris)
       for (const Triangle& t : list)
-        if (!add(t.v0.cwiseMin(t.v1).cwiseMin(t.v2), t.v0.cwiseMax(t.v1).cwiseMax(t.v2))) return;
-    for (const QuadLightDesc& q : scene.quads) {
-      const Eigen::Vector3d a = q.corner, b = q.corner + q.u, c = q.corner + q.u + q.v, d = q.corner + q.v;
-      if (!add(a.cwiseMin(b).cwiseMin(c).cwiseMin(d), a.cwiseMax(b).cwiseMax(c).cwiseMax(d))) return;
-    }
+        if (!add(box_of(t))) return;
+    for (const QuadLightDesc& q : scene.quads)
+      if (!add(box_of(q))) return;
     camera_mask.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
     std::vector<int> column(static_cast<size_t>(w), 0);
     for (int y = 0; y < h; ++y) {
@@ -256,29 +261,14 @@ struct Renderer::Impl {
   }
 
   void build_quad_occluders() {
-    Box meshes;
+    Eigen::AlignedBox3d meshes;
     for (const auto& list : tris)
-      for (const Triangle& t : list) {
-        meshes.add(t.v0);
-        meshes.add(t.v1);
-        meshes.add(t.v2);
-      }
+      for (const Triangle& t : list) meshes.extend(box_of(t));
     for (size_t i = 0; i < scene.quads.size(); ++i) {
-      Box b = meshes;
-      for (size_t j = 0; j < scene.quads.size(); ++j) {
-        if (j == i) continue;
-        const QuadLightDesc& q = scene.quads[j];
-        b.add(q.corner);
-        b.add(q.corner + q.u);
-        b.add(q.corner + q.u + q.v);
-        b.add(q.corner + q.v);
-      }
-      if (b.lo.x() <= b.hi.x()) {
-        const double margin =
-            1e-4 * (offset_scale + std::max(b.lo.cwiseAbs().maxCoeff(), b.hi.cwiseAbs().maxCoeff()));
-        b.lo.array() -= margin;
-        b.hi.array() += margin;
-      }
+      Eigen::AlignedBox3d b = meshes;
+      for (size_t j = 0; j < scene.quads.size(); ++j)
+        if (j != i) b.extend(box_of(scene.quads[j]));
+      widen(b);
       quad_occluders.push_back(b);
     }
   }
@@ -546,7 +536,7 @@ struct Renderer::Impl {
             tfar = len * (1 - 1e-4);
             // Past the other triangles' box nothing can block it: Embree then
             // need not reach the quad's own box, which the ray ends in.
-            const double out = quad_occluders[static_cast<size_t>(ls->quad)].exit(so, sd);
+            const double out = box_exit(quad_occluders[static_cast<size_t>(ls->quad)], so, sd);
             if (out > 0 && out < tfar) tfar = out;
           }
           const double mis_w = ls->delta ? 1.0 : power_heuristic(ls->pdf, bsdf_pdf);
@@ -617,8 +607,8 @@ struct Renderer::Impl {
     int* const camera_active = w.active.data();
     Ray* const camera_rays = w.rays.data();  // the first batch, filled here
     for (int s = 0; s < spp; ++s) {
-      Path& p = camera_paths[s];
-      p = Path(PixelSampler(pixel_key, s));
+      // Set up whole, then stored: its ray is drawn before it is copied.
+      Path p(PixelSampler(pixel_key, s));
       const Eigen::Vector2d jitter = p.rng.next2();
       // A pinhole ignores the lens numbers: passed over, not computed, so
       // every later number of the path is the one drawing them would give.
@@ -631,6 +621,7 @@ struct Renderer::Impl {
       camera_active[s] = s;
       camera_rays[s] = {p.o, p.d, 0, INFINITY};
       if (record) record_ray(p, *record);
+      camera_paths[s] = p;
     }
     if (misses) {
       // Every camera ray escapes, as Embree would have answered: nothing is
