@@ -19,15 +19,8 @@ namespace cf::primo {
 void PrimoSolver::Impl::anderson_step(const Eigen::VectorXd& u, double lambda, bool moved_off, IterationStats& is,
                                       std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2,
                                       double& E1) {
-  const int n = num_units();
   if (run.anderson_pending) {
-    const std::vector<Vector3d>& c0 = run.anderson_centroid;
-    const auto to_here = [&](Eigen::VectorXd& x) {
-      for (int k = 0; k < n; ++k) {
-        const Vector3d w = x.segment<3>(6 * k);
-        x.segment<3>(6 * k + 3) += w.cross(centroid[size_t(k)] - c0[size_t(k)]);
-      }
-    };
+    const auto to_here = [&](Eigen::VectorXd& x) { move_twists(x, run.anderson_centroid, centroid); };
     run.anderson.transform(to_here);
     to_here(run.anderson_f);
     to_here(run.anderson_dx);

@@ -26,9 +26,8 @@ void PrimoSolver::Impl::add_secant_pair() {
     const Vector3d shift = centroid[size_t(k)] - run.step_centroid[size_t(k)];
     const Vector3d force = run.step_g.segment<3>(6 * k + 3);
     y.segment<3>(6 * k) += shift.cross(force);  // −(c0 − c1) × f
-    const Vector3d w = s.segment<3>(6 * k);
-    s.segment<3>(6 * k + 3) += w.cross(shift);
   }
+  move_twists(s, run.step_centroid, centroid);
   run.secants.add(s, y);
 }
 

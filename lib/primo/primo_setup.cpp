@@ -117,8 +117,7 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, c
   m->chol.cholmod().print = 0;
   Impl& s = *m;
   s.opt = options;
-  s.run.secants = SecantHistory(options.quasi_newton);
-  s.run.anderson = AndersonHistory(options.anderson);
+  s.problem_changed();  // the run state afresh, its step histories sized by the options
   if (options.threads < 1) throw Error("PrimoSolver: threads must be at least 1");
   if (!(options.face_weight >= 0) || !(options.edge_weight >= 0))
     throw Error("PrimoSolver: face_weight and edge_weight must be non-negative");

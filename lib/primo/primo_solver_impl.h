@@ -37,6 +37,16 @@ inline Matrix3d cross_matrix(const Vector3d& a) {
   return m;
 }
 
+// Re-expresses per-unit twists (ω, v, 6 per unit) taken at centroids `from`
+// at centroids `to`: the same rigid velocity field has v + ω × (to − from)
+// there (quasi_newton's secant steps, anderson's columns).
+inline void move_twists(Eigen::VectorXd& x, const std::vector<Vector3d>& from, const std::vector<Vector3d>& to) {
+  for (size_t k = 0; k < to.size(); ++k) {
+    const Vector3d w = x.segment<3>(6 * static_cast<Eigen::Index>(k));
+    x.segment<3>(6 * static_cast<Eigen::Index>(k) + 3) += w.cross(to[k] - from[k]);
+  }
+}
+
 // Points per coupling: 4 Gauss points of the side patch (face term), then 2
 // of the mid-surface edge (edge term). With weights ¼ and ½ they integrate
 // the closed forms of bilinear_energy.h exactly.
