@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
                  "edge: every driving hinge aims at the schedule itself")
       ->check(CLI::IsMember({"mean", "edge"}))
       ->capture_default_str();
+  app.add_option("--hold-strain", o.hold_strain,
+                 "mean hold: a line whose offset raise added stretch with an edge beside it strained beyond this "
+                 "gets half the raise back and no more that step (0: the hold pulls whatever the stretch)")
+      ->capture_default_str()
+      ->check(non_negative());
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")
       ->capture_default_str()
       ->check(number_in_open_closed(0, 180, "degrees"));

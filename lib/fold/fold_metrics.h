@@ -36,6 +36,11 @@ struct LineFigures {
   double mean_deg = 0;       ///< length-weighted mean of the measured angle over its edges
   double min_deg = 0, max_deg = 0;
   double within_1deg = 0;  ///< share of its length whose angle is within 1° of its schedule, [0, 1]
+  /// Driving lines under the mean hold: how far its hinges aimed beyond the
+  /// schedule in the step's last solve, degrees (FoldOptions::drive_mean),
+  /// and whether the hold backed off for stretch (FoldOptions::hold_strain).
+  double hold_offset_deg = 0;
+  bool hold_backed_off = false;
 };
 
 /// Signed fold angle in degrees at the edge p→q between face a (holding p→q

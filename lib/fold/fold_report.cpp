@@ -64,6 +64,8 @@ std::string lines_json(const StepRecord& s) {
                       .num("min_deg", l.min_deg)
                       .num("max_deg", l.max_deg)
                       .num("within_1deg", l.within_1deg)
+                      .num("hold_offset_deg", l.hold_offset_deg)
+                      .boolean("hold_backed_off", l.hold_backed_off)
                       .text());
   }
   return array_of(out);
@@ -103,6 +105,7 @@ std::string options_json(const FoldOptions& o) {
       .num("crease_weight", o.crease_weight)
       .num("drive_weight", o.drive_weight)
       .str("drive_hold", o.drive_mean ? "mean" : "edge")
+      .num("hold_strain", o.hold_strain)
       .num("step_deg", o.step_deg)
       .num("max_angle_deg", o.max_angle_deg)
       .num("edge_limit_deg", o.edge_limit_deg)
@@ -160,11 +163,21 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
         (drive_hinges
              ? "a hinge between its two faces, the face term across it with its rest dihedral at the "
                "scheduled angle and weight drive_hinge" +
-                   std::string(o.drive_mean ? " (drive_hold mean: a driving line's hinges aim beyond the "
-                                              "schedule by what the line's length-weighted mean angle fell "
-                                              "short of it at the last step, so its mean follows the "
-                                              "schedule while the angle varies along the line)"
-                                            : " (drive_hold edge: every hinge aims at the schedule)")
+                   std::string(
+                       o.drive_mean
+                           ? std::string(" (drive_hold mean: a driving line's hinges aim beyond the schedule by "
+                                         "an offset, raised within each step by what the line's length-weighted "
+                                         "mean angle falls short of the schedule, so its mean follows the "
+                                         "schedule while the angle varies along the line; the aim |schedule| + "
+                                         "offset stays within [0, edge_limit]") +
+                                 (o.hold_strain > 0
+                                      ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
+                                        "edges of the faces beside its hinges) than before the raise, with an "
+                                        "edge there strained beyond hold_strain, gets half the raise back and "
+                                        "no more raises that step (hold_backed_off), so it lags where the sheet "
+                                        "would stretch and still follows where it only bends)"
+                                      : "; hold_strain 0: raised whatever the stretch)")
+                           : " (drive_hold edge: every hinge aims at the schedule)")
              : "held at its scheduled angle (its two faces one rigid unit)") +
         "; every other M/V crease is a spring, the face term across it with its rest dihedral at the crease's "
         "scheduled angle and weight spring_crease, far weaker than bending (1), so its angle settles where the "
@@ -284,6 +297,8 @@ FoldReport parse_report(const std::string& text, const std::string& name) {
       f.min_deg = l.at("min_deg").number();
       f.max_deg = l.at("max_deg").number();
       f.within_1deg = l.at("within_1deg").number();
+      if (const auto x = l.find("hold_offset_deg")) f.hold_offset_deg = x->number();
+      if (const auto x = l.find("hold_backed_off")) f.hold_backed_off = x->boolean();
       t.lines.push_back(f);
       t.line_ids.push_back(l.at("id").string());
     }

@@ -35,6 +35,9 @@ constexpr int kPredictorRounds = 3;
 constexpr double kPredictorFall = 0.1;
 // Re-solves per step at most for the mean hold and the caps.
 constexpr int kMaxHoldRounds = 6;
+// Degrees: how far past a driving line's measured mean its hinges may aim
+// (Impl::set_aim_limits).
+constexpr double kAimReach = 90;
 
 std::string step_name(int step, double angle_deg) {
   return "step " + std::to_string(step) + " (" + format_number(angle_deg) + "°)";
@@ -151,6 +154,13 @@ struct FoldSequence::Impl {
   std::vector<bool> capped;
   // Per unit: the mesh vertices of its faces, each once (the predictor's fit).
   std::vector<std::vector<int>> unit_vertices;
+  // Per line (driving lines under the mean hold only): the mesh edges of the
+  // faces beside its hinges, each once, where holding it shows as stretch.
+  std::vector<std::vector<int>> hold_edges;
+  // Per line, within a step: the hold backed off for stretch (no more raises).
+  std::vector<bool> backed_off;
+  // Per line, degrees: the largest |schedule| + offset its hinges may aim at (set_aim_limits).
+  std::vector<double> aim_limit;
 
   static primo::PrimoOptions primo_options(const FoldOptions& o, double stretch) {
     primo::PrimoOptions p;
@@ -242,7 +252,25 @@ struct FoldSequence::Impl {
       vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
     }
     drive_offset.assign(lines.size(), 0.0);
+    backed_off.assign(lines.size(), false);
+    aim_limit.assign(lines.size(), o.edge_limit_deg);
     capped.assign(units.creases.size(), false);
+    hold_edges.resize(lines.size());
+    if (tracks_mean() && o.hold_strain > 0) {
+      std::vector<std::vector<int>> face_edges(static_cast<size_t>(mesh.F.rows()));
+      for (Eigen::Index e = 0; e < mesh.E.rows(); ++e)
+        for (int k = 0; k < 2; ++k)
+          if (mesh.edge_faces(e, k) >= 0)
+            face_edges[static_cast<size_t>(mesh.edge_faces(e, k))].push_back(static_cast<int>(e));
+      for (const DrivenCrease& c : units.creases)
+        if (c.driving && c.line >= 0 && line_driving[static_cast<size_t>(c.line)])
+          for (int f : {c.face_a, c.face_b})
+            for (int e : face_edges[static_cast<size_t>(f)]) hold_edges[static_cast<size_t>(c.line)].push_back(e);
+      for (std::vector<int>& es : hold_edges) {
+        std::sort(es.begin(), es.end());
+        es.erase(std::unique(es.begin(), es.end()), es.end());
+      }
+    }
     pose(0);
     last = motions();
   }
@@ -281,25 +309,67 @@ struct FoldSequence::Impl {
     return added;
   }
 
+  // A driving line's neighbourhood stretch in state X: Σ L₀ ε² over its
+  // hold_edges (the edge term's share there, up to the weight) and the
+  // largest strain ε among them.
+  std::pair<double, double> hold_stretch(const Eigen::MatrixX3d& X, size_t l) const {
+    double sum = 0, peak = 0;
+    for (int e : hold_edges[l]) {
+      const int p = mesh.E(e, 0), q = mesh.E(e, 1);
+      const double l0 = (mesh.V.row(q) - mesh.V.row(p)).norm();
+      const double strain = std::abs((X.row(q) - X.row(p)).norm() / l0 - 1);
+      sum += l0 * strain * strain;
+      peak = std::max(peak, strain);
+    }
+    return {sum, peak};
+  }
+
+  // The offsets a line's hinges can aim at: |schedule| + offset within [0,
+  // aim_limit] (see aim_limit).
+  double bounded_offset(double offset, double scheduled_deg, size_t l) const {
+    return std::clamp(offset, -std::abs(scheduled_deg), std::max(0.0, aim_limit[l] - std::abs(scheduled_deg)));
+  }
+
+  // Per driving line: the largest aim, kAimReach past its measured mean in
+  // the current state (on its schedule's side), at most the edge limit.
+  // A hinge's face term pulls with the sine of its aim's lead (its energy
+  // goes as 1 − cos), so a lead beyond 90° pulls less, and near 180° a
+  // hinge can take its crease over to the other side of flat (measured on
+  // the two-half line of tests/fold/fold_hold_test.cpp: bounded at the edge
+  // limit instead, its mountain half went over to a valley).
+  void set_aim_limits(const std::vector<LineFigures>& figures) {
+    aim_limit.assign(lines.size(), options.edge_limit_deg);
+    for (size_t l = 0; l < lines.size(); ++l) {
+      const double s = figures[l].scheduled_deg;
+      const double reached = s == 0 ? 0 : std::max(0.0, (s < 0 ? -1 : 1) * figures[l].mean_deg);
+      aim_limit[l] = std::min(options.edge_limit_deg, reached + kAimReach);
+    }
+  }
+
   // Mean hold, one round: every driving line whose length-weighted mean is
   // more than kMeanTolerance off its schedule has its offset moved by that
   // shortfall divided by the line's measured gain (mean change per offset
   // change, from the last round of this step; 1 at the first, kept in
-  // [0.2, 1]), a secant iteration; bounded by max angle. Returns whether an
+  // [0.2, 1]), a secant iteration; bounded by bounded_offset. A line the
+  // stretch back-off stopped this step keeps its offset. Returns whether an
   // offset moved. prev_offset / prev_mean: per line, the last round's, NaN
-  // before the first.
+  // before the first; prev_stretch: set to the neighbourhood stretch before
+  // the round for each line whose offset the round raises (back_off judges it).
   bool hold_means(const std::vector<LineFigures>& figures, std::vector<double>& prev_offset,
-                  std::vector<double>& prev_mean) {
+                  std::vector<double>& prev_mean, std::vector<double>& prev_stretch) {
     if (!tracks_mean()) return false;
     bool moved = false;
+    const Eigen::MatrixX3d X = options.hold_strain > 0 ? solver.vertices() : Eigen::MatrixX3d();
     for (size_t l = 0; l < lines.size(); ++l) {
       if (!line_driving[l]) continue;
       const double s = figures[l].scheduled_deg, m = figures[l].mean_deg;
+      prev_stretch[l] = std::nan("");
       if (s == 0) {
         moved = moved || drive_offset[l] != 0;
         drive_offset[l] = 0;
         continue;
       }
+      if (backed_off[l]) continue;
       const double sign = s < 0 ? -1 : 1, short_by = sign * (s - m);
       if (std::abs(short_by) <= kMeanTolerance) continue;
       double gain = 1;
@@ -308,10 +378,33 @@ struct FoldSequence::Impl {
         gain = std::clamp(sign * (m - prev_mean[l]) / d_offset, 0.2, 1.0);
       prev_offset[l] = drive_offset[l];
       prev_mean[l] = m;
-      const double next =
-          std::clamp(drive_offset[l] + short_by / gain, -options.max_angle_deg, options.max_angle_deg);
+      const double next = bounded_offset(drive_offset[l] + short_by / gain, s, l);
+      // Judged after the round: only a raise (a pull beyond the last aim) can be backed off.
+      if (std::abs(next) > std::abs(drive_offset[l]) && options.hold_strain > 0)
+        prev_stretch[l] = hold_stretch(X, l).first;
       moved = moved || next != drive_offset[l];
       drive_offset[l] = next;
+    }
+    return moved;
+  }
+
+  // The stretch back-off (FoldOptions::hold_strain), after a hold round's
+  // solve: a line the round raised whose neighbourhood stretch rose, with an
+  // edge there strained beyond hold_strain, gets half the raise back and no
+  // more raises this step. Returns whether an offset moved (the next round,
+  // or the next step, starts from it).
+  bool back_off(const std::vector<double>& prev_offset, const std::vector<double>& prev_stretch,
+                const std::vector<LineFigures>& figures) {
+    if (!tracks_mean() || !(options.hold_strain > 0)) return false;
+    bool moved = false;
+    const Eigen::MatrixX3d X = solver.vertices();
+    for (size_t l = 0; l < lines.size(); ++l) {
+      if (!line_driving[l] || !std::isfinite(prev_stretch[l])) continue;
+      const auto [stretch, peak] = hold_stretch(X, l);
+      if (!(stretch > prev_stretch[l] && peak > options.hold_strain)) continue;
+      drive_offset[l] =
+          bounded_offset(prev_offset[l] + (drive_offset[l] - prev_offset[l]) / 2, figures[l].scheduled_deg, l);
+      backed_off[l] = moved = true;
     }
     return moved;
   }
@@ -391,11 +484,14 @@ struct FoldSequence::Impl {
   // less hinge energy, which rejected every prediction of the curved pleat
   // from 52° on, and its hold round then had a whole step's offset to catch
   // up).
-  void extrapolate_offsets() {
+  // Bounded as the hold bounds them (bounded_offset, the aim limits of the
+  // state the last step ended in).
+  void extrapolate_offsets(const std::vector<LineFigures>& figures) {
     if (before.empty() || !tracks_mean() || previous_offset.size() != drive_offset.size()) return;
+    set_aim_limits(figures);
     for (size_t l = 0; l < drive_offset.size(); ++l)
-      drive_offset[l] =
-          std::clamp(2 * drive_offset[l] - previous_offset[l], -options.max_angle_deg, options.max_angle_deg);
+      if (line_driving[l])
+        drive_offset[l] = bounded_offset(2 * drive_offset[l] - previous_offset[l], figures[l].scheduled_deg, l);
   }
 
   // Back to the last step's motions (a rejected prediction).
@@ -443,8 +539,11 @@ struct FoldSequence::Impl {
         } else {
           // A driving hinge toward its schedule, turned by its line's offset
           // when the line's mean is tracked.
+          // The aim stays on the crease's side of flat and within the edge limit.
           double a = angles[i];
-          if (c.line >= 0 && a != 0) a += (a < 0 ? -1 : 1) * drive_offset[static_cast<size_t>(c.line)];
+          if (c.line >= 0 && a != 0)
+            a = (a < 0 ? -1 : 1) *
+                std::clamp(std::abs(a) + drive_offset[static_cast<size_t>(c.line)], 0.0, options.edge_limit_deg);
           s->set_hinge(c.face_a, c.face_b, a * std::numbers::pi / 180.0, drive_hinge);
         }
       }
@@ -480,9 +579,12 @@ StepResult FoldSequence::solve_step(int step) {
   // (so every crease starts on its drawn mountain/valley branch), then with
   // their own weight from that state.
   const bool seed = step == 1 && m->options.creases == CreaseModel::kHinged && m->units.springs > 0;
-  m->start_caps(m->measured_angles());
+  const std::vector<double> start_angles = m->measured_angles();
+  m->start_caps(start_angles);
   const std::vector<double> offsets_before = m->drive_offset;
-  if (!seed) m->extrapolate_offsets();
+  const std::vector<double> scheduled = m->crease_angles(step);
+  // The last state's means against this step's schedule: the aim limits.
+  if (!seed) m->extrapolate_offsets(line_figures(m->mesh, m->units, m->lines, start_angles, scheduled));
   m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly
@@ -546,7 +648,7 @@ StepResult FoldSequence::solve_step(int step) {
     }
     return iterate_on(m->solver, E_scale, budget);
   };
-  const std::vector<double> scheduled = m->crease_angles(step);
+  std::vector<double> offsets_solved = m->drive_offset;  // the offsets of the step's last solve
   try {
     // Predictor, then corrector: from the predicted state one round of
     // iterations on the real stretch weight removes the second-order stretch
@@ -597,14 +699,19 @@ StepResult FoldSequence::solve_step(int step) {
     // has passed the edge limit, on what the solve left of the step's budget, and
     // at least a fifth of it (a step that used its whole budget still gets
     // its caps and a mean correction).
-    std::vector<double> prev_offset(m->lines.size(), 0.0), prev_mean(m->lines.size(), std::nan(""));
+    std::vector<double> prev_offset(m->lines.size(), 0.0), prev_mean(m->lines.size(), std::nan("")),
+        prev_stretch(m->lines.size(), std::nan(""));
+    m->backed_off.assign(m->lines.size(), false);
     int hold_budget = std::max(m->options.max_iterations - (r.iterations - phase_start),
                                std::max(1, m->options.max_iterations / 5));
+    bool backed = false;
     for (int round = 0; round < kMaxHoldRounds && hold_budget > 0; ++round) {
       const std::vector<double> angles = m->measured_angles();
       const bool capped_more = m->add_caps(angles);
-      const bool moved =
-          m->hold_means(line_figures(m->mesh, m->units, m->lines, angles, scheduled), prev_offset, prev_mean);
+      const std::vector<LineFigures> figures = line_figures(m->mesh, m->units, m->lines, angles, scheduled);
+      m->set_aim_limits(figures);
+      if (round > 0) backed = m->back_off(prev_offset, prev_stretch, figures);
+      const bool moved = m->hold_means(figures, prev_offset, prev_mean, prev_stretch) || backed;
       if (!capped_more && !moved) break;
       m->pose(step);
       m->solver.drop_factorization();
@@ -614,6 +721,11 @@ StepResult FoldSequence::solve_step(int step) {
       hold_budget -= std::max(1, r.iterations - before_round);
       ++r.hold_rounds;
     }
+    // The last round's raises are judged too: a line backed off here starts the next step from half its raise.
+    offsets_solved = m->drive_offset;
+    if (r.hold_rounds > 0)
+      m->back_off(prev_offset, prev_stretch,
+                  line_figures(m->mesh, m->units, m->lines, m->measured_angles(), scheduled));
   } catch (const Error& e) {
     throw StepDiverged(step, name + " diverged: " + e.what());
   }
@@ -625,6 +737,10 @@ StepResult FoldSequence::solve_step(int step) {
   if (!r.X.allFinite()) throw StepDiverged(step, name + " diverged: vertex positions are not finite");
   r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), scheduled);
   r.lines = line_figures(m->mesh, m->units, m->lines, r.figures.crease_angle_deg, scheduled);
+  for (size_t l = 0; l < r.lines.size(); ++l) {
+    r.lines[l].hold_offset_deg = offsets_solved[l];
+    r.lines[l].hold_backed_off = m->backed_off[l];
+  }
   if (!(r.figures.guard_strain_max <= m->options.max_strain)) {
     const int e = r.figures.guard_strain_max_edge;
     throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +

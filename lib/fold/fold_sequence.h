@@ -61,6 +61,15 @@ struct FoldOptions {
   /// max_iterations, at least a fifth of it), so the mean follows the schedule while the angle varies along
   /// the line; false: every hinge aims at the schedule itself.
   bool drive_mean = true;
+  /// The mean hold backs off where holding costs stretch: a line whose
+  /// offset a hold round raised, and whose neighbourhood (the edges of the
+  /// faces beside its hinges) then has more stretch (Σ L₀ ε²) than before
+  /// the round and an edge strained beyond this, gets half the raise back
+  /// and no more raises that step. Bending alone never stops it (a line the
+  /// sheet folds by bending strains its neighbourhood far below this).
+  /// 0: off (the hold pulls whatever the stretch). Offsets stay within what
+  /// a hinge can aim at: |schedule| + offset in [0, edge_limit_deg].
+  double hold_strain = 1e-3;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a
   /// continuation: a mechanism's large motions converge fast under a soft
