@@ -169,7 +169,8 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                          "an offset, raised within each step by what the line's length-weighted "
                                          "mean angle falls short of the schedule, so its mean follows the "
                                          "schedule while the angle varies along the line; the aim |schedule| + "
-                                         "offset stays within [0, edge_limit]") +
+                                         "offset stays within 0 and 90 degrees past the line's measured mean, "
+                                         "at most edge_limit (a hinge pulls hardest 90 degrees ahead)") +
                                  (o.hold_strain > 0
                                       ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
                                         "edges of the faces beside its hinges) than before the raise, with an "

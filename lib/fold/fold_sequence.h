@@ -67,8 +67,10 @@ struct FoldOptions {
   /// the round and an edge strained beyond this, gets half the raise back
   /// and no more raises that step. Bending alone never stops it (a line the
   /// sheet folds by bending strains its neighbourhood far below this).
-  /// 0: off (the hold pulls whatever the stretch). Offsets stay within what
-  /// a hinge can aim at: |schedule| + offset in [0, edge_limit_deg].
+  /// 0: off (the hold pulls whatever the stretch). Either way the aim
+  /// |schedule| + offset stays between 0 and 90° past the line's measured
+  /// mean, at most edge_limit_deg (a hinge pulls hardest 90° ahead);
+  /// max_angle_deg caps only the schedule.
   double hold_strain = 1e-3;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a
