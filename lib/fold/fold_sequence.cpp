@@ -390,10 +390,12 @@ struct FoldSequence::Impl {
 
   // The stretch back-off (FoldOptions::hold_strain), after a hold round's
   // solve: a line the round raised whose neighbourhood stretch rose, with an
-  // edge there strained beyond hold_strain, gets half the raise back and no
-  // more raises this step. Returns whether an offset moved (the next round,
-  // or the next step, starts from it).
-  bool back_off(const std::vector<double>& prev_offset, const std::vector<double>& prev_stretch,
+  // edge there strained beyond hold_strain, goes back to the offset it held
+  // at the end of the last step (`kept`, within this step's bounds) and gets
+  // no more raises this step, so its offset grows only over steps on which
+  // raising it costs no stretch. Returns whether an offset moved (the next
+  // round, or the next step, starts from it).
+  bool back_off(const std::vector<double>& kept, const std::vector<double>& prev_stretch,
                 const std::vector<LineFigures>& figures) {
     if (!tracks_mean() || !(options.hold_strain > 0)) return false;
     bool moved = false;
@@ -402,9 +404,10 @@ struct FoldSequence::Impl {
       if (!line_driving[l] || !std::isfinite(prev_stretch[l])) continue;
       const auto [stretch, peak] = hold_stretch(X, l);
       if (!(stretch > prev_stretch[l] && peak > options.hold_strain)) continue;
-      drive_offset[l] =
-          bounded_offset(prev_offset[l] + (drive_offset[l] - prev_offset[l]) / 2, figures[l].scheduled_deg, l);
-      backed_off[l] = moved = true;
+      const double next = bounded_offset(kept[l], figures[l].scheduled_deg, l);
+      moved = moved || next != drive_offset[l];
+      drive_offset[l] = next;
+      backed_off[l] = true;
     }
     return moved;
   }
@@ -710,7 +713,7 @@ StepResult FoldSequence::solve_step(int step) {
       const bool capped_more = m->add_caps(angles);
       const std::vector<LineFigures> figures = line_figures(m->mesh, m->units, m->lines, angles, scheduled);
       m->set_aim_limits(figures);
-      if (round > 0) backed = m->back_off(prev_offset, prev_stretch, figures);
+      if (round > 0) backed = m->back_off(offsets_before, prev_stretch, figures);
       const bool moved = m->hold_means(figures, prev_offset, prev_mean, prev_stretch) || backed;
       if (!capped_more && !moved) break;
       m->pose(step);
@@ -721,10 +724,11 @@ StepResult FoldSequence::solve_step(int step) {
       hold_budget -= std::max(1, r.iterations - before_round);
       ++r.hold_rounds;
     }
-    // The last round's raises are judged too: a line backed off here starts the next step from half its raise.
+    // The last round's raises are judged too: a line backed off here starts the next step where it started this
+    // one.
     offsets_solved = m->drive_offset;
     if (r.hold_rounds > 0)
-      m->back_off(prev_offset, prev_stretch,
+      m->back_off(offsets_before, prev_stretch,
                   line_figures(m->mesh, m->units, m->lines, m->measured_angles(), scheduled));
   } catch (const Error& e) {
     throw StepDiverged(step, name + " diverged: " + e.what());
