@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--hold-strain", o.hold_strain,
                  "mean hold: a line whose offset raise added stretch with an edge beside it strained beyond this "
-                 "gets half the raise back and no more that step (0: the hold pulls whatever the stretch)")
+                 "keeps the offset of the last step, no raise that step (0: the hold pulls whatever the stretch)")
       ->capture_default_str()
       ->check(non_negative());
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")

@@ -165,18 +165,21 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                "scheduled angle and weight drive_hinge" +
                    std::string(
                        o.drive_mean
-                           ? std::string(" (drive_hold mean: a driving line's hinges aim beyond the schedule by "
-                                         "an offset, raised within each step by what the line's length-weighted "
-                                         "mean angle falls short of the schedule, so its mean follows the "
-                                         "schedule while the angle varies along the line; the aim |schedule| + "
-                                         "offset stays within 0 and 90 degrees past the line's measured mean, "
-                                         "at most edge_limit (a hinge pulls hardest 90 degrees ahead)") +
+                           ? std::string(
+                                 " (drive_hold mean: a driving line's hinges aim beyond the schedule by "
+                                 "an offset, raised within each step by what the line's length-weighted "
+                                 "mean angle falls short of the schedule, so its mean follows the "
+                                 "schedule while the angle varies along the line; the aim |schedule| + "
+                                 "offset stays within 0 and 90 degrees past the line's measured mean, "
+                                 "at most 180 (a hinge pulls hardest 90 degrees ahead; edges past edge_limit "
+                                 "are capped as before)") +
                                  (o.hold_strain > 0
                                       ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
                                         "edges of the faces beside its hinges) than before the raise, with an "
-                                        "edge there strained beyond hold_strain, gets half the raise back and "
-                                        "no more raises that step (hold_backed_off), so it lags where the sheet "
-                                        "would stretch and still follows where it only bends)"
+                                        "edge there strained beyond hold_strain, goes back to the offset it "
+                                        "held at the end of the last step and gets no more raises that step "
+                                        "(hold_backed_off), so it lags where the sheet would stretch and still "
+                                        "follows where it only bends)"
                                       : "; hold_strain 0: raised whatever the stretch)")
                            : " (drive_hold edge: every hinge aims at the schedule)")
              : "held at its scheduled angle (its two faces one rigid unit)") +

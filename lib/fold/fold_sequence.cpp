@@ -253,7 +253,7 @@ struct FoldSequence::Impl {
     }
     drive_offset.assign(lines.size(), 0.0);
     backed_off.assign(lines.size(), false);
-    aim_limit.assign(lines.size(), o.edge_limit_deg);
+    aim_limit.assign(lines.size(), 180.0);
     capped.assign(units.creases.size(), false);
     hold_edges.resize(lines.size());
     if (tracks_mean() && o.hold_strain > 0) {
@@ -331,18 +331,20 @@ struct FoldSequence::Impl {
   }
 
   // Per driving line: the largest aim, kAimReach past its measured mean in
-  // the current state (on its schedule's side), at most the edge limit.
+  // the current state (on its schedule's side), at most 180° (folded flat;
+  // not the edge limit: edges past it are capped one by one, and the rest
+  // of the line must still be pulled for its mean to follow the schedule).
   // A hinge's face term pulls with the sine of its aim's lead (its energy
   // goes as 1 − cos), so a lead beyond 90° pulls less, and near 180° a
   // hinge can take its crease over to the other side of flat (measured on
-  // the two-half line of tests/fold/fold_hold_test.cpp: bounded at the edge
-  // limit instead, its mountain half went over to a valley).
+  // the two-half line of tests/fold/fold_hold_test.cpp: bounded at 180°
+  // alone, its mountain half went over to a valley).
   void set_aim_limits(const std::vector<LineFigures>& figures) {
-    aim_limit.assign(lines.size(), options.edge_limit_deg);
+    aim_limit.assign(lines.size(), 180.0);
     for (size_t l = 0; l < lines.size(); ++l) {
       const double s = figures[l].scheduled_deg;
       const double reached = s == 0 ? 0 : std::max(0.0, (s < 0 ? -1 : 1) * figures[l].mean_deg);
-      aim_limit[l] = std::min(options.edge_limit_deg, reached + kAimReach);
+      aim_limit[l] = std::min(180.0, reached + kAimReach);
     }
   }
 
@@ -542,11 +544,10 @@ struct FoldSequence::Impl {
         } else {
           // A driving hinge toward its schedule, turned by its line's offset
           // when the line's mean is tracked.
-          // The aim stays on the crease's side of flat and within the edge limit.
+          // The aim stays on the crease's side, between flat and folded flat.
           double a = angles[i];
           if (c.line >= 0 && a != 0)
-            a = (a < 0 ? -1 : 1) *
-                std::clamp(std::abs(a) + drive_offset[static_cast<size_t>(c.line)], 0.0, options.edge_limit_deg);
+            a = (a < 0 ? -1 : 1) * std::clamp(std::abs(a) + drive_offset[static_cast<size_t>(c.line)], 0.0, 180.0);
           s->set_hinge(c.face_a, c.face_b, a * std::numbers::pi / 180.0, drive_hinge);
         }
       }

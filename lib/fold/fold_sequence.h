@@ -64,12 +64,13 @@ struct FoldOptions {
   /// The mean hold backs off where holding costs stretch: a line whose
   /// offset a hold round raised, and whose neighbourhood (the edges of the
   /// faces beside its hinges) then has more stretch (Σ L₀ ε²) than before
-  /// the round and an edge strained beyond this, gets half the raise back
-  /// and no more raises that step. Bending alone never stops it (a line the
-  /// sheet folds by bending strains its neighbourhood far below this).
+  /// the round and an edge strained beyond this, goes back to the offset it
+  /// held at the end of the last step and gets no more raises that step.
+  /// Bending alone never stops it (a line the sheet folds by bending strains
+  /// its neighbourhood far below this).
   /// 0: off (the hold pulls whatever the stretch). Either way the aim
   /// |schedule| + offset stays between 0 and 90° past the line's measured
-  /// mean, at most edge_limit_deg (a hinge pulls hardest 90° ahead);
+  /// mean, at most 180° (a hinge pulls hardest 90° ahead);
   /// max_angle_deg caps only the schedule.
   double hold_strain = 1e-3;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved

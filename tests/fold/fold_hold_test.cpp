@@ -94,7 +94,7 @@ FoldOptions all_driving_to_60() {
 // hold gives whatever the stretch, bit for bit, and the valley half is at
 // its schedule. (The mountain half lags, at 39.7° of 60° on this mesh: its
 // hinges pull hardest at the aim limit, kAimReach past its mean; the same
-// with the limit at the edge limit, where it went over to the valley side.)
+// with the limit at 180°, where it went over to the valley side.)
 TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
   const FoldMesh m = mountain_valley_line();
   FoldOptions o = all_driving_to_60();
@@ -112,14 +112,14 @@ TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
   EXPECT_NEAR(held.last[1].mean_deg, 60, 0.01);
   for (const Folded& f : {held, pulled}) {
     EXPECT_GE(f.least_aim, 0);
-    EXPECT_LE(f.worst_aim, o.edge_limit_deg);
+    EXPECT_LE(f.worst_aim, 180);
   }
 }
 
 // Stiff driving hinges (drive weight 100) on a grid whose crossings no state
 // folds without stretch: the hold backs off, the sheet stretches less than
 // under the hold that pulls whatever the stretch, every aim stays within
-// [0, edge limit].
+// [0, 180°].
 TEST(FoldHold, LinesThatWouldStretchTheSheetAreBackedOffAndStretchItLess) {
   const FoldMesh m = crossing_grid();
   FoldOptions o = all_driving_to_60();
@@ -138,7 +138,7 @@ TEST(FoldHold, LinesThatWouldStretchTheSheetAreBackedOffAndStretchItLess) {
   EXPECT_LT(held.strain_max, pulled.strain_max);
   for (const Folded& f : {held, pulled}) {
     EXPECT_GE(f.least_aim, 0);
-    EXPECT_LE(f.worst_aim, o.edge_limit_deg);
+    EXPECT_LE(f.worst_aim, 180);
   }
 }
 
