@@ -2,6 +2,7 @@
 # sheet_triangulation.cpp only).
 find_package(CGAL REQUIRED)
 add_library(cf_mesh STATIC
+  angle_smoothing.cpp
   crease_mesh.cpp
   mesh_size.cpp
   segment_soup.cpp

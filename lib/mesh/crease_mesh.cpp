@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "io/json.h"
+#include "mesh/angle_smoothing.h"
 #include "mesh/mesh_size.h"
 #include "mesh/plane_angle.h"
 #include "mesh/segment_soup.h"
@@ -296,6 +297,7 @@ Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& op
   sum.smallest_size_mm = field.sources().empty() ? sum.max_edge_mm : field.sources().front().size;
   ro.size = &field;
   Triangulation tri = refined_triangulation(kept.pieces, kept.is_crease, ro);
+  if (options.refine) smooth_sharp_triangles(tri, kept.is_crease, sum.min_angle_deg * std::numbers::pi / 180);
   sum.crease_pair_splits = tri.crease_pair_splits;
   sum.sharp_wedges = tri.sharp_wedges;
   sum.strip_splits = tri.strip_splits;

@@ -863,21 +863,22 @@ double smallest_angle_away_from_splits(const CreaseMesh& m) {
 // On that drawing, ends scattered by up to 0.07 mm (the merge tolerance is
 // 0.0191 mm): without gathering the mesher leaves clusters of junctions and
 // triangles down to about 13°; by default every interior vertex is one point,
-// no triangle is under the 25° bound but beside the vertices that split
-// triangles on two creases, which are as sharp as on the drawing without
-// scatter, and each kind's length differs from the
+// no triangle is under the 25° bound (beside the vertices that split
+// triangles on two creases too, since the vertices of triangles sharper than
+// their local bound are moved; 24.18° there before, as on the drawing
+// without scatter), and each kind's length differs from the
 // drawing by no more than the moves the summary reports plus the 0.1% the
 // other cleaning is held to (the ends on the outline snap onto it).
 TEST(CreaseMesh, AJitteredMiuraMeshesCleanlyByDefault) {
   const auto p = pattern_of(jittered_miura(0.07));
   const auto raw = checked_mesh(p, not_gathering(), "jittered Miura, not gathered");
   const auto m = checked_mesh(p, {}, "jittered Miura");
-  // Away from the vertices inserted after refinement to split triangles on
-  // two creases, the bound; beside them as on the drawing without scatter
-  // (24.18° there), within 0.1°.
+  // The bound everywhere, beside the vertices inserted after refinement to
+  // split triangles on two creases too, as on the drawing without scatter.
   EXPECT_GE(smallest_angle_away_from_splits(m), m.summary.min_angle_deg - 1e-9);
+  EXPECT_GE(m.summary.smallest_angle_deg, m.summary.min_angle_deg - 1e-9);
   const auto exact = checked_mesh(pattern_of(jittered_miura(0)), {}, "Miura drawn exactly");
-  EXPECT_GE(m.summary.smallest_angle_deg, exact.summary.smallest_angle_deg - 0.1);
+  EXPECT_GE(exact.summary.smallest_angle_deg, exact.summary.min_angle_deg - 1e-9);
   EXPECT_LT(raw.summary.smallest_angle_deg, 20);
   EXPECT_LT(m.F.rows(), raw.F.rows());
   // Every interior vertex of the design: one mesh vertex within 0.2 mm, where
@@ -894,6 +895,83 @@ TEST(CreaseMesh, AJitteredMiuraMeshesCleanlyByDefault) {
     EXPECT_GT(moved_of(m, k), 0) << static_cast<char>(k);
     EXPECT_LE(std::abs(mesh_length(p, m, k) - drawn_length(p, k)), moved_of(m, k) + 1e-3 * drawn_length(p, k))
         << static_cast<char>(k);
+  }
+}
+
+}  // namespace
+}  // namespace cf::mesh
+
+namespace cf::mesh {
+namespace {
+
+// The local angle rule (testing::local_angle_check): a triangle keeps the
+// bound unless one of its corners lies in a drawn wedge sharper than the
+// bound, and then it keeps that wedge's angle, so only the triangle filling
+// a sharp wedge is that sharp and its neighbours meet the bound. Refinement
+// leaves triangles under the bound beside sharp wedges (CGAL's terminator);
+// moving the free vertices there, and flipping edges, meets the rule at a
+// boundary corner of 7° and 12° with a crease across the sheet near it and
+// at a vertex where a 4° wedge sits between blunt ones (as scale's), away
+// from the vertices inserted after refinement. Not met, only the global
+// rule (none sharper than the sharpest input angle or the bound): two
+// creases meeting at 7° inside the sheet keep one triangle of 20.5° beside
+// their wedge, and fans 9° apart from two hubs 0.1 mm apart (huffmanTower's)
+// five (worst 16.1°; 9.66° unsmoothed) whose corners all lie on drawn lines.
+TEST(CreaseMesh, LocalAngleRuleBesideSharpInputAngles) {
+  struct Case {
+    std::string name;
+    CreasePattern pattern;
+    bool local_rule_met;
+  };
+  std::vector<Case> cases;
+  auto dir = [](double deg) {
+    return Vec(std::cos(deg * std::numbers::pi / 180), std::sin(deg * std::numbers::pi / 180));
+  };
+  {
+    const Vec o(20, 50);
+    cases.push_back(
+        {"creases at 7°",
+         pattern_of({square(0, 0, 100, "sheet"), line({o, o + 70 * dir(3.5)}, LineKind::Valley, 90, "v"),
+                     line({o, o + 70 * dir(-3.5)}, LineKind::Mountain, -90, "m")}),
+         false});
+  }
+  for (double deg : {7.0, 12.0}) {
+    const Vec tip(0, 0), a = 100 * dir(0), b = 100 * dir(deg);
+    cases.push_back({"boundary corner of " + std::to_string(deg) + "°",
+                     pattern_of({line({tip, a, b}, LineKind::Boundary, 0, "sheet", true),
+                                 line({0.6 * a, 0.6 * b}, LineKind::Valley, 90, "across")}),
+                     true});
+  }
+  {
+    const Vec o(50, 50);
+    cases.push_back(
+        {"4° wedge among blunt ones",
+         pattern_of({square(0, 0, 100, "sheet"), line({o, o + 40 * dir(0)}, LineKind::Mountain, -90, "a"),
+                     line({o, o + 40 * dir(4)}, LineKind::Valley, 90, "b"),
+                     line({o, o + 40 * dir(92.5)}, LineKind::Facet, 0, "c"),
+                     line({o, o + 40 * dir(219.3)}, LineKind::Valley, 90, "d")}),
+         true});
+  }
+  {
+    const Vec a(50, 50), b(50.1, 50);
+    std::vector<Line> lines = {square(0, 0, 100, "sheet"), line({a, b}, LineKind::Facet, 0, "link"),
+                               line({b, b + Vec(0, -30)}, LineKind::Mountain, -90, "stem")};
+    for (int i = 0; i < 11; ++i) {
+      const Vec d = dir(9.0 * i);
+      lines.push_back(line({b, b + 4.7 * d}, LineKind::Facet, 0, "b" + std::to_string(i)));
+      if (i > 0)
+        lines.push_back(line({a, a + 4.7 * Vec(-d.y(), d.x())}, LineKind::Facet, 0, "a" + std::to_string(i)));
+    }
+    cases.push_back({"fans 9° apart from hubs 0.1 mm apart", pattern_of(lines), false});
+  }
+  for (const auto& c : cases) {
+    const auto m = checked_mesh(c.pattern, {}, c.name);
+    const double input = sharpest_input_angle(m);
+    EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6) << c.name;
+    if (!c.local_rule_met) continue;
+    const auto check = testing::local_angle_check(m, m.summary.min_angle_deg);
+    EXPECT_EQ(check.violations, 0) << c.name << ": worst " << check.worst << "° against " << check.worst_bound
+                                   << "° " << check.worst_where;
   }
 }
 

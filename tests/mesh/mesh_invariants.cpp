@@ -395,4 +395,57 @@ double sharpest_input_angle(const CreaseMesh& mesh) {
   return at.empty() ? 180 : *std::min_element(at.begin(), at.end());
 }
 
+LocalAngleCheck local_angle_check(const CreaseMesh& mesh, double bound_deg) {
+  const auto& V = mesh.V;
+  const auto& F = mesh.F;
+  const auto& E = mesh.E;
+  auto P = [&](int v) { return Eigen::Vector2d(V(v, 0), V(v, 1)); };
+  // Drawn edges and the sheet's rim (one face), as directions at each end.
+  std::map<std::pair<int, int>, int> faces_of;
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++faces_of[std::minmax(F(f, k), F(f, (k + 1) % 3))];
+  std::vector<std::vector<double>> dirs(V.rows());
+  for (int e = 0; e < E.rows(); ++e) {
+    const int a = E(e, 0), b = E(e, 1);
+    if (mesh.edge_source[e] < 0 && faces_of[std::minmax(a, b)] != 1) continue;
+    const Eigen::Vector2d d = P(b) - P(a);
+    dirs[a].push_back(std::atan2(d.y(), d.x()));
+    dirs[b].push_back(std::atan2(-d.y(), -d.x()));
+  }
+  for (auto& d : dirs) std::sort(d.begin(), d.end());
+  // The angle (degrees) of the wedge at v holding direction t.
+  auto wedge = [&](int v, double t) {
+    const auto& d = dirs[v];
+    if (d.size() < 2) return 360.0;
+    size_t i = 0;
+    while (i < d.size() && d[i] <= t) ++i;
+    const double gap = i == 0 || i == d.size() ? d.front() + 2 * std::numbers::pi - d.back() : d[i] - d[i - 1];
+    return gap * 180 / std::numbers::pi;
+  };
+  const std::set<int> split(mesh.crease_split_vertices.begin(), mesh.crease_split_vertices.end());
+  LocalAngleCheck out;
+  for (int f = 0; f < F.rows(); ++f) {
+    double smallest = 180, bound = bound_deg;
+    for (int k = 0; k < 3; ++k) {
+      const int v = F(f, k);
+      const Eigen::Vector2d u = P(F(f, (k + 1) % 3)) - P(v), w = P(F(f, (k + 2) % 3)) - P(v);
+      smallest = std::min(smallest,
+                          std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
+      const Eigen::Vector2d mid = u.normalized() + w.normalized();
+      bound = std::min(bound, wedge(v, std::atan2(mid.y(), mid.x())));
+    }
+    if (smallest >= bound - 1e-6) continue;
+    if (split.count(F(f, 0)) || split.count(F(f, 1)) || split.count(F(f, 2))) {
+      ++out.violations_at_splits;
+      continue;
+    }
+    ++out.violations;
+    if (smallest < out.worst) {
+      out.worst = smallest, out.worst_bound = bound;
+      out.worst_where = "at (" + std::to_string(V(F(f, 0), 0)) + ", " + std::to_string(V(F(f, 0), 1)) + ")";
+    }
+  }
+  return out;
+}
+
 }  // namespace cf::mesh::testing

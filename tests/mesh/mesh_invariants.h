@@ -21,6 +21,20 @@ void expect_mesh_invariants(const pattern::CreasePattern& pattern, const MeshOpt
 /// 180 where fewer than two drawn edges meet.
 std::vector<double> sharpest_drawn_angle_at(const CreaseMesh& mesh);
 
+/// The local angle rule: a triangle's smallest angle is at least the bound,
+/// or, where one of its corners lies in a drawn wedge sharper than the bound
+/// (between two consecutive drawn or boundary edges at a vertex), at least
+/// that wedge's angle, so that only the triangle filling the wedge is that
+/// sharp, and no sharper.
+struct LocalAngleCheck {
+  int violations = 0;            ///< triangles sharper than their local bound, away from crease splits
+  int violations_at_splits = 0;  ///< the same around the vertices inserted after refinement
+  double worst = 180;            ///< smallest angle of a violation away from splits (degrees)
+  double worst_bound = 180;      ///< its local bound
+  std::string worst_where;
+};
+LocalAngleCheck local_angle_check(const CreaseMesh& mesh, double bound_deg);
+
 /// The smallest of sharpest_drawn_angle_at() over the mesh (180 if none).
 double sharpest_input_angle(const CreaseMesh& mesh);
 

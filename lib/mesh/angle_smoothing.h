@@ -1,0 +1,26 @@
+#pragma once
+// Moving free vertices to keep the local angle rule: a triangle's smallest
+// angle is at least the bound, or, where one of its corners lies in a drawn
+// wedge sharper than the bound, at least that wedge's angle.
+
+#include <vector>
+
+#include "mesh/sheet_triangulation.h"
+
+namespace cf::mesh {
+
+/// Per triangle of `tri`, the angle (radians) its smallest angle should
+/// keep: `bound`, or the sharpest drawn wedge (between consecutive
+/// constrained edges at a vertex) one of its corners lies in.
+std::vector<double> local_angle_bounds(const Triangulation& tri, double bound);
+
+/// Moves the vertices of the triangles sharper than their local bound that
+/// may move — those on no constrained edge (refinement's and the crease
+/// splits'), and those refinement put inside a piece, along it — each to where
+/// the worst triangle around it comes closest to its local bound, without
+/// turning a triangle over or lengthening the longest edge around it. In
+/// vertex order, a few sweeps: the same input gives the same mesh. Returns
+/// how many vertices moved.
+int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_crease, double bound);
+
+}  // namespace cf::mesh
