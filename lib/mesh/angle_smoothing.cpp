@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numbers>
 #include <set>
 
@@ -84,35 +83,51 @@ int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_creas
   // Flips a free edge between two triangles, one of them short of its bound,
   // where the two it makes are better (fewer short, or a less short worst,
   // neither worse). Returns how many.
+  std::vector<std::vector<int>> star(tri.V.size());  // faces around each vertex
+  for (size_t f = 0; f < tri.F.size(); ++f)
+    for (int v : tri.F[f]) star[v].push_back(static_cast<int>(f));
+  auto replace_in_star = [&](int v, int from, int to) {
+    auto& st = star[v];
+    if (from >= 0) st.erase(std::find(st.begin(), st.end(), from));
+    if (to >= 0) st.push_back(to);
+  };
+  // Faces changed in this sweep (a vertex moved, a flip): the next sweep
+  // looks again only around them.
+  std::vector<char> changed(tri.F.size(), 1), changing(tri.F.size(), 0);
+  // Flips a free side of a triangle short of its bound where the two
+  // triangles it makes are better than the two it had (fewer short, or a
+  // less short worst, neither worse). Returns how many.
   auto flip_pass = [&] {
-    std::map<Key, std::vector<std::pair<int, int>>> sides;  // edge -> (face, corner it starts at)
-    for (size_t f = 0; f < tri.F.size(); ++f)
-      for (int k = 0; k < 3; ++k)
-        sides[key(tri.F[f][k], tri.F[f][(k + 1) % 3])].emplace_back(static_cast<int>(f), k);
     std::vector<char> touched(tri.F.size(), 0);
     int flips = 0;
-    for (const auto& [edge, owners] : sides) {
-      if (owners.size() != 2 || constrained_edges.count(edge)) continue;
-      const auto [f, kf] = owners[0];
-      const auto [g, kg] = owners[1];
-      if (touched[f] || touched[g]) continue;
-      const double mf = margin(tri.F[f], bounds[f]), mg = margin(tri.F[g], bounds[g]);
-      if (mf >= 0 && mg >= 0) continue;
-      const int a = tri.F[f][kf], b = tri.F[f][(kf + 1) % 3], c = tri.F[f][(kf + 2) % 3],
-                d = tri.F[g][(kg + 2) % 3];
-      const std::array<int, 3> t1 = {a, d, c}, t2 = {d, b, c};
-      if (cross(tri.V[d] - tri.V[a], tri.V[c] - tri.V[a]) <= 0 ||
-          cross(tri.V[b] - tri.V[d], tri.V[c] - tri.V[d]) <= 0)
-        continue;
-      if (!creases_allow(t1) || !creases_allow(t2)) continue;
-      const double b1 = bound_of(t1), b2 = bound_of(t2), m1 = margin(t1, b1), m2 = margin(t2, b2);
-      const int before = (mf < 0) + (mg < 0), after = (m1 < 0) + (m2 < 0);
-      const double worst_before = std::min(mf, mg), worst_after = std::min(m1, m2);
-      if (!((after < before && worst_after >= worst_before) || (after <= before && worst_after > worst_before)))
-        continue;
-      tri.F[f] = t1, tri.F[g] = t2, bounds[f] = b1, bounds[g] = b2;
-      touched[f] = touched[g] = 1;
-      ++flips;
+    for (int f = 0; f < static_cast<int>(tri.F.size()); ++f) {
+      for (int kf = 0; kf < 3 && !touched[f]; ++kf) {
+        const double mf = margin(tri.F[f], bounds[f]);
+        if (mf >= 0) break;
+        const int a = tri.F[f][kf], b = tri.F[f][(kf + 1) % 3], c = tri.F[f][(kf + 2) % 3];
+        if (constrained_edges.count(key(a, b))) continue;
+        int g = -1, kg = -1;  // the face beyond, its corner at b
+        for (int h : star[a])
+          for (int k = 0; k < 3; ++k)
+            if (h != f && tri.F[h][k] == b && tri.F[h][(k + 1) % 3] == a) g = h, kg = k;
+        if (g < 0 || touched[g]) continue;
+        const double mg = margin(tri.F[g], bounds[g]);
+        const int d = tri.F[g][(kg + 2) % 3];
+        const std::array<int, 3> t1 = {a, d, c}, t2 = {d, b, c};
+        if (cross(tri.V[d] - tri.V[a], tri.V[c] - tri.V[a]) <= 0 ||
+            cross(tri.V[b] - tri.V[d], tri.V[c] - tri.V[d]) <= 0)
+          continue;
+        if (!creases_allow(t1) || !creases_allow(t2)) continue;
+        const double b1 = bound_of(t1), b2 = bound_of(t2), m1 = margin(t1, b1), m2 = margin(t2, b2);
+        const int before = (mf < 0) + (mg < 0), after = (m1 < 0) + (m2 < 0);
+        const double worst_before = std::min(mf, mg), worst_after = std::min(m1, m2);
+        if (!((after < before && worst_after >= worst_before) || (after <= before && worst_after > worst_before)))
+          continue;
+        tri.F[f] = t1, tri.F[g] = t2, bounds[f] = b1, bounds[g] = b2;
+        replace_in_star(b, f, -1), replace_in_star(d, -1, f), replace_in_star(a, g, -1), replace_in_star(c, -1, g);
+        touched[f] = touched[g] = changing[f] = changing[g] = 1;
+        ++flips;
+      }
     }
     return flips;
   };
@@ -131,13 +146,6 @@ int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_creas
       along[v] = (tri.V[tri.edges[e][1]] - tri.V[tri.edges[e][0]]).normalized();
     }
   auto movable = [&](int v) { return n_constrained[v] == 0 || (n_constrained[v] == 2 && !mixed[v]); };
-  std::vector<std::vector<int>> star;  // faces around each vertex
-  auto make_stars = [&] {
-    star.assign(tri.V.size(), {});
-    for (size_t f = 0; f < tri.F.size(); ++f)
-      for (int v : tri.F[f]) star[v].push_back(static_cast<int>(f));
-  };
-  make_stars();
   // The triangles around v with v at p: how many fall short of their local
   // bound, how far the worst does (radians, negative: short), and their
   // longest edge. Better: one of the first two better, neither worse, so
@@ -174,6 +182,11 @@ int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_creas
       for (int v : t)
         if (movable(v)) wanted[v] = 1;
     }
+    for (size_t v = 0; v < tri.V.size(); ++v) {
+      bool near_change = false;
+      for (int f : star[v]) near_change |= changed[f] != 0;
+      if (!near_change) wanted[v] = 0;
+    }
     bool any = false;
     for (size_t v = 0; v < tri.V.size(); ++v) {
       if (!wanted[v]) continue;
@@ -206,13 +219,15 @@ int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_creas
         else
           step /= 2;
       }
-      if (best != tri.V[v]) tri.V[v] = best, moved[v] = 1, any = true;
+      if (best != tri.V[v]) {
+        tri.V[v] = best, moved[v] = 1, any = true;
+        for (int f : star[v]) changing[f] = 1;
+      }
     }
-    if (flip_pass() > 0) {
-      any = true;
-      make_stars();
-    }
+    any |= flip_pass() > 0;
     if (!any) break;
+    changed.swap(changing);
+    std::fill(changing.begin(), changing.end(), 0);
   }
   return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
 }
