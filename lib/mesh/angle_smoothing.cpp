@@ -74,15 +74,17 @@ int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_creas
   auto bound_of = [&](const std::array<int, 3>& t) { return triangle_bound(tri, dirs, t, bound); };
   // A flip may not make a triangle on two creases, or one from a crease to
   // another (see refined_triangulation).
-  auto creases_allow = [&](const std::array<int, 3>& t) {
-    int n = 0, opposite = -1;
+  auto crease_sides = [&](const std::array<int, 3>& t, int* opposite) {
+    int n = 0;
     for (int k = 0; k < 3; ++k)
-      if (crease_edges.count(key(t[k], t[(k + 1) % 3]))) ++n, opposite = t[(k + 2) % 3];
+      if (crease_edges.count(key(t[k], t[(k + 1) % 3]))) ++n, *opposite = t[(k + 2) % 3];
+    return n;
+  };
+  auto creases_allow = [&](const std::array<int, 3>& t) {
+    int opposite = -1;
+    const int n = crease_sides(t, &opposite);
     return n == 0 || (n == 1 && !on_crease[opposite]);
   };
-  // Flips a free edge between two triangles, one of them short of its bound,
-  // where the two it makes are better (fewer short, or a less short worst,
-  // neither worse). Returns how many.
   std::vector<std::vector<int>> star(tri.V.size());  // faces around each vertex
   for (size_t f = 0; f < tri.F.size(); ++f)
     for (int v : tri.F[f]) star[v].push_back(static_cast<int>(f));
@@ -110,7 +112,10 @@ int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_creas
         for (int h : star[a])
           for (int k = 0; k < 3; ++k)
             if (h != f && tri.F[h][k] == b && tri.F[h][(k + 1) % 3] == a) g = h, kg = k;
-        if (g < 0 || touched[g]) continue;
+        // Nor take apart a triangle kept whole in a sharp wedge between two creases.
+        int unused = -1;
+        if (g < 0 || touched[g] || crease_sides(tri.F[f], &unused) >= 2 || crease_sides(tri.F[g], &unused) >= 2)
+          continue;
         const double mg = margin(tri.F[g], bounds[g]);
         const int d = tri.F[g][(kg + 2) % 3];
         const std::array<int, 3> t1 = {a, d, c}, t2 = {d, b, c};
