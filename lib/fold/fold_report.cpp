@@ -106,6 +106,7 @@ std::string options_json(const FoldOptions& o) {
       .num("drive_weight", o.drive_weight)
       .str("drive_hold", o.drive_mean ? "mean" : "edge")
       .num("hold_strain", o.hold_strain)
+      .boolean("hold_lag", o.hold_lag)
       .num("step_deg", o.step_deg)
       .num("max_angle_deg", o.max_angle_deg)
       .num("edge_limit_deg", o.edge_limit_deg)
@@ -179,7 +180,15 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                         "edge there strained beyond hold_strain, goes back to the offset it "
                                         "held at the end of the last step and gets no more raises that step "
                                         "(hold_backed_off), so it lags where the sheet would stretch and still "
-                                        "follows where it only bends)"
+                                        "follows where it only bends" +
+                                        std::string(o.hold_lag
+                                                        ? "; hold_lag: it aims no further than the mean it "
+                                                          "reached in the last step plus this step's advance, "
+                                                          "lowered by half the advance after each round its "
+                                                          "neighbourhood is still strained beyond hold_strain, "
+                                                          "and a line strained beyond it when a step starts "
+                                                          "starts the step backed off so)"
+                                                        : ")")
                                       : "; hold_strain 0: raised whatever the stretch)")
                            : " (drive_hold edge: every hinge aims at the schedule)")
              : "held at its scheduled angle (its two faces one rigid unit)") +

@@ -159,6 +159,8 @@ struct FoldSequence::Impl {
   std::vector<std::vector<int>> hold_edges;
   // Per line, within a step: the hold backed off for stretch (no more raises).
   std::vector<bool> backed_off;
+  // Per line, within a step: how far its schedule advances this step, degrees (|this step's| − |the last's|).
+  std::vector<double> step_advance;
   // Per line, degrees: the largest |schedule| + offset its hinges may aim at (set_aim_limits).
   std::vector<double> aim_limit;
 
@@ -371,7 +373,11 @@ struct FoldSequence::Impl {
         drive_offset[l] = 0;
         continue;
       }
-      if (backed_off[l]) continue;
+      if (backed_off[l]) {
+        // Still judged after the round (back_off lowers a lagging line's aim while it is strained).
+        if (options.hold_strain > 0 && options.hold_lag) prev_stretch[l] = hold_stretch(X, l).first;
+        continue;
+      }
       const double sign = s < 0 ? -1 : 1, short_by = sign * (s - m);
       if (std::abs(short_by) <= kMeanTolerance) continue;
       double gain = 1;
@@ -395,23 +401,59 @@ struct FoldSequence::Impl {
   // edge there strained beyond hold_strain, goes back to the offset it held
   // at the end of the last step (`kept`, within this step's bounds) and gets
   // no more raises this step, so its offset grows only over steps on which
-  // raising it costs no stretch. Returns whether an offset moved (the next
-  // round, or the next step, starts from it).
-  bool back_off(const std::vector<double>& kept, const std::vector<double>& prev_stretch,
-                const std::vector<LineFigures>& figures) {
+  // raising it costs no stretch. With FoldOptions::hold_lag it goes no further
+  // than `lag` either (the offset that aims it at the mean it had reached at
+  // the end of the last step plus this step's advance), and a line already
+  // backed off whose neighbourhood is still strained beyond the bar has its
+  // aim lowered by half the step's advance, down to that mean (no advance).
+  // Returns whether an offset moved (the next round, or the next step,
+  // starts from it).
+  bool back_off(const std::vector<double>& kept, const std::vector<double>& lag,
+                const std::vector<double>& prev_stretch, const std::vector<LineFigures>& figures) {
     if (!tracks_mean() || !(options.hold_strain > 0)) return false;
     bool moved = false;
     const Eigen::MatrixX3d X = solver.vertices();
     for (size_t l = 0; l < lines.size(); ++l) {
       if (!line_driving[l] || !std::isfinite(prev_stretch[l])) continue;
       const auto [stretch, peak] = hold_stretch(X, l);
+      const double s = figures[l].scheduled_deg;
+      if (backed_off[l]) {
+        if (!options.hold_lag || !(peak > options.hold_strain)) continue;
+        const double lowered = std::max(lag[l] - step_advance[l], drive_offset[l] - step_advance[l] / 2);
+        const double next = bounded_offset(lowered, s, l);
+        // Only ever lowered (a tiny move would cost a round for nothing).
+        if (next < drive_offset[l] - kMeanTolerance) {
+          moved = true;
+          drive_offset[l] = next;
+        }
+        continue;
+      }
       if (!(stretch > prev_stretch[l] && peak > options.hold_strain)) continue;
-      const double next = bounded_offset(kept[l], figures[l].scheduled_deg, l);
+      const double next = bounded_offset(options.hold_lag ? std::min(kept[l], lag[l]) : kept[l], s, l);
       moved = moved || next != drive_offset[l];
       drive_offset[l] = next;
       backed_off[l] = true;
     }
     return moved;
+  }
+
+  // FoldOptions::hold_lag at the start of a step (not the first): every
+  // driving line whose schedule advances and whose neighbourhood has an edge
+  // strained beyond hold_strain in the state the last step ended in starts
+  // the step backed off, aimed at most at `lag` (the mean it reached plus
+  // the step's advance) and not raised. Decided by that state alone, so a
+  // resumed run lags the same lines. Returns which lines start backed off.
+  std::vector<bool> start_lagging(const std::vector<double>& kept, const std::vector<double>& lag,
+                                  const std::vector<double>& scheduled_deg) {
+    std::vector<bool> lagging(lines.size(), false);
+    if (!options.hold_lag || !tracks_mean() || !(options.hold_strain > 0)) return lagging;
+    const Eigen::MatrixX3d X = solver.vertices();
+    for (size_t l = 0; l < lines.size(); ++l) {
+      if (!line_driving[l] || step_advance[l] == 0 || !(hold_stretch(X, l).second > options.hold_strain)) continue;
+      drive_offset[l] = bounded_offset(std::min(kept[l], lag[l]), scheduled_deg[l], l);
+      lagging[l] = true;
+    }
+    return lagging;
   }
 
   std::vector<primo::PrimoSolver*> solvers() {
@@ -587,8 +629,26 @@ StepResult FoldSequence::solve_step(int step) {
   m->start_caps(start_angles);
   const std::vector<double> offsets_before = m->drive_offset;
   const std::vector<double> scheduled = m->crease_angles(step);
+  // Per line, for the stretch back-off's lag (FoldOptions::hold_lag): the
+  // offset that aims it at the mean it reached in the last step plus this
+  // step's advance, and this step's schedule.
+  std::vector<double> lag_offset(m->lines.size(), 0.0), line_scheduled(m->lines.size(), 0.0);
+  m->step_advance.assign(m->lines.size(), 0.0);
+  if (m->tracks_mean() && step > 0) {
+    const std::vector<LineFigures> now = line_figures(m->mesh, m->units, m->lines, start_angles, scheduled);
+    const std::vector<LineFigures> was =
+        line_figures(m->mesh, m->units, m->lines, start_angles, m->crease_angles(step - 1));
+    for (size_t l = 0; l < m->lines.size(); ++l) {
+      const double s = now[l].scheduled_deg, sign = s < 0 ? -1 : 1;
+      m->step_advance[l] = std::abs(s) - std::abs(was[l].scheduled_deg);
+      lag_offset[l] = sign * now[l].mean_deg - std::abs(was[l].scheduled_deg);
+      line_scheduled[l] = s;
+    }
+  }
   // The last state's means against this step's schedule: the aim limits.
   if (!seed) m->extrapolate_offsets(line_figures(m->mesh, m->units, m->lines, start_angles, scheduled));
+  const std::vector<bool> lagging = seed || step == 0 ? std::vector<bool>(m->lines.size(), false)
+                                                      : m->start_lagging(offsets_before, lag_offset, line_scheduled);
   m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly
@@ -705,7 +765,7 @@ StepResult FoldSequence::solve_step(int step) {
     // its caps and a mean correction).
     std::vector<double> prev_offset(m->lines.size(), 0.0), prev_mean(m->lines.size(), std::nan("")),
         prev_stretch(m->lines.size(), std::nan(""));
-    m->backed_off.assign(m->lines.size(), false);
+    m->backed_off = lagging;
     int hold_budget = std::max(m->options.max_iterations - (r.iterations - phase_start),
                                std::max(1, m->options.max_iterations / 5));
     bool backed = false;
@@ -714,7 +774,7 @@ StepResult FoldSequence::solve_step(int step) {
       const bool capped_more = m->add_caps(angles);
       const std::vector<LineFigures> figures = line_figures(m->mesh, m->units, m->lines, angles, scheduled);
       m->set_aim_limits(figures);
-      if (round > 0) backed = m->back_off(offsets_before, prev_stretch, figures);
+      if (round > 0) backed = m->back_off(offsets_before, lag_offset, prev_stretch, figures);
       const bool moved = m->hold_means(figures, prev_offset, prev_mean, prev_stretch) || backed;
       if (!capped_more && !moved) break;
       m->pose(step);
@@ -729,7 +789,7 @@ StepResult FoldSequence::solve_step(int step) {
     // one.
     offsets_solved = m->drive_offset;
     if (r.hold_rounds > 0)
-      m->back_off(offsets_before, prev_stretch,
+      m->back_off(offsets_before, lag_offset, prev_stretch,
                   line_figures(m->mesh, m->units, m->lines, m->measured_angles(), scheduled));
   } catch (const Error& e) {
     throw StepDiverged(step, name + " diverged: " + e.what());

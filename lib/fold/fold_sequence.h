@@ -73,6 +73,17 @@ struct FoldOptions {
   /// mean, at most 180° (a hinge pulls hardest 90° ahead);
   /// max_angle_deg caps only the schedule.
   double hold_strain = 1e-3;
+  /// With hold_strain: a line backed off for stretch lags instead of
+  /// holding its last offset: it aims no further than the mean it had
+  /// reached at the end of the last step plus this step's advance (its
+  /// offset may go negative, down to −|schedule|), its aim is lowered by half
+  /// the step's advance after each round its neighbourhood is still strained
+  /// beyond hold_strain (down to that mean), and a line whose neighbourhood
+  /// is strained beyond hold_strain when a step starts starts it backed off
+  /// that way (not raised). A line that does not strain its neighbourhood
+  /// follows the schedule as before. false: the back-off keeps the last
+  /// step's offset.
+  bool hold_lag = true;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a
   /// continuation: a mechanism's large motions converge fast under a soft

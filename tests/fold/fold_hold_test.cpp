@@ -1,11 +1,14 @@
 // The mean hold's stretch back-off (FoldOptions::hold_strain): lines the
 // sheet folds by bending alone are held as before, lines it cannot fold
-// without stretching are backed off and stretch it less, and every aim stays
-// within what a hinge can aim at.
+// without stretching are backed off and stretch it less (less again where
+// they lag, FoldOptions::hold_lag), and every aim stays within what a hinge
+// can aim at.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -54,12 +57,74 @@ FoldMesh crossing_grid() {
   return fold_mesh_from_document(doc, "grid.fold");
 }
 
+// A hexagon of radius 30 mm cut into 6 · 6² equilateral triangles (5 mm
+// sides), with six valley creases along the spokes from its centre, each
+// its own line: a degree-6 hub where six driving lines meet, all folding
+// the same way, so no rigid state folds them and the hub's triangles
+// stretch unless the lines lag (the hubs of HexSpiralTess in small).
+FoldMesh valley_hub() {
+  constexpr int n = 6;
+  constexpr double a = 5;
+  io::FoldDocument doc = testing::base_document();
+  std::map<std::pair<int, int>, int> id;
+  std::vector<std::array<double, 2>> xy;
+  const auto inside = [](int i, int j) { return std::abs(i) <= n && std::abs(j) <= n && std::abs(i + j) <= n; };
+  for (int j = -n; j <= n; ++j)
+    for (int i = -n; i <= n; ++i)
+      if (inside(i, j)) {
+        id[{i, j}] = static_cast<int>(xy.size());
+        xy.push_back({a * (i + 0.5 * j), a * std::sqrt(3.0) / 2 * j});
+      }
+  doc.vertices_coords.resize(static_cast<Eigen::Index>(xy.size()), 2);
+  for (size_t v = 0; v < xy.size(); ++v)
+    for (int k = 0; k < 2; ++k) doc.vertices_coords(static_cast<Eigen::Index>(v), k) = xy[v][static_cast<size_t>(k)];
+  for (int j = -n; j <= n; ++j)
+    for (int i = -n; i <= n; ++i) {
+      if (inside(i, j) && inside(i + 1, j) && inside(i, j + 1))
+        testing::push_ccw(doc, id[{i, j}], id[{i + 1, j}], id[{i, j + 1}]);
+      if (inside(i + 1, j) && inside(i, j + 1) && inside(i + 1, j + 1))
+        testing::push_ccw(doc, id[{i + 1, j}], id[{i + 1, j + 1}], id[{i, j + 1}]);
+    }
+  // Axial (i, j) of each vertex, and the spoke (0..5) an edge lies on, or -1.
+  std::vector<std::array<int, 2>> ij(xy.size());
+  for (const auto& [key, v] : id) ij[static_cast<size_t>(v)] = {key.first, key.second};
+  constexpr int spoke_dir[6][2] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}};
+  const auto spoke_of = [&](int v) {
+    const auto [i, j] = ij[static_cast<size_t>(v)];
+    for (int d = 0; d < 6; ++d) {
+      const int k = std::max(std::abs(i), std::abs(j));
+      if (k > 0 && i == k * spoke_dir[d][0] && j == k * spoke_dir[d][1]) return d;
+    }
+    return i == 0 && j == 0 ? 6 : -1;
+  };
+  const auto edge_spoke = [&](int u, int v) {
+    const int su = spoke_of(u), sv = spoke_of(v);
+    if (su < 0 || sv < 0) return -1;
+    if (su == 6) return sv == 6 ? -1 : sv;
+    return sv == 6 || sv == su ? su : -1;
+  };
+  add_edges(doc, [&](int u, int v) {
+    return edge_spoke(u, v) >= 0 ? std::make_pair('V', 180.0) : std::make_pair('F', 0.0);
+  });
+  std::string sources = "[";
+  for (Eigen::Index e = 0; e < doc.edges_vertices.rows(); ++e) {
+    const bool crease = doc.edges_assignment[static_cast<size_t>(e)] == 'V';
+    const int s = crease ? edge_spoke(doc.edges_vertices(e, 0), doc.edges_vertices(e, 1)) : -1;
+    sources += (e ? "," : "") + std::to_string(s);
+  }
+  doc.extra["curvefold:edges_source"] = sources + "]";
+  doc.extra["curvefold:sources"] = R"(["spoke-0","spoke-1","spoke-2","spoke-3","spoke-4","spoke-5"])";
+  return fold_mesh_from_document(doc, "valley-hub.fold");
+}
+
 struct Folded {
   std::vector<Eigen::MatrixX3d> X;        // every step's positions
   double strain_max = 0;                  // the last step's
   double worst_aim = 0, least_aim = 180;  // over steps and driving lines: |schedule| + offset
   int backed_off = 0;                     // line-steps the hold backed off for stretch
   std::vector<LineFigures> last;          // the last step's lines
+  std::vector<double> step_strain;        // every step's max strain
+  std::vector<int> step_rounds;           // every step's hold rounds
 };
 
 Folded fold(const FoldMesh& m, const FoldOptions& o) {
@@ -77,6 +142,8 @@ Folded fold(const FoldMesh& m, const FoldOptions& o) {
     }
     f.X.push_back(r.X);
     f.strain_max = r.figures.strain_max;
+    f.step_strain.push_back(r.figures.strain_max);
+    f.step_rounds.push_back(r.hold_rounds);
     f.last = r.lines;
   }
   return f;
@@ -91,7 +158,7 @@ FoldOptions all_driving_to_60() {
 }
 
 // A sheet that only bends never trips the back-off: the fold is the one the
-// hold gives whatever the stretch, bit for bit, and the valley half is at
+// hold gives whatever the stretch (and without hold_lag), bit for bit, and the valley half is at
 // its schedule. (The mountain half lags, at 39.7° of 60° on this mesh: its
 // hinges pull hardest at the aim limit, kAimReach past its mean; the same
 // with the limit at 180°, where it went over to the valley side.)
@@ -99,6 +166,8 @@ TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
   const FoldMesh m = mountain_valley_line();
   FoldOptions o = all_driving_to_60();
   const Folded held = fold(m, o);
+  o.hold_lag = false;
+  const Folded no_lag = fold(m, o);
   o.hold_strain = 0;
   const Folded pulled = fold(m, o);
   ASSERT_EQ(held.last.size(), 2u);
@@ -108,7 +177,11 @@ TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
   EXPECT_EQ(held.backed_off, 0);
   EXPECT_LE(held.strain_max, FoldOptions().hold_strain);
   ASSERT_EQ(held.X.size(), pulled.X.size());
-  for (size_t k = 0; k < held.X.size(); ++k) EXPECT_TRUE((held.X[k].array() == pulled.X[k].array()).all()) << k;
+  ASSERT_EQ(held.X.size(), no_lag.X.size());
+  for (size_t k = 0; k < held.X.size(); ++k) {
+    EXPECT_TRUE((held.X[k].array() == pulled.X[k].array()).all()) << k;
+    EXPECT_TRUE((held.X[k].array() == no_lag.X[k].array()).all()) << k;
+  }
   EXPECT_NEAR(held.last[1].mean_deg, 60, 0.01);
   for (const Folded& f : {held, pulled}) {
     EXPECT_GE(f.least_aim, 0);
@@ -139,6 +212,47 @@ TEST(FoldHold, LinesThatWouldStretchTheSheetAreBackedOffAndStretchItLess) {
   for (const Folded& f : {held, pulled}) {
     EXPECT_GE(f.least_aim, 0);
     EXPECT_LE(f.worst_aim, 180);
+  }
+}
+
+// Stiff driving hinges (drive weight 100) on two sheets no state folds
+// without stretch (the valley hub, six lines meeting; the crossing grid):
+// where a backed-off line lags (hold_lag) the sheet stretches less than
+// where it keeps its last offset, because its lines lag further behind
+// their schedule instead; every aim stays within [0, 180°].
+TEST(FoldHold, LinesBackedOffForStretchLagAndTheSheetStretchesLess) {
+  for (const bool hub : {true, false}) {
+    const FoldMesh m = hub ? valley_hub() : crossing_grid();
+    FoldOptions o = all_driving_to_60();
+    o.drive_weight = 100;
+    const Folded lagged = fold(m, o);
+    o.hold_lag = false;
+    const Folded kept = fold(m, o);
+    o.hold_strain = 0;
+    const Folded pulled = fold(m, o);
+    const auto mean_of_means = [](const Folded& f) {
+      double sum = 0;
+      for (const LineFigures& L : f.last) sum += L.mean_deg;
+      return sum / static_cast<double>(f.last.size());
+    };
+    std::printf(
+        "%s to 60°: max strain %.3g lagging, %.3g keeping the last offset, %.3g pulled; mean line angle "
+        "%.2f°, %.2f°, %.2f°; %d and %d line-steps backed off; aims %.2f..%.2f°\n",
+        hub ? "valley hub" : "crossing grid", lagged.strain_max, kept.strain_max, pulled.strain_max,
+        mean_of_means(lagged), mean_of_means(kept), mean_of_means(pulled), lagged.backed_off, kept.backed_off,
+        lagged.least_aim, lagged.worst_aim);
+    for (size_t k = 1; k < lagged.step_strain.size(); ++k)
+      std::printf("  step %zu: max strain %.3g lagging, %.3g keeping\n", k, lagged.step_strain[k],
+                  kept.step_strain[k]);
+    // Not vacuous: pulled whatever the stretch, the sheet stretches beyond the hold's strain.
+    ASSERT_GT(pulled.strain_max, FoldOptions().hold_strain);
+    EXPECT_GT(lagged.backed_off, 0);
+    EXPECT_LT(lagged.strain_max, kept.strain_max);
+    EXPECT_LT(mean_of_means(lagged), mean_of_means(kept));
+    for (const Folded& f : {lagged, kept}) {
+      EXPECT_GE(f.least_aim, 0);
+      EXPECT_LE(f.worst_aim, 180);
+    }
   }
 }
 
