@@ -58,10 +58,11 @@ int main(int argc, char** argv) {
                  "keeps the offset of the last step, no raise that step (0: the hold pulls whatever the stretch)")
       ->capture_default_str()
       ->check(non_negative());
-  app.add_option("--hold-lag", o.hold_lag,
-                 "with --hold-strain: a line backed off for stretch aims no further than the mean it reached in "
-                 "the last step plus this step's advance, lower while its neighbourhood is still strained, and "
-                 "a line strained when a step starts starts it backed off (false: it keeps the last step's offset)")
+  app.add_option(
+         "--hold-lag", o.hold_lag,
+         "with --hold-strain: a line backed off for stretch aims no further than the mean it reached in "
+         "the last step plus this step's advance, lower while its neighbourhood is still strained, and "
+         "a line strained when a step starts starts it backed off (false: it keeps the last step's offset)")
       ->capture_default_str();
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")
       ->capture_default_str()

@@ -181,14 +181,14 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                         "held at the end of the last step and gets no more raises that step "
                                         "(hold_backed_off), so it lags where the sheet would stretch and still "
                                         "follows where it only bends" +
-                                        std::string(o.hold_lag
-                                                        ? "; hold_lag: it aims no further than the mean it "
-                                                          "reached in the last step plus this step's advance, "
-                                                          "lowered by half the advance after each round its "
-                                                          "neighbourhood is still strained beyond hold_strain, "
-                                                          "and a line strained beyond it when a step starts "
-                                                          "starts the step backed off so)"
-                                                        : ")")
+                                            std::string(
+                                                o.hold_lag ? "; hold_lag: it aims no further than the mean it "
+                                                             "reached in the last step plus this step's advance, "
+                                                             "lowered by half the advance after each round its "
+                                                             "neighbourhood is still strained beyond hold_strain, "
+                                                             "and a line strained beyond it when a step starts "
+                                                             "starts the step backed off so)"
+                                                           : ")")
                                       : "; hold_strain 0: raised whatever the stretch)")
                            : " (drive_hold edge: every hinge aims at the schedule)")
              : "held at its scheduled angle (its two faces one rigid unit)") +

@@ -647,8 +647,9 @@ StepResult FoldSequence::solve_step(int step) {
   }
   // The last state's means against this step's schedule: the aim limits.
   if (!seed) m->extrapolate_offsets(line_figures(m->mesh, m->units, m->lines, start_angles, scheduled));
-  const std::vector<bool> lagging = seed || step == 0 ? std::vector<bool>(m->lines.size(), false)
-                                                      : m->start_lagging(offsets_before, lag_offset, line_scheduled);
+  const std::vector<bool> lagging = seed || step == 0
+                                        ? std::vector<bool>(m->lines.size(), false)
+                                        : m->start_lagging(offsets_before, lag_offset, line_scheduled);
   m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly

@@ -77,7 +77,8 @@ FoldMesh valley_hub() {
       }
   doc.vertices_coords.resize(static_cast<Eigen::Index>(xy.size()), 2);
   for (size_t v = 0; v < xy.size(); ++v)
-    for (int k = 0; k < 2; ++k) doc.vertices_coords(static_cast<Eigen::Index>(v), k) = xy[v][static_cast<size_t>(k)];
+    for (int k = 0; k < 2; ++k)
+      doc.vertices_coords(static_cast<Eigen::Index>(v), k) = xy[v][static_cast<size_t>(k)];
   for (int j = -n; j <= n; ++j)
     for (int i = -n; i <= n; ++i) {
       if (inside(i, j) && inside(i + 1, j) && inside(i, j + 1))
