@@ -443,6 +443,15 @@ struct FoldSequence::Impl {
   // the step backed off, aimed at most at `lag` (the mean it reached plus
   // the step's advance) and not raised. Decided by that state alone, so a
   // resumed run lags the same lines. Returns which lines start backed off.
+  // This is what does most of the work: at the iteration cap a step gets one
+  // hold round, whose raise was solved before back_off could judge it, so
+  // without it a backed-off line was raised and solved again every step
+  // (HexSpiralTess: 106-113 lines backed off each step, strain as if they
+  // were not). Measured (3x edge, --step 5, against hold_lag false): comet
+  // to 30 degrees, max strain 0.254% -> 0.101%, lines within 1 degree 90 ->
+  // 90 of 138; HexSpiralTess steps 1-3, 0.26/0.81/1.39% -> 0.26/0.75/1.03%,
+  // but lines within 1 degree at 15 degrees 115 -> 15 of 131 (median lag
+  // 0.39 -> 2.89 degrees).
   std::vector<bool> start_lagging(const std::vector<double>& kept, const std::vector<double>& lag,
                                   const std::vector<double>& scheduled_deg) {
     std::vector<bool> lagging(lines.size(), false);
