@@ -452,14 +452,15 @@ struct FoldSequence::Impl {
   // 90 of 138; HexSpiralTess steps 1-3, 0.26/0.81/1.39% -> 0.26/0.75/1.03%,
   // but lines within 1 degree at 15 degrees 115 -> 15 of 131 (median lag
   // 0.39 -> 2.89 degrees).
+  // `figures`: the lines in that state against this step's schedule.
   std::vector<bool> start_lagging(const std::vector<double>& kept, const std::vector<double>& lag,
-                                  const std::vector<double>& scheduled_deg) {
+                                  const std::vector<LineFigures>& figures) {
     std::vector<bool> lagging(lines.size(), false);
     if (!options.hold_lag || !tracks_mean() || !(options.hold_strain > 0)) return lagging;
     const Eigen::MatrixX3d X = solver.vertices();
     for (size_t l = 0; l < lines.size(); ++l) {
       if (!line_driving[l] || step_advance[l] == 0 || !(hold_stretch(X, l).second > options.hold_strain)) continue;
-      drive_offset[l] = bounded_offset(std::min(kept[l], lag[l]), scheduled_deg[l], l);
+      drive_offset[l] = bounded_offset(std::min(kept[l], lag[l]), figures[l].scheduled_deg, l);
       lagging[l] = true;
     }
     return lagging;
@@ -638,27 +639,26 @@ StepResult FoldSequence::solve_step(int step) {
   m->start_caps(start_angles);
   const std::vector<double> offsets_before = m->drive_offset;
   const std::vector<double> scheduled = m->crease_angles(step);
+  // The last state's lines against this step's schedule: the aim limits,
+  // and the lag's starting point.
+  const std::vector<LineFigures> start_lines = line_figures(m->mesh, m->units, m->lines, start_angles, scheduled);
   // Per line, for the stretch back-off's lag (FoldOptions::hold_lag): the
   // offset that aims it at the mean it reached in the last step plus this
-  // step's advance, and this step's schedule.
-  std::vector<double> lag_offset(m->lines.size(), 0.0), line_scheduled(m->lines.size(), 0.0);
+  // step's advance.
+  std::vector<double> lag_offset(m->lines.size(), 0.0);
   m->step_advance.assign(m->lines.size(), 0.0);
   if (m->tracks_mean() && step > 0) {
-    const std::vector<LineFigures> now = line_figures(m->mesh, m->units, m->lines, start_angles, scheduled);
     const std::vector<LineFigures> was =
         line_figures(m->mesh, m->units, m->lines, start_angles, m->crease_angles(step - 1));
     for (size_t l = 0; l < m->lines.size(); ++l) {
-      const double s = now[l].scheduled_deg, sign = s < 0 ? -1 : 1;
+      const double s = start_lines[l].scheduled_deg, sign = s < 0 ? -1 : 1;
       m->step_advance[l] = std::abs(s) - std::abs(was[l].scheduled_deg);
-      lag_offset[l] = sign * now[l].mean_deg - std::abs(was[l].scheduled_deg);
-      line_scheduled[l] = s;
+      lag_offset[l] = sign * start_lines[l].mean_deg - std::abs(was[l].scheduled_deg);
     }
   }
-  // The last state's means against this step's schedule: the aim limits.
-  if (!seed) m->extrapolate_offsets(line_figures(m->mesh, m->units, m->lines, start_angles, scheduled));
-  const std::vector<bool> lagging = seed || step == 0
-                                        ? std::vector<bool>(m->lines.size(), false)
-                                        : m->start_lagging(offsets_before, lag_offset, line_scheduled);
+  if (!seed) m->extrapolate_offsets(start_lines);
+  const std::vector<bool> lagging = seed || step == 0 ? std::vector<bool>(m->lines.size(), false)
+                                                      : m->start_lagging(offsets_before, lag_offset, start_lines);
   m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly
