@@ -48,16 +48,11 @@ double triangle_bound(const Triangulation& tri, const std::vector<std::vector<do
 
 }  // namespace
 
-std::vector<double> local_angle_bounds(const Triangulation& tri, double bound) {
-  const std::vector<std::vector<double>> dirs = constrained_directions(tri);
-  std::vector<double> out;
-  for (const auto& t : tri.F) out.push_back(triangle_bound(tri, dirs, t, bound));
-  return out;
-}
-
 int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_crease, double bound) {
-  std::vector<double> bounds = local_angle_bounds(tri, bound);
   const std::vector<std::vector<double>> dirs = constrained_directions(tri);
+  // Per triangle, the angle (radians) its smallest angle should keep.
+  std::vector<double> bounds;
+  for (const auto& t : tri.F) bounds.push_back(triangle_bound(tri, dirs, t, bound));
   using Key = std::pair<int, int>;
   auto key = [](int a, int b) { return a < b ? Key{a, b} : Key{b, a}; };
   std::set<Key> constrained_edges, crease_edges;
@@ -182,9 +177,8 @@ int smooth_sharp_triangles(Triangulation& tri, const std::vector<char>& is_creas
     // The free vertices of the triangles short of their bound, in order.
     std::vector<char> wanted(tri.V.size(), 0);
     for (size_t f = 0; f < tri.F.size(); ++f) {
-      const auto& t = tri.F[f];
-      if (smallest_angle(tri.V[t[0]], tri.V[t[1]], tri.V[t[2]]) >= bounds[f] * (1 - 1e-9)) continue;
-      for (int v : t)
+      if (margin(tri.F[f], bounds[f]) >= 0) continue;
+      for (int v : tri.F[f])
         if (movable(v)) wanted[v] = 1;
     }
     for (size_t v = 0; v < tri.V.size(); ++v) {

@@ -9,12 +9,9 @@
 
 namespace cf::mesh {
 
-/// Per triangle of `tri`, the angle (radians) its smallest angle should
-/// keep: `bound`, or the sharpest drawn wedge (between consecutive
-/// constrained edges at a vertex) one of its corners lies in.
-std::vector<double> local_angle_bounds(const Triangulation& tri, double bound);
-
-/// Moves the vertices of the triangles sharper than their local bound that
+/// A triangle's local bound (radians) is `bound`, or the sharpest drawn
+/// wedge (between consecutive constrained edges at a vertex) one of its
+/// corners lies in. Moves the vertices of the triangles sharper than their local bound that
 /// may move — those on no constrained edge (refinement's and the crease
 /// splits'), and those refinement put inside a piece, along it — each to where
 /// the worst triangle around it comes closest to its local bound, without

@@ -63,12 +63,7 @@ void expect_meshes(const fs::path& file) {
   const std::set<int> split(m.crease_split_vertices.begin(), m.crease_split_vertices.end());
   for (int f = 0; f < m.F.rows(); ++f) {
     if (split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2))) continue;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d u = (m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k))).transpose(),
-                            w = (m.V.row(m.F(f, (k + 2) % 3)) - m.V.row(m.F(f, k))).transpose();
-      smallest = std::min(smallest,
-                          std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
-    }
+    smallest = std::min(smallest, testing::smallest_angle_deg(m, f));
   }
   EXPECT_GE(smallest, std::min(sharpest, m.summary.min_angle_deg) - 1e-6) << "sharpest input angle " << sharpest;
   testing::expect_mesh_invariants(p, o, m, file.filename().string());

@@ -511,9 +511,7 @@ TEST(CreaseMesh, TwoCreasesAtASharpAngleKeepTheirAngle) {
     for (int f = 0; f < m.F.rows(); ++f) {
       const bool by_split = split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2));
       for (int k = 0; k < 3; ++k) {
-        const Vec u = (m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k))).transpose(),
-                  w = (m.V.row(m.F(f, (k + 2) % 3)) - m.V.row(m.F(f, k))).transpose();
-        const double a = std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi;
+        const double a = testing::corner_angle_deg(m, f, k);
         if ((Vec(m.V.row(m.F(f, k)).transpose()) - o).norm() < 1e-9) at_apex = std::min(at_apex, a);
         if (!by_split) elsewhere = std::min(elsewhere, a);
       }
@@ -721,17 +719,6 @@ TEST(CreaseMesh, EndsOfAVertexDrawnScatteredAreGathered) {
   for (double x : raw.summary.gathered_moved_mm) EXPECT_EQ(x, 0);
 }
 
-// Triangle f's smallest angle, degrees.
-double smallest_angle_of(const CreaseMesh& m, int f) {
-  double a = 180;
-  for (int k = 0; k < 3; ++k) {
-    const Vec x = m.V.row(m.F(f, k)).transpose(), u = Vec(m.V.row(m.F(f, (k + 1) % 3)).transpose()) - x,
-              w = Vec(m.V.row(m.F(f, (k + 2) % 3)).transpose()) - x;
-    a = std::min(a, std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
-  }
-  return a;
-}
-
 // Meshes `p` with and without gathering and expects the same mesh.
 void expect_not_gathered(const CreasePattern& p, const std::string& name, bool check = true) {
   SCOPED_TRACE(name);
@@ -802,7 +789,7 @@ TEST(CreaseMesh, AGatheredVertexKeepsItsDrawnAngle) {
   EXPECT_NEAR(drawn, 12, 0.5);  // the gathered ends turn the lines by a little
   double at_hub = 180, near = 180;
   for (int f = 0; f < m.F.rows(); ++f) {
-    const double a = smallest_angle_of(m, f);
+    const double a = testing::smallest_angle_deg(m, f);
     double dist = INFINITY;
     for (int k = 0; k < 3; ++k) dist = std::min(dist, (Vec(m.V.row(m.F(f, k)).transpose()) - hub).norm());
     if (m.F(f, 0) == v0 || m.F(f, 1) == v0 || m.F(f, 2) == v0) at_hub = std::min(at_hub, a);
@@ -855,7 +842,7 @@ double smallest_angle_away_from_splits(const CreaseMesh& m) {
   double out = 180;
   for (int f = 0; f < m.F.rows(); ++f) {
     if (split.count(m.F(f, 0)) || split.count(m.F(f, 1)) || split.count(m.F(f, 2))) continue;
-    out = std::min(out, smallest_angle_of(m, f));
+    out = std::min(out, testing::smallest_angle_deg(m, f));
   }
   return out;
 }

@@ -172,10 +172,6 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
   // No triangle on two creases (the folder couples faces across each crease),
   // except one filling the wedge between two creases that meet at less than
   // twice the angle bound, where a split would cut the drawing's angle.
-  auto face_angle_at = [&](int f, int k) {  // interior angle at corner k (degrees)
-    const Vec u = P(F(f, (k + 1) % 3)) - P(F(f, k)), w = P(F(f, (k + 2) % 3)) - P(F(f, k));
-    return std::atan2(std::abs(cross(u, w)), u.dot(w)) * 180 / std::numbers::pi;
-  };
   int two_crease = 0, sharp_wedges = 0;
   std::vector<char> wedge(nf, 0);
   for (int f = 0; f < nf; ++f) {
@@ -186,7 +182,7 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
       else
         free = k;
     // Side k runs from corner k to k + 1: the apex is opposite the free side.
-    if (n == 2 && face_angle_at(f, (free + 2) % 3) < 2 * s.min_angle_deg)
+    if (n == 2 && corner_angle_deg(mesh, f, (free + 2) % 3) < 2 * s.min_angle_deg)
       ++sharp_wedges, wedge[f] = 1;
     else if (n >= 2)
       ++two_crease;
@@ -237,11 +233,7 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
   double worst_below = 180;
   std::string worst_where;
   for (int f = 0; f < nf; ++f) {
-    double m = 180;
-    for (int k = 0; k < 3; ++k) {
-      const Vec u = P(F(f, (k + 1) % 3)) - P(F(f, k)), w = P(F(f, (k + 2) % 3)) - P(F(f, k));
-      m = std::min(m, std::atan2(std::abs(cross(u, w)), u.dot(w)) * 180 / std::numbers::pi);
-    }
+    const double m = smallest_angle_deg(mesh, f);
     if (m >= s.min_angle_deg - 1e-6) continue;
     if (near_sharp[F(f, 0)] || near_sharp[F(f, 1)] || near_sharp[F(f, 2)])
       ++exempt;
@@ -369,19 +361,47 @@ void expect_mesh_invariants(const pattern::CreasePattern& pat, const MeshOptions
   }
 }
 
-std::vector<double> sharpest_drawn_angle_at(const CreaseMesh& mesh) {
+namespace {
+
+Vec point(const CreaseMesh& mesh, int v) { return Vec(mesh.V(v, 0), mesh.V(v, 1)); }
+
+// Per vertex, the ascending atan2 directions of its drawn edges (those with
+// a source) and, with `rim`, of the sheet's rim (edges of one face).
+std::vector<std::vector<double>> drawn_directions(const CreaseMesh& mesh, bool rim) {
+  std::map<std::pair<int, int>, int> faces_of;
+  if (rim)
+    for (int f = 0; f < mesh.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) ++faces_of[std::minmax(mesh.F(f, k), mesh.F(f, (k + 1) % 3))];
   std::vector<std::vector<double>> dirs(mesh.V.rows());
-  for (int e = 0; e < mesh.E.rows(); ++e)
-    if (mesh.edge_source[e] >= 0) {
-      const Eigen::Vector2d d = (mesh.V.row(mesh.E(e, 1)) - mesh.V.row(mesh.E(e, 0))).transpose();
-      dirs[mesh.E(e, 0)].push_back(std::atan2(d.y(), d.x()));
-      dirs[mesh.E(e, 1)].push_back(std::atan2(-d.y(), -d.x()));
-    }
+  for (int e = 0; e < mesh.E.rows(); ++e) {
+    const int a = mesh.E(e, 0), b = mesh.E(e, 1);
+    if (mesh.edge_source[e] < 0 && !(rim && faces_of[std::minmax(a, b)] == 1)) continue;
+    const Vec d = point(mesh, b) - point(mesh, a);
+    dirs[a].push_back(std::atan2(d.y(), d.x()));
+    dirs[b].push_back(std::atan2(-d.y(), -d.x()));
+  }
+  for (auto& d : dirs) std::sort(d.begin(), d.end());
+  return dirs;
+}
+
+}  // namespace
+
+double corner_angle_deg(const CreaseMesh& mesh, int f, int k) {
+  const Vec o = point(mesh, mesh.F(f, k));
+  const Vec u = point(mesh, mesh.F(f, (k + 1) % 3)) - o, w = point(mesh, mesh.F(f, (k + 2) % 3)) - o;
+  return std::atan2(std::abs(cross(u, w)), u.dot(w)) * 180 / std::numbers::pi;
+}
+
+double smallest_angle_deg(const CreaseMesh& mesh, int f) {
+  return std::min({corner_angle_deg(mesh, f, 0), corner_angle_deg(mesh, f, 1), corner_angle_deg(mesh, f, 2)});
+}
+
+std::vector<double> sharpest_drawn_angle_at(const CreaseMesh& mesh) {
+  const std::vector<std::vector<double>> dirs = drawn_directions(mesh, false);
   std::vector<double> sharpest(dirs.size(), 180);
   for (size_t v = 0; v < dirs.size(); ++v) {
-    auto& d = dirs[v];
+    const auto& d = dirs[v];
     if (d.size() < 2) continue;
-    std::sort(d.begin(), d.end());
     for (size_t i = 0; i < d.size(); ++i) {
       const double gap = (i + 1 < d.size() ? d[i + 1] : d[0] + 2 * std::numbers::pi) - d[i];
       sharpest[v] = std::min(sharpest[v], gap * 180 / std::numbers::pi);
@@ -398,21 +418,8 @@ double sharpest_input_angle(const CreaseMesh& mesh) {
 LocalAngleCheck local_angle_check(const CreaseMesh& mesh, double bound_deg) {
   const auto& V = mesh.V;
   const auto& F = mesh.F;
-  const auto& E = mesh.E;
-  auto P = [&](int v) { return Eigen::Vector2d(V(v, 0), V(v, 1)); };
-  // Drawn edges and the sheet's rim (one face), as directions at each end.
-  std::map<std::pair<int, int>, int> faces_of;
-  for (int f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++faces_of[std::minmax(F(f, k), F(f, (k + 1) % 3))];
-  std::vector<std::vector<double>> dirs(V.rows());
-  for (int e = 0; e < E.rows(); ++e) {
-    const int a = E(e, 0), b = E(e, 1);
-    if (mesh.edge_source[e] < 0 && faces_of[std::minmax(a, b)] != 1) continue;
-    const Eigen::Vector2d d = P(b) - P(a);
-    dirs[a].push_back(std::atan2(d.y(), d.x()));
-    dirs[b].push_back(std::atan2(-d.y(), -d.x()));
-  }
-  for (auto& d : dirs) std::sort(d.begin(), d.end());
+  // Drawn edges and the sheet's rim, as directions at each end.
+  const std::vector<std::vector<double>> dirs = drawn_directions(mesh, true);
   // The angle (degrees) of the wedge at v holding direction t.
   auto wedge = [&](int v, double t) {
     const auto& d = dirs[v];
@@ -425,13 +432,12 @@ LocalAngleCheck local_angle_check(const CreaseMesh& mesh, double bound_deg) {
   const std::set<int> split(mesh.crease_split_vertices.begin(), mesh.crease_split_vertices.end());
   LocalAngleCheck out;
   for (int f = 0; f < F.rows(); ++f) {
-    double smallest = 180, bound = bound_deg;
+    const double smallest = smallest_angle_deg(mesh, f);
+    double bound = bound_deg;
     for (int k = 0; k < 3; ++k) {
       const int v = F(f, k);
-      const Eigen::Vector2d u = P(F(f, (k + 1) % 3)) - P(v), w = P(F(f, (k + 2) % 3)) - P(v);
-      smallest = std::min(smallest,
-                          std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi);
-      const Eigen::Vector2d mid = u.normalized() + w.normalized();
+      const Vec mid = (point(mesh, F(f, (k + 1) % 3)) - point(mesh, v)).normalized() +
+                      (point(mesh, F(f, (k + 2) % 3)) - point(mesh, v)).normalized();
       bound = std::min(bound, wedge(v, std::atan2(mid.y(), mid.x())));
     }
     if (smallest >= bound - 1e-6) continue;

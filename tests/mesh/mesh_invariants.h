@@ -21,6 +21,11 @@ void expect_mesh_invariants(const pattern::CreasePattern& pattern, const MeshOpt
 /// 180 where fewer than two drawn edges meet.
 std::vector<double> sharpest_drawn_angle_at(const CreaseMesh& mesh);
 
+/// The interior angle (degrees) of triangle f at its corner k, and its
+/// smallest one.
+double corner_angle_deg(const CreaseMesh& mesh, int f, int k);
+double smallest_angle_deg(const CreaseMesh& mesh, int f);
+
 /// The local angle rule: a triangle's smallest angle is at least the bound,
 /// or, where one of its corners lies in a drawn wedge sharper than the bound
 /// (between two consecutive drawn or boundary edges at a vertex), at least
