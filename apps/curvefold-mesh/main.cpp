@@ -109,6 +109,11 @@ int main(int argc, char** argv) {
                  "vertex drawn as scattered ends (0: off)")
       ->capture_default_str()
       ->check(non_negative());
+  app.add_option("--open-cusps", mesh_options.open_cusps_deg,
+                 "two lines leaving a point within 3 degrees of each other: the later one is opened to this "
+                 "angle, degrees (0: off)")
+      ->capture_default_str()
+      ->check(number_in(0, 20, "degrees"));
   app.add_option("--width-mm", pattern_options.width_mm, "physical width of the drawing, mm (0: from the file)")
       ->check(non_negative("mm"));
   app.add_flag("--snap-colors", pattern_options.snap_colors,

@@ -148,7 +148,10 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Touching,
        "point(s) of a curve touching a line tangentially moved onto the chord to where it touches"},
       {Cleaning::Kind::Stub, "stub(s) a hair past a junction folded onto it"},
-      {Cleaning::Kind::Gathered, "line end(s) of a vertex drawn as scattered points gathered onto one"}};
+      {Cleaning::Kind::Gathered, "line end(s) of a vertex drawn as scattered points gathered onto one"},
+      {Cleaning::Kind::Cusp,
+       "point(s) of a line leaving a vertex within 3 degrees of another (a near-tangent meeting) moved onto the "
+       "chord that opens the wedge"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -178,9 +181,9 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
   // Lines meeting at a drawn hub reach as far as dangling ends do; the
   // arrangement's own crossings (below) only by the merge tolerance.
   // Only the drawing's own line ends are gathered (the first round).
-  SegmentSoup first =
-      cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm,
-                   toggles, creases, std::max(0.0, options.gather_ends) * sum.merge_tolerance_mm);
+  SegmentSoup first = cleaned_soup(
+      segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm, toggles, creases,
+      std::max(0.0, options.gather_ends) * sum.merge_tolerance_mm, std::max(0.0, options.open_cusps_deg));
   std::vector<Cleaning> cleanings = first.cleanings;
   SheetPieces pieces = sheet_pieces(first, toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
@@ -191,7 +194,8 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
     again.points = pieces.points;
     for (size_t p = 0; p < pieces.pieces.size(); ++p)
       for (int l : pieces.lines[p]) again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
-    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles, creases);
+    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles, creases, 0,
+                         std::max(0.0, options.open_cusps_deg));
     cleanings.insert(cleanings.end(), again.cleanings.begin(), again.cleanings.end());
     if (!again.changed) break;
     pieces = sheet_pieces(again, toggles, has_boundary);

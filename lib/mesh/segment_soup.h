@@ -25,9 +25,12 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 /// all that, the ends of three or more lines lying within `gather` of each
 /// other (0: none) become one point, where most of them already meet, else
 /// their mean: a vertex drawn as scattered ends (coordinates rounded coarser
-/// than the merge tolerance).
+/// than the merge tolerance). Two lines leaving a point within 3° of each
+/// other (a near-tangent meeting, a wedge narrowing to nothing) are opened
+/// to `open_deg` (0: not): the points of one, up to where the two lie that
+/// angle apart as seen from the point, move onto the chord to there.
 SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,
                          const std::vector<char>& boundary_line, const std::vector<char>& crease_line,
-                         double gather = 0);
+                         double gather = 0, double open_deg = 0);
 
 }  // namespace cf::mesh

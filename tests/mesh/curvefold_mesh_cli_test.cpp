@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "io/fold_document.h"
@@ -249,6 +251,127 @@ TEST(CurvefoldMesh, GatherEndsNamesTheLinesItGathered) {
   const MeshRun bad = run_mesh("vertex.svg", svg, "--gather-ends -1");
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(bad.files, std::vector<std::string>{"vertex.svg"});
+}
+
+// The drawn length of the mesh edges of assignment `kind` in `doc`, and the
+// smallest triangle angle (degrees) and shortest edge (mm) within `r` of `c`.
+struct Near {
+  double smallest_angle_deg = 180, shortest_edge_mm = INFINITY;
+};
+double edge_length(const cf::io::FoldDocument& doc, char kind) {
+  double out = 0;
+  for (Eigen::Index e = 0; e < doc.edges_vertices.rows(); ++e)
+    if (doc.edges_assignment[e] == kind)
+      out +=
+          (doc.vertices_coords.row(doc.edges_vertices(e, 0)) - doc.vertices_coords.row(doc.edges_vertices(e, 1)))
+              .norm();
+  return out;
+}
+Near near(const cf::io::FoldDocument& doc, Eigen::Vector2d c, double r) {
+  Near out;
+  auto at = [&](int v) -> Eigen::Vector2d { return doc.vertices_coords.row(v).head<2>().transpose(); };
+  for (const auto& f : doc.faces_vertices) {
+    bool close = false;
+    for (int v : f) close |= (at(v) - c).norm() <= r;
+    if (!close) continue;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector2d a = at(f[i]), u = at(f[(i + 1) % 3]) - a, w = at(f[(i + 2) % 3]) - a;
+      const double deg = std::atan2(std::abs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180 / std::numbers::pi;
+      out.smallest_angle_deg = std::min(out.smallest_angle_deg, deg);
+      out.shortest_edge_mm = std::min(out.shortest_edge_mm, u.norm());
+    }
+  }
+  return out;
+}
+
+// The length of a cubic Bézier, by 100,000 chords.
+double cubic_length(Eigen::Vector2d p0, Eigen::Vector2d p1, Eigen::Vector2d p2, Eigen::Vector2d p3) {
+  double out = 0;
+  Eigen::Vector2d prev = p0;
+  for (int i = 1; i <= 100000; ++i) {
+    const double t = i / 100000.0, u = 1 - t;
+    const Eigen::Vector2d q = u * u * u * p0 + 3 * u * u * t * p1 + 3 * u * t * t * p2 + t * t * t * p3;
+    out += (q - prev).norm(), prev = q;
+  }
+  return out;
+}
+
+// A curve drawn to end tangent to a straight line, leaving their shared end
+// in the line's direction (scale's mountains end so on its valleys, the
+// curve 0.044 mm off the line 1.7 mm on): 200 mm sheet, merge tolerance
+// 0.028 mm. By default the curve is opened (to 6°, or here, where 6° would
+// shorten it by more than the merge tolerance, to 4°): the summary names
+// it, its points near the vertex move onto a chord, both creases keep their
+// drawn length, and the wedge keeps that angle. With --open-cusps 0
+// the rule for lines alongside each other moves the curve's last 2.15 mm
+// onto the valley, a stretch the mountain loses.
+const char* kSheet200 =
+    R"(<svg xmlns="http://www.w3.org/2000/svg" width="200mm" height="200mm" viewBox="0 0 200 200">)"
+    R"(<rect x="0" y="0" width="200" height="200" stroke="#000"/>)";
+TEST(CurvefoldMesh, ACurveEndingTangentToALineIsOpened) {
+  const std::string svg = std::string(kSheet200) +
+                          R"(<line id="valley" x1="100" y1="60" x2="100" y2="120" stroke="#00f" opacity="0.5"/>)"
+                          R"(<path id="curve" d="M160,120 C137.5,120 100.001,82.5 100,60" stroke="#f00" )"
+                          R"(opacity="0.5" fill="none"/></svg>)";
+  const MeshRun on = run_mesh("cusp.svg", svg), off = run_mesh("cusp.svg", svg, "--open-cusps 0");
+  ASSERT_EQ(on.status, 0) << on.err;
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_NE(on.err.find("(a near-tangent meeting) moved onto the chord that opens the wedge: curve onto valley"),
+            std::string::npos)
+      << on.err;
+  EXPECT_EQ(off.err.find("near-tangent meeting"), std::string::npos) << off.err;
+  const auto m = cf::io::read_fold(on.dir / "mesh.fold"), raw = cf::io::read_fold(off.dir / "mesh.fold");
+  const double drawn = cubic_length({160, 120}, {137.5, 120}, {100.001, 82.5}, {100, 60});
+  EXPECT_NEAR(edge_length(m, 'V'), 60, 1e-9);
+  EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
+  EXPECT_LT(edge_length(raw, 'M'), drawn - 1);
+  // The vertex is (100, 140) with y up: no triangle within 3 mm is sharper
+  // than the opened wedge.
+  EXPECT_GT(near(m, {100, 140}, 3).smallest_angle_deg, 3.99);
+  const MeshRun bad = run_mesh("cusp.svg", svg, "--open-cusps -1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.files, std::vector<std::string>{"cusp.svg"});
+}
+
+// A crease curve ending at a corner of the boundary tangent to its top edge
+// is opened the same way, and the boundary never moves: the sheet keeps its
+// outline, 800 mm, and the curve its length.
+TEST(CurvefoldMesh, ACurveEndingTangentToTheBoundaryAtACornerIsOpenedNotTheBoundary) {
+  const std::string svg = std::string(kSheet200) +
+                          R"(<path id="curve" d="M140,60 C140,37.5 177.5,0.001 200,0" stroke="#f00" )"
+                          R"(opacity="0.5" fill="none"/></svg>)";
+  const MeshRun on = run_mesh("edge.svg", svg);
+  ASSERT_EQ(on.status, 0) << on.err;
+  EXPECT_NE(on.err.find("moved onto the chord that opens the wedge: curve onto <rect> #1"), std::string::npos)
+      << on.err;
+  const auto m = cf::io::read_fold(on.dir / "mesh.fold");
+  EXPECT_NEAR(edge_length(m, 'B'), 800, 1e-9);
+  const double drawn = cubic_length({140, 60}, {140, 37.5}, {177.5, 0.001}, {200, 0});
+  EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
+  EXPECT_GT(near(m, {200, 200}, 3).smallest_angle_deg, 3.99);
+}
+
+// What is no near-tangent meeting is meshed as without the rule, to the
+// byte: two creases drawn 8° apart from one point (a sharp wedge of the
+// design, kept at its angle), and a curve leaving the line's direction from
+// a point of its own 1 mm from the line's end (two vertices 1 mm apart on a
+// 200 mm sheet, 35 merge tolerances).
+TEST(CurvefoldMesh, SharpWedgesAndNearbyVerticesAreNotOpened) {
+  const std::string wedge = std::string(kSheet200) +
+                            R"(<line id="a" x1="100" y1="60" x2="100" y2="120" stroke="#00f" opacity="0.5"/>)"
+                            R"(<line id="b" x1="100" y1="60" x2="108.433" y2="120" stroke="#f00" opacity="0.5"/>)"
+                            "</svg>";
+  const std::string apart = std::string(kSheet200) +
+                            R"(<line id="valley" x1="100" y1="60" x2="100" y2="120" stroke="#00f" opacity="0.5"/>)"
+                            R"(<path id="curve" d="M161,120 C138.5,120 101.001,82.5 101,60" stroke="#f00" )"
+                            R"(opacity="0.5" fill="none"/></svg>)";
+  for (const auto& [name, svg] : {std::pair{"wedge.svg", wedge}, std::pair{"apart.svg", apart}}) {
+    const MeshRun on = run_mesh(name, svg), off = run_mesh(name, svg, "--open-cusps 0");
+    ASSERT_EQ(on.status, 0) << name << ": " << on.err;
+    ASSERT_EQ(off.status, 0) << name << ": " << off.err;
+    EXPECT_EQ(on.err.find("near-tangent meeting"), std::string::npos) << name << ": " << on.err;
+    EXPECT_EQ(cf::read_file(on.dir / "mesh.fold"), cf::read_file(off.dir / "mesh.fold")) << name;
+  }
 }
 
 }  // namespace
