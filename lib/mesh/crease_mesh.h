@@ -54,8 +54,8 @@ struct MeshOptions {
   /// of each other are one vertex drawn as scattered ends (a drawing whose
   /// coordinates were rounded coarser than the merge tolerance) and move to
   /// one point: where most of them already meet, else their mean. Only a
-  /// group no wider than that, of distinct lines each at least 4 times that
-  /// long, is gathered. <= 0: none. The default, 10 (a reach of 1e-3 of the
+  /// group no wider than 1.5 times that, of distinct lines each at least 4
+  /// times that long, is gathered. <= 0: none. The default, 10 (a reach of 1e-3 of the
   /// diagonal at the default merge tolerance), gathers vertices scattered by
   /// coordinates rounded to a few hundredths of a mm on a sheet of 200 mm
   /// (Sweet_Dreams: 0.026 mm) while a vertex that is drawn as one point is

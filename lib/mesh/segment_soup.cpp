@@ -121,13 +121,16 @@ std::vector<int> merged_points(const std::vector<Eigen::Vector2d>& raw, double t
 // lines' ends are on both can gather onto the one fewer lines pass, leaving
 // the line that passes the other with a last segment a hair long.)
 // Only a tight group is gathered: ends linked within `reach` whose group is
-// no wider than `reach`, of distinct lines each at least `kGatherLength`
+// no wider than kGatherWidth times `reach` (Sweet_Dreams: seven ends over
+// 0.19 mm, 1.41 reaches, at <path> #52's end, each within a reach of
+// another; linked groups much wider are chains along a spine, not one
+// vertex), of distinct lines each at least `kGatherLength`
 // times `reach` long and with one end in the group (so no line collapses and
 // no small drawn feature is flattened), and not already within `tolerance`
 // of their mean (merging does that). `raw` moves in place.
 std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const SegmentSoup& in, double reach,
                                     double tolerance) {
-  constexpr double kGatherLength = 4;
+  constexpr double kGatherLength = 4, kGatherWidth = 1.5;
   std::vector<Cleaning> out;
   std::vector<int> degree(raw.size(), 0), v_line(raw.size(), -1);
   std::vector<double> length;
@@ -158,7 +161,7 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
       lines.push_back(v_line[v]), at += raw[v];
       if (length[v_line[v]] < kGatherLength * reach) ok = false;
       for (int w : g)
-        if ((raw[v] - raw[w]).norm() > reach) ok = false;
+        if ((raw[v] - raw[w]).norm() > kGatherWidth * reach) ok = false;
     }
     std::sort(lines.begin(), lines.end());
     if (!ok || std::adjacent_find(lines.begin(), lines.end()) != lines.end()) continue;

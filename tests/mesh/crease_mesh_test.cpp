@@ -741,6 +741,43 @@ TEST(CreaseMesh, EndsFurtherApartOrOfShortLinesAreNotGathered) {
   expect_not_gathered(pattern_of(vertex_drawn_scattered(1, 0.5)), "short lines", false);
 }
 
+// A vertex whose scattered ends are linked within the reach but spread
+// wider than it (Sweet_Dreams: seven ends of <line> #88, #101, #102, #189,
+// #190 and <path> #49, #52 over 0.19 mm, 1.41 reaches, each within a reach
+// of another) is gathered too, up to 1.5 reaches: here the same five ends
+// 1.7 times as scattered, 0.085-0.194 mm apart (1.37 reaches). Lengths
+// change by no more than the ends moved. 2.6 times as scattered (0.13-0.30
+// mm, four of them linked, 1.73 reaches wide) they are left as drawn (their
+// dangling ends then snap one by one onto the nearest line, moving them
+// further than the invariants allow, so that mesh is unchecked), and
+// two vertices each drawn as one exact point 0.2 mm apart (1.4 reaches, as
+// wide as a group now gathered, but no end of one within a reach of the
+// other) stay two vertices.
+TEST(CreaseMesh, EndsLinkedWithinTheReachUpToOneAndAHalfReachesWideAreGathered) {
+  const auto p = pattern_of(vertex_drawn_scattered(1.7, 30));
+  const auto m = checked_mesh(p, {}, "1.7x scattered");
+  const std::string g = gathered_line(m);
+  EXPECT_NE(g.find("5 line end(s)"), std::string::npos) << g;
+  EXPECT_EQ(vertices_near(m, {50, 50}, 0.4), 1);
+  for (LineKind k : {LineKind::Mountain, LineKind::Valley})
+    EXPECT_LE(std::abs(mesh_length(p, m, k) - drawn_length(p, k)), moved_of(m, k) + 1e-12) << static_cast<char>(k);
+  expect_not_gathered(pattern_of(vertex_drawn_scattered(2.6, 30)), "2.6x scattered", false);
+  const Vec a(50, 50), b(50.2, 50);
+  std::vector<Line> lines{square(0, 0, 100, "sheet")};
+  for (int i = 0; i < 3; ++i) {
+    const double t = (i - 1) * 0.9;
+    lines.push_back(
+        line({a, a + 30 * Vec(-std::cos(t), std::sin(t))}, LineKind::Mountain, -90, "a" + std::to_string(i)));
+    lines.push_back(
+        line({b, b + 30 * Vec(std::cos(t), std::sin(t))}, LineKind::Valley, 90, "b" + std::to_string(i)));
+  }
+  const auto two = pattern_of(lines);
+  expect_not_gathered(two, "two vertices 0.2 mm apart");
+  const auto mt = crease_mesh(two, {});
+  EXPECT_EQ(vertices_near(mt, a, 1e-12), 1);
+  EXPECT_EQ(vertices_near(mt, b, 1e-12), 1);
+}
+
 // Two distinct vertices of a fine design 0.1 mm apart (under the 0.141 mm
 // reach), joined by a drawn 0.1 mm crease with three long lines at each: the
 // group of ends has a line with both ends in it, which is no scattered
