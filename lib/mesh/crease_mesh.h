@@ -63,12 +63,14 @@ struct MeshOptions {
   /// moved (MeshSummary::gathered_moved_mm): Sweet_Dreams's valleys lose 0.2%
   /// of their drawn length so, the overshoot of lines drawn past the vertex.
   double gather_ends = 10;
-  /// Two lines leaving a point within 3° of each other (a curve drawn to end
-  /// tangent to a line, two curves drawn from one point in almost the same
-  /// direction) enclose a wedge narrowing to nothing, which meshes as a
-  /// cluster of slivers. The later drawn one is opened to this angle
-  /// (degrees): its points up to the first that lies this far off the other
-  /// line, seen from the point, move onto the chord to it, where that
+  /// Two lines leaving a point less than 4° apart (this angle if smaller,
+  /// but at least 3°: a curve drawn to end tangent to a line, two curves
+  /// drawn from one point in almost the same direction, or two curves
+  /// crossing at a tiny angle just past ends that gathering made one)
+  /// enclose a wedge narrowing to nothing, which meshes as a cluster of
+  /// slivers. The later drawn one is opened to this angle (degrees): its
+  /// points up to the first that lies this far off the other line, seen
+  /// from the point, move onto the chord to it, where that
   /// shortens the line by at most the merge tolerance (else to the first
   /// point 4° off, if that does). Twice the 3° of lines alongside each
   /// other, and never under 4°, so the chord is not moved back onto the

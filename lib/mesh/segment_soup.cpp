@@ -543,6 +543,12 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
   // the wedge opens as far as it allows, if that is at least 4° (clear of
   // the 3° of lines alongside each other).
   const double least_sine = std::min(open_sine, std::sin(4 * std::numbers::pi / 180));
+  // A wedge narrower than that is opened, not only one within the 3° of
+  // lines alongside each other: Sweet_Dreams's <path> #56 ends 0.035 mm off
+  // <path> #53's start and crosses it 0.56 mm on at 4.5°; gathered onto it,
+  // the two leave the vertex 3.09° apart, 0.021 mm apart 0.39 mm on (1.6
+  // merge tolerances), meshed as a 3.08° triangle among 0.017 mm edges.
+  const double trigger_sine = std::max(kParallelSine, least_sine);
   std::vector<char> locked(pos.size(), 0);
   std::vector<Cleaning> out;
   // Opens the wedge by moving line sp's points; whether it did.
@@ -603,7 +609,7 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
         const int xi = static_cast<int>(x);
         const Eigen::Vector2d d1 = (pos[other(s1, xi)] - pos[x]).normalized(),
                               d2 = (pos[other(s2, xi)] - pos[x]).normalized();
-        if (!(d1.dot(d2) > 0 && std::abs(cross(d1, d2)) < kParallelSine)) continue;
+        if (!(d1.dot(d2) > 0 && std::abs(cross(d1, d2)) < trigger_sine)) continue;
         // The later drawn line moves, unless it is the boundary; failing
         // that (a straight line against a curve: nothing to move), the other.
         if (boundary_line[l2] || (!boundary_line[l1] && l1 > l2)) std::swap(s1, s2);

@@ -374,4 +374,56 @@ TEST(CurvefoldMesh, SharpWedgesAndNearbyVerticesAreNotOpened) {
   }
 }
 
+// Two curves leaving one point 3-4° apart (Sweet_Dreams: <path> #56's end,
+// gathered onto <path> #53's start, leaves it 3.09° apart, 0.021 mm off it
+// 0.39 mm on, which meshed as a 3.08° triangle among 0.017 mm edges) are
+// opened like a near-tangent meeting: the wedge is narrower than the 4°
+// the rule opens to at least. 200 mm sheet, merge tolerance 0.028 mm; the
+// curves bend apart (radius about 10 mm) as Sweet_Dreams's do.
+TEST(CurvefoldMesh, CurvesLeavingAPointFewDegreesApartAreOpened) {
+  const std::string svg =
+      std::string(kSheet200) +
+      R"(<path id="a" d="M100,100 C93,93 85,88 75,88" stroke="#f00" opacity="0.5" fill="none"/>)"
+      R"(<path id="b" d="M100,100 C92.96,93.04 90,82 88,75" stroke="#f00" opacity="0.5" )"
+      R"(fill="none"/></svg>)";
+  const MeshRun on = run_mesh("few.svg", svg), off = run_mesh("few.svg", svg, "--open-cusps 0");
+  ASSERT_EQ(on.status, 0) << on.err;
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_NE(on.err.find("(a near-tangent meeting) moved onto the chord that opens the wedge: b onto a"),
+            std::string::npos)
+      << on.err;
+  const auto m = cf::io::read_fold(on.dir / "mesh.fold"), raw = cf::io::read_fold(off.dir / "mesh.fold");
+  const double drawn = cubic_length({100, 100}, {93, 93}, {85, 88}, {75, 88}) +
+                       cubic_length({100, 100}, {92.96, 93.04}, {90, 82}, {88, 75});
+  EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
+  // The vertex is (100, 100) with y up: the drawn wedge, between 3° and 4°
+  // as flattened (what the rule used to leave), is opened to at least 4°.
+  const Near before = near(raw, {100, 100}, 1), after = near(m, {100, 100}, 1);
+  EXPECT_GT(before.smallest_angle_deg, 3);
+  EXPECT_LT(before.smallest_angle_deg, 4);
+  EXPECT_GT(after.smallest_angle_deg, 3.99);
+  EXPECT_GT(after.shortest_edge_mm, before.shortest_edge_mm);
+}
+
+// Nearby features of a design are meshed as without the rule, to the byte:
+// two concentric arcs 1 mm apart (35 merge tolerances), and two curves
+// crossing at 29°.
+TEST(CurvefoldMesh, CurvesApartOrCrossingAreNotOpened) {
+  const std::string apart =
+      std::string(kSheet200) +
+      R"(<path id="a" d="M80,100 A20,20 0 0 1 120,100" stroke="#f00" opacity="0.5" fill="none"/>)"
+      R"(<path id="b" d="M79,100 A21,21 0 0 1 121,100" stroke="#f00" opacity="0.5" fill="none"/></svg>)";
+  const std::string crossing =
+      std::string(kSheet200) +
+      R"(<path id="a" d="M60,100 C80,95 120,95 140,100" stroke="#f00" opacity="0.5" fill="none"/>)"
+      R"(<path id="b" d="M60,67.85 C80,75 100,85 140,113" stroke="#00f" opacity="0.5" fill="none"/></svg>)";
+  for (const auto& [name, svg] : {std::pair{"apart.svg", apart}, std::pair{"crossing.svg", crossing}}) {
+    const MeshRun on = run_mesh(name, svg), off = run_mesh(name, svg, "--open-cusps 0");
+    ASSERT_EQ(on.status, 0) << name << ": " << on.err;
+    ASSERT_EQ(off.status, 0) << name << ": " << off.err;
+    EXPECT_EQ(on.err.find("near-tangent meeting"), std::string::npos) << name << ": " << on.err;
+    EXPECT_EQ(cf::read_file(on.dir / "mesh.fold"), cf::read_file(off.dir / "mesh.fold")) << name;
+  }
+}
+
 }  // namespace
