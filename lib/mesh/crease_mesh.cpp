@@ -150,9 +150,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Stub, "stub(s) a hair past a junction folded onto it"},
       {Cleaning::Kind::Gathered, "line end(s) of a vertex drawn as scattered points gathered onto one"},
       {Cleaning::Kind::Cusp,
-       "point(s) of a line leaving a vertex at less than the --open-cusps angle to another (a near-tangent "
-       "meeting) "
-       "moved onto the chord that opens the wedge"}};
+       "point(s) of a line leaving a vertex less than 4 degrees from another (a near-tangent meeting) moved onto "
+       "the chord that opens the wedge"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;

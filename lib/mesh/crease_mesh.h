@@ -63,8 +63,8 @@ struct MeshOptions {
   /// moved (MeshSummary::gathered_moved_mm): Sweet_Dreams's valleys lose 0.2%
   /// of their drawn length so, the overshoot of lines drawn past the vertex.
   double gather_ends = 10;
-  /// Two lines leaving a point less than this angle apart (at least 3°:
-  /// a curve drawn to end tangent to a line, two curves
+  /// Two lines leaving a point less than 4° apart (this angle if smaller,
+  /// but at least 3°: a curve drawn to end tangent to a line, two curves
   /// drawn from one point in almost the same direction, or two curves
   /// crossing at a tiny angle just past ends that gathering made one)
   /// enclose a wedge narrowing to nothing, which meshes as a cluster of

@@ -543,14 +543,12 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
   // the wedge opens as far as it allows, if that is at least 4° (clear of
   // the 3° of lines alongside each other).
   const double least_sine = std::min(open_sine, std::sin(4 * std::numbers::pi / 180));
-  // A wedge narrower than the rule opens to is opened, not only one within
-  // the 3° of lines alongside each other: Sweet_Dreams's <path> #56 ends
-  // 0.035 mm off <path> #53's start and crosses it 0.56 mm on at 4.5°;
-  // gathered onto it, the two leave the vertex 3.09° apart, 0.021 mm apart
-  // 0.39 mm on (1.6 merge tolerances), meshed as a 3.08° triangle among
-  // 0.017 mm edges; its other tiles' curves leave their vertices 4.2-4.8°
-  // apart, where the fold's worst edges then sat.
-  const double trigger_sine = std::max(kParallelSine, open_sine);
+  // A wedge narrower than that is opened, not only one within the 3° of
+  // lines alongside each other: Sweet_Dreams's <path> #56 ends 0.035 mm off
+  // <path> #53's start and crosses it 0.56 mm on at 4.5°; gathered onto it,
+  // the two leave the vertex 3.09° apart, 0.021 mm apart 0.39 mm on (1.6
+  // merge tolerances), meshed as a 3.08° triangle among 0.017 mm edges.
+  const double trigger_sine = std::max(kParallelSine, least_sine);
   std::vector<char> locked(pos.size(), 0);
   std::vector<Cleaning> out;
   // Opens the wedge by moving line sp's points; whether it did.

@@ -25,9 +25,9 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 /// all that, the ends of three or more lines lying within `gather` of each
 /// other (0: none) become one point, where most of them already meet, else
 /// their mean: a vertex drawn as scattered ends (coordinates rounded coarser
-/// than the merge tolerance). Two lines leaving a point less than `open_deg`
-/// apart (at least 3°: a near-tangent meeting, a wedge narrowing to
-/// nothing) are opened
+/// than the merge tolerance). Two lines leaving a point less than 4° apart
+/// (`open_deg` if smaller, at least 3°: a near-tangent meeting, a wedge
+/// narrowing to nothing) are opened
 /// to `open_deg` (0: not): the points of one, up to where the two lie that
 /// angle apart as seen from the point, move onto the chord to there.
 SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,

@@ -377,10 +377,9 @@ TEST(CurvefoldMesh, SharpWedgesAndNearbyVerticesAreNotOpened) {
 // Two curves leaving one point 3-4° apart (Sweet_Dreams: <path> #56's end,
 // gathered onto <path> #53's start, leaves it 3.09° apart, 0.021 mm off it
 // 0.39 mm on, which meshed as a 3.08° triangle among 0.017 mm edges) are
-// opened like a near-tangent meeting: the wedge is narrower than the 6° the
-// rule opens to (it used to open only those under 3°). 200 mm sheet, merge
-// tolerance 0.028 mm; the curves bend apart (radius about 10 mm) as
-// Sweet_Dreams's do.
+// opened like a near-tangent meeting: the wedge is narrower than the 4°
+// the rule opens to at least. 200 mm sheet, merge tolerance 0.028 mm; the
+// curves bend apart (radius about 10 mm) as Sweet_Dreams's do.
 TEST(CurvefoldMesh, CurvesLeavingAPointFewDegreesApartAreOpened) {
   const std::string svg =
       std::string(kSheet200) +
@@ -398,7 +397,7 @@ TEST(CurvefoldMesh, CurvesLeavingAPointFewDegreesApartAreOpened) {
                        cubic_length({100, 100}, {92.96, 93.04}, {90, 82}, {88, 75});
   EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
   // The vertex is (100, 100) with y up: the drawn wedge, between 3° and 4°
-  // as flattened (the rule used to leave it), is opened to at least 4°.
+  // as flattened (what the rule used to leave), is opened to at least 4°.
   const Near before = near(raw, {100, 100}, 1), after = near(m, {100, 100}, 1);
   EXPECT_GT(before.smallest_angle_deg, 3);
   EXPECT_LT(before.smallest_angle_deg, 4);
