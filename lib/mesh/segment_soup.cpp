@@ -484,7 +484,7 @@ std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen
   return out;
 }
 
-// Two lines leaving a point within 3° of each other draw a wedge that
+// Two lines leaving a point less than 4° apart draw a wedge that
 // narrows to nothing: a curve drawn to end tangent to a line (scale: each
 // mountain curve ends on a straight valley's end leaving in its direction,
 // 0.044 mm from it 1.7 mm on), or two curves drawn from one point in almost

@@ -26,7 +26,7 @@ struct Cleaning {
     Touching,   ///< points of a curve touching a line tangentially moved onto the chord to where it touches
     Stub,       ///< a line's last segment, under twice the merge tolerance from a junction, folded onto it
     Gathered,   ///< the ends of three or more lines within --gather-ends merge tolerances, made one point
-    Cusp,       ///< points of a line leaving a vertex within 3° of another line there, moved onto the
+    Cusp,       ///< points of a line leaving a vertex less than 4° from another line there, moved onto the
                 ///< chord to where the two are --open-cusps apart
   };
   Kind kind;
