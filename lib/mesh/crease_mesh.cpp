@@ -181,9 +181,10 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
   // Lines meeting at a drawn hub reach as far as dangling ends do; the
   // arrangement's own crossings (below) only by the merge tolerance.
   // Only the drawing's own line ends are gathered (the first round).
-  SegmentSoup first = cleaned_soup(
-      segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm, toggles, creases,
-      std::max(0.0, options.gather_ends) * sum.merge_tolerance_mm, std::max(0.0, options.open_cusps_deg));
+  const double open_cusps_deg = std::max(0.0, options.open_cusps_deg);
+  SegmentSoup first =
+      cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm,
+                   toggles, creases, std::max(0.0, options.gather_ends) * sum.merge_tolerance_mm, open_cusps_deg);
   std::vector<Cleaning> cleanings = first.cleanings;
   SheetPieces pieces = sheet_pieces(first, toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
@@ -194,8 +195,8 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
     again.points = pieces.points;
     for (size_t p = 0; p < pieces.pieces.size(); ++p)
       for (int l : pieces.lines[p]) again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
-    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles, creases, 0,
-                         std::max(0.0, options.open_cusps_deg));
+    again =
+        cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles, creases, 0, open_cusps_deg);
     cleanings.insert(cleanings.end(), again.cleanings.begin(), again.cleanings.end());
     if (!again.changed) break;
     pieces = sheet_pieces(again, toggles, has_boundary);

@@ -78,6 +78,21 @@ struct Seg {
   int a, b, line;
 };
 
+// Per point, the segments that end there.
+std::vector<std::vector<int>> segments_at(const std::vector<Seg>& segs, size_t points) {
+  std::vector<std::vector<int>> own(points);
+  for (size_t s = 0; s < segs.size(); ++s)
+    own[segs[s].a].push_back(static_cast<int>(s)), own[segs[s].b].push_back(static_cast<int>(s));
+  return own;
+}
+
+// The point of the segment from a along d nearest x (d must not be zero).
+Eigen::Vector2d foot_on_segment(const Eigen::Vector2d& x, const Eigen::Vector2d& a, const Eigen::Vector2d& d) {
+  return a + std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) * d;
+}
+
+double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+
 // Merge points within the tolerance of an earlier kept point, greedily in
 // document order. Not transitively: creases converging on a spine would
 // otherwise chain into one cluster far wider than the tolerance.
@@ -226,15 +241,13 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
   for (const auto& p : raw) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const Grid grid = segment_grid(segs, pos, std::max(snap * 2, (hi - lo).norm() / 512));
-  std::vector<std::vector<int>> own(raw.size());  // point -> its segments
-  for (size_t s = 0; s < segs.size(); ++s)
-    own[segs[s].a].push_back(static_cast<int>(s)), own[segs[s].b].push_back(static_cast<int>(s));
+  const std::vector<std::vector<int>> own = segments_at(segs, raw.size());
   // Whether one of v's own segments runs within kParallel of segment t.
   auto alongside = [&](size_t v, const Seg& t) {
     const Eigen::Vector2d d = (pos[t.b] - pos[t.a]).normalized();
     for (int s : own[v]) {
       const Eigen::Vector2d e = (pos[segs[s].b] - pos[segs[s].a]).normalized();
-      if (std::abs(d.x() * e.y() - d.y() * e.x()) < kParallelSine) return true;
+      if (std::abs(cross(d, e)) < kParallelSine) return true;
     }
     return false;
   };
@@ -313,7 +326,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
       anchor = left[0] ? stop[1] : stop[0], exit = left[0] ? stop[0] : stop[1];
     }
     const Eigen::Vector2d p = pos[anchor], d = pos[exit] - p;
-    onto = p + std::clamp((pos[v] - p).dot(d) / d.squaredNorm(), 0.0, 1.0) * d;
+    onto = foot_on_segment(pos[v], p, d);
     // Already on it (a later round): nothing moves.
     const double moved = (onto - pos[v]).norm();
     return moved <= band && moved > 1e-6 * tolerance ? Touch::Move : Touch::Keep;
@@ -507,9 +520,7 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
                                    double tolerance, double snap, double open_sine,
                                    const std::vector<char>& boundary_line) {
   constexpr double kCuspRun = 100;
-  std::vector<std::vector<int>> own(pos.size());
-  for (size_t s = 0; s < segs.size(); ++s)
-    own[segs[s].a].push_back(static_cast<int>(s)), own[segs[s].b].push_back(static_cast<int>(s));
+  const std::vector<std::vector<int>> own = segments_at(segs, pos.size());
   auto other = [&](int s, int p) { return segs[s].a == p ? segs[s].b : segs[s].a; };
   // The points along s's line from p through s, until `len` mm along it or
   // where the line ends or branches.
@@ -532,12 +543,10 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     double best = INFINITY;
     for (size_t i = 0; i + 1 < chain.size(); ++i) {
       const Eigen::Vector2d a = pos[chain[i]], d = pos[chain[i + 1]] - a;
-      const double t = d.squaredNorm() > 0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      best = std::min(best, (a + t * d - x).norm());
+      best = std::min(best, ((d.squaredNorm() > 0 ? foot_on_segment(x, a, d) : a) - x).norm());
     }
     return best;
   };
-  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
   const double reach = kCuspRun * snap;
   // Where opening to open_sine would cost more length than the tolerance,
   // the wedge opens as far as it allows, if that is at least 4° (clear of
@@ -572,8 +581,7 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       const Eigen::Vector2d a = pos[x], c = pos[p[k]] - a;
       for (size_t i = 1; i < k; ++i) {
         if (own[p[i]].size() != 2 || locked[p[i]]) return false;
-        const Eigen::Vector2d onto = a + std::clamp((pos[p[i]] - a).dot(c) / c.squaredNorm(), 0.0, 1.0) * c;
-        if ((onto - pos[p[i]]).norm() > snap) return false;
+        if ((foot_on_segment(pos[p[i]], a, c) - pos[p[i]]).norm() > snap) return false;
       }
       int side = 0;
       for (size_t i = 1; i < q.size(); ++i) {
@@ -593,7 +601,7 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     const Eigen::Vector2d a = pos[x], c = pos[p[e]] - a;
     const int lp = segs[sp].line, lq = segs[sq].line;
     for (size_t i = 1; i < e; ++i) {
-      const Eigen::Vector2d onto = a + std::clamp((pos[p[i]] - a).dot(c) / c.squaredNorm(), 0.0, 1.0) * c;
+      const Eigen::Vector2d onto = foot_on_segment(pos[p[i]], a, c);
       out.push_back({Cleaning::Kind::Cusp, lp, lq, (onto - pos[p[i]]).norm()});
       pos[p[i]] = onto, locked[p[i]] = 1;
     }
