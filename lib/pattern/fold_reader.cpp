@@ -219,10 +219,76 @@ void scale_to_width(CreasePattern& cp, double width_mm, const std::string& name)
     for (auto& p : l.points) p *= s;
 }
 
+bool has_class(const std::vector<std::string>& classes, const std::string& c) {
+  return std::find(classes.begin(), classes.end(), c) != classes.end();
+}
+
+// A key frame that is not the crease pattern, with a frame of file_frames
+// that is (Rabbit Ear saves a folded model so: the folded key frame, then a
+// creasePattern frame with flat vertices_coords inheriting the edges): that
+// frame as a document of its own, each key from the nearest frame up its
+// frame_inherit chain (frame_parent 0 is the key frame, k is file_frames[k-1]),
+// and the index of the frame read. nullopt when there is no such frame.
+std::optional<std::pair<io::FoldDocument, size_t>> crease_pattern_frame(const std::string& text,
+                                                                        const io::FoldDocument& doc,
+                                                                        const std::string& name) {
+  if (has_class(doc.frame_classes, "creasePattern")) return std::nullopt;
+  size_t chosen = doc.frames.size();
+  for (size_t i = 0; i < doc.frames.size() && chosen == doc.frames.size(); ++i)
+    if (has_class(doc.frames[i].frame_classes, "creasePattern")) chosen = i;
+  if (chosen == doc.frames.size()) return std::nullopt;
+  const io::JsonValue root = io::parse_json(text, name);
+  const std::vector<io::JsonValue> frames = root.at("file_frames").elements();
+  // The chain from the chosen frame up to the first that does not inherit.
+  std::vector<io::JsonValue> chain;
+  bool reaches_key_frame = false;
+  for (size_t k = chosen + 1, steps = 0;; ++steps) {
+    if (steps > frames.size())
+      throw Error(name, "frame_parent links form a cycle", io::json_path("file_frames", chosen));
+    const io::FoldFrame& f = doc.frames[k - 1];
+    chain.push_back(frames[k - 1]);
+    if (!f.inherit) break;
+    const int parent = std::max(f.parent, 0);
+    if (parent == 0) {
+      reaches_key_frame = true;
+      break;
+    }
+    if (static_cast<size_t>(parent) > frames.size())
+      throw Error(name, "frame_parent " + std::to_string(parent) + " is not a frame of this file",
+                  io::json_path(io::json_path("file_frames", k - 1), "frame_parent"));
+    k = static_cast<size_t>(parent);
+  }
+  // File metadata always, the key frame's keys when the chain reaches it,
+  // then each frame's from the top of the chain down.
+  std::map<std::string, std::string> merged;
+  for (const std::string& key : root.keys())
+    if (key != "file_frames" && (reaches_key_frame || key.starts_with("file_"))) merged[key] = root.at(key).dump();
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    for (const std::string& key : it->keys())
+      if (key != "frame_parent" && key != "frame_inherit") merged[key] = it->at(key).dump();
+  io::JsonWriter w;
+  w.begin_object();
+  for (const auto& [key, value] : merged) w.key(key).raw(value);
+  w.end_object();
+  try {
+    return std::pair{io::parse_fold(w.text(), name), chosen};
+  } catch (const Error& e) {
+    throw Error(name, e.what_is_wrong(),
+                io::json_path("file_frames", chosen) + " with what it inherits" +
+                    (e.where().empty() ? "" : ": " + e.where()));
+  }
+}
+
 }  // namespace
 
 CreasePattern read_fold_pattern(const std::string& text, const std::string& name, const PatternOptions& options) {
-  const io::FoldDocument doc = io::parse_fold(text, name);
+  io::FoldDocument doc = io::parse_fold(text, name);
+  std::string frame_note;
+  if (auto frame = crease_pattern_frame(text, doc, name)) {
+    doc = std::move(frame->first);
+    frame_note = "the key frame is not the crease pattern; read " + io::json_path("file_frames", frame->second) +
+                 " (frame_classes creasePattern)";
+  }
   const Eigen::MatrixXd& X = doc.vertices_coords;
   const Eigen::Index nv = X.rows(), ne = doc.edges_vertices.rows();
   if (nv == 0) throw Error(name, "no vertices", "vertices_coords");
@@ -236,6 +302,7 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
 
   CreasePattern cp;
   cp.file = name;
+  if (!frame_note.empty()) cp.warnings.push_back(frame_note);
   if (labelled_folded)
     cp.warnings.push_back("labelled foldedForm but flat and unfolded; read as a crease pattern");
   for (const auto& p : P)
@@ -246,7 +313,10 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
   cp.lines = std::move(edges.lines);
   if (!edges.any_crease) {
     if (!options.unassigned_when_no_creases)
-      throw Error(name, "no creases: every edge is B, F or C", "edges_assignment");
+      throw Error(name,
+                  "no creases: every edge is B, F or C; --unassigned-when-no-creases reads the F edges as "
+                  "unassigned creases",
+                  "edges_assignment");
     for (auto& l : cp.lines)
       if (l.kind == LineKind::Facet) l.kind = LineKind::Unassigned;
     cp.warnings.push_back("no creases: facet edges read as unassigned creases (U)");

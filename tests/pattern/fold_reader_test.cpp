@@ -171,6 +171,57 @@ TEST(FoldReader, FoldedFormsAreRefused) {
             "(vertices_coords)");
 }
 
+// Rabbit Ear saves a folded model as a folded key frame and a
+// creasePattern frame holding only the flat vertices_coords, inheriting the
+// edges: that frame is the crease pattern.
+TEST(FoldReader, CreasePatternFrameUnderAFoldedKeyFrame) {
+  const char* kFoldedWithFrame = R"json({
+    "file_spec": 1.1, "frame_classes": ["foldedForm"],
+    "vertices_coords": [[0,0,0],[1,0,0],[1,0,1],[0,0,0.5]],
+    "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]],
+    "edges_assignment": ["B","B","B","B","M"],
+    "edges_foldAngle": [0,0,0,0,-90],
+    "faces_vertices": [[0,1,2],[0,2,3]],
+    "file_frames": [
+      {"frame_classes": ["foldedForm"], "frame_parent": 0, "frame_inherit": true, "vertices_coords": [[0,0],[1,0],[1,1],[1,1]]},
+      {"frame_classes": ["creasePattern"], "frame_parent": 0, "frame_inherit": true, "frame_unit": "cm",
+       "vertices_coords": [[0,0],[1,0],[1,1],[0,1]]}
+    ]
+  })json";
+  auto cp = read(kFoldedWithFrame);
+  ASSERT_EQ(cp.lines.size(), 5u);
+  EXPECT_EQ(cp.lines[4].kind, LineKind::Mountain);
+  EXPECT_EQ(cp.lines[4].fold_angle_deg, -90);
+  EXPECT_LT((cp.lines[4].points[1] - Vector2d(10, 10)).norm(), 1e-12);  // the frame's own unit, cm
+  EXPECT_EQ(cp.warnings.front(),
+            "the key frame is not the crease pattern; read file_frames[1] (frame_classes creasePattern)");
+  // A frame that does not inherit brings its own edges; file_ keys still apply.
+  const char* kOwnEdges = R"json({
+    "file_spec": 1.1, "frame_classes": ["foldedForm"],
+    "vertices_coords": [[0,0,0],[1,0,1]], "edges_vertices": [[0,1]], "edges_assignment": ["V"],
+    "file_frames": [{"frame_classes": ["creasePattern"], "vertices_coords": [[0,0],[2,0],[2,2]],
+                     "edges_vertices": [[0,1],[1,2],[2,0]], "edges_assignment": ["B","V","B"]}]
+  })json";
+  auto own = read(kOwnEdges);
+  ASSERT_EQ(own.lines.size(), 3u);
+  EXPECT_EQ(own.lines[1].kind, LineKind::Valley);
+  // Its faults are named in the frame.
+  const char* kBadFrame = R"json({
+    "frame_classes": ["foldedForm"], "vertices_coords": [[0,0,0],[1,0,1]], "edges_vertices": [[0,1]],
+    "file_frames": [{"frame_classes": ["creasePattern"], "frame_parent": 0, "frame_inherit": true,
+                     "vertices_coords": [[0,0]]}]
+  })json";
+  EXPECT_EQ(error_of(kBadFrame),
+            "t.fold: index 1 out of range (1 vertices) (file_frames[0] with what it inherits: "
+            "edges_vertices[0][1])");
+  // A folded key frame without such a frame is still refused.
+  EXPECT_NE(error_of(R"json({"frame_classes": ["foldedForm"],
+    "vertices_coords": [[0,0,0],[1,0,0],[1,1,1],[0,1,0]], "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]],
+    "edges_assignment": ["B","B","B","B","V"]})json")
+                .find("is a folded state"),
+            std::string::npos);
+}
+
 TEST(FoldReader, BadInput) {
   EXPECT_EQ(error_of(""), "t.fold: empty file");
   EXPECT_EQ(error_of(R"json({"vertices_coords": [], "edges_vertices": []})json"),
@@ -184,7 +235,8 @@ TEST(FoldReader, BadInput) {
   EXPECT_EQ(
       error_of(
           R"json({"vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]], "edges_assignment": ["B"]})json"),
-      "t.fold: no creases: every edge is B, F or C (edges_assignment)");
+      "t.fold: no creases: every edge is B, F or C; --unassigned-when-no-creases reads the F edges as unassigned "
+      "creases (edges_assignment)");
   EXPECT_EQ(
       error_of(
           R"json({"vertices_coords": [[0,0],[2e7,0]], "edges_vertices": [[0,1]], "edges_assignment": ["V"]})json"),
