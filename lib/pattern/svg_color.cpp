@@ -133,6 +133,52 @@ std::optional<Paint> parse_rgb_function(const std::string& args) {
   return paint;
 }
 
+// hsl(240, 100%, 50%), hsla(240, 100%, 50%, 0.5), hsl(240deg 100% 50% / 50%):
+// the hue in degrees (or with deg, rad, grad, turn), saturation and
+// lightness in percent (CSS Color 3 and 4), and an optional alpha.
+std::optional<Paint> parse_hsl_function(const std::string& args) {
+  size_t p = 0;
+  auto skip = [&] {
+    while (p < args.size() &&
+           (std::isspace(static_cast<unsigned char>(args[p])) || args[p] == ',' || args[p] == '/'))
+      ++p;
+  };
+  skip();
+  double hue;
+  if (!read_svg_number(args, p, hue)) return std::nullopt;
+  static const std::pair<const char*, double> kHueUnits[] = {
+      {"deg", 1}, {"grad", 0.9}, {"rad", 180 / std::numbers::pi}, {"turn", 360}};
+  for (const auto& [unit, to_deg] : kHueUnits)
+    if (args.compare(p, std::strlen(unit), unit) == 0) {
+      hue *= to_deg;
+      p += std::strlen(unit);
+      break;
+    }
+  std::vector<std::pair<double, bool>> v;  // saturation, lightness, alpha: value, was a percentage
+  skip();
+  while (p < args.size()) {
+    double x;
+    if (!read_svg_number(args, p, x)) return std::nullopt;
+    const bool pct = p < args.size() && args[p] == '%';
+    if (pct) ++p;
+    v.emplace_back(x, pct);
+    skip();
+  }
+  if (v.size() != 2 && v.size() != 3) return std::nullopt;
+  const double h = std::fmod(std::fmod(hue, 360) + 360, 360) / 60;
+  const double sat = std::clamp(v[0].first / 100, 0.0, 1.0), light = std::clamp(v[1].first / 100, 0.0, 1.0);
+  const double chroma = (1 - std::abs(2 * light - 1)) * sat;
+  const double x = chroma * (1 - std::abs(std::fmod(h, 2) - 1)), m = light - chroma / 2;
+  const int sector = std::min(static_cast<int>(h), 5);
+  const double rgb[6][3] = {{chroma, x, 0}, {x, chroma, 0}, {0, chroma, x},
+                            {0, x, chroma}, {x, 0, chroma}, {chroma, 0, x}};
+  Paint paint;
+  paint.kind = Paint::Kind::Color;
+  paint.rgb = {rgb[sector][0] + m, rgb[sector][1] + m, rgb[sector][2] + m};
+  if (v.size() == 3) paint.alpha = std::clamp(v[2].second ? v[2].first / 100 : v[2].first, 0.0, 1.0);
+  return paint;
+}
+
 }  // namespace
 
 std::optional<Paint> parse_paint(std::string_view text) {
@@ -148,6 +194,10 @@ std::optional<Paint> parse_paint(std::string_view text) {
   if ((s.starts_with("rgb(") || s.starts_with("rgba(")) && s.back() == ')') {
     size_t open = s.find('(');
     return parse_rgb_function(s.substr(open + 1, s.size() - open - 2));
+  }
+  if ((s.starts_with("hsl(") || s.starts_with("hsla(")) && s.back() == ')') {
+    size_t open = s.find('(');
+    return parse_hsl_function(s.substr(open + 1, s.size() - open - 2));
   }
   auto it = std::lower_bound(std::begin(kNames), std::end(kNames), s,
                              [](const NamedColor& n, const std::string& k) { return k.compare(n.name) > 0; });

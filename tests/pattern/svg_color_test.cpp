@@ -51,6 +51,26 @@ TEST(SvgColor, RgbFunctions) {
   EXPECT_FALSE(parse_paint("rgb(a, b, c)"));
 }
 
+// CSS Color 3/4 hsl(): web tools write it (Rabbit Ear's tests spell blue
+// "hsla(240, 100%, 50%, 1)").
+TEST(SvgColor, HslFunctions) {
+  EXPECT_EQ(hex_text(rgb_of("hsl(0, 100%, 50%)")), "#ff0000");
+  EXPECT_EQ(hex_text(rgb_of("hsla(240, 100%, 50%, 1)")), "#0000ff");
+  EXPECT_EQ(hex_text(rgb_of("hsl(120deg 100% 50%)")), "#00ff00");
+  EXPECT_EQ(hex_text(rgb_of("hsl(-60, 100%, 50%)")), "#ff00ff");  // hue wraps
+  EXPECT_EQ(hex_text(rgb_of("hsl(0.5turn, 100%, 50%)")), "#00ffff");
+  EXPECT_EQ(hex_text(rgb_of("hsl(60, 100%, 50%)")), "#ffff00");
+  EXPECT_EQ(hex_text(rgb_of("hsl(0, 0%, 50%)")), "#808080");
+  EXPECT_EQ(hex_text(rgb_of("hsl(0, 0%, 0%)")), "#000000");
+  EXPECT_EQ(hex_text(rgb_of("hsl(210, 50%, 40%)")), "#336699");
+  auto a = parse_paint("hsl(240 100% 50% / 25%)");
+  ASSERT_TRUE(a);
+  EXPECT_DOUBLE_EQ(a->alpha, 0.25);
+  EXPECT_EQ(palette_kind(parse_paint("hsla(240, 100%, 50%, 1)")->rgb), LineKind::Valley);
+  EXPECT_FALSE(parse_paint("hsl(1, 2)"));
+  EXPECT_FALSE(parse_paint("hsl(red, 2%, 3%)"));
+}
+
 TEST(SvgColor, Names) {
   EXPECT_EQ(hex_text(rgb_of("red")), "#ff0000");
   EXPECT_EQ(hex_text(rgb_of("Blue")), "#0000ff");
