@@ -89,6 +89,10 @@ struct Drawn {
   std::optional<Paint> paint;  // nullopt: stroke value not understood
   std::string paint_text;      // as written, for messages
   double opacity = 1;          // opacity product × stroke-opacity × alpha
+  // Rabbit Ear's data-assignment / data-foldAngle attributes, which take
+  // precedence over the stroke: the letter as written, the angle in degrees.
+  std::string assignment;
+  std::optional<double> fold_angle;
 };
 
 // A drawn element with the assignment its stroke colour gives.
@@ -102,6 +106,7 @@ struct Classified {
 struct Classification {
   std::vector<Classified> items;
   std::map<std::string, std::pair<std::optional<LineKind>, size_t>> seen;
+  std::map<std::string, std::vector<std::string>> off_palette;  // colour -> element ids
 };
 
 // An element that becomes lines, with the kind it is read as.
@@ -291,11 +296,14 @@ class SvgReader {
     return m;
   }
 
-  Affine2d element_transform(const pugi::xml_node& n) const {
-    pugi::xml_attribute a = n.attribute("transform");
-    if (!a) return Affine2d::Identity();
+  // The transform property from <style> rules or an inline style (CSS beats
+  // the attribute, as SVG 2 says), else the transform attribute.
+  Affine2d element_transform(const pugi::xml_node& n, const Declarations& d) const {
+    std::string text = n.attribute("transform").value();
+    if (auto it = d.find("transform"); it != d.end()) text = it->second;
+    if (trim(text).empty()) return Affine2d::Identity();
     try {
-      return parse_transform(a.value());
+      return parse_transform(text);
     } catch (const TransformError& e) {
       fail(e.what(), source_of(n));
     }
@@ -450,7 +458,14 @@ void SvgReader::add_drawn(const pugi::xml_node& n, const std::string& tag, const
   d.source = source_of(n);
   d.paint_text = style.stroke;
   d.paint = parse_paint(style.stroke);
-  if (d.paint && d.paint->kind == Paint::Kind::None) {
+  d.assignment = trim(n.attribute("data-assignment").value());
+  if (pugi::xml_attribute a = n.attribute("data-foldAngle")) {
+    double x;
+    if (!svg_number(trim(a.value()), x) || !(std::abs(x) <= 180))
+      fail(std::string("bad data-foldAngle=\"") + a.value() + "\" (expected degrees in [-180, 180])", d.source);
+    d.fold_angle = x;
+  }
+  if (d.paint && d.paint->kind == Paint::Kind::None && d.assignment.empty()) {
     m_no_stroke_ids.push_back(d.source);
     return;
   }
@@ -506,7 +521,7 @@ void SvgReader::walk(const pugi::xml_node& n, const Affine2d& parent_ctm, const 
   if (auto it = d.find("opacity"); it != d.end() && it->second != "inherit")
     opacity *= opacity_value(it->second, n, "opacity");
 
-  Affine2d ctm = parent_ctm * element_transform(n);
+  Affine2d ctm = parent_ctm * element_transform(n, d);
   if (tag == "svg" && n.parent() != n.root()) {
     // A nested viewport: x, y, then its viewBox onto width × height.
     ctm = ctm * Eigen::Translation2d(user_length(n, "x", 0), user_length(n, "y", 0));
@@ -624,7 +639,14 @@ Classification SvgReader::classified(CreasePattern& cp) const {
   std::map<std::string, std::vector<std::string>> approximate;  // colour -> ids, guessed
   for (const Drawn& d : m_drawn) {
     Classified c{&d, std::nullopt, ""};
-    if (d.paint && d.paint->kind == Paint::Kind::Color) {
+    if (!d.assignment.empty()) {
+      c.colour = "data-assignment \"" + d.assignment + "\"";
+      if (d.assignment.size() != 1 || std::string("BMVFUCJbmvfucj").find(d.assignment[0]) == std::string::npos)
+        fail("unknown data-assignment \"" + d.assignment + "\" (expected one of B M V F U C J)", d.source);
+      const char a = static_cast<char>(std::toupper(static_cast<unsigned char>(d.assignment[0])));
+      if (a == 'J') continue;  // a join edge only splits faces for rendering
+      c.kind = line_kind_of(a);
+    } else if (d.paint && d.paint->kind == Paint::Kind::Color) {
       c.colour = hex_text(d.paint->rgb);
       c.kind = palette_kind(d.paint->rgb);
       if (!c.kind && m_options.snap_colors)
@@ -640,9 +662,7 @@ Classification SvgReader::classified(CreasePattern& cp) const {
     ++s.second;
     items.push_back(c);
   }
-  for (const auto& [colour, ids] : off_palette)
-    cp.warnings.push_back("stroke " + colour +
-                          " is not one of Origami Simulator's colours; ignored: " + short_list(ids));
+  out.off_palette = std::move(off_palette);
   for (const auto& [colour, ids] : approximate)
     cp.warnings.push_back("stroke " + colour + " is not a pure palette colour; read as " +
                           std::string(1, static_cast<char>(*seen[colour].first)) +
@@ -662,6 +682,11 @@ std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls, Cre
     fail("nothing drawn: no line, polyline, polygon, rect, circle, ellipse or path with a stroke", "");
 
   std::vector<KeptElement> kept;
+  const bool converting = !any_crease && m_options.unassigned_when_no_creases;
+  for (const auto& [colour, ids] : cls.off_palette)
+    cp.warnings.push_back("stroke " + colour + " is not one of Origami Simulator's colours; " +
+                          (converting ? "read as unassigned (no creases drawn): " : "ignored: ") +
+                          short_list(ids));
   if (!any_crease) {
     if (!m_options.unassigned_when_no_creases) {
       std::string what;
@@ -676,7 +701,7 @@ std::vector<KeptElement> SvgReader::kept_elements(const Classification& cls, Cre
           what += ", " + std::to_string(s.second) + (s.second == 1 ? " element)" : " elements)");
         }
       }
-      fail(what, "");
+      fail(what + "; --unassigned-when-no-creases reads them as unassigned creases", "");
     }
     // Read black and off-palette lines as unassigned creases, except black
     // closed lines whose box holds everything: those are the sheet's outline.
@@ -783,7 +808,11 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
       l.closed = closed;
       l.kind = kind;
       l.source = c.drawn->source;
-      if (is_driven(kind)) l.fold_angle_deg = (kind == LineKind::Valley ? 180.0 : -180.0) * c.drawn->opacity;
+      if (is_driven(kind)) {
+        const double sign = kind == LineKind::Valley ? 1 : -1;
+        l.fold_angle_deg =
+            c.drawn->fold_angle ? sign * std::abs(*c.drawn->fold_angle) : sign * 180.0 * c.drawn->opacity;
+      }
       cp.lines.push_back(std::move(l));
     }
   }

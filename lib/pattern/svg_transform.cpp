@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pattern/svg_number.h"
@@ -33,6 +34,7 @@ Eigen::Affine2d parse_transform(std::string_view s) {
     throw TransformError(what + " in transform \"" + std::string(s) + "\"");
   };
   skip();
+  if (s.substr(p) == "none") return total;  // CSS: no transform
   while (p < s.size()) {
     size_t b = p;
     while (p < s.size() && std::isalpha(static_cast<unsigned char>(s[p]))) ++p;
@@ -49,6 +51,23 @@ Eigen::Affine2d parse_transform(std::string_view s) {
       }
       double x;
       if (!read_svg_number(s, p, x)) fail("bad number in " + name + "()");
+      // SVG 2 and the CSS transform property: lengths and angles may carry
+      // units (translate(10px, 5mm), rotate(45deg)); lengths become user
+      // units (px), angles degrees.
+      const size_t unit_begin = p;
+      while (p < s.size() && (std::isalpha(static_cast<unsigned char>(s[p])) || s[p] == '%')) ++p;
+      if (p > unit_begin) {
+        static const std::pair<std::string_view, double> kUnits[] = {
+            {"px", 1},         {"mm", 96 / 25.4}, {"cm", 96 / 2.54}, {"in", 96},
+            {"pt", 96.0 / 72}, {"pc", 16},        {"deg", 1},        {"rad", 180 / std::numbers::pi},
+            {"grad", 0.9},     {"turn", 360}};
+        const std::string_view unit = s.substr(unit_begin, p - unit_begin);
+        double factor = 0;
+        for (const auto& [u, f] : kUnits)
+          if (unit == u) factor = f;
+        if (factor == 0) fail("unsupported unit \"" + std::string(unit) + "\" in " + name + "()");
+        x *= factor;
+      }
       args.push_back(x);
     }
     const size_t n = args.size();
@@ -73,6 +92,15 @@ Eigen::Affine2d parse_transform(std::string_view s) {
       m = from_matrix(c, si, -si, c, 0, 0);
       if (n == 3)  // rotate(a, cx, cy) = translate(cx, cy) rotate(a) translate(-cx, -cy)
         m = from_matrix(1, 0, 0, 1, args[1], args[2]) * m * from_matrix(1, 0, 0, 1, -args[1], -args[2]);
+    } else if (name == "translateX" || name == "translateY") {  // CSS
+      want({1});
+      m = from_matrix(1, 0, 0, 1, name == "translateX" ? args[0] : 0, name == "translateY" ? args[0] : 0);
+    } else if (name == "scaleX" || name == "scaleY") {  // CSS
+      want({1});
+      m = from_matrix(name == "scaleX" ? args[0] : 1, 0, 0, name == "scaleY" ? args[0] : 1, 0, 0);
+    } else if (name == "skew") {  // CSS
+      want({1, 2});
+      m = from_matrix(1, n > 1 ? std::tan(radians(args[1])) : 0, std::tan(radians(args[0])), 1, 0, 0);
     } else if (name == "skewX") {
       want({1});
       m = from_matrix(1, 0, std::tan(radians(args[0])), 1, 0, 0);

@@ -1,7 +1,9 @@
 #pragma once
-// The SVG transform attribute: a list of matrix, translate, scale, rotate
-// (with optional centre), skewX and skewY, composed left to right as SVG
-// says (the rightmost acts on the coordinates first).
+// The SVG transform attribute and the CSS transform property: a list of
+// matrix, translate, scale, rotate (with optional centre), skewX and skewY,
+// and CSS's translateX/Y, scaleX/Y and skew, composed left to right as SVG
+// says (the rightmost acts on the coordinates first). Numbers may carry
+// units (px, mm, cm, in, pt, pc; deg, rad, grad, turn), as CSS writes them.
 
 #include <Eigen/Geometry>
 #include <stdexcept>

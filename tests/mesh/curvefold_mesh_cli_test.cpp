@@ -149,9 +149,10 @@ TEST(CurvefoldMesh, BadInputIsOneLineAndWritesNothing) {
       R"({"vertices_coords":[[0,0,0],[1,0,0],[1,1,1],[0,1,0]],"edges_vertices":[[0,1],[1,2],[2,3],[3,0],[0,2]],)"
       R"("edges_assignment":["B","B","B","B","V"]})",
       "is a folded state, not a crease pattern: ", " mm (vertices_coords)");
-  expect_refused("black.svg",
-                 std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#000000"/></svg>)",
-                 "no creases: every stroke is black (#000000, boundary)");
+  expect_refused(
+      "black.svg", std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#000000"/></svg>)",
+      "no creases: every stroke is black (#000000, boundary); --unassigned-when-no-creases reads them as "
+      "unassigned creases");
 }
 
 TEST(CurvefoldMesh, BadOptionsExitTwo) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -239,14 +241,16 @@ TEST(SvgReader, NearPureColoursClassifyWithoutSnapping) {
 }
 
 TEST(SvgReader, NoCreasesIsAnErrorNamingTheColours) {
-  EXPECT_EQ(error_of(sheet(R"svg(<rect x="0" y="0" width="9" height="9" stroke="#000"/>
+  EXPECT_EQ(
+      error_of(sheet(R"svg(<rect x="0" y="0" width="9" height="9" stroke="#000"/>
                                 <line x1="0" y1="0" x2="9" y2="9" stroke="black"/>)svg")),
-            "t.svg: no creases: every stroke is black (#000000, boundary)");
+      "t.svg: no creases: every stroke is black (#000000, boundary); --unassigned-when-no-creases reads them "
+      "as unassigned creases");
   EXPECT_EQ(error_of(sheet(R"svg(<rect x="0" y="0" width="9" height="9" stroke="#000"/>
                                 <line x1="0" y1="0" x2="9" y2="9" stroke="#999"/>
                                 <line x1="0" y1="9" x2="9" y2="0" stroke="#999"/>)svg")),
             "t.svg: no creases: the strokes are #000000 (B, 1 element), #999999 (off-palette, 2 "
-            "elements)");
+            "elements); --unassigned-when-no-creases reads them as unassigned creases");
   EXPECT_EQ(error_of(sheet(R"svg(<line x1="0" y1="0" x2="9" y2="9" fill="red"/>)svg")),
             "t.svg: nothing drawn: no line, polyline, polygon, rect, circle, ellipse or path with "
             "a stroke");
@@ -265,6 +269,64 @@ TEST(SvgReader, UnassignedWhenNoCreasesKeepsTheOutline) {
   EXPECT_EQ(find(cp, "g")->kind, LineKind::Unassigned);
   EXPECT_EQ(cp.warnings.back(),
             "no creases drawn: 2 black or off-palette elements read as unassigned creases (U)");
+}
+
+TEST(SvgReader, OffPaletteStrokesReadAsUnassignedAreNotCalledIgnored) {
+  PatternOptions o;
+  o.unassigned_when_no_creases = true;
+  auto cp = read(sheet(R"svg(<rect x="0" y="0" width="90" height="90" stroke="#000"/>
+                           <line id="g" x1="0" y1="90" x2="90" y2="0" stroke="#0088a5"/>)svg"),
+                 o);
+  EXPECT_EQ(find(cp, "g")->kind, LineKind::Unassigned);
+  EXPECT_NE(std::find(cp.warnings.begin(), cp.warnings.end(),
+                      "stroke #0088a5 is not one of Origami Simulator's colours; read as unassigned (no creases "
+                      "drawn): g"),
+            cp.warnings.end());
+}
+
+// The CSS transform property, in a <style> rule or an inline style, moves
+// the element as the transform attribute does, and wins over it.
+TEST(SvgReader, CssTransformPropertyIsApplied) {
+  auto cp = read(sheet(R"svg(<style>
+      rect { stroke: black; transform: scale(0.1, 0.1); }
+      .mirror { transform: matrix(-1, 0, 0, 1, 100, 0); }
+    </style>
+    <rect id="r" x="0" y="0" width="1000" height="1000"/>
+    <line id="m" class="mirror" x1="0" y1="0" x2="10" y2="100" stroke="blue" transform="translate(50)"/>
+    <line id="s" x1="0" y1="0" x2="0" y2="100" stroke="red" style="transform: translateX(20px)"/>)svg"));
+  const Line* r = find(cp, "r");
+  ASSERT_TRUE(r);
+  Eigen::AlignedBox2d box;
+  for (const auto& p : r->points) box.extend(p);
+  expect_near(box.min(), Vector2d(0, 0));
+  expect_near(box.max(), Vector2d(100, 100));
+  // x mirrored about 50; y up: SVG's y 0 is the top edge, 100 mm.
+  expect_near(find(cp, "m")->points.front(), Vector2d(100, 100));
+  expect_near(find(cp, "m")->points.back(), Vector2d(90, 0));
+  expect_near(find(cp, "s")->points.front(), Vector2d(20, 100));
+}
+
+// Rabbit Ear's data-assignment and data-foldAngle attributes give the kind
+// and the angle, before the stroke (which such files may not have).
+TEST(SvgReader, DataAssignmentAttributes) {
+  auto cp = read(sheet(R"svg(<rect id="b" x="0" y="0" width="100" height="100" data-assignment="B"/>
+    <line id="v" x1="0" y1="0" x2="100" y2="100" data-assignment="V"/>
+    <line id="m" x1="0" y1="100" x2="100" y2="0" stroke="blue" data-assignment="m" data-foldAngle="90"/>
+    <line id="f" x1="50" y1="0" x2="50" y2="100" data-assignment="F"/>
+    <line id="j" x1="0" y1="50" x2="100" y2="50" data-assignment="J"/>)svg"));
+  ASSERT_EQ(cp.lines.size(), 4u);
+  EXPECT_EQ(find(cp, "b")->kind, LineKind::Boundary);
+  EXPECT_EQ(find(cp, "v")->kind, LineKind::Valley);
+  EXPECT_EQ(find(cp, "v")->fold_angle_deg, 180);
+  EXPECT_EQ(find(cp, "m")->kind, LineKind::Mountain);
+  EXPECT_EQ(find(cp, "m")->fold_angle_deg, -90);  // the sign is the assignment's
+  EXPECT_EQ(find(cp, "f")->kind, LineKind::Facet);
+  EXPECT_EQ(find(cp, "j"), nullptr);  // join lines only split faces for rendering
+  EXPECT_EQ(error_of(sheet(R"svg(<line id="x" x1="0" y1="0" x2="9" y2="9" data-assignment="Q"/>)svg")),
+            "t.svg: unknown data-assignment \"Q\" (expected one of B M V F U C J) (x)");
+  EXPECT_EQ(error_of(sheet(R"svg(<line id="x" x1="0" y1="0" x2="9" y2="9" data-assignment="V"
+                                 data-foldAngle="270"/>)svg")),
+            "t.svg: bad data-foldAngle=\"270\" (expected degrees in [-180, 180]) (x)");
 }
 
 TEST(SvgReader, HiddenAndDefinitionsAreSkipped) {

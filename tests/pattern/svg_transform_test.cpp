@@ -31,6 +31,23 @@ TEST(SvgTransform, EachFunction) {
   expect_maps(parse_transform("matrix(1,2,3,4,5,6)"), {0, 0}, {5, 6});
 }
 
+// The CSS transform property (in <style> rules or style="") writes units
+// and has functions of its own; SVG 2 allows both in the attribute too.
+TEST(SvgTransform, CssUnitsAndFunctions) {
+  expect_maps(parse_transform("none"), {3, 4}, {3, 4});
+  expect_maps(parse_transform("translate(10px, -5px)"), {1, 2}, {11, -3});
+  expect_maps(parse_transform("translate(1in)"), {0, 0}, {96, 0});
+  expect_maps(parse_transform("translate(25.4mm, 2.54cm)"), {0, 0}, {96, 96});
+  expect_maps(parse_transform("rotate(90deg)"), {1, 0}, {0, 1});
+  expect_maps(parse_transform("rotate(0.25turn)"), {1, 0}, {0, 1});
+  expect_maps(parse_transform("rotate(1.5707963267948966rad)"), {1, 0}, {0, 1});
+  expect_maps(parse_transform("rotate(100grad)"), {1, 0}, {0, 1});
+  expect_maps(parse_transform("translateX(5px) translateY(7px)"), {1, 2}, {6, 9});
+  expect_maps(parse_transform("scaleX(2) scaleY(3)"), {1, 2}, {2, 6});
+  expect_maps(parse_transform("skew(45deg)"), {0, 1}, {1, 1});
+  expect_maps(parse_transform("skew(0deg, 45deg)"), {1, 0}, {1, 1});
+}
+
 TEST(SvgTransform, ListsComposeLeftToRight) {
   // "translate(10) scale(2)": scale first, then translate.
   expect_maps(parse_transform("translate(10) scale(2)"), {1, 1}, {12, 2});
@@ -62,6 +79,8 @@ TEST(SvgTransform, Errors) {
   EXPECT_EQ(message("matrix(1 2 3)"), "matrix() with 3 arguments in transform \"matrix(1 2 3)\"");
   EXPECT_EQ(message("scale 2"), "expected a transform function in transform \"scale 2\"");
   EXPECT_EQ(message("translate(a)"), "bad number in translate() in transform \"translate(a)\"");
+  EXPECT_EQ(message("translate(10%)"), "unsupported unit \"%\" in translate() in transform \"translate(10%)\"");
+  EXPECT_EQ(message("rotate(3em)"), "unsupported unit \"em\" in rotate() in transform \"rotate(3em)\"");
   EXPECT_EQ(message("skewX(90)"), "");  // tan(90°) is huge but finite in doubles
 }
 
