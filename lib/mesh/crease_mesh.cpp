@@ -513,7 +513,16 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   // triangles than could be built (equilateral ones of the max edge tiling the sheet).
   check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm), "triangles",
                  "a largest edge of " + format_number(sum.max_edge_mm) + " mm on this sheet", pat.file);
-  const Triangulation tri = refined(kept, pieces.area, options, sum);
+  Triangulation tri;
+  try {
+    tri = refined(kept, pieces.area, options, sum);
+  } catch (const RefinementFailed& e) {
+    char tolerance[32];
+    std::snprintf(tolerance, sizeof tolerance, "%.4g", sum.merge_tolerance_mm);
+    throw Error(pat.file, "refining the triangulation failed where drawn lines nearly meet (CGAL's check " +
+                              std::string(e.what()) + "); a larger --merge-tolerance (now " + tolerance +
+                              " mm) merges such points");
+  }
   const Numbered n = numbered(tri);
   const Opened o = opened_cuts(n, kept);
   fill_mesh(tri, n, o, kept, mesh);

@@ -7,11 +7,28 @@
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
-#include <CGAL/Delaunay_mesher_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+// The mesher's own assertions stay on in release builds (they are cheap
+// orientation and conflict checks): on near-degenerate input the midpoint of
+// a constrained edge, rounded, can fall outside both triangles beside it
+// (Mesh_2/Refine_edges.h, "n == zone.fh"), and without the check the
+// mesher walks freed faces and crashes (rabbit-ear's 500 random crossing
+// lines, non-planar-500-chaotic.fold, segfaulted). With it the refinement
+// throws and refined_triangulation() reports it.
+#pragma push_macro("CGAL_assertion")
+#pragma push_macro("CGAL_assertion_code")
+#undef CGAL_assertion
+#undef CGAL_assertion_code
+#define CGAL_assertion(EX) \
+  (CGAL::possibly(EX) ? static_cast<void>(0) : ::CGAL::assertion_fail(#EX, __FILE__, __LINE__))
+#define CGAL_assertion_code(CODE) CODE
+#include <CGAL/Delaunay_mesher_2.h>
+#pragma pop_macro("CGAL_assertion_code")
+#pragma pop_macro("CGAL_assertion")
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -350,23 +367,27 @@ Triangulation refined_triangulation(const SheetPieces& pieces, const std::vector
   Criteria criteria(s * s, options.max_edge, options.size, sharpest_sine * sharpest_sine * (1 - 1e-9));
   mark_sheet();
   if (options.refine) {
-    Mesher mesher(tr, criteria);
-    mesher.init(true);
-    int stalled = 0;
-    while (!mesher.is_refinement_done()) {
-      if (options.max_vertices > 0 && static_cast<long>(tr.number_of_vertices()) >= options.max_vertices) {
-        out.capped = true;
-        break;
+    try {
+      Mesher mesher(tr, criteria);
+      mesher.init(true);
+      int stalled = 0;
+      while (!mesher.is_refinement_done()) {
+        if (options.max_vertices > 0 && static_cast<long>(tr.number_of_vertices()) >= options.max_vertices) {
+          out.capped = true;
+          break;
+        }
+        // A refinement point that rounds onto an existing vertex inserts
+        // nothing, and the mesher would try it forever.
+        const size_t before = tr.number_of_vertices();
+        mesher.step_by_step_refine_mesh();
+        stalled = tr.number_of_vertices() == before ? stalled + 1 : 0;
+        if (stalled > 100) {
+          out.capped = true;
+          break;
+        }
       }
-      // A refinement point that rounds onto an existing vertex inserts
-      // nothing, and the mesher would try it forever.
-      const size_t before = tr.number_of_vertices();
-      mesher.step_by_step_refine_mesh();
-      stalled = tr.number_of_vertices() == before ? stalled + 1 : 0;
-      if (stalled > 100) {
-        out.capped = true;
-        break;
-      }
+    } catch (const CGAL::Failure_exception& e) {
+      throw RefinementFailed(e.expression() + " (" + e.filename() + ":" + std::to_string(e.line_number()) + ")");
     }
   }
   // Split every triangle lying on two creases. Its new triangles have one

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,13 @@ struct RefineOptions {
   bool free_strips = true;  ///< split triangles spanning from one crease to another
   /// Local size bound (mm) replacing max_edge where it is smaller; null: max_edge everywhere.
   const SizeField* size = nullptr;
+};
+
+/// Thrown when CGAL's refinement fails on near-degenerate input (a check of
+/// its own, kept on in release builds); what() names the check.
+class RefinementFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// The refined mesh of the sheet before cuts are opened.

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -153,6 +155,46 @@ TEST(CurvefoldMesh, BadInputIsOneLineAndWritesNothing) {
       "black.svg", std::string(kSquare) + R"(<line x1="0" y1="0" x2="100" y2="100" stroke="#000000"/></svg>)",
       "no creases: every stroke is black (#000000, boundary); --unassigned-when-no-creases reads them as "
       "unassigned creases");
+}
+
+// `n` segments between random points of the unit square (xorshift64*, each
+// coordinate printed exactly), assigned M, V, U or F at random, no boundary:
+// a chaos of crossings, many at a hair's breadth from another line.
+std::string random_segments_fold(int n, std::uint64_t seed) {
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL;
+  if (x == 0) x = 1;
+  auto next = [&] {
+    x ^= x >> 12, x ^= x << 25, x ^= x >> 27;
+    return x * 2685821657736338717ULL;
+  };
+  auto uniform = [&] { return static_cast<double>(next() >> 11) * 0x1p-53; };
+  std::string coords, edges, assignment;
+  char buf[64];
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 2; ++k) {
+      const double u = uniform(), v = uniform();
+      std::snprintf(buf, sizeof buf, "%s[%.17g,%.17g,0]", coords.empty() ? "" : ",", u, v);
+      coords += buf;
+    }
+    edges += (i ? "," : "") + std::string("[") + std::to_string(2 * i) + "," + std::to_string(2 * i + 1) + "]";
+    assignment += (i ? ",\"" : "\"") + std::string(1, "MVUF"[next() >> 62]) + "\"";
+  }
+  return R"({"vertices_coords":[)" + coords + R"(],"edges_vertices":[)" + edges + R"(],"edges_assignment":[)" +
+         assignment + "]}";
+}
+
+// CGAL's refinement, rounding the midpoint of a constrained edge between
+// near-degenerate triangles, can find it in neither triangle beside the edge;
+// unchecked, it then walked freed faces and crashed (a held-out file of 500
+// random segments segfaulted). Now: one line naming the file, exit 2, nothing
+// written, and the way out it names works.
+TEST(CurvefoldMesh, RefinementFailureOnNearDegenerateCrossingsIsOneLine) {
+  const std::string fold = random_segments_fold(250, 1);
+  expect_refused_around("chaos.fold", fold,
+                        "refining the triangulation failed where drawn lines nearly meet (CGAL's check ",
+                        "); a larger --merge-tolerance (now 0.000141 mm) merges such points");
+  const MeshRun r = run_mesh("chaos.fold", fold, "--merge-tolerance 0.005");
+  EXPECT_EQ(r.status, 0) << r.err;
 }
 
 TEST(CurvefoldMesh, BadOptionsExitTwo) {
