@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -372,31 +371,31 @@ Opened opened_cuts(const Numbered& n, const KeptPieces& kept) {
     for (int v : F[f]) vertex_faces[v].push_back(static_cast<int>(f));
   std::vector<std::array<int, 3>> corner_copy(F.size(), {-1, -1, -1});  // copy rank per corner
   std::vector<int> copies(nv0, 1);
+  std::vector<std::pair<int, int>> by_other;
   for (int v = 0; v < nv0; ++v) {
     const auto& fs = vertex_faces[v];
-    bool touches_cut = false;
-    for (int f : fs)
-      for (int k = 0; k < 3; ++k)
-        if (F[f][k] == v && (is_cut(v, F[f][(k + 1) % 3]) || is_cut(v, F[f][(k + 2) % 3]))) touches_cut = true;
+    // Faces around v are neighbours when they share an edge v-w that is not
+    // a cut. Every vertex, not only a cut's: two parts of the sheet touching
+    // at one point (two squares corner to corner, rabbit-ear's
+    // kissing-squares) meet at a vertex with two fans, which the folder
+    // refuses as non-manifold; each fan gets its own copy.
     std::vector<int> comp(fs.size());
     std::iota(comp.begin(), comp.end(), 0);
-    if (touches_cut) {
-      // Faces around v are neighbours when they share an edge v-w that is not a cut.
-      std::map<int, std::vector<int>> by_other;  // w -> local faces with edge v-w
-      for (size_t i = 0; i < fs.size(); ++i)
-        for (int w : F[fs[i]])
-          if (w != v) by_other[w].push_back(static_cast<int>(i));
-      std::function<int(int)> find = [&](int i) { return comp[i] == i ? i : comp[i] = find(comp[i]); };
-      for (const auto& [w, loc] : by_other)
-        if (!is_cut(v, w))
-          for (size_t j = 1; j < loc.size(); ++j) {
-            int a = find(loc[0]), b = find(loc[j]);
-            if (a != b) comp[std::max(a, b)] = std::min(a, b);
-          }
-      for (size_t i = 0; i < fs.size(); ++i) comp[i] = find(static_cast<int>(i));
-    } else {
-      std::fill(comp.begin(), comp.end(), 0);
-    }
+    by_other.clear();  // (w, local face) for every edge v-w of the faces around v
+    for (size_t i = 0; i < fs.size(); ++i)
+      for (int w : F[fs[i]])
+        if (w != v) by_other.emplace_back(w, static_cast<int>(i));
+    std::sort(by_other.begin(), by_other.end());
+    auto find = [&](int i) {
+      while (comp[i] != i) i = comp[i] = comp[comp[i]];
+      return i;
+    };
+    for (size_t j = 1; j < by_other.size(); ++j)
+      if (by_other[j].first == by_other[j - 1].first && !is_cut(v, by_other[j].first)) {
+        const int a = find(by_other[j - 1].second), b = find(by_other[j].second);
+        if (a != b) comp[std::max(a, b)] = std::min(a, b);
+      }
+    for (size_t i = 0; i < fs.size(); ++i) comp[i] = find(static_cast<int>(i));
     // Copies numbered in order of their first face.
     std::map<int, int> copy_of_root;
     for (size_t i = 0; i < fs.size(); ++i) {

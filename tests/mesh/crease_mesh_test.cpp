@@ -9,6 +9,7 @@
 
 #include "error_of.h"
 #include "io/fold_document.h"
+#include "io/triangle_mesh_check.h"
 #include "mesh_invariants.h"
 #include "util/error.h"
 
@@ -110,6 +111,24 @@ TEST(CreaseMesh, NoBoundaryMeansUnionOfBoundedFaces) {
   EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 8, 1e-9);
   ASSERT_FALSE(m.summary.warnings.empty());
   EXPECT_NE(m.summary.warnings[0].find("cut through"), std::string::npos) << m.summary.warnings[0];
+}
+
+// Two parts of the sheet touching at one point (squares corner to corner):
+// each part has its own copy of that vertex, so every vertex is one fan of
+// triangles, as the folder requires.
+TEST(CreaseMesh, SheetPartsTouchingAtAPointGetAVertexEach) {
+  auto p = pattern_of({square(0, 0, 10, "a"), square(10, 10, 10, "b"),
+                       line({{0, 10}, {10, 0}}, LineKind::Valley, 90, "va"),
+                       line({{10, 20}, {20, 10}}, LineKind::Mountain, -90, "mb")});
+  auto m = checked_mesh(p, {}, "kissing squares");
+  EXPECT_NEAR(m.summary.sheet_area_mm2, 200, 1e-9);
+  int at_corner = 0;
+  for (int v = 0; v < m.V.rows(); ++v)
+    if ((m.V.row(v) - Eigen::RowVector2d(10, 10)).norm() < 1e-12) ++at_corner;
+  EXPECT_EQ(at_corner, 2);
+  Eigen::MatrixX3d V3 = Eigen::MatrixX3d::Zero(m.V.rows(), 3);
+  V3.leftCols(2) = m.V;
+  EXPECT_EQ(test::error_message([&] { io::check_triangle_mesh(V3, m.F, "mesh"); }), "");
 }
 
 // An empty cut-out: a region enclosed by boundary lines that only boundary
