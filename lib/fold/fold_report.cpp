@@ -107,6 +107,7 @@ std::string options_json(const FoldOptions& o) {
       .str("drive_hold", o.drive_mean ? "mean" : "edge")
       .num("hold_strain", o.hold_strain)
       .boolean("hold_lag", o.hold_lag)
+      .num("strain_bar", o.strain_bar)
       .num("step_deg", o.step_deg)
       .num("max_angle_deg", o.max_angle_deg)
       .num("edge_limit_deg", o.edge_limit_deg)
@@ -174,7 +175,32 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                  "offset stays within 0 and 90 degrees past the line's measured mean, "
                                  "at most 180 (a hinge pulls hardest 90 degrees ahead; edges past edge_limit "
                                  "are capped as before)") +
-                                 (o.hold_strain > 0
+                                 (o.strain_bar > 0
+                                      ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
+                                        "edges of the faces beside its hinges) than before the raise, with the "
+                                        "peak strain there, projected to the schedule's end (in proportion to "
+                                        "the schedule, or at the rate it grew since the step before last, "
+                                        "whichever is more), beyond 3/4 of strain_bar, goes back to the "
+                                        "offset it held at the end of the last step and gets no more raises that "
+                                        "step (hold_backed_off)" +
+                                            std::string(
+                                                o.hold_lag
+                                                    ? "; hold_lag: it aims no further than the mean it reached in "
+                                                      "the last step plus this step's advance, lowered by half "
+                                                      "the "
+                                                      "advance after each round its projection stays beyond 3/4 "
+                                                      "of "
+                                                      "the bar; a line so strained when a step starts, or more "
+                                                      "than "
+                                                      "a step behind its schedule with its projection beyond 1/2 "
+                                                      "of "
+                                                      "the bar, starts the step backed off so, and a line more "
+                                                      "than "
+                                                      "a step behind below that catches up, its offset rising by "
+                                                      "at "
+                                                      "most the step's advance a step)"
+                                                    : ")")
+                                  : o.hold_strain > 0
                                       ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
                                         "edges of the faces beside its hinges) than before the raise, with an "
                                         "edge there strained beyond hold_strain, goes back to the offset it "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "primo/horn_fit.h"
@@ -38,6 +39,12 @@ constexpr int kMaxHoldRounds = 6;
 // Degrees: how far past a driving line's measured mean its hinges may aim
 // (Impl::set_aim_limits).
 constexpr double kAimReach = 90;
+// Fractions of FoldOptions::strain_bar: a line whose neighbourhood peak
+// strain, projected to the schedule's end, passes kLagTrigger of the bar
+// backs off and lags; one already more than a step behind keeps lagging
+// while it passes kLagRelease, and catches up below it.
+constexpr double kLagTrigger = 0.75;
+constexpr double kLagRelease = 0.5;
 
 std::string step_name(int step, double angle_deg) {
   return "step " + std::to_string(step) + " (" + format_number(angle_deg) + "°)";
@@ -163,6 +170,14 @@ struct FoldSequence::Impl {
   std::vector<double> step_advance;
   // Per line, degrees: the largest |schedule| + offset its hinges may aim at (set_aim_limits).
   std::vector<double> aim_limit;
+  // Per line, within a step (FoldOptions::strain_bar): the neighbourhood's
+  // peak strain in the state the step before last ended in (0: the flat
+  // sheet), its |schedule| there, and |schedule| at the fold's last step
+  // (set_bar_basis).
+  std::vector<double> bar_peak_before, bar_sched_before, bar_sched_final;
+  // Per line, within a step: the largest offset a line catching up may take
+  // (FoldOptions::strain_bar; infinite for every other line).
+  std::vector<double> catch_limit;
 
   static primo::PrimoOptions primo_options(const FoldOptions& o, double stretch) {
     primo::PrimoOptions p;
@@ -258,7 +273,8 @@ struct FoldSequence::Impl {
     aim_limit.assign(lines.size(), 180.0);
     capped.assign(units.creases.size(), false);
     hold_edges.resize(lines.size());
-    if (tracks_mean() && o.hold_strain > 0) {
+    catch_limit.assign(lines.size(), std::numeric_limits<double>::infinity());
+    if (backs_off()) {
       std::vector<std::vector<int>> face_edges(static_cast<size_t>(mesh.F.rows()));
       for (Eigen::Index e = 0; e < mesh.E.rows(); ++e)
         for (int k = 0; k < 2; ++k)
@@ -280,6 +296,9 @@ struct FoldSequence::Impl {
   bool tracks_mean() const {
     return options.drive_mean && options.creases == CreaseModel::kHinged && options.drive_weight > 0;
   }
+
+  // Does the mean hold back off for stretch (FoldOptions::hold_strain or strain_bar)?
+  bool backs_off() const { return tracks_mean() && (options.strain_bar > 0 || options.hold_strain > 0); }
 
   // Signed fold angle of every units.creases entry in the solver's current
   // state, degrees, measured on the written mesh (averaged vertices).
@@ -326,6 +345,59 @@ struct FoldSequence::Impl {
     return {sum, peak};
   }
 
+  // The basis of FoldOptions::strain_bar's projection at the start of a
+  // step: every driving line's neighbourhood peak strain in the state the
+  // step before last ended in (the units' `before` motions, which state.json
+  // carries; the flat sheet, 0, when there is none), its |schedule| there,
+  // and its |schedule| at the last step. The solver is left in the state
+  // the last step ended in (`last`).
+  void set_bar_basis(int step) {
+    const size_t n = lines.size();
+    bar_peak_before.assign(n, 0.0);
+    bar_sched_before.assign(n, 0.0);
+    bar_sched_final.assign(n, 0.0);
+    const auto schedule_of = [&](int k) {
+      const std::vector<double> a = crease_angles(k);
+      return line_figures(mesh, units, lines, a, a);
+    };
+    const std::vector<LineFigures> final_lines = schedule_of(last_step);
+    for (size_t l = 0; l < n; ++l) bar_sched_final[l] = std::abs(final_lines[l].scheduled_deg);
+    if (before.empty() || step < 2) return;
+    const std::vector<LineFigures> before_lines = schedule_of(step - 2);
+    const auto set_all = [&](const std::vector<primo::RigidMotion>& motions) {
+      for (int u = 0; u < units.num_units; ++u)
+        if (!solver.is_fixed(u)) solver.set_motion(u, motions[static_cast<size_t>(u)]);
+    };
+    set_all(before);
+    const Eigen::MatrixX3d X = solver.vertices();
+    set_all(last);
+    for (size_t l = 0; l < n; ++l) {
+      if (!line_driving[l]) continue;
+      bar_peak_before[l] = hold_stretch(X, l).second;
+      bar_sched_before[l] = std::abs(before_lines[l].scheduled_deg);
+    }
+  }
+
+  // Is a driving line's neighbourhood, whose peak strain is `peak` in a
+  // state posed at |schedule| `sched`, strained: beyond hold_strain, or with
+  // FoldOptions::strain_bar, that peak projected to the schedule's end
+  // beyond `fraction` of the bar: in proportion to the schedule, or at the
+  // rate it grew since the state the step before last ended in
+  // (set_bar_basis), whichever is more.
+  bool strained(double peak, size_t l, double sched, double fraction) const {
+    if (!(options.strain_bar > 0)) return peak > options.hold_strain;
+    if (l >= bar_peak_before.size()) return peak > fraction * options.strain_bar;
+    const double span = sched - bar_sched_before[l], rest = bar_sched_final[l] - sched;
+    double projected = peak;
+    if (sched > 0 && rest > 0) {
+      // In proportion to the schedule (a strain that grew steadily from the flat sheet) ...
+      projected = peak * bar_sched_final[l] / sched;
+      // ... or at the rate of the last steps, whichever is more.
+      if (span > 0) projected = std::max(projected, peak + std::max(0.0, peak - bar_peak_before[l]) * rest / span);
+    }
+    return projected > fraction * options.strain_bar;
+  }
+
   // The offsets a line's hinges can aim at: |schedule| + offset within [0,
   // aim_limit] (see aim_limit).
   double bounded_offset(double offset, double scheduled_deg, size_t l) const {
@@ -363,7 +435,7 @@ struct FoldSequence::Impl {
                   std::vector<double>& prev_mean, std::vector<double>& prev_stretch) {
     if (!tracks_mean()) return false;
     bool moved = false;
-    const Eigen::MatrixX3d X = options.hold_strain > 0 ? solver.vertices() : Eigen::MatrixX3d();
+    const Eigen::MatrixX3d X = backs_off() ? solver.vertices() : Eigen::MatrixX3d();
     for (size_t l = 0; l < lines.size(); ++l) {
       if (!line_driving[l]) continue;
       const double s = figures[l].scheduled_deg, m = figures[l].mean_deg;
@@ -375,7 +447,7 @@ struct FoldSequence::Impl {
       }
       if (backed_off[l]) {
         // Still judged after the round (back_off lowers a lagging line's aim while it is strained).
-        if (options.hold_strain > 0 && options.hold_lag) prev_stretch[l] = hold_stretch(X, l).first;
+        if (backs_off() && options.hold_lag) prev_stretch[l] = hold_stretch(X, l).first;
         continue;
       }
       const double sign = s < 0 ? -1 : 1, short_by = sign * (s - m);
@@ -386,10 +458,9 @@ struct FoldSequence::Impl {
         gain = std::clamp(sign * (m - prev_mean[l]) / d_offset, 0.2, 1.0);
       prev_offset[l] = drive_offset[l];
       prev_mean[l] = m;
-      const double next = bounded_offset(drive_offset[l] + short_by / gain, s, l);
+      const double next = std::min(bounded_offset(drive_offset[l] + short_by / gain, s, l), catch_limit[l]);
       // Judged after the round: only a raise (a pull beyond the last aim) can be backed off.
-      if (std::abs(next) > std::abs(drive_offset[l]) && options.hold_strain > 0)
-        prev_stretch[l] = hold_stretch(X, l).first;
+      if (std::abs(next) > std::abs(drive_offset[l]) && backs_off()) prev_stretch[l] = hold_stretch(X, l).first;
       moved = moved || next != drive_offset[l];
       drive_offset[l] = next;
     }
@@ -410,7 +481,7 @@ struct FoldSequence::Impl {
   // starts from it).
   bool back_off(const std::vector<double>& kept, const std::vector<double>& lag,
                 const std::vector<double>& prev_stretch, const std::vector<LineFigures>& figures) {
-    if (!tracks_mean() || !(options.hold_strain > 0)) return false;
+    if (!backs_off()) return false;
     bool moved = false;
     const Eigen::MatrixX3d X = solver.vertices();
     for (size_t l = 0; l < lines.size(); ++l) {
@@ -418,7 +489,7 @@ struct FoldSequence::Impl {
       const auto [stretch, peak] = hold_stretch(X, l);
       const double s = figures[l].scheduled_deg;
       if (backed_off[l]) {
-        if (!options.hold_lag || !(peak > options.hold_strain)) continue;
+        if (!options.hold_lag || !strained(peak, l, std::abs(s), kLagTrigger)) continue;
         const double lowered = std::max(lag[l] - step_advance[l], drive_offset[l] - step_advance[l] / 2);
         const double next = bounded_offset(lowered, s, l);
         // Only ever lowered (a tiny move would cost a round for nothing).
@@ -428,7 +499,7 @@ struct FoldSequence::Impl {
         }
         continue;
       }
-      if (!(stretch > prev_stretch[l] && peak > options.hold_strain)) continue;
+      if (!(stretch > prev_stretch[l] && strained(peak, l, std::abs(s), kLagTrigger))) continue;
       const double next = bounded_offset(options.hold_lag ? std::min(kept[l], lag[l]) : kept[l], s, l);
       moved = moved || next != drive_offset[l];
       drive_offset[l] = next;
@@ -453,13 +524,36 @@ struct FoldSequence::Impl {
   // but lines within 1 degree at 15 degrees 115 -> 15 of 131 (median lag
   // 0.39 -> 2.89 degrees).
   // `figures`: the lines in that state against this step's schedule.
+  // With FoldOptions::strain_bar the state is judged against the bar
+  // (strained at kLagTrigger), and a line held back there (more than this
+  // step's advance behind its schedule, its last aim within that advance of
+  // its mean) keeps lagging while strained at kLagRelease; below that it
+  // catches up, its offset at most this step's advance above the last
+  // step's (catch_limit).
+  // `was`: the same lines against the last step's schedule.
   std::vector<bool> start_lagging(const std::vector<double>& kept, const std::vector<double>& lag,
-                                  const std::vector<LineFigures>& figures) {
+                                  const std::vector<LineFigures>& figures, const std::vector<LineFigures>& was) {
     std::vector<bool> lagging(lines.size(), false);
-    if (!options.hold_lag || !tracks_mean() || !(options.hold_strain > 0)) return lagging;
+    if (!options.hold_lag || !backs_off()) return lagging;
     const Eigen::MatrixX3d X = solver.vertices();
     for (size_t l = 0; l < lines.size(); ++l) {
-      if (!line_driving[l] || step_advance[l] == 0 || !(hold_stretch(X, l).second > options.hold_strain)) continue;
+      if (!line_driving[l] || step_advance[l] == 0) continue;
+      const double peak = hold_stretch(X, l).second, sched = std::abs(was[l].scheduled_deg);
+      bool lags = strained(peak, l, sched, kLagTrigger);
+      if (!lags && options.strain_bar > 0) {
+        // Held back: more than a step behind its schedule with its last aim
+        // within a step's advance of the mean it reached (a line behind
+        // because the sheet resists its hinges aims far beyond its mean).
+        const double reached = (figures[l].scheduled_deg < 0 ? -1 : 1) * was[l].mean_deg;
+        if (sched - reached > step_advance[l] && sched + kept[l] - reached <= step_advance[l]) {
+          lags = strained(peak, l, sched, kLagRelease);
+          if (!lags) {
+            catch_limit[l] = kept[l] + step_advance[l];
+            drive_offset[l] = std::min(drive_offset[l], catch_limit[l]);
+          }
+        }
+      }
+      if (!lags) continue;
       drive_offset[l] = bounded_offset(std::min(kept[l], lag[l]), figures[l].scheduled_deg, l);
       lagging[l] = true;
     }
@@ -647,18 +741,21 @@ StepResult FoldSequence::solve_step(int step) {
   // step's advance.
   std::vector<double> lag_offset(m->lines.size(), 0.0);
   m->step_advance.assign(m->lines.size(), 0.0);
+  m->catch_limit.assign(m->lines.size(), std::numeric_limits<double>::infinity());
+  std::vector<LineFigures> was;
   if (m->tracks_mean() && step > 0) {
-    const std::vector<LineFigures> was =
-        line_figures(m->mesh, m->units, m->lines, start_angles, m->crease_angles(step - 1));
+    was = line_figures(m->mesh, m->units, m->lines, start_angles, m->crease_angles(step - 1));
     for (size_t l = 0; l < m->lines.size(); ++l) {
       const double s = start_lines[l].scheduled_deg, sign = s < 0 ? -1 : 1;
       m->step_advance[l] = std::abs(s) - std::abs(was[l].scheduled_deg);
       lag_offset[l] = sign * start_lines[l].mean_deg - std::abs(was[l].scheduled_deg);
     }
   }
+  if (m->options.strain_bar > 0 && m->backs_off() && step > 0) m->set_bar_basis(step);
   if (!seed) m->extrapolate_offsets(start_lines);
-  const std::vector<bool> lagging = seed || step == 0 ? std::vector<bool>(m->lines.size(), false)
-                                                      : m->start_lagging(offsets_before, lag_offset, start_lines);
+  const std::vector<bool> lagging = seed || step == 0
+                                        ? std::vector<bool>(m->lines.size(), false)
+                                        : m->start_lagging(offsets_before, lag_offset, start_lines, was);
   m->pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly

@@ -84,6 +84,19 @@ struct FoldOptions {
   /// follows the schedule as before. false: the back-off keeps the last
   /// step's offset.
   bool hold_lag = true;
+  /// > 0: the back-off and the lag weigh a line's stretch against this bar
+  /// (the largest strain a fold may reach, 0.01: the corpus bar of 1%)
+  /// instead of hold_strain. A line's neighbourhood peak strain is projected
+  /// to the schedule's end, in proportion to the schedule or at the rate it
+  /// grew since the state the step before last ended in (which state.json
+  /// carries), whichever is more, and
+  /// the line is strained where that projection passes 3/4 of the bar: it
+  /// backs off and lags (hold_lag) as with hold_strain. A line already more
+  /// than a step's advance behind its schedule keeps lagging while the
+  /// projection stays above 1/2 of the bar (hysteresis), and below that it
+  /// catches up: its offset rises by at most the step's advance a step.
+  /// 0: the absolute hold_strain rule, bit for bit.
+  double strain_bar = 0;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a
   /// continuation: a mechanism's large motions converge fast under a soft

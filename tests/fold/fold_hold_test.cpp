@@ -2,7 +2,10 @@
 // sheet folds by bending alone are held as before, lines it cannot fold
 // without stretching are backed off and stretch it less (less again where
 // they lag, FoldOptions::hold_lag), and every aim stays within what a hinge
-// can aim at.
+// can aim at. With FoldOptions::strain_bar the back-off weighs the stretch
+// against the bar: lines whose sheet stays far under it keep their
+// schedule, lines whose hold would pass it lag, and a resumed sequence
+// decides the same.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -150,6 +153,13 @@ Folded fold(const FoldMesh& m, const FoldOptions& o) {
   return f;
 }
 
+// The mean of the last step's line means, degrees.
+double mean_of_means(const Folded& f) {
+  double sum = 0;
+  for (const LineFigures& L : f.last) sum += L.mean_deg;
+  return sum / static_cast<double>(f.last.size());
+}
+
 FoldOptions all_driving_to_60() {
   FoldOptions o;
   o.drive = "all";
@@ -167,6 +177,9 @@ TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
   const FoldMesh m = mountain_valley_line();
   FoldOptions o = all_driving_to_60();
   const Folded held = fold(m, o);
+  o.strain_bar = o.strain_bar > 0 ? 0 : 0.01;  // the other rule
+  const Folded other = fold(m, o);
+  o.strain_bar = 0;
   o.hold_lag = false;
   const Folded no_lag = fold(m, o);
   o.hold_strain = 0;
@@ -179,9 +192,11 @@ TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
   EXPECT_LE(held.strain_max, FoldOptions().hold_strain);
   ASSERT_EQ(held.X.size(), pulled.X.size());
   ASSERT_EQ(held.X.size(), no_lag.X.size());
+  ASSERT_EQ(held.X.size(), other.X.size());
   for (size_t k = 0; k < held.X.size(); ++k) {
     EXPECT_TRUE((held.X[k].array() == pulled.X[k].array()).all()) << k;
     EXPECT_TRUE((held.X[k].array() == no_lag.X[k].array()).all()) << k;
+    EXPECT_TRUE((held.X[k].array() == other.X[k].array()).all()) << k;
   }
   EXPECT_NEAR(held.last[1].mean_deg, 60, 0.01);
   for (const Folded& f : {held, pulled}) {
@@ -198,6 +213,7 @@ TEST(FoldHold, LinesThatWouldStretchTheSheetAreBackedOffAndStretchItLess) {
   const FoldMesh m = crossing_grid();
   FoldOptions o = all_driving_to_60();
   o.drive_weight = 100;
+  o.strain_bar = 0;  // the absolute rule
   const Folded held = fold(m, o);
   o.hold_strain = 0;
   const Folded pulled = fold(m, o);
@@ -226,16 +242,12 @@ TEST(FoldHold, LinesBackedOffForStretchLagAndTheSheetStretchesLess) {
     const FoldMesh m = hub ? valley_hub() : crossing_grid();
     FoldOptions o = all_driving_to_60();
     o.drive_weight = 100;
+    o.strain_bar = 0;  // the absolute rule
     const Folded lagged = fold(m, o);
     o.hold_lag = false;
     const Folded kept = fold(m, o);
     o.hold_strain = 0;
     const Folded pulled = fold(m, o);
-    const auto mean_of_means = [](const Folded& f) {
-      double sum = 0;
-      for (const LineFigures& L : f.last) sum += L.mean_deg;
-      return sum / static_cast<double>(f.last.size());
-    };
     std::printf(
         "%s to 60°: max strain %.3g lagging, %.3g keeping the last offset, %.3g pulled; mean line angle "
         "%.2f°, %.2f°, %.2f°; %d and %d line-steps backed off; aims %.2f..%.2f°\n",
@@ -254,6 +266,83 @@ TEST(FoldHold, LinesBackedOffForStretchLagAndTheSheetStretchesLess) {
       EXPECT_GE(f.least_aim, 0);
       EXPECT_LE(f.worst_aim, 180);
     }
+  }
+}
+
+// FoldOptions::strain_bar: the back-off and the lag weigh a line's stretch
+// against the bar. On the valley hub with stiff hinges (drive weight 100)
+// the sheet, held on schedule, ends far below the corpus bar of 1%: the
+// absolute rule (hold_strain 1e-3, strain_bar 0) still lags its lines well
+// behind, the bar rule keeps them on their schedule and the strain under
+// the bar.
+TEST(FoldHold, UnderTheStrainBarLinesKeepTheirSchedule) {
+  const FoldMesh m = valley_hub();
+  FoldOptions o = all_driving_to_60();
+  o.drive_weight = 100;
+  o.strain_bar = 0.01;
+  const Folded barred = fold(m, o);
+  o.strain_bar = 0;
+  o.hold_strain = 1e-3;
+  const Folded absolute = fold(m, o);
+  std::printf("valley hub to 60°, bar 1%%: max strain %.3g, mean line angle %.2f°; absolute rule: %.3g, %.2f°\n",
+              barred.strain_max, mean_of_means(barred), absolute.strain_max, mean_of_means(absolute));
+  // Not vacuous: the absolute rule lags here.
+  ASSERT_LT(mean_of_means(absolute), 50);
+  EXPECT_NEAR(mean_of_means(barred), 60, 1.5);
+  for (const LineFigures& L : barred.last) EXPECT_NEAR(L.mean_deg, 60, 2);
+  EXPECT_LT(barred.strain_max, 0.75 * 0.01);
+  EXPECT_GE(barred.least_aim, 0);
+  EXPECT_LE(barred.worst_aim, 180);
+}
+
+// Where holding the schedule would pass the bar, the lines lag and the
+// sheet stays under it: the hub and the crossing grid with stiff hinges
+// against a bar of 0.4%, which the hold that pulls whatever the stretch
+// passes on both.
+TEST(FoldHold, WhereHoldingWouldPassTheStrainBarLinesLag) {
+  for (const bool hub : {true, false}) {
+    const FoldMesh m = hub ? valley_hub() : crossing_grid();
+    FoldOptions o = all_driving_to_60();
+    o.drive_weight = 100;
+    o.strain_bar = 0.004;
+    const Folded barred = fold(m, o);
+    o.strain_bar = 0;
+    o.hold_strain = 0;
+    const Folded pulled = fold(m, o);
+    std::printf(
+        "%s to 60°, bar 0.4%%: max strain %.3g, mean line angle %.2f°, %d line-steps backed off; "
+        "pulled: %.3g, %.2f°\n",
+        hub ? "valley hub" : "crossing grid", barred.strain_max, mean_of_means(barred), barred.backed_off,
+        pulled.strain_max, mean_of_means(pulled));
+    // Not vacuous: pulled whatever the stretch, the sheet passes the bar.
+    ASSERT_GT(pulled.strain_max, 0.004);
+    EXPECT_GT(barred.backed_off, 0);
+    for (double e : barred.step_strain) EXPECT_LT(e, 0.004);
+    EXPECT_LT(mean_of_means(barred), mean_of_means(pulled) - 5);
+    EXPECT_GE(barred.least_aim, 0);
+    EXPECT_LE(barred.worst_aim, 180);
+  }
+}
+
+// The bar rule decides from the state a step starts in and the one before
+// (the units' motions and the lines' offsets, what state.json carries): a
+// sequence restored after step 3 folds the rest bit for bit as one that
+// never stopped, on the hub where the rule lags.
+TEST(FoldHold, TheStrainBarRuleResumesExactly) {
+  const FoldMesh m = valley_hub();
+  FoldOptions o = all_driving_to_60();
+  o.drive_weight = 100;
+  o.strain_bar = 0.004;
+  const Folded whole = fold(m, o);
+  ASSERT_GT(whole.backed_off, 0);
+  FoldSequence first(m, o);
+  for (int k = 0; k <= 3; ++k) first.solve_step(k);
+  FoldSequence resumed(m, o);
+  resumed.restore(3, first.unit_motions(), first.previous_unit_motions(), first.drive_offsets(),
+                  first.previous_drive_offsets());
+  for (int k = 4; k <= resumed.last_step(); ++k) {
+    const StepResult r = resumed.solve_step(k);
+    EXPECT_TRUE((r.X.array() == whole.X[static_cast<size_t>(k)].array()).all()) << k;
   }
 }
 
