@@ -175,6 +175,10 @@ struct FoldSequence::Impl {
   // sheet), its |schedule| there, and |schedule| at the fold's last step
   // (set_bar_basis).
   std::vector<double> bar_peak_before, bar_sched_before, bar_sched_final;
+  // Per line, within a step (FoldOptions::strain_bar): the offset that aimed
+  // it, in the last step, at the mean it had reached the step before plus
+  // that step's advance (the lag's aim there); -infinity before step 2.
+  std::vector<double> bar_lag_before;
   // Per line, within a step: the largest offset a line catching up may take
   // (FoldOptions::strain_bar; infinite for every other line).
   std::vector<double> catch_limit;
@@ -302,8 +306,8 @@ struct FoldSequence::Impl {
 
   // Signed fold angle of every units.creases entry in the solver's current
   // state, degrees, measured on the written mesh (averaged vertices).
-  std::vector<double> measured_angles() const {
-    const Eigen::MatrixX3d X = solver.vertices();
+  std::vector<double> measured_angles() const { return measured_angles(solver.vertices()); }
+  std::vector<double> measured_angles(const Eigen::MatrixX3d& X) const {
     std::vector<double> a;
     a.reserve(units.creases.size());
     for (const DrivenCrease& c : units.creases)
@@ -356,6 +360,7 @@ struct FoldSequence::Impl {
     bar_peak_before.assign(n, 0.0);
     bar_sched_before.assign(n, 0.0);
     bar_sched_final.assign(n, 0.0);
+    bar_lag_before.assign(n, -std::numeric_limits<double>::infinity());
     const auto schedule_of = [&](int k) {
       const std::vector<double> a = crease_angles(k);
       return line_figures(mesh, units, lines, a, a);
@@ -371,10 +376,14 @@ struct FoldSequence::Impl {
     set_all(before);
     const Eigen::MatrixX3d X = solver.vertices();
     set_all(last);
+    const std::vector<LineFigures> reached =
+        line_figures(mesh, units, lines, measured_angles(X), crease_angles(step - 2));
     for (size_t l = 0; l < n; ++l) {
       if (!line_driving[l]) continue;
       bar_peak_before[l] = hold_stretch(X, l).second;
       bar_sched_before[l] = std::abs(before_lines[l].scheduled_deg);
+      const double s = reached[l].scheduled_deg;
+      bar_lag_before[l] = (s < 0 ? -1 : 1) * reached[l].mean_deg - std::abs(s);
     }
   }
 
@@ -525,11 +534,10 @@ struct FoldSequence::Impl {
   // 0.39 -> 2.89 degrees).
   // `figures`: the lines in that state against this step's schedule.
   // With FoldOptions::strain_bar the state is judged against the bar
-  // (strained at kLagTrigger), and a line held back there (more than this
-  // step's advance behind its schedule, its last aim within that advance of
-  // its mean) keeps lagging while strained at kLagRelease; below that it
-  // catches up, its offset at most this step's advance above the last
-  // step's (catch_limit).
+  // (strained at kLagTrigger), and a line that lagged in the last step (its
+  // offset there at most the lag's aim, bar_lag_before) keeps lagging while
+  // strained at kLagRelease; below that it catches up, its offset at most
+  // this step's advance above the last step's (catch_limit).
   // `was`: the same lines against the last step's schedule.
   std::vector<bool> start_lagging(const std::vector<double>& kept, const std::vector<double>& lag,
                                   const std::vector<LineFigures>& figures, const std::vector<LineFigures>& was) {
@@ -540,17 +548,14 @@ struct FoldSequence::Impl {
       if (!line_driving[l] || step_advance[l] == 0) continue;
       const double peak = hold_stretch(X, l).second, sched = std::abs(was[l].scheduled_deg);
       bool lags = strained(peak, l, sched, kLagTrigger);
-      if (!lags && options.strain_bar > 0) {
-        // Held back: more than a step behind its schedule with its last aim
-        // within a step's advance of the mean it reached (a line behind
-        // because the sheet resists its hinges aims far beyond its mean).
-        const double reached = (figures[l].scheduled_deg < 0 ? -1 : 1) * was[l].mean_deg;
-        if (sched - reached > step_advance[l] && sched + kept[l] - reached <= step_advance[l]) {
-          lags = strained(peak, l, sched, kLagRelease);
-          if (!lags) {
-            catch_limit[l] = kept[l] + step_advance[l];
-            drive_offset[l] = std::min(drive_offset[l], catch_limit[l]);
-          }
+      // Lagged in the last step: its offset there no more than the lag's aim
+      // (a line backed off aims there or lower).
+      if (!lags && options.strain_bar > 0 && l < bar_lag_before.size() &&
+          kept[l] <= bar_lag_before[l] + kMeanTolerance) {
+        lags = strained(peak, l, sched, kLagRelease);
+        if (!lags) {
+          catch_limit[l] = kept[l] + step_advance[l];
+          drive_offset[l] = std::min(drive_offset[l], catch_limit[l]);
         }
       }
       if (!lags) continue;
