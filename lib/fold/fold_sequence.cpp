@@ -175,10 +175,6 @@ struct FoldSequence::Impl {
   // sheet), its |schedule| there, and |schedule| at the fold's last step
   // (set_bar_basis).
   std::vector<double> bar_peak_before, bar_sched_before, bar_sched_final;
-  // Per line, within a step (FoldOptions::strain_bar): the offset that aimed
-  // it, in the last step, at the mean it had reached the step before plus
-  // that step's advance (the lag's aim there); -infinity before step 2.
-  std::vector<double> bar_lag_before;
   // Per line, within a step: the largest offset a line catching up may take
   // (FoldOptions::strain_bar; infinite for every other line).
   std::vector<double> catch_limit;
@@ -360,7 +356,6 @@ struct FoldSequence::Impl {
     bar_peak_before.assign(n, 0.0);
     bar_sched_before.assign(n, 0.0);
     bar_sched_final.assign(n, 0.0);
-    bar_lag_before.assign(n, -std::numeric_limits<double>::infinity());
     const auto schedule_of = [&](int k) {
       const std::vector<double> a = crease_angles(k);
       return line_figures(mesh, units, lines, a, a);
@@ -376,34 +371,28 @@ struct FoldSequence::Impl {
     set_all(before);
     const Eigen::MatrixX3d X = solver.vertices();
     set_all(last);
-    const std::vector<LineFigures> reached =
-        line_figures(mesh, units, lines, measured_angles(X), crease_angles(step - 2));
     for (size_t l = 0; l < n; ++l) {
       if (!line_driving[l]) continue;
       bar_peak_before[l] = hold_stretch(X, l).second;
       bar_sched_before[l] = std::abs(before_lines[l].scheduled_deg);
-      const double s = reached[l].scheduled_deg;
-      bar_lag_before[l] = (s < 0 ? -1 : 1) * reached[l].mean_deg - std::abs(s);
     }
   }
 
   // Is a driving line's neighbourhood, whose peak strain is `peak` in a
   // state posed at |schedule| `sched`, strained: beyond hold_strain, or with
-  // FoldOptions::strain_bar, that peak projected to the schedule's end
-  // beyond `fraction` of the bar: in proportion to the schedule, or at the
-  // rate it grew since the state the step before last ended in
-  // (set_bar_basis), whichever is more.
+  // FoldOptions::strain_bar, that peak projected to the schedule's end at
+  // the rate it grew since the state the step before last ended in
+  // (set_bar_basis) beyond `fraction` of the bar. Measured on comet (3x
+  // edge, --step 5, to 90 degrees): projecting also in proportion to the
+  // schedule (the more of the two) passed the bar at 85 degrees (1.33%)
+  // where this stays under it (0.98% at 90); neither beat the absolute
+  // rule there (0.49%).
   bool strained(double peak, size_t l, double sched, double fraction) const {
     if (!(options.strain_bar > 0)) return peak > options.hold_strain;
     if (l >= bar_peak_before.size()) return peak > fraction * options.strain_bar;
     const double span = sched - bar_sched_before[l], rest = bar_sched_final[l] - sched;
     double projected = peak;
-    if (sched > 0 && rest > 0) {
-      // In proportion to the schedule (a strain that grew steadily from the flat sheet) ...
-      projected = peak * bar_sched_final[l] / sched;
-      // ... or at the rate of the last steps, whichever is more.
-      if (span > 0) projected = std::max(projected, peak + std::max(0.0, peak - bar_peak_before[l]) * rest / span);
-    }
+    if (span > 0 && rest > 0) projected += std::max(0.0, peak - bar_peak_before[l]) * rest / span;
     return projected > fraction * options.strain_bar;
   }
 
@@ -534,10 +523,10 @@ struct FoldSequence::Impl {
   // 0.39 -> 2.89 degrees).
   // `figures`: the lines in that state against this step's schedule.
   // With FoldOptions::strain_bar the state is judged against the bar
-  // (strained at kLagTrigger), and a line that lagged in the last step (its
-  // offset there at most the lag's aim, bar_lag_before) keeps lagging while
-  // strained at kLagRelease; below that it catches up, its offset at most
-  // this step's advance above the last step's (catch_limit).
+  // (strained at kLagTrigger), and a line more than this step's advance
+  // behind its schedule there keeps lagging while strained at kLagRelease;
+  // below that it catches up, its offset at most this step's advance above
+  // the last step's (catch_limit).
   // `was`: the same lines against the last step's schedule.
   std::vector<bool> start_lagging(const std::vector<double>& kept, const std::vector<double>& lag,
                                   const std::vector<LineFigures>& figures, const std::vector<LineFigures>& was) {
@@ -548,14 +537,16 @@ struct FoldSequence::Impl {
       if (!line_driving[l] || step_advance[l] == 0) continue;
       const double peak = hold_stretch(X, l).second, sched = std::abs(was[l].scheduled_deg);
       bool lags = strained(peak, l, sched, kLagTrigger);
-      // Lagged in the last step: its offset there no more than the lag's aim
-      // (a line backed off aims there or lower).
-      if (!lags && options.strain_bar > 0 && l < bar_lag_before.size() &&
-          kept[l] <= bar_lag_before[l] + kMeanTolerance) {
-        lags = strained(peak, l, sched, kLagRelease);
-        if (!lags) {
-          catch_limit[l] = kept[l] + step_advance[l];
-          drive_offset[l] = std::min(drive_offset[l], catch_limit[l]);
+      if (!lags && options.strain_bar > 0) {
+        // More than a step behind its schedule: keeps lagging while strained
+        // at kLagRelease, catches up below it.
+        const double reached = (figures[l].scheduled_deg < 0 ? -1 : 1) * was[l].mean_deg;
+        if (sched - reached > step_advance[l]) {
+          lags = strained(peak, l, sched, kLagRelease);
+          if (!lags) {
+            catch_limit[l] = kept[l] + step_advance[l];
+            drive_offset[l] = std::min(drive_offset[l], catch_limit[l]);
+          }
         }
       }
       if (!lags) continue;
