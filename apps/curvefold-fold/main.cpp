@@ -64,14 +64,13 @@ int main(int argc, char** argv) {
          "the last step plus this step's advance, lower while its neighbourhood is still strained, and "
          "a line strained when a step starts starts it backed off (false: it keeps the last step's offset)")
       ->capture_default_str();
-  app.add_option(
-         "--strain-bar", o.strain_bar,
-         "> 0: the back-off and the lag weigh a line's neighbourhood strain, projected to the schedule's "
-         "end (in proportion to the schedule or at its rate over the last two steps, the more), against "
-         "this bar instead of --hold-strain "
-         "(lag beyond 3/4 of it; a line held back more than a step behind its schedule lags on beyond 1/2 and "
-         "catches up below, its offset rising at most a step's advance a step); "
-         "0: the absolute --hold-strain rule")
+  app.add_option("--strain-bar", o.strain_bar,
+                 "> 0: the back-off and the lag weigh a line's neighbourhood strain, projected to the schedule's "
+                 "end at the rate it grew over the last two steps, against "
+                 "this bar instead of --hold-strain "
+                 "(lag beyond 3/4 of it; a line more than a step behind its schedule lags on beyond 1/2 and "
+                 "catches up below, its offset rising at most a step's advance a step); "
+                 "0: the absolute --hold-strain rule")
       ->capture_default_str()
       ->check(non_negative());
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")

@@ -125,9 +125,9 @@ std::string options_json(const FoldOptions& o) {
 constexpr const char* kBarLagText =
     "; hold_lag: it aims no further than the mean it reached in the last step plus this step's advance, "
     "lowered by half the advance after each round its projection stays beyond 3/4 of the bar; a line so "
-    "strained when a step starts, or held back (more than a step behind its schedule, its last aim within a "
-    "step of its mean) with its projection beyond 1/2 of the bar, starts the step backed off so, and a "
-    "held-back line below that catches up, its offset rising by at most the step's advance a step)";
+    "strained when a step starts, or more than a step behind its schedule with its "
+    "projection beyond 1/2 of the bar, starts the step backed off so, and a line more than a step behind "
+    "below that catches up, its offset rising by at most the step's advance a step)";
 
 std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const FoldOptions& o) {
   const CreaseUnits& u = seq.units();
@@ -186,9 +186,8 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                  (o.strain_bar > 0
                                       ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
                                         "edges of the faces beside its hinges) than before the raise, with the "
-                                        "peak strain there, projected to the schedule's end (in proportion to "
-                                        "the schedule, or at the rate it grew since the step before last, "
-                                        "whichever is more), beyond 3/4 of strain_bar, goes back to the "
+                                        "peak strain there, projected to the schedule's end at the rate it grew "
+                                        "since the step before last, beyond 3/4 of strain_bar, goes back to the "
                                         "offset it held at the end of the last step and gets no more raises that "
                                         "step (hold_backed_off)" +
                                             std::string(o.hold_lag ? kBarLagText : ")")

@@ -87,15 +87,19 @@ struct FoldOptions {
   /// > 0: the back-off and the lag weigh a line's stretch against this bar
   /// (the largest strain a fold may reach, 0.01: the corpus bar of 1%)
   /// instead of hold_strain. A line's neighbourhood peak strain is projected
-  /// to the schedule's end, in proportion to the schedule or at the rate it
-  /// grew since the state the step before last ended in (which state.json
-  /// carries), whichever is more, and
+  /// to the schedule's end at the rate it grew since the state the step
+  /// before last ended in (which state.json carries), and
   /// the line is strained where that projection passes 3/4 of the bar: it
   /// backs off and lags (hold_lag) as with hold_strain. A line already more
   /// than a step's advance behind its schedule keeps lagging while the
   /// projection stays above 1/2 of the bar (hysteresis), and below that it
   /// catches up: its offset rises by at most the step's advance a step.
-  /// 0: the absolute hold_strain rule, bit for bit.
+  /// 0: the absolute hold_strain rule, bit for bit. Off by default:
+  /// measured on the corpus (3x the default edge, step 5, 480 CPU s) 0.01
+  /// keeps Tri-Wing_Boomerang_Tiling's lines on schedule (a median 0.2°
+  /// behind at 55°, max strain 0.386%; hold_strain: 21.6°, 0.232%) but
+  /// leaves comet at 0.977% at 90° with its lines a median 13.9° behind
+  /// (hold_strain: 0.487%, 11.4°).
   double strain_bar = 0;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a

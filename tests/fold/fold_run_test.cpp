@@ -247,6 +247,7 @@ TEST_F(FoldRun, BadInputIsOneLineAndWritesNothing) {
   expect_bad(good.string() + " --step nan", "--step", "must be a number in (0, 180] degrees, got \"nan\"");
   expect_bad(good.string() + " --max-angle 200", "--max-angle", "(0, 180]");
   expect_bad(good.string() + " --stretch-weight -1", "--stretch-weight", "positive");
+  expect_bad(good.string() + " --strain-bar -0.01", "--strain-bar", "a number >= 0");
   expect_bad(good.string() + " --threads 0", "--threads", "must be a whole number in [1, 1024]");
 }
 
