@@ -4,8 +4,14 @@ find_package(CGAL REQUIRED)
 add_library(cf_mesh STATIC
   angle_smoothing.cpp
   crease_mesh.cpp
+  gathered_ends.cpp
+  joined_junctions.cpp
+  merged_points.cpp
   mesh_size.cpp
+  opened_cusps.cpp
   segment_soup.cpp
-  sheet_triangulation.cpp)
+  sheet_triangulation.cpp
+  snaps.cpp
+  tangent_touch.cpp)
 target_include_directories(cf_mesh PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_mesh PUBLIC cf_pattern cf_io cf_util Eigen3::Eigen PRIVATE CGAL::CGAL cf_warnings)
