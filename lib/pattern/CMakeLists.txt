@@ -5,6 +5,7 @@ add_library(cf_pattern STATIC
   curve_flattening.cpp
   fold_reader.cpp
   read_pattern.cpp
+  svg_classification.cpp
   svg_color.cpp
   svg_number.cpp
   svg_path.cpp
