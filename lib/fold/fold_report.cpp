@@ -151,6 +151,7 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
                                   .num("bend", 1)
                                   .num("drive_hinge", drive_hinges ? o.drive_weight : 0)
                                   .num("spring_crease", hinged ? o.crease_weight : 0)
+                                  .num("branch_barrier", hinged ? kBranchBarrierWeight : 0)
                                   .num("stiff_hinge", o.stretch_weight)
                                   .text();
   std::string model_text;
@@ -194,8 +195,13 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
              : "held at its scheduled angle (its two faces one rigid unit)") +
         "; every other M/V crease is a spring, the face term across it with its rest dihedral at the crease's "
         "scheduled angle and weight spring_crease, far weaker than bending (1), so its angle settles where the "
-        "sheet lets it; step 1 is solved first with the springs as stiff as the driving creases, which puts every "
-        "crease on its drawn mountain/valley branch";
+        "sheet lets it; step 1 is solved first with the springs as stiff as the driving creases, on up to 3 times "
+        "the iteration budget so that it ends at rest, which puts every crease on its drawn mountain/valley "
+        "branch; "
+        "a spring edge more than 0.01 degrees past flat against its assignment (at the start of a step or after a "
+        "solve, re-solved in the same rounds as the caps) is held toward flat by a hinge of weight branch_barrier "
+        "instead of its spring, so where the sheet cannot keep it on its branch it lags near flat instead of "
+        "folding the other way, and it returns to its spring once the sheet turns it back";
   return Object()
       .str("crease_model", crease_model_name(o.creases))
       .str("crease_model_text", model_text)

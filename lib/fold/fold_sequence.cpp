@@ -33,8 +33,23 @@ constexpr double kCapTolerance = 0.01;
 // kPredictorFall at least.
 constexpr int kPredictorRounds = 3;
 constexpr double kPredictorFall = 0.1;
+// Degrees: a spring edge more than this past flat against its assignment
+// (a valley at a negative angle, a mountain at a positive one) is held
+// toward flat (Impl::flat_held).
+constexpr double kBranchTolerance = 0.01;
+// Its weight, kBranchBarrierWeight, is far above bending (1) and the
+// driving hinges, far below stretch (3e4 by default), so what pushes an
+// edge through flat (the panels and hinges around it) cannot, and the
+// sheet does not stretch for it. Measured on rabbit-ear's crane-cp at 30°
+// (5° steps): weight 1 (the driving hinges') left edges at -12.2° (9 lines
+// with means past flat), 30 at -0.86°, 3e4 at -1.37° (0 lines either way,
+// strain max 0.098% / 0.097%).
 // Re-solves per step at most for the mean hold and the caps.
 constexpr int kMaxHoldRounds = 6;
+// The step-1 seed (solve_step) may take this many times --iterations: it
+// must end at rest, since the weak springs that follow cannot undo what an
+// unfinished seed leaves.
+constexpr int kSeedBudget = 3;
 // Degrees: how far past a driving line's measured mean its hinges may aim
 // (Impl::set_aim_limits).
 constexpr double kAimReach = 90;
@@ -152,6 +167,16 @@ struct FoldSequence::Impl {
   // Per units.creases entry: held at ±edge limit by a stiff hinge because it
   // passed the limit (hinges and springs only; rigid pairs never pass it).
   std::vector<bool> capped;
+  // Per units.creases entry (springs only): past flat against its
+  // assignment, so held toward flat by a hinge of kBranchBarrierWeight
+  // instead of its spring. A spring of 1e-4 has no say once the sheet turns its edge
+  // through flat, and the sheet then folds it the other way (the hex box's
+  // outer strips went to -57..-72 degrees as valleys); this is a one-sided
+  // barrier: only an edge on the wrong side is held, and the hold pulls it
+  // back to flat only, so where the sheet cannot keep it on its branch it
+  // lags near flat instead of flipping, and where the sheet lets it
+  // back it returns to its spring at the next step (start_caps).
+  std::vector<bool> flat_held;
   // Per unit: the mesh vertices of its faces, each once (the predictor's fit).
   std::vector<std::vector<int>> unit_vertices;
   // Per line (driving lines under the mean hold only): the mesh edges of the
@@ -257,6 +282,7 @@ struct FoldSequence::Impl {
     backed_off.assign(lines.size(), false);
     aim_limit.assign(lines.size(), 180.0);
     capped.assign(units.creases.size(), false);
+    flat_held.assign(units.creases.size(), false);
     hold_edges.resize(lines.size());
     if (tracks_mean() && o.hold_strain > 0) {
       std::vector<std::vector<int>> face_edges(static_cast<size_t>(mesh.F.rows()));
@@ -297,17 +323,31 @@ struct FoldSequence::Impl {
   // kCapTolerance) or past it in `angles`, the state the last step ended in.
   // Only that state decides, so a resumed run caps the same edges.
   void start_caps(const std::vector<double>& angles) {
-    for (size_t i = 0; i < units.creases.size(); ++i)
+    for (size_t i = 0; i < units.creases.size(); ++i) {
       capped[i] = !units.creases[i].rigid && std::abs(angles[i]) >= options.edge_limit_deg - kCapTolerance;
+      flat_held[i] = wrong_way(i, angles[i]);
+    }
+  }
+
+  // Whether units.creases[i], a spring, is more than kBranchTolerance past
+  // flat against its assignment at `angle_deg`.
+  bool wrong_way(size_t i, double angle_deg) const {
+    const DrivenCrease& c = units.creases[i];
+    if (c.rigid || c.driving || options.creases != CreaseModel::kHinged || c.target_deg == 0) return false;
+    return (c.target_deg < 0 ? -angle_deg : angle_deg) < -kBranchTolerance;
   }
 
   // Caps every hinge or spring more than kCapTolerance past the edge limit;
   // returns whether any was added.
+  // Also holds every spring edge newly past flat against its assignment
+  // toward flat (flat_held).
   bool add_caps(const std::vector<double>& angles) {
     bool added = false;
-    for (size_t i = 0; i < units.creases.size(); ++i)
+    for (size_t i = 0; i < units.creases.size(); ++i) {
       if (!capped[i] && !units.creases[i].rigid && std::abs(angles[i]) > options.edge_limit_deg + kCapTolerance)
         capped[i] = added = true;
+      if (!flat_held[i] && wrong_way(i, angles[i])) flat_held[i] = added = true;
+    }
     return added;
   }
 
@@ -588,6 +628,9 @@ struct FoldSequence::Impl {
           // Passed the edge limit: held there as stiffly as stretch.
           const double cap = (c.target_deg < 0 ? -1 : 1) * options.edge_limit_deg;
           s->set_hinge(c.face_a, c.face_b, cap * std::numbers::pi / 180.0, options.stretch_weight);
+        } else if (!c.driving && flat_held[i] && !seed) {
+          // Past flat against its assignment: pulled back to flat (flat_held).
+          s->set_hinge(c.face_a, c.face_b, 0.0, kBranchBarrierWeight);
         } else if (!c.driving) {
           // A spring: weaker than bending, so an angle the sheet cannot take
           // lags or leads instead of stretching the paper.
@@ -732,7 +775,7 @@ StepResult FoldSequence::solve_step(int step) {
     // unpredicted start's energy, the step falls back to that start and to
     // the solve without a predictor (the continuation twin, if any).
     bool corrected = false;
-    int budget = m->options.max_iterations;
+    int budget = seed ? kSeedBudget * m->options.max_iterations : m->options.max_iterations;
     phase = seed ? "seed" : "start";
     if (!seed && m->predict(step)) {
       const int before_round = r.iterations;

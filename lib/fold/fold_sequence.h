@@ -40,6 +40,12 @@ enum class Schedule {
 /// The stretch weight of the rigid model (curvefold's model before the hinged one).
 inline constexpr double kRigidStretchWeight = 1000;
 
+/// The hinged model's hold on a spring edge that has gone through flat
+/// against its assignment: a hinge toward flat of this weight, above
+/// bending (1) and below stretch (FoldSequence's flat hold, report.json's
+/// weights.branch_barrier).
+inline constexpr double kBranchBarrierWeight = 30;
+
 struct FoldOptions {
   CreaseModel creases = CreaseModel::kHinged;
   /// Which crease lines drive: "auto" (every curved line and the longest
