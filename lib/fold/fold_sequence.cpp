@@ -43,12 +43,18 @@ constexpr double kBranchTolerance = 0.01;
 // sheet does not stretch for it. Measured on rabbit-ear's crane-cp at 30°
 // (5° steps): weight 1 (the driving hinges') left edges at -12.2° (9 lines
 // with means past flat), 30 at -0.86°, 3e4 at -1.37° (0 lines either way,
-// strain max 0.098% / 0.097%).
+// strain max 0.098% / 0.097%). Held so, crane-cp's base, which no state
+// folds with every line on its schedule (all springs at weight 1: strain
+// 0.42%), strains 0.098% where its flips strained it 0.021%.
+
 // Re-solves per step at most for the mean hold and the caps.
 constexpr int kMaxHoldRounds = 6;
 // The step-1 seed (solve_step) may take this many times --iterations: it
 // must end at rest, since the weak springs that follow cannot undo what an
-// unfinished seed leaves.
+// unfinished seed leaves. rabbit-ear's hex box (2590 triangles) needed 55
+// iterations; cut at 50 it ended at energy 0.054 instead of 1e-15, no later
+// step converged and 6 of its 30 valleys went to -57..-72° at 30°; with
+// this budget every valley follows its schedule, strain 1.3e-7.
 constexpr int kSeedBudget = 3;
 // Degrees: how far past a driving line's measured mean its hinges may aim
 // (Impl::set_aim_limits).
@@ -169,13 +175,13 @@ struct FoldSequence::Impl {
   std::vector<bool> capped;
   // Per units.creases entry (springs only): past flat against its
   // assignment, so held toward flat by a hinge of kBranchBarrierWeight
-  // instead of its spring. A spring of 1e-4 has no say once the sheet turns its edge
-  // through flat, and the sheet then folds it the other way (the hex box's
-  // outer strips went to -57..-72 degrees as valleys); this is a one-sided
-  // barrier: only an edge on the wrong side is held, and the hold pulls it
-  // back to flat only, so where the sheet cannot keep it on its branch it
-  // lags near flat instead of flipping, and where the sheet lets it
-  // back it returns to its spring at the next step (start_caps).
+  // instead of its spring. A spring of 1e-4 has no say once the sheet turns
+  // its edge through flat, and the sheet then folds it the other way
+  // (rabbit-ear's crane-cp: lines at -22.7° against +30°). A one-sided
+  // barrier: only an edge on the wrong side is held, and only back to flat,
+  // so where the sheet cannot keep it on its branch it lags near flat
+  // instead of flipping; once the sheet turns it back onto its branch it
+  // starts the next step on its spring again (start_caps).
   std::vector<bool> flat_held;
   // Per unit: the mesh vertices of its faces, each once (the predictor's fit).
   std::vector<std::vector<int>> unit_vertices;
