@@ -34,8 +34,29 @@ constexpr double kCapTolerance = 0.01;
 // kPredictorFall at least.
 constexpr int kPredictorRounds = 3;
 constexpr double kPredictorFall = 0.1;
+// Degrees: a spring edge more than this past flat against its assignment
+// (a valley at a negative angle, a mountain at a positive one) is held
+// toward flat (Impl::flat_held).
+constexpr double kBranchTolerance = 0.01;
+// Its weight, kBranchBarrierWeight, is far above bending (1) and the
+// driving hinges, far below stretch (3e4 by default), so what pushes an
+// edge through flat (the panels and hinges around it) cannot, and the
+// sheet does not stretch for it. Measured on rabbit-ear's crane-cp at 30°
+// (5° steps): weight 1 (the driving hinges') left edges at -12.2° (9 lines
+// with means past flat), 30 at -0.86°, 3e4 at -1.37° (0 lines either way,
+// strain max 0.098% / 0.097%). Held so, crane-cp's base, which no state
+// folds with every line on its schedule (all springs at weight 1: strain
+// 0.42%), strains 0.098% where its flips strained it 0.021%.
+
 // Re-solves per step at most for the mean hold and the caps.
 constexpr int kMaxHoldRounds = 6;
+// The step-1 seed (solve_step) may take this many times --iterations: it
+// must end at rest, since the weak springs that follow cannot undo what an
+// unfinished seed leaves. rabbit-ear's hex box (2590 triangles) needed 55
+// iterations; cut at 50 it ended at energy 0.054 instead of 1e-15, no later
+// step converged and 6 of its 30 valleys went to -57..-72° at 30°; with
+// this budget every valley follows its schedule, strain 1.3e-7.
+constexpr int kSeedBudget = 3;
 // Degrees: how far past a driving line's measured mean its hinges may aim
 // (Impl::set_aim_limits).
 constexpr double kAimReach = 90;
@@ -159,6 +180,16 @@ struct FoldSequence::Impl {
   // Per units.creases entry: held at ±edge limit by a stiff hinge because it
   // passed the limit (hinges and springs only; rigid pairs never pass it).
   std::vector<bool> capped;
+  // Per units.creases entry (springs only): past flat against its
+  // assignment, so held toward flat by a hinge of kBranchBarrierWeight
+  // instead of its spring. A spring of 1e-4 has no say once the sheet turns
+  // its edge through flat, and the sheet then folds it the other way
+  // (rabbit-ear's crane-cp: lines at -22.7° against +30°). A one-sided
+  // barrier: only an edge on the wrong side is held, and only back to flat,
+  // so where the sheet cannot keep it on its branch it lags near flat
+  // instead of flipping; once the sheet turns it back onto its branch it
+  // starts the next step on its spring again (start_caps).
+  std::vector<bool> flat_held;
   // Per unit: the mesh vertices of its faces, each once (the predictor's fit).
   std::vector<std::vector<int>> unit_vertices;
   // Per line (driving lines under the mean hold only): the mesh edges of the
@@ -272,6 +303,7 @@ struct FoldSequence::Impl {
     backed_off.assign(lines.size(), false);
     aim_limit.assign(lines.size(), 180.0);
     capped.assign(units.creases.size(), false);
+    flat_held.assign(units.creases.size(), false);
     hold_edges.resize(lines.size());
     catch_limit.assign(lines.size(), std::numeric_limits<double>::infinity());
     if (backs_off()) {
@@ -316,17 +348,31 @@ struct FoldSequence::Impl {
   // kCapTolerance) or past it in `angles`, the state the last step ended in.
   // Only that state decides, so a resumed run caps the same edges.
   void start_caps(const std::vector<double>& angles) {
-    for (size_t i = 0; i < units.creases.size(); ++i)
+    for (size_t i = 0; i < units.creases.size(); ++i) {
       capped[i] = !units.creases[i].rigid && std::abs(angles[i]) >= options.edge_limit_deg - kCapTolerance;
+      flat_held[i] = wrong_way(i, angles[i]);
+    }
+  }
+
+  // Whether units.creases[i], a spring, is more than kBranchTolerance past
+  // flat against its assignment at `angle_deg`.
+  bool wrong_way(size_t i, double angle_deg) const {
+    const DrivenCrease& c = units.creases[i];
+    if (c.rigid || c.driving || options.creases != CreaseModel::kHinged || c.target_deg == 0) return false;
+    return (c.target_deg < 0 ? -angle_deg : angle_deg) < -kBranchTolerance;
   }
 
   // Caps every hinge or spring more than kCapTolerance past the edge limit;
   // returns whether any was added.
+  // Also holds every spring edge newly past flat against its assignment
+  // toward flat (flat_held).
   bool add_caps(const std::vector<double>& angles) {
     bool added = false;
-    for (size_t i = 0; i < units.creases.size(); ++i)
+    for (size_t i = 0; i < units.creases.size(); ++i) {
       if (!capped[i] && !units.creases[i].rigid && std::abs(angles[i]) > options.edge_limit_deg + kCapTolerance)
         capped[i] = added = true;
+      if (!flat_held[i] && wrong_way(i, angles[i])) flat_held[i] = added = true;
+    }
     return added;
   }
 
@@ -678,6 +724,9 @@ struct FoldSequence::Impl {
           // Passed the edge limit: held there as stiffly as stretch.
           const double cap = (c.target_deg < 0 ? -1 : 1) * options.edge_limit_deg;
           s->set_hinge(c.face_a, c.face_b, cap * std::numbers::pi / 180.0, options.stretch_weight);
+        } else if (!c.driving && flat_held[i] && !seed) {
+          // Past flat against its assignment: pulled back to flat (flat_held).
+          s->set_hinge(c.face_a, c.face_b, 0.0, kBranchBarrierWeight);
         } else if (!c.driving) {
           // A spring: weaker than bending, so an angle the sheet cannot take
           // lags or leads instead of stretching the paper.
@@ -825,7 +874,7 @@ StepResult FoldSequence::solve_step(int step) {
     // unpredicted start's energy, the step falls back to that start and to
     // the solve without a predictor (the continuation twin, if any).
     bool corrected = false;
-    int budget = m->options.max_iterations;
+    int budget = seed ? kSeedBudget * m->options.max_iterations : m->options.max_iterations;
     phase = seed ? "seed" : "start";
     if (!seed && m->predict(step)) {
       const int before_round = r.iterations;
