@@ -104,15 +104,18 @@ std::optional<Paint> parse_hex(const std::string& s) {  // s lower case, after '
   return p;
 }
 
+// Spaces, commas and the slash before alpha between a colour function's arguments.
+void skip_separators(const std::string& args, size_t& p) {
+  while (p < args.size() &&
+         (std::isspace(static_cast<unsigned char>(args[p])) || args[p] == ',' || args[p] == '/'))
+    ++p;
+}
+
 // rgb(255, 0, 0), rgb(100%,0%,0%), rgba(255,0,0,0.5), rgb(255 0 0 / 50%).
 std::optional<Paint> parse_rgb_function(const std::string& args) {
   std::vector<std::pair<double, bool>> v;  // value, was a percentage
   size_t p = 0;
-  auto skip = [&] {
-    while (p < args.size() &&
-           (std::isspace(static_cast<unsigned char>(args[p])) || args[p] == ',' || args[p] == '/'))
-      ++p;
-  };
+  auto skip = [&] { skip_separators(args, p); };
   skip();
   while (p < args.size()) {
     double x;
@@ -138,11 +141,7 @@ std::optional<Paint> parse_rgb_function(const std::string& args) {
 // lightness in percent (CSS Color 3 and 4), and an optional alpha.
 std::optional<Paint> parse_hsl_function(const std::string& args) {
   size_t p = 0;
-  auto skip = [&] {
-    while (p < args.size() &&
-           (std::isspace(static_cast<unsigned char>(args[p])) || args[p] == ',' || args[p] == '/'))
-      ++p;
-  };
+  auto skip = [&] { skip_separators(args, p); };
   skip();
   double hue;
   if (!read_svg_number(args, p, hue)) return std::nullopt;
