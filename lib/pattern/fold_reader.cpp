@@ -294,8 +294,7 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
   if (nv == 0) throw Error(name, "no vertices", "vertices_coords");
   if (ne == 0) throw Error(name, "no edges", "edges_vertices");
   const double to_mm = unit_mm(doc.frame_unit, name);
-  const bool labelled_folded =
-      std::find(doc.frame_classes.begin(), doc.frame_classes.end(), "foldedForm") != doc.frame_classes.end();
+  const bool labelled_folded = has_class(doc.frame_classes, "foldedForm");
 
   std::vector<Vector2d> P = sheet_points(X, to_mm, name);
   refuse_folded(doc, labelled_folded, name, P);

@@ -111,20 +111,27 @@ void skip_separators(const std::string& args, size_t& p) {
     ++p;
 }
 
-// rgb(255, 0, 0), rgb(100%,0%,0%), rgba(255,0,0,0.5), rgb(255 0 0 / 50%).
-std::optional<Paint> parse_rgb_function(const std::string& args) {
-  std::vector<std::pair<double, bool>> v;  // value, was a percentage
-  size_t p = 0;
-  auto skip = [&] { skip_separators(args, p); };
-  skip();
+// The rest of a colour function's arguments from args[p]: each a number and
+// whether it was a percentage. nullopt when one is not a number.
+std::optional<std::vector<std::pair<double, bool>>> percent_arguments(const std::string& args, size_t p) {
+  std::vector<std::pair<double, bool>> v;
+  skip_separators(args, p);
   while (p < args.size()) {
     double x;
     if (!read_svg_number(args, p, x)) return std::nullopt;
-    bool pct = p < args.size() && args[p] == '%';
+    const bool pct = p < args.size() && args[p] == '%';
     if (pct) ++p;
     v.emplace_back(x, pct);
-    skip();
+    skip_separators(args, p);
   }
+  return v;
+}
+
+// rgb(255, 0, 0), rgb(100%,0%,0%), rgba(255,0,0,0.5), rgb(255 0 0 / 50%).
+std::optional<Paint> parse_rgb_function(const std::string& args) {
+  const auto arguments = percent_arguments(args, 0);
+  if (!arguments) return std::nullopt;
+  const std::vector<std::pair<double, bool>>& v = *arguments;  // value, was a percentage
   if (v.size() != 3 && v.size() != 4) return std::nullopt;
   auto channel = [](std::pair<double, bool> c) {
     return std::clamp(c.second ? c.first / 100.0 : c.first / 255.0, 0.0, 1.0);
@@ -141,28 +148,21 @@ std::optional<Paint> parse_rgb_function(const std::string& args) {
 // lightness in percent (CSS Color 3 and 4), and an optional alpha.
 std::optional<Paint> parse_hsl_function(const std::string& args) {
   size_t p = 0;
-  auto skip = [&] { skip_separators(args, p); };
-  skip();
+  skip_separators(args, p);
   double hue;
   if (!read_svg_number(args, p, hue)) return std::nullopt;
-  static const std::pair<const char*, double> kHueUnits[] = {
-      {"deg", 1}, {"grad", 0.9}, {"rad", 180 / std::numbers::pi}, {"turn", 360}};
-  for (const auto& [unit, to_deg] : kHueUnits)
-    if (args.compare(p, std::strlen(unit), unit) == 0) {
-      hue *= to_deg;
-      p += std::strlen(unit);
-      break;
-    }
-  std::vector<std::pair<double, bool>> v;  // saturation, lightness, alpha: value, was a percentage
-  skip();
-  while (p < args.size()) {
-    double x;
-    if (!read_svg_number(args, p, x)) return std::nullopt;
-    const bool pct = p < args.size() && args[p] == '%';
-    if (pct) ++p;
-    v.emplace_back(x, pct);
-    skip();
+  const size_t unit_begin = p;
+  while (p < args.size() && std::isalpha(static_cast<unsigned char>(args[p]))) ++p;
+  if (p > unit_begin) {
+    const std::optional<double> to_deg =
+        degrees_per_angle_unit(std::string_view(args).substr(unit_begin, p - unit_begin));
+    if (!to_deg) return std::nullopt;
+    hue *= *to_deg;
   }
+  const auto arguments = percent_arguments(args, p);
+  if (!arguments) return std::nullopt;
+  const std::vector<std::pair<double, bool>>& v =
+      *arguments;  // saturation, lightness, alpha: value, was a percentage
   if (v.size() != 2 && v.size() != 3) return std::nullopt;
   const double h = std::fmod(std::fmod(hue, 360) + 360, 360) / 60;
   const double sat = std::clamp(v[0].first / 100, 0.0, 1.0), light = std::clamp(v[1].first / 100, 0.0, 1.0);

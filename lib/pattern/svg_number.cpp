@@ -3,6 +3,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <numbers>
+#include <utility>
 
 namespace cf::pattern {
 namespace {
@@ -56,6 +58,22 @@ bool read_svg_number_list(std::string_view s, std::vector<double>& out, size_t& 
     out.push_back(x);
   }
   return true;
+}
+
+std::optional<double> px_per_length_unit(std::string_view unit) {
+  static const std::pair<std::string_view, double> kUnits[] = {
+      {"", 1}, {"px", 1}, {"mm", 96 / 25.4}, {"cm", 96 / 2.54}, {"in", 96}, {"pt", 96.0 / 72}, {"pc", 16}};
+  for (const auto& [u, f] : kUnits)
+    if (unit == u) return f;
+  return std::nullopt;
+}
+
+std::optional<double> degrees_per_angle_unit(std::string_view unit) {
+  static const std::pair<std::string_view, double> kUnits[] = {
+      {"deg", 1}, {"rad", 180 / std::numbers::pi}, {"grad", 0.9}, {"turn", 360}};
+  for (const auto& [u, f] : kUnits)
+    if (unit == u) return f;
+  return std::nullopt;
 }
 
 }  // namespace cf::pattern

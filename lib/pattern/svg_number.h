@@ -2,6 +2,7 @@
 // SVG's number grammar ("-1.5e-3", ".5", "1." but not "nan" or "inf"), shared
 // by path data, transforms, lengths and colours.
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -17,5 +18,13 @@ bool read_svg_number_list(std::string_view s, std::vector<double>& out, size_t& 
 
 /// The whole of `s` (surrounding whitespace allowed) as one number.
 bool svg_number(std::string_view s, double& x);
+
+/// User units (px, 96 per inch) per one of an absolute length unit: "" or
+/// px, mm, cm, in, pt, pc. nullopt for any other.
+std::optional<double> px_per_length_unit(std::string_view unit);
+
+/// Degrees per one of a CSS angle unit: deg, rad, grad, turn. nullopt for
+/// any other (an angle without a unit is in degrees).
+std::optional<double> degrees_per_angle_unit(std::string_view unit);
 
 }  // namespace cf::pattern

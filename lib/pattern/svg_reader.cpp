@@ -203,13 +203,11 @@ class SvgReader {
     size_t p = 0;
     double x;
     if (!read_svg_number(s, p, x)) fail(std::string("bad ") + attr + "=\"" + a.value() + "\"", source_of(n));
-    std::string unit = s.substr(p);
-    static const std::map<std::string, double> kUnits = {
-        {"", 1}, {"px", 1}, {"mm", 96 / 25.4}, {"cm", 96 / 2.54}, {"in", 96}, {"pt", 96.0 / 72}, {"pc", 16}};
-    auto it = kUnits.find(unit);
-    if (it == kUnits.end())
+    const std::string unit = s.substr(p);
+    const std::optional<double> px = px_per_length_unit(unit);
+    if (!px)
       fail(std::string("unsupported unit \"") + unit + "\" in " + attr + "=\"" + a.value() + "\"", source_of(n));
-    return x * it->second;
+    return x * *px;
   }
 
   // width/height of an <svg> in mm; nullopt when absent or a percentage.

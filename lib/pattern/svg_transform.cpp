@@ -57,16 +57,11 @@ Eigen::Affine2d parse_transform(std::string_view s) {
       const size_t unit_begin = p;
       while (p < s.size() && (std::isalpha(static_cast<unsigned char>(s[p])) || s[p] == '%')) ++p;
       if (p > unit_begin) {
-        static const std::pair<std::string_view, double> kUnits[] = {
-            {"px", 1},         {"mm", 96 / 25.4}, {"cm", 96 / 2.54}, {"in", 96},
-            {"pt", 96.0 / 72}, {"pc", 16},        {"deg", 1},        {"rad", 180 / std::numbers::pi},
-            {"grad", 0.9},     {"turn", 360}};
         const std::string_view unit = s.substr(unit_begin, p - unit_begin);
-        double factor = 0;
-        for (const auto& [u, f] : kUnits)
-          if (unit == u) factor = f;
-        if (factor == 0) fail("unsupported unit \"" + std::string(unit) + "\" in " + name + "()");
-        x *= factor;
+        std::optional<double> factor = px_per_length_unit(unit);
+        if (!factor) factor = degrees_per_angle_unit(unit);
+        if (!factor) fail("unsupported unit \"" + std::string(unit) + "\" in " + name + "()");
+        x *= *factor;
       }
       args.push_back(x);
     }
