@@ -391,6 +391,13 @@ struct FoldSequence::Impl {
     return {sum, peak};
   }
 
+  // Poses every unit that is not fixed at its entry of `motions` (a finished
+  // step's state: `last`, `before`).
+  void set_free_motions(const std::vector<primo::RigidMotion>& motions) {
+    for (int u = 0; u < units.num_units; ++u)
+      if (!solver.is_fixed(u)) solver.set_motion(u, motions[static_cast<size_t>(u)]);
+  }
+
   // The basis of FoldOptions::strain_bar's projection at the start of a
   // step: every driving line's neighbourhood peak strain in the state the
   // step before last ended in (the units' `before` motions, which state.json
@@ -410,13 +417,9 @@ struct FoldSequence::Impl {
     for (size_t l = 0; l < n; ++l) bar_sched_final[l] = std::abs(final_lines[l].scheduled_deg);
     if (before.empty() || step < 2) return;
     const std::vector<LineFigures> before_lines = schedule_of(step - 2);
-    const auto set_all = [&](const std::vector<primo::RigidMotion>& motions) {
-      for (int u = 0; u < units.num_units; ++u)
-        if (!solver.is_fixed(u)) solver.set_motion(u, motions[static_cast<size_t>(u)]);
-    };
-    set_all(before);
+    set_free_motions(before);
     const Eigen::MatrixX3d X = solver.vertices();
-    set_all(last);
+    set_free_motions(last);
     for (size_t l = 0; l < n; ++l) {
       if (!line_driving[l]) continue;
       bar_peak_before[l] = hold_stretch(X, l).second;
@@ -637,13 +640,9 @@ struct FoldSequence::Impl {
   // lower-energy one of the two.
   bool predict(int step) {
     if (before.empty()) return false;
-    const auto set_all = [&](const std::vector<primo::RigidMotion>& motions) {
-      for (int u = 0; u < units.num_units; ++u)
-        if (!solver.is_fixed(u)) solver.set_motion(u, motions[static_cast<size_t>(u)]);
-    };
-    set_all(before);
+    set_free_motions(before);
     const Eigen::MatrixX3d X_before = solver.vertices();
-    set_all(last);
+    set_free_motions(last);
     const Eigen::MatrixX3d X_pred = 2 * solver.vertices() - X_before;
     std::vector<primo::RigidMotion> repeated = last, fitted = last;
     for (int u = 0; u < units.num_units; ++u) {
@@ -659,11 +658,11 @@ struct FoldSequence::Impl {
       }
       fitted[static_cast<size_t>(u)] = primo::horn_fit(x, y, Eigen::VectorXd::Ones(x.cols()));
     }
-    set_all(fitted);
+    set_free_motions(fitted);
     const double E_fitted = solver.energy().total();
-    set_all(repeated);
+    set_free_motions(repeated);
     const double E_repeated = solver.energy().total();
-    if (E_fitted < E_repeated) set_all(fitted);
+    if (E_fitted < E_repeated) set_free_motions(fitted);
     if (options.trace)
       options.trace("step " + std::to_string(step) + " prediction: repeated motions E " +
                     format_number(E_repeated) + ", fitted to extrapolated positions E " + format_number(E_fitted));
