@@ -79,6 +79,12 @@ FoldDocument parse_fold(const std::string& text, const std::string& name) {
   const std::optional<JsonValue> vc = j.find("vertices_coords");
   doc.vertices_coords = vc ? coords(*vc) : Eigen::MatrixXd(0, 2);
   const size_t nv = static_cast<size_t>(doc.vertices_coords.rows());
+  // Without coordinates every index below would be "out of range (0
+  // vertices)"; say what is missing instead.
+  if (!vc)
+    for (const char* key : {"edges_vertices", "faces_vertices"})
+      if (j.find(key))
+        throw Error(name, std::string("no vertices_coords, yet ") + key + " refers to vertices", key);
 
   doc.edges_vertices.resize(0, 2);
   if (const std::optional<JsonValue> ev = j.find("edges_vertices")) {

@@ -109,32 +109,47 @@ std::vector<Vector2d> sheet_points(const Eigen::MatrixXd& X, double to_mm, const
   return P;
 }
 
+// The signed area of every face (positive counter-clockwise).
+std::vector<double> face_areas(const io::FoldDocument& doc, const std::vector<Vector2d>& P) {
+  std::vector<double> areas;
+  std::vector<Vector2d> poly;
+  for (const auto& f : doc.faces_vertices) {
+    poly.clear();
+    for (int i : f) poly.push_back(P[static_cast<size_t>(i)]);
+    areas.push_back(polygon_area(poly));
+  }
+  return areas;
+}
+
+// Some writers list the outer face too: one face, turning the other way, as
+// large as all the others together. It is not a flipped layer, nor paper.
+std::optional<size_t> outer_face(const std::vector<double>& areas) {
+  if (areas.size() <= 2) return std::nullopt;
+  double positive = 0, negative = 0;
+  for (double a : areas) (a > 0 ? positive : negative) += std::abs(a);
+  const auto n_neg = std::count_if(areas.begin(), areas.end(), [](double a) { return a < 0; });
+  const auto n_pos = std::count_if(areas.begin(), areas.end(), [](double a) { return a > 0; });
+  const double close = 1e-9 * std::max(positive, negative);
+  if (std::abs(negative - positive) > close) return std::nullopt;
+  if (n_neg == 1 && n_pos > 1)
+    return static_cast<size_t>(std::find_if(areas.begin(), areas.end(), [](double a) { return a < 0; }) -
+                               areas.begin());
+  if (n_pos == 1 && n_neg > 1)
+    return static_cast<size_t>(std::find_if(areas.begin(), areas.end(), [](double a) { return a > 0; }) -
+                               areas.begin());
+  return std::nullopt;
+}
+
 // Refuses a flat state that has been folded: faces facing both ways or
 // overlapping, or labelled foldedForm with vertices on one another. Faces
 // run counter-clockwise, as FOLD draws them, once P is returned.
 void refuse_folded(const io::FoldDocument& doc, bool labelled_folded, const std::string& name,
                    std::vector<Vector2d>& P) {
   if (!doc.faces_vertices.empty()) {
-    std::vector<double> areas;
-    std::vector<Vector2d> poly;
-    for (const auto& f : doc.faces_vertices) {
-      poly.clear();
-      for (int i : f) poly.push_back(P[static_cast<size_t>(i)]);
-      areas.push_back(polygon_area(poly));
-    }
+    const std::vector<double> areas = face_areas(doc, P);
     double positive = 0, negative = 0;
     for (double a : areas) (a > 0 ? positive : negative) += std::abs(a);
-    // Some writers list the outer face too: one face, turning the other way,
-    // as large as all the others together. It is not a flipped layer.
-    if (areas.size() > 2) {
-      const auto n_neg = std::count_if(areas.begin(), areas.end(), [](double a) { return a < 0; });
-      const auto n_pos = std::count_if(areas.begin(), areas.end(), [](double a) { return a > 0; });
-      const double close = 1e-9 * std::max(positive, negative);
-      if (n_neg == 1 && n_pos > 1 && std::abs(negative - positive) <= close)
-        negative = 0;
-      else if (n_pos == 1 && n_neg > 1 && std::abs(negative - positive) <= close)
-        positive = 0;
-    }
+    if (const std::optional<size_t> outer = outer_face(areas)) (areas[*outer] > 0 ? positive : negative) = 0;
     const double total = positive + negative;
     if (total > 0 && std::min(positive, negative) > 1e-9 * total)
       throw Error(name, kFolded + ": some faces are flipped over (flat-folded)", "faces_vertices");
@@ -219,6 +234,50 @@ void scale_to_width(CreasePattern& cp, double width_mm, const std::string& name)
     for (auto& p : l.points) p *= s;
 }
 
+// A file that lists its faces but not its edges (FOLD allows either): the
+// edges are the faces' sides, each once (an outer face, outer_face, left out). A side of one face is the sheet's
+// boundary (B); a side two faces share has no assignment in the file, so it
+// is unassigned (U), as an edge without edges_assignment is. A side of three
+// or more faces is not a sheet.
+void derive_edges(io::FoldDocument& doc, const std::vector<Vector2d>& P, const std::string& name,
+                  std::vector<std::string>& warnings) {
+  std::map<std::pair<int, int>, std::vector<size_t>> sides;  // (low, high) vertex -> faces
+  std::vector<std::pair<int, int>> order;                    // first appearance
+  const std::optional<size_t> outer = outer_face(face_areas(doc, P));
+  for (size_t f = 0; f < doc.faces_vertices.size(); ++f) {
+    if (f == outer) continue;
+    const std::vector<int>& face = doc.faces_vertices[f];
+    for (size_t k = 0; k < face.size(); ++k) {
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      if (a == b)
+        throw Error(name, "face repeats vertex " + std::to_string(a) + " on consecutive corners",
+                    io::json_path("faces_vertices", f));
+      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+      std::vector<size_t>& of = sides[key];
+      if (of.empty()) order.push_back(key);
+      of.push_back(f);
+      if (of.size() > 2)
+        throw Error(name,
+                    "the side " + std::to_string(key.first) + "-" + std::to_string(key.second) +
+                        " is shared by 3 or more faces (not a sheet)",
+                    io::json_path("faces_vertices", f));
+    }
+  }
+  doc.edges_vertices.resize(static_cast<Eigen::Index>(order.size()), 2);
+  doc.edges_assignment.clear();
+  size_t boundary = 0;
+  for (size_t e = 0; e < order.size(); ++e) {
+    doc.edges_vertices(static_cast<Eigen::Index>(e), 0) = order[e].first;
+    doc.edges_vertices(static_cast<Eigen::Index>(e), 1) = order[e].second;
+    const bool outer = sides[order[e]].size() == 1;
+    boundary += outer;
+    doc.edges_assignment.push_back(outer ? 'B' : 'U');
+  }
+  warnings.push_back("no edges_vertices: " + std::to_string(order.size()) + " edges taken from faces_vertices, " +
+                     std::to_string(boundary) + " on one face read as boundary (B), " +
+                     std::to_string(order.size() - boundary) + " between two faces as unassigned (U)");
+}
+
 bool has_class(const std::vector<std::string>& classes, const std::string& c) {
   return std::find(classes.begin(), classes.end(), c) != classes.end();
 }
@@ -290,18 +349,21 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
                  " (frame_classes creasePattern)";
   }
   const Eigen::MatrixXd& X = doc.vertices_coords;
-  const Eigen::Index nv = X.rows(), ne = doc.edges_vertices.rows();
-  if (nv == 0) throw Error(name, "no vertices", "vertices_coords");
-  if (ne == 0) throw Error(name, "no edges", "edges_vertices");
+  if (X.rows() == 0) throw Error(name, "no vertices", "vertices_coords");
+  if (doc.edges_vertices.rows() == 0 && doc.faces_vertices.empty())
+    throw Error(name, "no edges and no faces", "edges_vertices");
   const double to_mm = unit_mm(doc.frame_unit, name);
   const bool labelled_folded = has_class(doc.frame_classes, "foldedForm");
 
   std::vector<Vector2d> P = sheet_points(X, to_mm, name);
   refuse_folded(doc, labelled_folded, name, P);
+  std::vector<std::string> derived;
+  if (doc.edges_vertices.rows() == 0) derive_edges(doc, P, name, derived);
 
   CreasePattern cp;
   cp.file = name;
   if (!frame_note.empty()) cp.warnings.push_back(frame_note);
+  cp.warnings.insert(cp.warnings.end(), derived.begin(), derived.end());
   if (labelled_folded)
     cp.warnings.push_back("labelled foldedForm but flat and unfolded; read as a crease pattern");
   for (const auto& p : P)

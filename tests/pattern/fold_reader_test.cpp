@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <set>
 
 #include "error_of.h"
 #include "util/error.h"
@@ -227,7 +229,11 @@ TEST(FoldReader, BadInput) {
   EXPECT_EQ(error_of(R"json({"vertices_coords": [], "edges_vertices": []})json"),
             "t.fold: no vertices (vertices_coords)");
   EXPECT_EQ(error_of(R"json({"vertices_coords": [[0,0]], "edges_vertices": []})json"),
-            "t.fold: no edges (edges_vertices)");
+            "t.fold: no edges and no faces (edges_vertices)");
+  EXPECT_EQ(error_of(R"json({"edges_vertices": [[0,1]], "edges_assignment": ["V"]})json"),
+            "t.fold: no vertices_coords, yet edges_vertices refers to vertices (edges_vertices)");
+  EXPECT_EQ(error_of(R"json({"faces_vertices": [[0,1,2]]})json"),
+            "t.fold: no vertices_coords, yet faces_vertices refers to vertices (faces_vertices)");
   EXPECT_EQ(
       error_of(
           R"json({"vertices_coords": [[0,0],[0,0]], "edges_vertices": [[0,1]], "edges_assignment": ["V"]})json"),
@@ -246,6 +252,47 @@ TEST(FoldReader, BadInput) {
       error_of(R"json({"vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,5]]})json").find("edges_vertices"),
       std::string::npos);
   EXPECT_NE(error_of("{ nope").find("t.fold: "), std::string::npos);
+}
+
+// The lines of cp by kind letter, each as its two end points' vertex
+// numbers in `coords` order ("0-2"), sorted.
+std::map<char, std::set<std::string>> sides_by_kind(const CreasePattern& cp, const std::vector<Vector2d>& coords) {
+  auto vertex = [&](const Vector2d& p) {
+    for (size_t i = 0; i < coords.size(); ++i)
+      if ((coords[i] - p).norm() < 1e-12) return static_cast<int>(i);
+    return -1;
+  };
+  std::map<char, std::set<std::string>> out;
+  for (const Line& l : cp.lines) {
+    int a = vertex(l.points.front()), b = vertex(l.points.back());
+    if (a > b) std::swap(a, b);
+    out[static_cast<char>(l.kind)].insert(std::to_string(a) + "-" + std::to_string(b));
+  }
+  return out;
+}
+
+// FOLD lets a file list faces without edges: the sides of one face are the
+// boundary, a side two faces share is an unassigned crease.
+TEST(FoldReaderFaces, EdgesAreTakenFromFacesWhenTheFileHasNone) {
+  const std::vector<Vector2d> coords = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}};
+  const std::string vertices = R"("vertices_coords": [[0,0],[1,0],[2,0],[2,1],[1,1],[0,1]])";
+  // Two squares and, as some writers add, the outer face the other way round.
+  for (const std::string faces : {R"([[0,1,4,5],[1,2,3,4]])", R"([[0,1,4,5],[1,2,3,4],[0,5,4,3,2,1]])"}) {
+    SCOPED_TRACE(faces);
+    const CreasePattern cp = read("{" + vertices + R"(, "faces_vertices": )" + faces + "}");
+    const auto kinds = sides_by_kind(cp, coords);
+    ASSERT_EQ(kinds.size(), 2u);
+    EXPECT_EQ(kinds.at('B'), (std::set<std::string>{"0-1", "1-2", "2-3", "3-4", "4-5", "0-5"}));
+    EXPECT_EQ(kinds.at('U'), (std::set<std::string>{"1-4"}));
+    ASSERT_EQ(cp.warnings.size(), 1u);
+    EXPECT_EQ(cp.warnings[0],
+              "no edges_vertices: 7 edges taken from faces_vertices, 6 on one face read as boundary (B), 1 "
+              "between two faces as unassigned (U)");
+  }
+  // A side three faces share is not a sheet; the message names the face.
+  EXPECT_EQ(error_of(R"({"vertices_coords": [[0,0],[1,0],[0,1],[0,-1],[1,1]],
+    "faces_vertices": [[0,1,2],[1,0,3],[0,1,4]]})"),
+            "t.fold: the side 0-1 is shared by 3 or more faces (not a sheet) (faces_vertices[2])");
 }
 
 TEST(FoldReader, UnassignedWhenNoCreasesTurnsFacetsIntoHinges) {
