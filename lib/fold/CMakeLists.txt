@@ -9,6 +9,12 @@ add_library(cf_fold STATIC
   step_files.cpp
   fold_report.cpp
   fold_run.cpp
+  fold_schedule.cpp
+  unit_motions.cpp
+  step_predictor.cpp
+  step_iterations.cpp
+  mean_hold.cpp
+  edge_caps.cpp
   fold_sequence.cpp)
 target_include_directories(cf_fold PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(cf_fold

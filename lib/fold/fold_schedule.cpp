@@ -1,0 +1,118 @@
+#include "fold/fold_schedule.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.h"
+#include "util/number_format.h"
+#include "util/resource_limit.h"
+
+namespace cf::fold {
+namespace {
+
+// Relative length difference within which crease lines count as equally long.
+constexpr double kLongestTie = 1e-3;
+// Steps one fold may take: each is a solve and a rewrite of folded.fold, so
+// ten thousand is hours on a real pattern; more is a mistyped step.
+constexpr ResourceLimit kMaxSteps{"CF_MAX_FOLD_STEPS", 1e4};
+
+std::string trimmed(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
+                                const std::string& drive) {
+  std::vector<bool> d(lines.size(), false);
+  if (drive == "all") {
+    d.assign(lines.size(), true);
+  } else if (drive == "longest" || drive == "auto") {
+    // auto: every curved line, and the longest straight one. Straight creases
+    // meeting at vertices fold as a mechanism, so one driver sets them all;
+    // a curved crease's angle is not tied to its neighbours' (the panels
+    // beside it bend), and a spring far weaker than bending does not fold it.
+    // Lines as long as the longest to within kLongestTie drive together (a
+    // Miura patch's zigzags).
+    const bool by_curve = drive == "auto";
+    double longest = 0;
+    for (const CreaseLine& l : lines)
+      if (!(by_curve && l.curved)) longest = std::max(longest, l.length_mm);
+    for (size_t i = 0; i < lines.size(); ++i)
+      d[i] = (by_curve && lines[i].curved) || lines[i].length_mm >= longest * (1 - kLongestTie);
+  } else {
+    size_t start = 0;
+    while (start <= drive.size()) {
+      const size_t end = std::min(drive.find(',', start), drive.size());
+      const std::string id = trimmed(drive.substr(start, end - start));
+      start = end + 1;
+      if (id.empty()) continue;
+      bool found = false;
+      for (size_t i = 0; i < lines.size(); ++i)
+        if (lines[i].id == id) d[i] = found = true;
+      if (!found) {
+        std::string known;
+        for (size_t i = 0; i < lines.size() && i < 8; ++i) known += (i ? ", " : "") + lines[i].id;
+        if (lines.size() > 8) known += ", ...";
+        throw Error(mesh.name, "--drive: no crease line \"" + id + "\" (lines: " + known + ")");
+      }
+    }
+    bool any = false;
+    for (bool b : d) any = any || b;
+    if (!any) throw Error(mesh.name, "--drive: names no crease line");
+  }
+  return d;
+}
+
+std::vector<int> line_of_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines) {
+  std::vector<int> l(static_cast<size_t>(mesh.E.rows()), -1);
+  for (size_t i = 0; i < lines.size(); ++i)
+    for (int e : lines[i].edges) l[static_cast<size_t>(e)] = static_cast<int>(i);
+  return l;
+}
+
+std::vector<bool> driving_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
+                                const std::vector<bool>& line_driving, CreaseModel model) {
+  std::vector<bool> d(static_cast<size_t>(mesh.E.rows()), model == CreaseModel::kRigid);
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (line_driving[i])
+      for (int e : lines[i].edges) d[static_cast<size_t>(e)] = true;
+  return d;
+}
+
+FoldSchedule::FoldSchedule(const CreaseUnits& units, const std::vector<bool>& line_driving,
+                           const FoldOptions& options)
+    : m_schedule(options.schedule), m_step_deg(options.step_deg), m_max_angle_deg(options.max_angle_deg) {
+  m_targets_deg.reserve(units.creases.size());
+  for (const DrivenCrease& c : units.creases) {
+    m_targets_deg.push_back(c.target_deg);
+    if (c.line < 0 || line_driving[static_cast<size_t>(c.line)])
+      m_drive_target = std::max(m_drive_target, std::abs(c.target_deg));
+  }
+  m_final_angle = std::min(m_drive_target, options.max_angle_deg);
+  check_resource(
+      kMaxSteps, m_final_angle / options.step_deg, "steps",
+      "folding to " + format_number(m_final_angle) + "° by " + format_number(options.step_deg) + "° a step");
+  // The smallest k with k · step >= final angle; the tiny slack keeps
+  // 90 / 0.1 from becoming 901 steps through rounding.
+  m_last_step = static_cast<int>(std::ceil(m_final_angle / options.step_deg - 1e-9));
+  if (m_last_step < 0) m_last_step = 0;
+}
+
+double FoldSchedule::angle(int step) const { return std::min(step * m_step_deg, m_final_angle); }
+
+std::vector<double> FoldSchedule::crease_angles(int step) const {
+  std::vector<double> a;
+  a.reserve(m_targets_deg.size());
+  const double drive = std::min(step * m_step_deg, m_final_angle);
+  for (const double target : m_targets_deg) {
+    const double mag = m_schedule == Schedule::kSame
+                           ? std::min({drive, std::abs(target), m_max_angle_deg})
+                           : std::min(std::abs(target) * drive / m_drive_target, m_max_angle_deg);
+    a.push_back(target < 0 ? -mag : mag);
+  }
+  return a;
+}
+
+}  // namespace cf::fold

@@ -1,0 +1,50 @@
+#pragma once
+// Which crease lines drive (FoldOptions::drive) and the schedule: the
+// driving angle of each step and every crease's scheduled angle from it.
+// Private to lib/fold.
+
+#include <string>
+#include <vector>
+
+#include "fold/crease_lines.h"
+#include "fold/crease_units.h"
+#include "fold/fold_mesh.h"
+#include "fold/fold_sequence.h"
+
+namespace cf::fold {
+
+/// Per line: does it drive, from FoldOptions::drive. Throws cf::Error (naming
+/// the mesh) for unknown ids or a list that names no line.
+std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
+                                const std::string& drive);
+
+/// Per mesh edge (#E): the index of its crease line, -1 elsewhere.
+std::vector<int> line_of_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines);
+
+/// Per mesh edge (#E): is it a driving crease (every M/V edge in the rigid model).
+std::vector<bool> driving_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
+                                const std::vector<bool>& line_driving, CreaseModel model);
+
+/// The angle schedule of one fold: built once per mesh, then asked per step.
+class FoldSchedule {
+ public:
+  /// Throws cf::Error when the fold would take more steps than CF_MAX_FOLD_STEPS.
+  FoldSchedule(const CreaseUnits& units, const std::vector<bool>& line_driving, const FoldOptions& options);
+
+  /// Index of the last step: every crease has reached min(|target|, max angle).
+  int last_step() const { return m_last_step; }
+  /// The driving angle of step k, degrees.
+  double angle(int step) const;
+  /// Signed scheduled angle of each units.creases entry at step k, degrees.
+  std::vector<double> crease_angles(int step) const;
+
+ private:
+  std::vector<double> m_targets_deg;  // per units.creases entry, signed
+  Schedule m_schedule;
+  double m_step_deg, m_max_angle_deg;
+  double m_drive_target = 0;  // the largest |target| of a driving crease
+  double m_final_angle = 0;   // the last driving angle: m_drive_target capped at max angle
+  int m_last_step = 0;
+};
+
+}  // namespace cf::fold
