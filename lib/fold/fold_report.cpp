@@ -129,6 +129,49 @@ constexpr const char* kBarLagText =
     "projection beyond 1/2 of the bar, starts the step backed off so, and a line more than a step behind "
     "below that catches up, its offset rising by at most the step's advance a step)";
 
+namespace {
+
+// The model text of the driving hinges' hold (FoldOptions::drive_mean, and
+// its back-off: strain_bar, hold_strain, hold_lag), in parentheses.
+std::string hold_text(const FoldOptions& o) {
+  if (!o.drive_mean) return " (drive_hold edge: every hinge aims at the schedule)";
+  const std::string mean =
+      " (drive_hold mean: a driving line's hinges aim beyond the schedule by "
+      "an offset, raised within each step by what the line's length-weighted "
+      "mean angle falls short of the schedule, so its mean follows the "
+      "schedule while the angle varies along the line; the aim |schedule| + "
+      "offset stays within 0 and 90 degrees past the line's measured mean, "
+      "at most 180 (a hinge pulls hardest 90 degrees ahead; edges past edge_limit "
+      "are capped as before)";
+  if (o.strain_bar > 0)
+    return mean +
+           "; a line whose raise left more stretch (sum of L0 strain^2 over the "
+           "edges of the faces beside its hinges) than before the raise, with the "
+           "peak strain there, projected to the schedule's end at the rate it grew "
+           "since the step before last, beyond 3/4 of strain_bar, goes back to the "
+           "offset it held at the end of the last step and gets no more raises that "
+           "step (hold_backed_off)" +
+           (o.hold_lag ? kBarLagText : ")");
+  if (o.hold_strain > 0)
+    return mean +
+           "; a line whose raise left more stretch (sum of L0 strain^2 over the "
+           "edges of the faces beside its hinges) than before the raise, with an "
+           "edge there strained beyond hold_strain, goes back to the offset it "
+           "held at the end of the last step and gets no more raises that step "
+           "(hold_backed_off), so it lags where the sheet would stretch and still "
+           "follows where it only bends" +
+           (o.hold_lag ? "; hold_lag: it aims no further than the mean it "
+                         "reached in the last step plus this step's advance, "
+                         "lowered by half the advance after each round its "
+                         "neighbourhood is still strained beyond hold_strain, "
+                         "and a line strained beyond it when a step starts "
+                         "starts the step backed off so)"
+                       : ")");
+  return mean + "; hold_strain 0: raised whatever the stretch)";
+}
+
+}  // namespace
+
 std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const FoldOptions& o) {
   const CreaseUnits& u = seq.units();
   std::vector<std::string> anchor_list;
@@ -171,45 +214,10 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
   else
     model_text =
         std::string("hinged: each driving crease edge is ") +
-        (drive_hinges
-             ? "a hinge between its two faces, the face term across it with its rest dihedral at the "
-               "scheduled angle and weight drive_hinge" +
-                   std::string(
-                       o.drive_mean
-                           ? std::string(
-                                 " (drive_hold mean: a driving line's hinges aim beyond the schedule by "
-                                 "an offset, raised within each step by what the line's length-weighted "
-                                 "mean angle falls short of the schedule, so its mean follows the "
-                                 "schedule while the angle varies along the line; the aim |schedule| + "
-                                 "offset stays within 0 and 90 degrees past the line's measured mean, "
-                                 "at most 180 (a hinge pulls hardest 90 degrees ahead; edges past edge_limit "
-                                 "are capped as before)") +
-                                 (o.strain_bar > 0
-                                      ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
-                                        "edges of the faces beside its hinges) than before the raise, with the "
-                                        "peak strain there, projected to the schedule's end at the rate it grew "
-                                        "since the step before last, beyond 3/4 of strain_bar, goes back to the "
-                                        "offset it held at the end of the last step and gets no more raises that "
-                                        "step (hold_backed_off)" +
-                                            std::string(o.hold_lag ? kBarLagText : ")")
-                                  : o.hold_strain > 0
-                                      ? "; a line whose raise left more stretch (sum of L0 strain^2 over the "
-                                        "edges of the faces beside its hinges) than before the raise, with an "
-                                        "edge there strained beyond hold_strain, goes back to the offset it "
-                                        "held at the end of the last step and gets no more raises that step "
-                                        "(hold_backed_off), so it lags where the sheet would stretch and still "
-                                        "follows where it only bends" +
-                                            std::string(
-                                                o.hold_lag ? "; hold_lag: it aims no further than the mean it "
-                                                             "reached in the last step plus this step's advance, "
-                                                             "lowered by half the advance after each round its "
-                                                             "neighbourhood is still strained beyond hold_strain, "
-                                                             "and a line strained beyond it when a step starts "
-                                                             "starts the step backed off so)"
-                                                           : ")")
-                                      : "; hold_strain 0: raised whatever the stretch)")
-                           : " (drive_hold edge: every hinge aims at the schedule)")
-             : "held at its scheduled angle (its two faces one rigid unit)") +
+        (drive_hinges ? "a hinge between its two faces, the face term across it with its rest dihedral at the "
+                        "scheduled angle and weight drive_hinge" +
+                            hold_text(o)
+                      : "held at its scheduled angle (its two faces one rigid unit)") +
         "; every other M/V crease is a spring, the face term across it with its rest dihedral at the crease's "
         "scheduled angle and weight spring_crease, far weaker than bending (1), so its angle settles where the "
         "sheet lets it; step 1 is solved first with the springs as stiff as the driving creases, on up to 3 times "
