@@ -134,6 +134,83 @@ struct FoldSequence::Impl {
       }
     }
   }
+
+  // The step's first solve, from the prediction or from the unpredicted start.
+  void solve_first(int step, bool seed, double E0, StepIterations& solves, StepResult& r) {
+    // Predictor, then corrector: from the predicted state one round of
+    // iterations on the real stretch weight removes the second-order stretch
+    // the prediction made (measured on the 30 mm curved pleat: 22 -> 0.0104
+    // in 2 iterations, below the 0.0107 that 50 iterations from the
+    // unpredicted start reach). If that round does not end below the
+    // unpredicted start's energy, the step falls back to that start and to
+    // the solve without a predictor (the continuation twin, if any).
+    bool corrected = false;
+    int budget = seed ? kSeedBudget * options.max_iterations : options.max_iterations;
+    solves.set_phase(seed ? "seed" : "start");
+    if (!seed && predictor.predict(solver, last, before, step, options.trace)) {
+      const int before_round = solves.iterations();
+      solves.set_phase("predicted");
+      primo::SolveStats stats = solves.solve(solver, E0);
+      for (int round = 1;
+           prediction_gets_another_round(stats, E0, round) && solves.iterations() - before_round < budget; ++round)
+        stats = solves.solve(solver, E0);
+      if (prediction_kept(stats, E0)) {
+        corrected = true;
+        r.predicted = true;
+        r.converged = stats.converged ||
+                      solves.iterate_on(solver, E0, std::max(1, budget - (solves.iterations() - before_round)));
+      } else {
+        // Back to the last step's motions; a rejected prediction keeps the extrapolated offsets.
+        solves.set_phase("rejected, start");
+        set_unit_motions(solver, last);
+        pose(step);
+        solver.drop_factorization();
+        budget = std::max(1, budget - (solves.iterations() - before_round));
+      }
+    }
+    if (!corrected) r.converged = solves.iterate(solver, soft.get(), E0, budget);
+  }
+
+  // The seed's second solve: the springs at their own weight, from the seeded
+  // state. Returns the iterations used before it.
+  int solve_springs(int step, StepIterations& solves, StepResult& r) {
+    pose(step);
+    solver.drop_factorization();
+    const int phase_start = solves.iterations();
+    solves.set_phase("springs");
+    r.converged = solves.iterate(solver, soft.get(), solver.energy().total(), options.max_iterations);
+    return phase_start;
+  }
+
+  // The mean hold and the caps, within the step: re-pose and re-solve from
+  // the solution while a driving line's mean is off its schedule or an edge
+  // has passed the edge limit, on what the solve left of the step's budget, and
+  // at least a fifth of it (a step that used its whole budget still gets
+  // its caps and a mean correction). phase_start: the iterations used before
+  // the solve whose budget this shares (the seed's springs; 0 otherwise).
+  void hold_rounds(int step, const std::vector<double>& scheduled, int phase_start, StepIterations& solves,
+                   StepResult& r) {
+    int hold_budget = std::max(options.max_iterations - (solves.iterations() - phase_start),
+                               std::max(1, options.max_iterations / 5));
+    for (int round = 0; round < kMaxHoldRounds && hold_budget > 0; ++round) {
+      const std::vector<double> angles = measured_angles();
+      const bool capped_more = caps.add(angles);
+      const std::vector<LineFigures> figures = line_figures(mesh, units, lines, angles, scheduled);
+      const bool moved = hold.round(round, solver, figures);
+      if (!capped_more && !moved) break;
+      pose(step);
+      solver.drop_factorization();
+      const int before_round = solves.iterations();
+      solves.set_phase("hold " + std::to_string(round + 1));
+      r.converged = solves.iterate_on(solver, solver.energy().total(), hold_budget);
+      hold_budget -= std::max(1, solves.iterations() - before_round);
+      ++r.hold_rounds;
+    }
+    // The last round's raises are judged too: a line backed off here starts the next step where it started this
+    // one.
+    hold.end_rounds(solver, r.hold_rounds > 0 ? line_figures(mesh, units, lines, measured_angles(), scheduled)
+                                              : std::vector<LineFigures>());
+  }
 };
 
 FoldSequence::FoldSequence(const FoldMesh& mesh, const FoldOptions& options)
@@ -180,73 +257,9 @@ StepResult FoldSequence::solve_step(int step) {
   const double E0 = m->solver.energy().total();
   StepIterations solves(step, m->options);
   try {
-    // Predictor, then corrector: from the predicted state one round of
-    // iterations on the real stretch weight removes the second-order stretch
-    // the prediction made (measured on the 30 mm curved pleat: 22 -> 0.0104
-    // in 2 iterations, below the 0.0107 that 50 iterations from the
-    // unpredicted start reach). If that round does not end below the
-    // unpredicted start's energy, the step falls back to that start and to
-    // the solve without a predictor (the continuation twin, if any).
-    bool corrected = false;
-    int budget = seed ? kSeedBudget * m->options.max_iterations : m->options.max_iterations;
-    solves.set_phase(seed ? "seed" : "start");
-    if (!seed && m->predictor.predict(m->solver, m->last, m->before, step, m->options.trace)) {
-      const int before_round = solves.iterations();
-      solves.set_phase("predicted");
-      primo::SolveStats stats = solves.solve(m->solver, E0);
-      for (int round = 1;
-           prediction_gets_another_round(stats, E0, round) && solves.iterations() - before_round < budget; ++round)
-        stats = solves.solve(m->solver, E0);
-      if (prediction_kept(stats, E0)) {
-        corrected = true;
-        r.predicted = true;
-        r.converged = stats.converged ||
-                      solves.iterate_on(m->solver, E0, std::max(1, budget - (solves.iterations() - before_round)));
-      } else {
-        // Back to the last step's motions; a rejected prediction keeps the extrapolated offsets.
-        solves.set_phase("rejected, start");
-        set_unit_motions(m->solver, m->last);
-        m->pose(step);
-        m->solver.drop_factorization();
-        budget = std::max(1, budget - (solves.iterations() - before_round));
-      }
-    }
-    if (!corrected) r.converged = solves.iterate(m->solver, m->soft.get(), E0, budget);
-    int phase_start = 0;
-    if (seed) {
-      m->pose(step);
-      m->solver.drop_factorization();
-      phase_start = solves.iterations();
-      solves.set_phase("springs");
-      r.converged =
-          solves.iterate(m->solver, m->soft.get(), m->solver.energy().total(), m->options.max_iterations);
-    }
-    // The mean hold and the caps, within the step: re-pose and re-solve from
-    // the solution while a driving line's mean is off its schedule or an edge
-    // has passed the edge limit, on what the solve left of the step's budget, and
-    // at least a fifth of it (a step that used its whole budget still gets
-    // its caps and a mean correction).
-    int hold_budget = std::max(m->options.max_iterations - (solves.iterations() - phase_start),
-                               std::max(1, m->options.max_iterations / 5));
-    for (int round = 0; round < kMaxHoldRounds && hold_budget > 0; ++round) {
-      const std::vector<double> angles = m->measured_angles();
-      const bool capped_more = m->caps.add(angles);
-      const std::vector<LineFigures> figures = line_figures(m->mesh, m->units, m->lines, angles, scheduled);
-      const bool moved = m->hold.round(round, m->solver, figures);
-      if (!capped_more && !moved) break;
-      m->pose(step);
-      m->solver.drop_factorization();
-      const int before_round = solves.iterations();
-      solves.set_phase("hold " + std::to_string(round + 1));
-      r.converged = solves.iterate_on(m->solver, m->solver.energy().total(), hold_budget);
-      hold_budget -= std::max(1, solves.iterations() - before_round);
-      ++r.hold_rounds;
-    }
-    // The last round's raises are judged too: a line backed off here starts the next step where it started this
-    // one.
-    m->hold.end_rounds(m->solver, r.hold_rounds > 0
-                                      ? line_figures(m->mesh, m->units, m->lines, m->measured_angles(), scheduled)
-                                      : std::vector<LineFigures>());
+    m->solve_first(step, seed, E0, solves, r);
+    const int phase_start = seed ? m->solve_springs(step, solves, r) : 0;
+    m->hold_rounds(step, scheduled, phase_start, solves, r);
   } catch (const Error& e) {
     throw StepDiverged(step, name + " diverged: " + e.what());
   }
