@@ -42,8 +42,8 @@ inline constexpr double kRigidStretchWeight = 1000;
 
 /// The hinged model's hold on a spring edge that has gone through flat
 /// against its assignment: a hinge toward flat of this weight, above
-/// bending (1) and below stretch (FoldSequence's flat hold, report.json's
-/// weights.branch_barrier).
+/// bending (1) and below stretch (EdgeCaps's branch barrier, edge_caps.h;
+/// report.json's weights.branch_barrier).
 inline constexpr double kBranchBarrierWeight = 30;
 
 struct FoldOptions {
