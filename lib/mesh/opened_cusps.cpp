@@ -1,4 +1,5 @@
-// cleaned_soup's rule for two lines leaving a point nearly tangent (a cusp).
+// cleaned_soup's rule for near-tangent meetings (cusps): two lines leaving a
+// point nearly tangent, and a line ending nearly tangent on another's inside.
 #include "mesh/soup_cleaning.h"
 
 namespace cf::mesh::cleaning {
@@ -22,10 +23,21 @@ namespace cf::mesh::cleaning {
 // (two segments, no other line there) and the other line stays on one side
 // of the chord. A chord is its own answer on a later round (its first point
 // is already that far off), so rounds agree.
+//
+// A line whose end lies on another line's inside (drawn there, or short of
+// it by up to the snap distance, where the snapping pass puts it) arriving
+// less than the trigger from that line's direction is the same wedge, seen
+// one round early: the two share no vertex yet, so the pair above misses
+// it, and in the same round the rule for lines alongside each other moved
+// the arriving line's last points onto the other line (1.04-1.07 mm of a
+// 90 mm curve ending 0.05-0.2 mm short of a straight valley). The arriving
+// line (never the boundary) is opened the same way from where its end
+// lands, and the end is put there at once.
 std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos,
                                    double tolerance, double snap, double open_sine,
-                                   const std::vector<char>& boundary_line) {
+                                   const std::vector<char>& boundary_line, std::vector<char>& placed) {
   constexpr double kCuspRun = 100;
+  placed.assign(pos.size(), 0);
   const std::vector<std::vector<int>> own = segments_at(segs, pos.size());
   auto other = [&](int s, int p) { return segs[s].a == p ? segs[s].b : segs[s].a; };
   // The points along s's line from p through s, until `len` mm along it or
@@ -45,11 +57,22 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     }
     return out;
   };
-  auto distance_to = [&](const Eigen::Vector2d& x, const std::vector<int>& chain) {
+  // The positions of run(p, s, len), the first replaced by `from`.
+  auto run_from = [&](const Eigen::Vector2d& from, int p, int s, double len) {
+    std::vector<Eigen::Vector2d> out;
+    for (int i : run(p, s, len)) out.push_back(pos[i]);
+    out[0] = from;
+    return out;
+  };
+  // The distance from x to the chain of positions, and the direction (unit)
+  // of its segment nearest x.
+  auto distance_to = [&](const Eigen::Vector2d& x, const std::vector<Eigen::Vector2d>& chain,
+                         Eigen::Vector2d& along) {
     double best = INFINITY;
     for (size_t i = 0; i + 1 < chain.size(); ++i) {
-      const Eigen::Vector2d a = pos[chain[i]], d = pos[chain[i + 1]] - a;
-      best = std::min(best, ((d.squaredNorm() > 0 ? foot_on_segment(x, a, d) : a) - x).norm());
+      const Eigen::Vector2d a = chain[i], d = chain[i + 1] - a;
+      const double to = ((d.squaredNorm() > 0 ? foot_on_segment(x, a, d) : a) - x).norm();
+      if (to < best) best = to, along = d.normalized();
     }
     return best;
   };
@@ -64,34 +87,50 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
   // the two leave the vertex 3.09° apart, 0.021 mm apart 0.39 mm on (1.6
   // merge tolerances), meshed as a 3.08° triangle among 0.017 mm edges.
   const double trigger_sine = std::max(kParallelSine, least_sine);
+  // Whether directions u and v (unit) leave a point less than that apart.
+  auto near_tangent = [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+    return u.dot(v) > 0 && std::abs(cross(u, v)) < trigger_sine;
+  };
   std::vector<char> locked(pos.size(), 0);
   std::vector<Cleaning> out;
-  // Opens the wedge by moving line sp's points; whether it did.
-  auto open = [&](int x, int sp, int sq) {
-    const std::vector<int> p = run(x, sp, reach), q = run(x, sq, reach + snap);
+  // Opens the wedge at `apex` between line p (its points, p[0] the one at
+  // or nearest the apex) and line q (positions from the apex) by moving
+  // p's points onto a chord from the apex; whether it did, or p's first
+  // point already lies the least angle off.
+  enum class Opened { No, Already, Now };
+  auto open = [&](const Eigen::Vector2d& apex, const std::vector<int>& p, const std::vector<Eigen::Vector2d>& q,
+                  Cleaning::Kind kind, int lp, int lq) {
     // e: the first point open_sine off; `least` the first least_sine off,
     // the answer where reaching e would cost more length than allowed.
     size_t e = 0, least = 0;
     double arc = 0;
     for (size_t i = 1; i < p.size() && !e; ++i) {
-      const double r = (pos[p[i]] - pos[x]).norm(), d = distance_to(pos[p[i]], q);
+      Eigen::Vector2d along = Eigen::Vector2d::Zero();
+      const double r = (pos[p[i]] - apex).norm(), d = distance_to(pos[p[i]], q, along);
       arc += (pos[p[i]] - pos[p[i - 1]]).norm();
       if (r > reach || arc - r > tolerance) break;
-      if (d > tolerance && d >= least_sine * r && !least) least = i;
-      if (d > tolerance && d >= open_sine * r) e = i;
+      // A point the rule for lines alongside each other would still move
+      // (within the snap distance, its line going on within 3° of parallel:
+      // an end drawn short of the line, running beside it) is no place for
+      // the chord to end.
+      const bool beside = d <= snap && i + 1 < p.size() &&
+                          std::abs(cross(along, (pos[p[i + 1]] - pos[p[i]]).normalized())) < kParallelSine;
+      if (d <= tolerance || beside) continue;
+      if (d >= least_sine * r && !least) least = i;
+      if (d >= open_sine * r) e = i;
     }
     // Whether the chord to p[k] keeps the line within the snap distance of
     // where it is drawn, moves only its own points, and leaves q on one side.
     auto fits = [&](size_t k) {
       if (k < 2) return false;  // open already at its first point
-      const Eigen::Vector2d a = pos[x], c = pos[p[k]] - a;
+      const Eigen::Vector2d c = pos[p[k]] - apex;
       for (size_t i = 1; i < k; ++i) {
         if (own[p[i]].size() != 2 || locked[p[i]]) return false;
-        if ((foot_on_segment(pos[p[i]], a, c) - pos[p[i]]).norm() > snap) return false;
+        if ((foot_on_segment(pos[p[i]], apex, c) - pos[p[i]]).norm() > snap) return false;
       }
       int side = 0;
       for (size_t i = 1; i < q.size(); ++i) {
-        const Eigen::Vector2d v = pos[q[i]] - a;
+        const Eigen::Vector2d v = q[i] - apex;
         const double t = v.dot(c) / c.squaredNorm();
         if (t <= 0 || t > 1) continue;
         const double s = cross(c, v) / c.norm();
@@ -103,31 +142,95 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       return true;
     };
     if (!fits(e)) e = least;
-    if (!fits(e)) return false;
-    const Eigen::Vector2d a = pos[x], c = pos[p[e]] - a;
-    const int lp = segs[sp].line, lq = segs[sq].line;
+    if (!fits(e)) return least == 1 ? Opened::Already : Opened::No;
+    const Eigen::Vector2d c = pos[p[e]] - apex;
     for (size_t i = 1; i < e; ++i) {
-      const Eigen::Vector2d onto = foot_on_segment(pos[p[i]], a, c);
-      out.push_back({Cleaning::Kind::Cusp, lp, lq, (onto - pos[p[i]]).norm()});
+      const Eigen::Vector2d onto = foot_on_segment(pos[p[i]], apex, c);
+      out.push_back({kind, lp, lq, (onto - pos[p[i]]).norm()});
       pos[p[i]] = onto, locked[p[i]] = 1;
     }
-    return true;
+    return Opened::Now;
   };
   for (size_t x = 0; x < pos.size(); ++x) {
     const auto& at = own[x];
+    const int xi = static_cast<int>(x);
     for (size_t i = 0; i < at.size(); ++i)
       for (size_t j = i + 1; j < at.size(); ++j) {
         int s1 = at[i], s2 = at[j];
         const int l1 = segs[s1].line, l2 = segs[s2].line;
         if (l1 == l2 || (boundary_line[l1] && boundary_line[l2])) continue;
-        const int xi = static_cast<int>(x);
-        const Eigen::Vector2d d1 = (pos[other(s1, xi)] - pos[x]).normalized(),
-                              d2 = (pos[other(s2, xi)] - pos[x]).normalized();
-        if (!(d1.dot(d2) > 0 && std::abs(cross(d1, d2)) < trigger_sine)) continue;
+        if (!near_tangent((pos[other(s1, xi)] - pos[x]).normalized(), (pos[other(s2, xi)] - pos[x]).normalized()))
+          continue;
         // The later drawn line moves, unless it is the boundary; failing
         // that (a straight line against a curve: nothing to move), the other.
         if (boundary_line[l2] || (!boundary_line[l1] && l1 > l2)) std::swap(s1, s2);
-        if (!open(xi, s2, s1) && !boundary_line[segs[s1].line]) open(xi, s1, s2);
+        auto opened = [&](int sp, int sq) {
+          return open(pos[x], run(xi, sp, reach), run_from(pos[x], xi, sq, reach + snap), Cleaning::Kind::Cusp,
+                      segs[sp].line, segs[sq].line);
+        };
+        if (opened(s2, s1) != Opened::Now && !boundary_line[segs[s1].line]) opened(s1, s2);
+      }
+  }
+  // Lines ending on another's inside: where the snapping pass will put the
+  // end (the nearest point of another line within the snap distance, as it
+  // picks), and the other line's directions from there.
+  const Grid grid = segment_grid(segs, pos, snap);
+  for (size_t x = 0; x < pos.size(); ++x) {
+    if (own[x].size() != 1) continue;
+    const int xi = static_cast<int>(x), s = own[x][0], line = segs[s].line;
+    if (boundary_line[line]) continue;
+    int best = -1;
+    double best_d = INFINITY;
+    Eigen::Vector2d foot;
+    grid.near(pos[x], snap, [&](int t) {
+      if (segs[t].line == line) return;
+      const Eigen::Vector2d a = pos[segs[t].a], f = foot_on_segment(pos[x], a, pos[segs[t].b] - a);
+      const double d = (f - pos[x]).norm();
+      if (d <= snap && (d < best_d || (d == best_d && t < best))) best = t, best_d = d, foot = f;
+    });
+    if (best < 0) continue;
+    const Seg& t = segs[best];
+    std::vector<std::vector<Eigen::Vector2d>> ways;
+    if ((foot - pos[t.a]).norm() > tolerance && (foot - pos[t.b]).norm() > tolerance) {
+      ways.push_back(run_from(foot, t.b, best, reach + snap));
+      ways.push_back(run_from(foot, t.a, best, reach + snap));
+    } else {
+      // At (within the tolerance of) one of the segment's points: the
+      // other lines' directions there, unless it is a dangling end too
+      // (the snapping pass moves one of two ends facing each other).
+      const int y = (foot - pos[t.a]).norm() <= (foot - pos[t.b]).norm() ? t.a : t.b;
+      if (own[y].size() < 2) continue;
+      foot = pos[y];
+      for (int sy : own[y])
+        if (segs[sy].line != line) ways.push_back(run_from(foot, y, sy, reach + snap));
+    }
+    const std::vector<int> p = run(xi, s, reach);
+    const Eigen::Vector2d arrives = (pos[p[1]] - pos[x]).normalized();
+    for (const auto& q : ways)
+      if (near_tangent(arrives, (q[1] - q[0]).normalized())) {
+        // An end on the line whose next points lie within the merge
+        // tolerance of it too is the tangential-touch rule's (snaps.cpp),
+        // which keeps the curve's length closer, where the wedge it leaves
+        // (the chord to where the curve leaves that band) is wider than
+        // lines alongside each other: on a gentle curve (R 20 mm, 1°
+        // chords) that chord makes 1.5°, and the rule for lines alongside
+        // each other then moved the curve's next points onto the line.
+        if (best_d <= tolerance) {
+          Eigen::Vector2d along;
+          size_t exit = 1;
+          while (exit + 1 < p.size() && distance_to(pos[p[exit]], q, along) <= tolerance) ++exit;
+          const double off = distance_to(pos[p[exit]], q, along);
+          if (exit > 1 && off > tolerance && off >= kParallelSine * (pos[p[exit]] - foot).norm()) break;
+        }
+        // The end lands where the chord starts, now: the snapping pass
+        // judging lines alongside others by where it was drawn would move
+        // the line's next points onto the other line (an end drawn 0.1 mm
+        // short, the last chord running beside the line).
+        if (open(foot, p, q, Cleaning::Kind::CuspEnd, line, t.line) != Opened::No && pos[x] != foot) {
+          out.push_back({Cleaning::Kind::Snapped, line, t.line, (foot - pos[x]).norm()});
+          pos[x] = foot, placed[x] = 1;
+        }
+        break;
       }
   }
   return out;

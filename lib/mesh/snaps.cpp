@@ -3,12 +3,13 @@
 #include "mesh/soup_cleaning.h"
 
 namespace cf::mesh::cleaning {
-namespace {
-
 // Segments go into the cells along them (with their neighbours, so that a
 // query within one cell of the segment finds it), not into their bounding
 // boxes, which for a long diagonal would be millions of cells.
-Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos, double cell) {
+Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos, double reach) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
+  for (const auto& p : pos) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double cell = std::max(reach * 2, (hi - lo).norm() / 512);
   Grid grid(cell);
   for (size_t s = 0; s < segs.size(); ++s) {
     const Eigen::Vector2d p = pos[segs[s].a], q = pos[segs[s].b];
@@ -22,8 +23,6 @@ Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2
   return grid;
 }
 
-}  // namespace
-
 // A point within the merge tolerance of a segment it is not on splits it,
 // so the two meet there (a crease drawn through a vertex it misses by a
 // rounding error). A dangling end (a point of one segment only) reaches
@@ -36,9 +35,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
             const std::vector<char>& boundary_line, const std::vector<char>& crease_line, bool& changed) {
   std::vector<int> degree(raw.size(), 0), v_line(raw.size(), 0);
   for (const auto& s : segs) ++degree[s.a], ++degree[s.b], v_line[s.a] = v_line[s.b] = s.line;
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
-  for (const auto& p : raw) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const Grid grid = segment_grid(segs, pos, std::max(snap * 2, (hi - lo).norm() / 512));
+  const Grid grid = segment_grid(segs, pos, snap);
   const std::vector<std::vector<int>> own = segments_at(segs, raw.size());
   // Whether one of v's own segments runs within kParallel of segment t.
   auto alongside = [&](size_t v, const Seg& t) {

@@ -68,6 +68,10 @@ inline Eigen::Vector2d foot_on_segment(const Eigen::Vector2d& x, const Eigen::Ve
 
 inline double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
 
+/// The segments in a Grid of cells at least twice `reach` (mm): a query
+/// within `reach` of a point finds every segment that near (snaps.cpp).
+Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos, double reach);
+
 /// Each point's representative, points within `tolerance` (mm) of an earlier
 /// kept point merged (merged_points.cpp); `changed` is set and the point
 /// appended to `moved_points` when one moved.
@@ -83,11 +87,14 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
 /// short, made one point, `segs` and `pos` rewritten (joined_junctions.cpp).
 std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double reach);
 
-/// Wedges between two lines leaving a point nearly tangent, opened to
-/// `open_sine` by moving one line's points in `pos` (opened_cusps.cpp).
+/// Wedges between two lines leaving a point nearly tangent, or a line
+/// ending nearly tangent on another's inside, opened to `open_sine` by
+/// moving one line's points in `pos` (opened_cusps.cpp). placed[point]: a
+/// dangling end it moved onto another line's inside, which the snapping
+/// pass splits that line at but does not move again.
 std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos,
                                    double tolerance, double snap, double open_sine,
-                                   const std::vector<char>& boundary_line);
+                                   const std::vector<char>& boundary_line, std::vector<char>& placed);
 
 /// How a crease point meets another crease's segment it lies near
 /// (tangent_touch.cpp): routed through the point, kept where it is, or moved.

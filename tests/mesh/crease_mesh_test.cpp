@@ -642,6 +642,40 @@ TEST(CreaseMesh, CurveTouchingALineTangentiallyKeepsItsLength) {
   }
 }
 
+// A mountain arc (R 20 mm, 1° chords) ending tangent to a straight valley
+// part-way along it, drawn on it or 0.05 mm short of it (the snap distance
+// is 0.141 mm here): opened from where its end lands, it keeps its drawn
+// length within 0.1%, with every invariant of the mesh, the summary names
+// both lines, and the wedge it leaves is at least 4°; with the rule off the
+// rule for lines alongside each other takes part of its length. (At R 50 mm
+// no chord opening 4° stays within the snap distance of the arc: 0.154 mm.)
+TEST(CreaseMesh, ACurveEndingTangentPartWayAlongALineKeepsItsLength) {
+  for (const double short_by : {0.0, 0.05}) {
+    SCOPED_TRACE(short_by);
+    std::vector<Vec> pts;
+    for (int i = 0; i <= 90; ++i) {
+      const double t = 1.0 * i * std::numbers::pi / 180;
+      pts.emplace_back(50 + 20 * std::sin(t), 50 + short_by + 20 * (1 - std::cos(t)));
+    }
+    const auto p =
+        pattern_of({square(0, 0, 100, "sheet"), line({{10, 50}, {90, 50}}, LineKind::Valley, 90, "straight"),
+                    line(pts, LineKind::Mountain, -90, "arc")});
+    const auto m = checked_mesh(p, {}, "ending tangent part-way");
+    std::string cleaned;
+    for (const auto& c : m.summary.cleaned) cleaned += c + "; ";
+    EXPECT_NE(cleaned.find("moved onto the chord that opens the wedge: arc onto straight"), std::string::npos)
+        << cleaned;
+    EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, 80, 1e-9);
+    const double drawn = polyline_length(pts);
+    EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, drawn, 1e-3 * drawn) << cleaned;
+    EXPECT_GT(testing::sharpest_input_angle(m), 3.99);
+    MeshOptions off;
+    off.open_cusps_deg = 0;
+    const auto raw = crease_mesh(p, off);  // fails the length invariant
+    EXPECT_LT(raw.summary.of(LineKind::Mountain).length_mm, drawn - 1e-3 * drawn);
+  }
+}
+
 // Lines meeting at one vertex drawn as scattered ends (Sweet_Dreams: seven
 // lines end at points 0.026-0.13 mm apart, Illustrator's coordinates rounded
 // to 0.1 unit, where the merge tolerance is 0.0135 mm) meet at one point,

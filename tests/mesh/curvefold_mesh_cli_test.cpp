@@ -376,22 +376,34 @@ TEST(CurvefoldMesh, ACurveEndingTangentToALineIsOpened) {
   EXPECT_EQ(bad.files, std::vector<std::string>{"cusp.svg"});
 }
 
-// A crease curve ending at a corner of the boundary tangent to its top edge
-// is opened the same way, and the boundary never moves: the sheet keeps its
-// outline, 800 mm, and the curve its length.
-TEST(CurvefoldMesh, ACurveEndingTangentToTheBoundaryAtACornerIsOpenedNotTheBoundary) {
-  const std::string svg = std::string(kSheet200) +
-                          R"(<path id="curve" d="M140,60 C140,37.5 177.5,0.001 200,0" stroke="#f00" )"
-                          R"(opacity="0.5" fill="none"/></svg>)";
-  const MeshRun on = run_mesh("edge.svg", svg);
-  ASSERT_EQ(on.status, 0) << on.err;
-  EXPECT_NE(on.err.find("moved onto the chord that opens the wedge: curve onto <rect> #1"), std::string::npos)
-      << on.err;
-  const auto m = cf::io::read_fold(on.dir / "mesh.fold");
-  EXPECT_NEAR(edge_length(m, 'B'), 800, 1e-9);
-  const double drawn = cubic_length({140, 60}, {140, 37.5}, {177.5, 0.001}, {200, 0});
-  EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
-  EXPECT_GT(near(m, {200, 200}, 3).smallest_angle_deg, 3.99);
+// A crease curve ending tangent to the boundary's top edge, at a corner or
+// part-way along it (0.05 mm inside, its end snapped there; it lost
+// 1.07 mm of 90 before), is opened the same way, and the boundary never
+// moves: the sheet keeps its outline, 800 mm, and the curve its length.
+TEST(CurvefoldMesh, ACurveEndingTangentToTheBoundaryIsOpenedNotTheBoundary) {
+  struct Drawn {
+    Eigen::Vector2d c[4];  // the cubic's control points, SVG coordinates
+    Eigen::Vector2d end;   // where it ends in mesh.fold (y up)
+  };
+  for (const Drawn& k : {Drawn{{{140, 60}, {140, 37.5}, {177.5, 0.001}, {200, 0}}, {200, 200}},
+                         Drawn{{{100, 60}, {100, 37.5}, {137.5, 0.051}, {160, 0.05}}, {160, 200}}}) {
+    SCOPED_TRACE(k.end.x());
+    char d[128];
+    std::snprintf(d, sizeof d, "M%g,%g C%g,%g %g,%g %g,%g", k.c[0].x(), k.c[0].y(), k.c[1].x(), k.c[1].y(),
+                  k.c[2].x(), k.c[2].y(), k.c[3].x(), k.c[3].y());
+    const std::string svg = std::string(kSheet200) + R"(<path id="curve" d=")" + d +
+                            R"(" stroke="#f00" opacity="0.5" fill="none"/></svg>)";
+    const MeshRun on = run_mesh("edge.svg", svg);
+    ASSERT_EQ(on.status, 0) << on.err;
+    EXPECT_NE(on.err.find("moved onto the chord that opens the wedge: curve onto <rect> #1"), std::string::npos)
+        << on.err;
+    EXPECT_EQ(on.err.find("alongside"), std::string::npos) << on.err;
+    const auto m = cf::io::read_fold(on.dir / "mesh.fold");
+    EXPECT_NEAR(edge_length(m, 'B'), 800, 1e-9);
+    const double drawn = cubic_length(k.c[0], k.c[1], k.c[2], k.c[3]);
+    EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
+    EXPECT_GT(near(m, k.end, 3).smallest_angle_deg, 3.99);
+  }
 }
 
 // What is no near-tangent meeting is meshed as without the rule, to the
@@ -414,6 +426,105 @@ TEST(CurvefoldMesh, SharpWedgesAndNearbyVerticesAreNotOpened) {
     ASSERT_EQ(off.status, 0) << name << ": " << off.err;
     EXPECT_EQ(on.err.find("near-tangent meeting"), std::string::npos) << name << ": " << on.err;
     EXPECT_EQ(cf::read_file(on.dir / "mesh.fold"), cf::read_file(off.dir / "mesh.fold")) << name;
+  }
+}
+
+// The smallest angle (degrees) between two crease edges (M or V) at the
+// vertex of `doc` nearest `c`: the wedge the drawing leaves there.
+double crease_wedge_at(const cf::io::FoldDocument& doc, Eigen::Vector2d c) {
+  auto at = [&](int v) -> Eigen::Vector2d { return doc.vertices_coords.row(v).head<2>().transpose(); };
+  int apex = 0;
+  for (int v = 1; v < doc.vertices_coords.rows(); ++v)
+    if ((at(v) - c).norm() < (at(apex) - c).norm()) apex = v;
+  std::vector<Eigen::Vector2d> out;
+  for (Eigen::Index e = 0; e < doc.edges_vertices.rows(); ++e) {
+    const char k = doc.edges_assignment[e];
+    if (k != 'M' && k != 'V') continue;
+    const int a = doc.edges_vertices(e, 0), b = doc.edges_vertices(e, 1);
+    if (a == apex || b == apex) out.push_back(at(a == apex ? b : a) - at(apex));
+  }
+  double wedge = 180;
+  for (size_t i = 0; i < out.size(); ++i)
+    for (size_t j = i + 1; j < out.size(); ++j)
+      wedge = std::min(
+          wedge, std::atan2(std::abs(out[i].x() * out[j].y() - out[i].y() * out[j].x()), out[i].dot(out[j])) *
+                     180 / std::numbers::pi);
+  return wedge;
+}
+
+// The 200 mm sheet with a valley from (100, 20) to (100, 120) and a mountain
+// curve of path data `d`.
+std::string valley_and_curve(const std::string& d) {
+  return std::string(kSheet200) +
+         R"(<line id="valley" x1="100" y1="20" x2="100" y2="120" stroke="#00f" opacity="0.5"/>)"
+         R"(<path id="curve" d=")" +
+         d + R"(" stroke="#f00" opacity="0.5" fill="none"/></svg>)";
+}
+
+// A curve ending tangent to a straight line part-way along it (the valley
+// runs on past the end): drawn on the line, 0.05, 0.1 and 0.2 mm short of
+// it (within the 0.28 mm snap distance, so its end is snapped onto the
+// line's inside) and 0.1 mm past it. The two share no vertex until the end
+// is snapped, so the near-tangent rule for two lines leaving one vertex did
+// not see it, and the rule for lines alongside each other moved the curve's
+// last points onto the valley: 1.04-1.07 mm of the 90 mm mountain lost
+// (2.17 mm ending past it; drawn on the line the two rules in turn kept
+// it), as with --open-cusps 0 still (2.15 mm drawn on it). Now the curve is
+// opened from where its end lands: it keeps its drawn length within 0.1%
+// (-0.033% to +0.011%), the wedge opens to at least 4° (4.5-11.6°), no
+// triangle near it is sharper than the wedge, and the summary names the
+// curve and the valley.
+TEST(CurvefoldMesh, ACurveEndingTangentPartWayAlongALineIsOpened) {
+  for (const double end_x : {100.0, 100.05, 100.1, 100.2, 99.9}) {
+    SCOPED_TRACE(end_x);
+    char d[128];
+    std::snprintf(d, sizeof d, "M160,120 C137.5,120 100.001,82.5 %.2f,60", end_x);
+    const std::string svg = valley_and_curve(d);
+    const MeshRun on = run_mesh("midway.svg", svg), off = run_mesh("midway.svg", svg, "--open-cusps 0");
+    ASSERT_EQ(on.status, 0) << on.err;
+    ASSERT_EQ(off.status, 0) << off.err;
+    // Drawn on the line or a hair off it, points move onto the chord;
+    // 0.1 mm short or more the end's own last chord already leaves the
+    // line far enough once snapped, and only the snap is reported.
+    const bool moves = end_x < 100.07;
+    EXPECT_EQ(
+        on.err.find("(a near-tangent meeting) moved onto the chord that opens the wedge: curve onto valley") !=
+            std::string::npos,
+        moves)
+        << on.err;
+    if (end_x != 100)
+      EXPECT_NE(on.err.find("snapped onto the line they stopped short of: curve onto valley"), std::string::npos)
+          << on.err;
+    EXPECT_EQ(on.err.find("alongside"), std::string::npos) << on.err;
+    const auto m = cf::io::read_fold(on.dir / "mesh.fold"), raw = cf::io::read_fold(off.dir / "mesh.fold");
+    const double drawn = cubic_length({160, 120}, {137.5, 120}, {100.001, 82.5}, {end_x, 60});
+    EXPECT_NEAR(edge_length(m, 'V'), 100, 1e-9);
+    EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
+    EXPECT_LT(edge_length(raw, 'M'), drawn - 1);
+    // The end lands on (100, 140) with y up.
+    const double wedge = crease_wedge_at(m, {100, 140});
+    EXPECT_GT(wedge, 3.99);
+    EXPECT_GE(near(m, {100, 140}, 3).smallest_angle_deg, wedge - 1e-6);
+  }
+}
+
+// A curve ending on a line part-way along it at a clear angle (20°, drawn
+// on it or 0.1 mm short; 8° drawn on it) is no near-tangent meeting and
+// meshes as without the rule, to the byte.
+TEST(CurvefoldMesh, ACurveEndingPartWayAlongALineAtAClearAngleIsNotOpened) {
+  for (const auto& [deg, end_x] : {std::pair{20.0, 100.0}, std::pair{20.0, 100.1}, std::pair{8.0, 100.0}}) {
+    SCOPED_TRACE(deg);
+    SCOPED_TRACE(end_x);
+    const double a = deg * std::numbers::pi / 180;
+    char d[128];
+    std::snprintf(d, sizeof d, "M160,120 C137.5,120 %.4f,%.4f %.2f,60", end_x + 22.5 * std::sin(a),
+                  60 + 22.5 * std::cos(a), end_x);
+    const std::string svg = valley_and_curve(d);
+    const MeshRun on = run_mesh("clear.svg", svg), off = run_mesh("clear.svg", svg, "--open-cusps 0");
+    ASSERT_EQ(on.status, 0) << on.err;
+    ASSERT_EQ(off.status, 0) << off.err;
+    EXPECT_EQ(on.err.find("near-tangent meeting"), std::string::npos) << on.err;
+    EXPECT_EQ(cf::read_file(on.dir / "mesh.fold"), cf::read_file(off.dir / "mesh.fold"));
   }
 }
 
