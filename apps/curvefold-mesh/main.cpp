@@ -111,8 +111,8 @@ int main(int argc, char** argv) {
       ->check(non_negative());
   app.add_option("--open-cusps", mesh_options.open_cusps_deg,
                  "two lines leaving a point less than 4 degrees apart (or this angle if smaller, at least 3), or "
-                 "a line ending on another's inside that close to it: the later one (the ending one) is opened to "
-                 "this angle, degrees (0: off)")
+                 "a line ending on another (or short of it, snapped) that close to it: the later one (the ending "
+                 "one) is opened to this angle, degrees (0: off)")
       ->capture_default_str()
       ->check(number_in(0, 20, "degrees"));
   app.add_option("--width-mm", pattern_options.width_mm, "physical width of the drawing, mm (0: from the file)")

@@ -152,8 +152,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
        "point(s) of a line leaving a vertex less than 4 degrees from another (a near-tangent meeting) moved onto "
        "the chord that opens the wedge"},
       {Cleaning::Kind::CuspEnd,
-       "point(s) of a line ending on another's inside less than 4 degrees from it (a near-tangent meeting) moved "
-       "onto the chord that opens the wedge"}};
+       "point(s) of a line ending on another less than 4 degrees from it (a near-tangent meeting) moved onto the "
+       "chord that opens the wedge"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;

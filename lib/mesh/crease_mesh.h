@@ -74,9 +74,9 @@ struct MeshOptions {
   /// shortens the line by at most the merge tolerance (else to the first
   /// point 4° off, if that does). Twice the 3° of lines alongside each
   /// other, and never under 4°, so the chord is not moved back onto the
-  /// other line. A line ending on another's inside (drawn there or short
-  /// of it within the snap distance) and arriving that close to its
-  /// direction is the same wedge: it is opened from where its end lands.
+  /// other line. A line ending on another (drawn there or short of it
+  /// within the snap distance) and arriving that close to its direction is
+  /// the same wedge: it is opened from where its end lands.
   /// <= 0: off.
   double open_cusps_deg = 6;
   /// Split each triangle that has an edge on one crease and its third vertex

@@ -25,7 +25,8 @@ namespace cf::mesh::cleaning {
 // is already that far off), so rounds agree.
 //
 // A line whose end lies on another line's inside (drawn there, or short of
-// it by up to the snap distance, where the snapping pass puts it) arriving
+// it by up to the snap distance, where the snapping pass puts it; or short
+// of the other's dangling end, when the snapping pass moves this one) arriving
 // less than the trigger from that line's direction is the same wedge, seen
 // one round early: the two share no vertex yet, so the pair above misses
 // it, and in the same round the rule for lines alongside each other moved
@@ -196,10 +197,11 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       ways.push_back(run_from(foot, t.a, best, reach + snap));
     } else {
       // At (within the tolerance of) one of the segment's points: the
-      // other lines' directions there, unless it is a dangling end too
-      // (the snapping pass moves one of two ends facing each other).
+      // other lines' directions there. Of two dangling ends facing each
+      // other the snapping pass moves the later one, so an earlier end is
+      // where this one lands, and a later one is left to its own turn.
       const int y = (foot - pos[t.a]).norm() <= (foot - pos[t.b]).norm() ? t.a : t.b;
-      if (own[y].size() < 2) continue;
+      if (own[y].size() < 2 && y > xi) continue;
       foot = pos[y];
       for (int sy : own[y])
         if (segs[sy].line != line) ways.push_back(run_from(foot, y, sy, reach + snap));

@@ -30,7 +30,7 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 /// narrowing to nothing) are opened
 /// to `open_deg` (0: not): the points of one, up to where the two lie that
 /// angle apart as seen from the point, move onto the chord to there; so is
-/// a line ending on another's inside, from where its end lands.
+/// a line ending on another (or snapped onto it), from where its end lands.
 SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,
                          const std::vector<char>& boundary_line, const std::vector<char>& crease_line,
                          double gather = 0, double open_deg = 0);

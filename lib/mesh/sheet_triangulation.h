@@ -29,7 +29,7 @@ struct Cleaning {
     Gathered,   ///< the ends of three or more lines within --gather-ends merge tolerances, made one point
     Cusp,       ///< points of a line leaving a vertex less than 4° from another line there, moved onto the
                 ///< chord to where the two are --open-cusps apart
-    CuspEnd,    ///< the same for a line ending on another's inside (drawn there or snapped onto it)
+    CuspEnd,    ///< the same for a line ending on another line (drawn there or snapped onto it)
   };
   Kind kind;
   int line = -1;

@@ -452,11 +452,11 @@ double crease_wedge_at(const cf::io::FoldDocument& doc, Eigen::Vector2d c) {
   return wedge;
 }
 
-// The 200 mm sheet with a valley from (100, 20) to (100, 120) and a mountain
-// curve of path data `d`.
-std::string valley_and_curve(const std::string& d) {
-  return std::string(kSheet200) +
-         R"(<line id="valley" x1="100" y1="20" x2="100" y2="120" stroke="#00f" opacity="0.5"/>)"
+// The 200 mm sheet with a valley from (100, top) to (100, 120) and a
+// mountain curve of path data `d`.
+std::string valley_and_curve(const std::string& d, int top = 20) {
+  return std::string(kSheet200) + R"(<line id="valley" x1="100" y1=")" + std::to_string(top) +
+         R"(" x2="100" y2="120" stroke="#00f" opacity="0.5"/>)"
          R"(<path id="curve" d=")" +
          d + R"(" stroke="#f00" opacity="0.5" fill="none"/></svg>)";
 }
@@ -464,8 +464,10 @@ std::string valley_and_curve(const std::string& d) {
 // A curve ending tangent to a straight line part-way along it (the valley
 // runs on past the end): drawn on the line, 0.05, 0.1 and 0.2 mm short of
 // it (within the 0.28 mm snap distance, so its end is snapped onto the
-// line's inside) and 0.1 mm past it. The two share no vertex until the end
-// is snapped, so the near-tangent rule for two lines leaving one vertex did
+// line's inside) and 0.1 mm past it; and 0.05 and 0.1 mm short of the
+// line's end (two dangling ends facing each other, further apart than the
+// 0.028 mm merge tolerance). The two share no vertex until the end is
+// snapped, so the near-tangent rule for two lines leaving one vertex did
 // not see it, and the rule for lines alongside each other moved the curve's
 // last points onto the valley: 1.04-1.07 mm of the 90 mm mountain lost
 // (2.17 mm ending past it; drawn on the line the two rules in turn kept
@@ -475,11 +477,14 @@ std::string valley_and_curve(const std::string& d) {
 // triangle near it is sharper than the wedge, and the summary names the
 // curve and the valley.
 TEST(CurvefoldMesh, ACurveEndingTangentPartWayAlongALineIsOpened) {
-  for (const double end_x : {100.0, 100.05, 100.1, 100.2, 99.9}) {
+  for (const auto& [top, end_x] :
+       {std::pair{20, 100.0}, std::pair{20, 100.05}, std::pair{20, 100.1}, std::pair{20, 100.2},
+        std::pair{20, 99.9}, std::pair{60, 100.05}, std::pair{60, 100.1}}) {
+    SCOPED_TRACE(top);
     SCOPED_TRACE(end_x);
     char d[128];
     std::snprintf(d, sizeof d, "M160,120 C137.5,120 100.001,82.5 %.2f,60", end_x);
-    const std::string svg = valley_and_curve(d);
+    const std::string svg = valley_and_curve(d, top);
     const MeshRun on = run_mesh("midway.svg", svg), off = run_mesh("midway.svg", svg, "--open-cusps 0");
     ASSERT_EQ(on.status, 0) << on.err;
     ASSERT_EQ(off.status, 0) << off.err;
@@ -498,7 +503,7 @@ TEST(CurvefoldMesh, ACurveEndingTangentPartWayAlongALineIsOpened) {
     EXPECT_EQ(on.err.find("alongside"), std::string::npos) << on.err;
     const auto m = cf::io::read_fold(on.dir / "mesh.fold"), raw = cf::io::read_fold(off.dir / "mesh.fold");
     const double drawn = cubic_length({160, 120}, {137.5, 120}, {100.001, 82.5}, {end_x, 60});
-    EXPECT_NEAR(edge_length(m, 'V'), 100, 1e-9);
+    EXPECT_NEAR(edge_length(m, 'V'), 100 + 20 - top, 1e-9);
     EXPECT_NEAR(edge_length(m, 'M'), drawn, 1e-3 * drawn);
     EXPECT_LT(edge_length(raw, 'M'), drawn - 1);
     // The end lands on (100, 140) with y up.
