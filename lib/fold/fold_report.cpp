@@ -94,8 +94,12 @@ StepRecord step_record(const StepResult& r, const std::vector<CreaseLine>& lines
   return s;
 }
 
+namespace {
+
 const char* crease_model_name(CreaseModel m) { return m == CreaseModel::kRigid ? "rigid" : "hinged"; }
 const char* schedule_name(Schedule s) { return s == Schedule::kSame ? "same" : "proportional"; }
+
+}  // namespace
 
 std::string options_json(const FoldOptions& o) {
   return Object()

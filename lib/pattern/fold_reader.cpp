@@ -142,14 +142,17 @@ std::optional<size_t> outer_face(const std::vector<double>& areas) {
 
 // Refuses a flat state that has been folded: faces facing both ways or
 // overlapping, or labelled foldedForm with vertices on one another. Faces
-// run counter-clockwise, as FOLD draws them, once P is returned.
-void refuse_folded(const io::FoldDocument& doc, bool labelled_folded, const std::string& name,
-                   std::vector<Vector2d>& P) {
+// run counter-clockwise, as FOLD draws them, once P is returned. Returns
+// the outer face (outer_face), if the file lists one.
+std::optional<size_t> refuse_folded(const io::FoldDocument& doc, bool labelled_folded, const std::string& name,
+                                    std::vector<Vector2d>& P) {
+  std::optional<size_t> outer;
   if (!doc.faces_vertices.empty()) {
     const std::vector<double> areas = face_areas(doc, P);
     double positive = 0, negative = 0;
     for (double a : areas) (a > 0 ? positive : negative) += std::abs(a);
-    if (const std::optional<size_t> outer = outer_face(areas)) (areas[*outer] > 0 ? positive : negative) = 0;
+    outer = outer_face(areas);
+    if (outer) (areas[*outer] > 0 ? positive : negative) = 0;
     const double total = positive + negative;
     if (total > 0 && std::min(positive, negative) > 1e-9 * total)
       throw Error(name, kFolded + ": some faces are flipped over (flat-folded)", "faces_vertices");
@@ -166,6 +169,7 @@ void refuse_folded(const io::FoldDocument& doc, bool labelled_folded, const std:
       if ((sorted[i] - sorted[i - 1]).norm() <= 1e-12 * (1 + sorted[i].norm()))
         throw Error(name, kFolded + ": labelled foldedForm and vertices lie on one another", "vertices_coords");
   }
+  return outer;
 }
 
 // One Line per edge (join edges skipped), with the warnings the edges give.
@@ -235,15 +239,15 @@ void scale_to_width(CreasePattern& cp, double width_mm, const std::string& name)
 }
 
 // A file that lists its faces but not its edges (FOLD allows either): the
-// edges are the faces' sides, each once (an outer face, outer_face, left out). A side of one face is the sheet's
-// boundary (B); a side two faces share has no assignment in the file, so it
-// is unassigned (U), as an edge without edges_assignment is. A side of three
-// or more faces is not a sheet.
-void derive_edges(io::FoldDocument& doc, const std::vector<Vector2d>& P, const std::string& name,
+// edges are the faces' sides, each once (the outer face `outer`, from
+// outer_face, left out). A side of one face is the sheet's boundary (B); a
+// side two faces share has no assignment in the file, so it is unassigned
+// (U), as an edge without edges_assignment is. A side of three or more
+// faces is not a sheet.
+void derive_edges(io::FoldDocument& doc, std::optional<size_t> outer, const std::string& name,
                   std::vector<std::string>& warnings) {
   std::map<std::pair<int, int>, std::vector<size_t>> sides;  // (low, high) vertex -> faces
   std::vector<std::pair<int, int>> order;                    // first appearance
-  const std::optional<size_t> outer = outer_face(face_areas(doc, P));
   for (size_t f = 0; f < doc.faces_vertices.size(); ++f) {
     if (f == outer) continue;
     const std::vector<int>& face = doc.faces_vertices[f];
@@ -356,9 +360,9 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
   const bool labelled_folded = has_class(doc.frame_classes, "foldedForm");
 
   std::vector<Vector2d> P = sheet_points(X, to_mm, name);
-  refuse_folded(doc, labelled_folded, name, P);
+  const std::optional<size_t> outer = refuse_folded(doc, labelled_folded, name, P);
   std::vector<std::string> derived;
-  if (doc.edges_vertices.rows() == 0) derive_edges(doc, P, name, derived);
+  if (doc.edges_vertices.rows() == 0) derive_edges(doc, outer, name, derived);
 
   CreasePattern cp;
   cp.file = name;
