@@ -173,35 +173,26 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       }
   }
   // Lines ending on another's inside: where the snapping pass will put the
-  // end (the nearest point of another line within the snap distance, as it
-  // picks), and the other line's directions from there.
+  // end (snap_target, the very choice it makes), and the other line's
+  // directions from there.
   const Grid grid = segment_grid(segs, pos, snap);
   for (size_t x = 0; x < pos.size(); ++x) {
     if (own[x].size() != 1) continue;
     const int xi = static_cast<int>(x), s = own[x][0], line = segs[s].line;
     if (boundary_line[line]) continue;
-    int best = -1;
-    double best_d = INFINITY;
-    Eigen::Vector2d foot;
-    grid.near(pos[x], snap, [&](int t) {
-      if (segs[t].line == line) return;
-      const Eigen::Vector2d a = pos[segs[t].a], f = foot_on_segment(pos[x], a, pos[segs[t].b] - a);
-      const double d = (f - pos[x]).norm();
-      if (d <= snap && (d < best_d || (d == best_d && t < best))) best = t, best_d = d, foot = f;
-    });
-    if (best < 0) continue;
-    const Seg& t = segs[best];
+    const SnapTarget target = snap_target(segs, pos, own, x, grid, tolerance, snap, boundary_line);
+    if (target.seg < 0) continue;
+    const double best_d = target.dist;
+    const Seg& t = segs[target.seg];
     std::vector<std::vector<Eigen::Vector2d>> ways;
-    if ((foot - pos[t.a]).norm() > tolerance && (foot - pos[t.b]).norm() > tolerance) {
-      ways.push_back(run_from(foot, t.b, best, reach + snap));
-      ways.push_back(run_from(foot, t.a, best, reach + snap));
+    Eigen::Vector2d foot = pos[t.a] + target.t * (pos[t.b] - pos[t.a]);
+    if (target.end < 0) {
+      ways.push_back(run_from(foot, t.b, target.seg, reach + snap));
+      ways.push_back(run_from(foot, t.a, target.seg, reach + snap));
     } else {
-      // At (within the tolerance of) one of the segment's points: the
-      // other lines' directions there. Of two dangling ends facing each
-      // other the snapping pass moves the later one, so an earlier end is
-      // where this one lands, and a later one is left to its own turn.
-      const int y = (foot - pos[t.a]).norm() <= (foot - pos[t.b]).norm() ? t.a : t.b;
-      if (own[y].size() < 2 && y > xi) continue;
+      // At one of a segment's points (within the tolerance of it): the
+      // other lines' directions there.
+      const int y = target.end;
       foot = pos[y];
       for (int sy : own[y])
         if (segs[sy].line != line) ways.push_back(run_from(foot, y, sy, reach + snap));
@@ -220,8 +211,8 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
         if (best_d <= tolerance) {
           Eigen::Vector2d along;
           size_t exit = 1;
-          while (exit + 1 < p.size() && distance_to(pos[p[exit]], q, along) <= tolerance) ++exit;
-          const double off = distance_to(pos[p[exit]], q, along);
+          double off = distance_to(pos[p[exit]], q, along);
+          while (exit + 1 < p.size() && off <= tolerance) off = distance_to(pos[p[++exit]], q, along);
           if (exit > 1 && off > tolerance && off >= kParallelSine * (pos[p[exit]] - foot).norm()) break;
         }
         // The end lands where the chord starts, now: the snapping pass

@@ -23,6 +23,75 @@ Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2
   return grid;
 }
 
+namespace {
+// The segments of `grid` that may lie within r of p, each once, in order.
+std::vector<int> segments_near(const Grid& grid, const Eigen::Vector2d& p, double r) {
+  std::vector<int> near;
+  grid.near(p, r, [&](int s) { near.push_back(s); });
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  return near;
+}
+}  // namespace
+
+// Where dangling end v moves: the nearest point of another line, or of
+// another segment's inside, within `reach`. A boundary's end looks for the
+// boundary first: the outline must close even where a crease passes nearer
+// than the stroke it was meant to meet. Its own line near it is no target: a
+// finely flattened curve has points within the snap distance of its end, and
+// snapping onto them cut the curve's last chords off, one more each round;
+// the line's points within twice the reach along it are skipped (its other
+// end, closing an outline, is further along). Of two dangling ends facing
+// each other the later one moves, else they would swap places.
+SnapTarget snap_target(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
+                       const std::vector<std::vector<int>>& own, size_t v, const Grid& grid, double tolerance,
+                       double reach, const std::vector<char>& boundary_line) {
+  const int line = segs[own[v][0]].line;
+  const std::vector<int> near = segments_near(grid, pos[v], reach);
+  const bool outline = boundary_line[line];
+  std::vector<int> own_run;
+  int prev = -1, cur = static_cast<int>(v);
+  double along = 0;
+  for (int i = 0; i < 1024 && cur >= 0 && along <= 2 * reach; ++i) {
+    own_run.push_back(cur);
+    int nx = -1;
+    for (int s : own[cur]) {
+      if (segs[s].line != line) continue;
+      const int o = segs[s].a == cur ? segs[s].b : segs[s].a;
+      if (o != prev) nx = o;
+    }
+    if (nx >= 0) along += (pos[nx] - pos[cur]).norm();
+    prev = cur, cur = nx;
+  }
+  std::sort(own_run.begin(), own_run.end());
+  auto near_on_own_line = [&](int x) { return std::binary_search(own_run.begin(), own_run.end(), x); };
+  SnapTarget best;
+  bool best_outline = false;
+  const Eigen::Vector2d p = pos[v];
+  for (int s : near) {
+    const auto& sg = segs[s];
+    const bool target_outline = boundary_line[sg.line];
+    if (outline && best_outline && !target_outline) continue;
+    if (sg.a == static_cast<int>(v) || sg.b == static_cast<int>(v)) continue;
+    if (near_on_own_line(sg.a) && near_on_own_line(sg.b)) continue;
+    const Eigen::Vector2d a = pos[sg.a], b = pos[sg.b], d = b - a;
+    const double t = (p - a).dot(d) / d.squaredNorm();
+    const Eigen::Vector2d foot = a + std::clamp(t, 0.0, 1.0) * d;
+    const double dist = (foot - p).norm();
+    if (dist > reach) continue;
+    const bool better_kind = outline && target_outline && !best_outline;
+    if ((foot - a).norm() > tolerance && (foot - b).norm() > tolerance) {
+      if (dist < best.dist || better_kind) best = {-1, s, t, dist}, best_outline = target_outline;
+    } else {
+      const int end = (foot - a).norm() <= (foot - b).norm() ? sg.a : sg.b;
+      const double de = (pos[end] - p).norm();
+      if (own[end].size() == 1 && end > static_cast<int>(v)) continue;
+      if (de <= reach && (de < best.dist || better_kind)) best = {end, s, 0, de}, best_outline = target_outline;
+    }
+  }
+  return best;
+}
+
 // A point within the merge tolerance of a segment it is not on splits it,
 // so the two meet there (a crease drawn through a vertex it misses by a
 // rounding error). A dangling end (a point of one segment only) reaches
@@ -66,55 +135,20 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
     const double reach = dangling ? snap : degree[v] >= 3 ? std::max({tolerance, hub_reach, snap}) : snap;
     const double pass_reach = degree[v] >= 3 ? std::max(tolerance, hub_reach) : tolerance;
     const Eigen::Vector2d p = pos[v];
-    std::vector<int> near;
-    grid.near(p, reach, [&](int s) { near.push_back(s); });
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
-    // For a dangling end, the nearest target: a point (end >= 0) or the
-    // inside of a segment (seg >= 0, parameter t).
-    // A boundary's end looks for the boundary first: the outline must close
-    // even where a crease passes nearer than the stroke it was meant to meet.
-    const bool outline = dangling && boundary_line[v_line[v]];
-    // A dangling end's own line near it is no target: a finely flattened
-    // curve has points within the snap distance of its end, and snapping
-    // onto them cut the curve's last chords off, one more each round. The
-    // line's points within twice the reach along it are skipped (its other
-    // end, closing an outline, is further along).
-    std::vector<int> own_run;
-    if (dangling) {
-      int prev = -1, cur = static_cast<int>(v);
-      double along = 0;
-      for (int i = 0; i < 1024 && cur >= 0 && along <= 2 * reach; ++i) {
-        own_run.push_back(cur);
-        int nx = -1;
-        for (int s : own[cur]) {
-          if (segs[s].line != v_line[v]) continue;
-          const int o = segs[s].a == cur ? segs[s].b : segs[s].a;
-          if (o != prev) nx = o;
-        }
-        if (nx >= 0) along += (pos[nx] - pos[cur]).norm();
-        prev = cur, cur = nx;
-      }
-      std::sort(own_run.begin(), own_run.end());
-    }
-    auto near_on_own_line = [&](int x) { return std::binary_search(own_run.begin(), own_run.end(), x); };
     int best_end = -1, best_seg = -1;
     double best_d = INFINITY, best_t = 0;
-    bool best_outline = false;
-    for (int s : near) {
-      const auto& sg = segs[s];
-      const bool target_outline = boundary_line[sg.line];
-      if (outline && best_outline && !target_outline) continue;
-      if (sg.a == static_cast<int>(v) || sg.b == static_cast<int>(v)) continue;
-      if (dangling && near_on_own_line(sg.a) && near_on_own_line(sg.b)) continue;
-      const Eigen::Vector2d a = pos[sg.a], b = pos[sg.b], d = b - a;
-      const double t = (p - a).dot(d) / d.squaredNorm();
-      const Eigen::Vector2d foot = a + std::clamp(t, 0.0, 1.0) * d;
-      const double dist = (foot - p).norm();
-      if (dist > reach) continue;
-      const bool inside = (foot - a).norm() > tolerance && (foot - b).norm() > tolerance;
-      if (!dangling) {
-        if (!inside) continue;
+    if (dangling) {
+      const SnapTarget target = snap_target(segs, pos, own, v, grid, tolerance, reach, boundary_line);
+      best_end = target.end, best_seg = target.end >= 0 ? -1 : target.seg, best_t = target.t;
+    } else {
+      for (int s : segments_near(grid, p, reach)) {
+        const auto& sg = segs[s];
+        if (sg.a == static_cast<int>(v) || sg.b == static_cast<int>(v)) continue;
+        const Eigen::Vector2d a = pos[sg.a], b = pos[sg.b], d = b - a;
+        const double t = (p - a).dot(d) / d.squaredNorm();
+        const Eigen::Vector2d foot = a + std::clamp(t, 0.0, 1.0) * d;
+        const double dist = (foot - p).norm();
+        if (dist > reach || (foot - a).norm() <= tolerance || (foot - b).norm() <= tolerance) continue;
         if (dist <= pass_reach) {
           Eigen::Vector2d onto;
           const Touch touch = crease_line[v_line[v]] && crease_line[sg.line]
@@ -132,20 +166,6 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
                    !(boundary_line[v_line[v]] && !boundary_line[sg.line])) {
           best_d = dist, best_seg = s, best_t = t;
         }
-        continue;
-      }
-      const bool better_kind = outline && target_outline && !best_outline;
-      if (inside) {
-        if (dist < best_d || better_kind)
-          best_d = dist, best_seg = s, best_end = -1, best_t = t, best_outline = target_outline;
-      } else {
-        const int end = (foot - a).norm() <= (foot - b).norm() ? sg.a : sg.b;
-        const double de = (pos[end] - p).norm();
-        // Two dangling ends facing each other: the later one moves, else
-        // they would swap places.
-        if (degree[end] == 1 && end > static_cast<int>(v)) continue;
-        if (de <= reach && (de < best_d || better_kind))
-          best_d = de, best_end = end, best_seg = -1, best_outline = target_outline;
       }
     }
     if (best_end >= 0) {

@@ -114,6 +114,21 @@ struct SoupView {
 Touch tangent_touch(const SoupView& soup, size_t v, const Seg& t, double tolerance, double band,
                     Eigen::Vector2d& onto);
 
+/// Where a dangling end snaps: onto a point (end >= 0) of segment seg, or
+/// else onto segment seg's inside (at parameter t), `dist` (mm) from it;
+/// seg < 0 if nothing lies within the reach.
+struct SnapTarget {
+  int end = -1, seg = -1;
+  double t = 0, dist = INFINITY;
+};
+
+/// Where dangling end v (a point of one segment) snaps within `reach` (mm)
+/// (snaps.cpp): the snapping pass moves it there, and the near-tangent rule
+/// (opened_cusps.cpp) opens the wedge it will make there, so the two agree.
+SnapTarget snap_target(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
+                       const std::vector<std::vector<int>>& own, size_t v, const Grid& grid, double tolerance,
+                       double reach, const std::vector<char>& boundary_line);
+
 /// What the snapping pass decided: where segments split, and where dangling
 /// ends move.
 struct Snaps {
