@@ -22,7 +22,12 @@ namespace cf::mesh::cleaning {
 // distances too), the points moved are the line's own
 // (two segments, no other line there) and the other line stays on one side
 // of the chord. A chord is its own answer on a later round (its first point
-// is already that far off), so rounds agree.
+// is already that far off), so rounds agree. A curve too gentle for a 4°
+// chord within the snap distance (R over about 410 snap distances) is
+// opened by the widest chord that fits, and its points within the snap
+// distance of the other line are kept from the rule for lines alongside
+// each other, which would take that stretch off it: the wedge stays under
+// 4°, the input's own angle, and the line keeps its length.
 //
 // A line whose end lies on another line's inside (drawn there, or short of
 // it by up to the snap distance, where the snapping pass puts it; or short
@@ -36,9 +41,11 @@ namespace cf::mesh::cleaning {
 // lands, and the end is put there at once.
 std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos,
                                    double tolerance, double snap, double open_sine,
-                                   const std::vector<char>& boundary_line, std::vector<char>& placed) {
-  constexpr double kCuspRun = 100;
+                                   const std::vector<char>& boundary_line, std::vector<char>& placed,
+                                   std::vector<char>& kept) {
+  constexpr double kCuspRun = 100, kFarRuns = 10;
   placed.assign(pos.size(), 0);
+  kept.assign(pos.size(), 0);
   const std::vector<std::vector<int>> own = segments_at(segs, pos.size());
   auto other = [&](int s, int p) { return segs[s].a == p ? segs[s].b : segs[s].a; };
   // The points along s's line from p through s, until `len` mm along it or
@@ -78,6 +85,10 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     return best;
   };
   const double reach = kCuspRun * snap;
+  // How far along the lines the fallback below looks, and where it sees
+  // whether the line leaves the snap band: a curve of R 1000 mm on a 100 mm
+  // sheet stays within 0.141 mm of its tangent for 16.8 mm, beyond `reach`.
+  const double far = kFarRuns * reach;
   // Where opening to open_sine would cost more length than the tolerance,
   // the wedge opens as far as it allows, if that is at least 4° (clear of
   // the 3° of lines alongside each other).
@@ -99,17 +110,29 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
   // p's points onto a chord from the apex; whether it did, or p's first
   // point already lies the least angle off.
   enum class Opened { No, Already, Now };
+  // Marks p's first points within the snap distance of q kept from the rule
+  // for lines alongside each other, where p leaves that band further on (a
+  // curve turning away from q: sharing the stretch would take its length;
+  // a line drawn a hair off another all along is that rule's).
+  auto keep = [&](const std::vector<int>& p, const std::vector<Eigen::Vector2d>& q) {
+    Eigen::Vector2d along;
+    size_t i = 1;
+    while (i < p.size() && distance_to(pos[p[i]], q, along) <= snap) ++i;
+    if (i < p.size())
+      for (size_t j = 1; j < i; ++j) kept[p[j]] = 1;
+  };
   auto open = [&](const Eigen::Vector2d& apex, const std::vector<int>& p, const std::vector<Eigen::Vector2d>& q,
                   Cleaning::Kind kind, int lp, int lq) {
     // e: the first point open_sine off; `least` the first least_sine off,
     // the answer where reaching e would cost more length than allowed.
     size_t e = 0, least = 0;
     double arc = 0;
+    std::vector<std::pair<double, size_t>> ends;  // (sine off q, index): where a chord may end
     for (size_t i = 1; i < p.size() && !e; ++i) {
       Eigen::Vector2d along = Eigen::Vector2d::Zero();
       const double r = (pos[p[i]] - apex).norm(), d = distance_to(pos[p[i]], q, along);
       arc += (pos[p[i]] - pos[p[i - 1]]).norm();
-      if (r > reach || arc - r > tolerance) break;
+      if (arc - r > tolerance) break;
       // A point the rule for lines alongside each other would still move
       // (within the snap distance, its line going on within 3° of parallel:
       // an end drawn short of the line, running beside it) is no place for
@@ -117,6 +140,8 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       const bool beside = d <= snap && i + 1 < p.size() &&
                           std::abs(cross(along, (pos[p[i + 1]] - pos[p[i]]).normalized())) < kParallelSine;
       if (d <= tolerance || beside) continue;
+      ends.emplace_back(d / r, i);
+      if (r > reach) continue;
       if (d >= least_sine * r && !least) least = i;
       if (d >= open_sine * r) e = i;
     }
@@ -142,14 +167,40 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       }
       return true;
     };
+    // A chord the fallback below opened (narrower than least_sine, the line's
+    // first two points on one ray from the apex) is its own answer on a later
+    // round: opening it again, judged by the moved points, would move them
+    // further (up to the snap distance a round) from where they were drawn.
+    Eigen::Vector2d along;
+    const Eigen::Vector2d first = pos[p[1]] - apex;
+    const double first_sine = distance_to(pos[p[1]], q, along) / first.norm();
+    if (first_sine < least_sine && p.size() > 2 &&
+        std::abs(cross(pos[p[2]] - apex, first)) <= 1e-6 * tolerance * (pos[p[2]] - apex).norm())
+      return keep(p, q), Opened::Already;
     if (!fits(e)) e = least;
-    if (!fits(e)) return least == 1 ? Opened::Already : Opened::No;
+    if (!fits(e)) {
+      if (least == 1) return keep(p, q), Opened::Already;
+      // No chord that wide fits: a curve too gentle for it within the snap
+      // distance (R(1 - cos 4°) beyond it, R over about 410 snap distances).
+      // Left so, the rule for lines alongside each other moved its points
+      // within the snap distance onto the other line, a stretch it lost
+      // (R 100 mm on a 100 mm sheet: 4.7 mm of 38, its first chord). The
+      // widest chord that fits opens it instead, less than 4° but wider than
+      // drawn, and its points there are kept from that rule: the wedge is
+      // then the input's own angle, which the triangulation keeps.
+      double widest = first_sine;
+      e = 0;
+      for (const auto& [sine, k] : ends)
+        if (sine > widest && fits(k)) widest = sine, e = k;
+      if (!e) return keep(p, q), Opened::No;
+    }
     const Eigen::Vector2d c = pos[p[e]] - apex;
     for (size_t i = 1; i < e; ++i) {
       const Eigen::Vector2d onto = foot_on_segment(pos[p[i]], apex, c);
       out.push_back({kind, lp, lq, (onto - pos[p[i]]).norm()});
       pos[p[i]] = onto, locked[p[i]] = 1;
     }
+    keep(p, q);
     return Opened::Now;
   };
   for (size_t x = 0; x < pos.size(); ++x) {
@@ -166,7 +217,7 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
         // that (a straight line against a curve: nothing to move), the other.
         if (boundary_line[l2] || (!boundary_line[l1] && l1 > l2)) std::swap(s1, s2);
         auto opened = [&](int sp, int sq) {
-          return open(pos[x], run(xi, sp, reach), run_from(pos[x], xi, sq, reach + snap), Cleaning::Kind::Cusp,
+          return open(pos[x], run(xi, sp, far), run_from(pos[x], xi, sq, far + snap), Cleaning::Kind::Cusp,
                       segs[sp].line, segs[sq].line);
         };
         if (opened(s2, s1) != Opened::Now && !boundary_line[segs[s1].line]) opened(s1, s2);
@@ -187,17 +238,17 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     std::vector<std::vector<Eigen::Vector2d>> ways;
     Eigen::Vector2d foot = pos[t.a] + target.t * (pos[t.b] - pos[t.a]);
     if (target.end < 0) {
-      ways.push_back(run_from(foot, t.b, target.seg, reach + snap));
-      ways.push_back(run_from(foot, t.a, target.seg, reach + snap));
+      ways.push_back(run_from(foot, t.b, target.seg, far + snap));
+      ways.push_back(run_from(foot, t.a, target.seg, far + snap));
     } else {
       // At one of a segment's points (within the tolerance of it): the
       // other lines' directions there.
       const int y = target.end;
       foot = pos[y];
       for (int sy : own[y])
-        if (segs[sy].line != line) ways.push_back(run_from(foot, y, sy, reach + snap));
+        if (segs[sy].line != line) ways.push_back(run_from(foot, y, sy, far + snap));
     }
-    const std::vector<int> p = run(xi, s, reach);
+    const std::vector<int> p = run(xi, s, far);
     const Eigen::Vector2d arrives = (pos[p[1]] - pos[x]).normalized();
     for (const auto& q : ways)
       if (near_tangent(arrives, (q[1] - q[0]).normalized())) {

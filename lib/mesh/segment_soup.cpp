@@ -92,15 +92,16 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
 
   std::vector<Cleaning> joined = cleaning::joined_junctions(segs, pos, 2 * tolerance);
   changed |= !joined.empty();
-  std::vector<char> placed(pos.size(), 0);
+  std::vector<char> placed(pos.size(), 0), kept(pos.size(), 0);
   const std::vector<Cleaning> cusps =
-      open_deg > 0 ? cleaning::opened_cusps(segs, pos, tolerance, snap,
-                                            std::sin(open_deg * std::numbers::pi / 180), boundary_line, placed)
-                   : std::vector<Cleaning>{};
+      open_deg > 0
+          ? cleaning::opened_cusps(segs, pos, tolerance, snap, std::sin(open_deg * std::numbers::pi / 180),
+                                   boundary_line, placed, kept)
+          : std::vector<Cleaning>{};
   changed |= !cusps.empty();
 
   cleaning::Snaps sn =
-      cleaning::snaps(segs, raw, pos, tolerance, snap, hub_reach, boundary_line, crease_line, changed);
+      cleaning::snaps(segs, raw, pos, tolerance, snap, hub_reach, boundary_line, crease_line, kept, changed);
   // Applied after all decisions, so they do not depend on the order; a point
   // landing on another that moved too is caught by the caller's next round.
   // An end the cusp rule already put onto a line stays (the snap would

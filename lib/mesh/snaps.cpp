@@ -101,7 +101,8 @@ SnapTarget snap_target(const std::vector<Seg>& segs, const std::vector<Eigen::Ve
 // it lands on is split there.
 Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& raw,
             const std::vector<Eigen::Vector2d>& pos, double tolerance, double snap, double hub_reach,
-            const std::vector<char>& boundary_line, const std::vector<char>& crease_line, bool& changed) {
+            const std::vector<char>& boundary_line, const std::vector<char>& crease_line,
+            const std::vector<char>& kept, bool& changed) {
   std::vector<int> degree(raw.size(), 0), v_line(raw.size(), 0);
   for (const auto& s : segs) ++degree[s.a], ++degree[s.b], v_line[s.a] = v_line[s.b] = s.line;
   const Grid grid = segment_grid(segs, pos, snap);
@@ -151,7 +152,9 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
         if (dist > reach || (foot - a).norm() <= tolerance || (foot - b).norm() <= tolerance) continue;
         if (dist <= pass_reach) {
           Eigen::Vector2d onto;
-          const Touch touch = crease_line[v_line[v]] && crease_line[sg.line]
+          // A point the near-tangent rule kept (its curve ending tangent on
+          // the sheet's edge, say) meets any line so, not only a crease.
+          const Touch touch = crease_line[v_line[v]] && (crease_line[sg.line] || kept[v])
                                   ? tangent_touch(view, v, sg, tolerance, pass_reach, onto)
                                   : Touch::Route;
           if (touch == Touch::Move && !out.moves[v]) {
@@ -161,7 +164,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
           if (touch != Touch::Route) continue;
           out.splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
           out.cleanings.push_back({Cleaning::Kind::Routed, sg.line, v_line[v]});
-        } else if (degree[v] == 2 && dist < best_d && alongside(v, sg) &&
+        } else if (degree[v] == 2 && !kept[v] && dist < best_d && alongside(v, sg) &&
                    (sg.line < v_line[v] || boundary_line[sg.line]) &&
                    !(boundary_line[v_line[v]] && !boundary_line[sg.line])) {
           best_d = dist, best_seg = s, best_t = t;

@@ -91,10 +91,13 @@ std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen
 /// ending nearly tangent on another's inside, opened to `open_sine` by
 /// moving one line's points in `pos` (opened_cusps.cpp). placed[point]: a
 /// dangling end it moved onto another line's inside, which the snapping
-/// pass splits that line at but does not move again.
+/// pass splits that line at but does not move again. kept[point]: a point of
+/// such a line within the snap distance of the other that the rule for lines
+/// alongside each other leaves where it is (the line turns away further on).
 std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos,
                                    double tolerance, double snap, double open_sine,
-                                   const std::vector<char>& boundary_line, std::vector<char>& placed);
+                                   const std::vector<char>& boundary_line, std::vector<char>& placed,
+                                   std::vector<char>& kept);
 
 /// How a crease point meets another crease's segment it lies near
 /// (tangent_touch.cpp): routed through the point, kept where it is, or moved.
@@ -140,9 +143,11 @@ struct Snaps {
 };
 
 /// Splits at points lying on segments and moves of dangling ends, hub
-/// passes and lines alongside others (snaps.cpp); nothing applied yet.
+/// passes and lines alongside others (snaps.cpp), but no point `kept` moved
+/// alongside another line; nothing applied yet.
 Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& raw,
             const std::vector<Eigen::Vector2d>& pos, double tolerance, double snap, double hub_reach,
-            const std::vector<char>& boundary_line, const std::vector<char>& crease_line, bool& changed);
+            const std::vector<char>& boundary_line, const std::vector<char>& crease_line,
+            const std::vector<char>& kept, bool& changed);
 
 }  // namespace cf::mesh::cleaning

@@ -676,6 +676,65 @@ TEST(CreaseMesh, ACurveEndingTangentPartWayAlongALineKeepsItsLength) {
   }
 }
 
+// Mountain arcs too gentle for a 4° chord within the snap distance of them
+// (R(1 - cos 4°) beyond it: R over about 410 snap distances; R 1000 mm on
+// the 100 mm sheet stays within it of the valley for 16.8 mm) ending tangent
+// on a straight valley: at the valley's dangling end, at a vertex (a second
+// valley leaves it across), part-way along it, and on the sheet's edge,
+// drawn in 1 mm chords, on a 100 mm sheet (snap distance 0.141 mm) and a
+// 400 mm one (0.566 mm). No 4° wedge fits, so the rule for lines alongside
+// each other moved the arc's points within the snap distance onto the
+// valley, a stretch the arc lost (R 100 mm on the 100 mm sheet: 3.6% of
+// it). Now the arc keeps its drawn length within 0.1%, the valley and the
+// outline theirs, and the smallest angle in the mesh is the bound or the
+// input's own angle, no sharper (what every invariant checks too).
+TEST(CreaseMesh, GentleArcsEndingTangentKeepTheirLength) {
+  for (const double sheet : {100.0, 400.0})
+    for (const double r : {50.0, 100.0, 200.0, 1000.0})
+      for (const std::string at : {"dangling end", "vertex", "part-way", "sheet's edge"}) {
+        SCOPED_TRACE(at);
+        SCOPED_TRACE(r);
+        SCOPED_TRACE(sheet);
+        const double span = std::min(40 * std::numbers::pi / 180, 0.38 * sheet / r);
+        const bool edge = at == "sheet's edge";
+        const Vec end(sheet / 2, edge ? sheet : sheet / 2);
+        // The arc ends at `end` tangent to the horizontal, bending away from
+        // the valley (up), or into the sheet from its top edge (down).
+        const double bend = edge ? -1 : 1;
+        std::vector<Vec> pts;
+        const int n = static_cast<int>(std::ceil(r * span));
+        for (int i = 0; i <= n; ++i) {
+          const double t = span * (n - i) / n;
+          pts.emplace_back(end.x() - r * std::sin(t), end.y() + bend * r * (1 - std::cos(t)));
+        }
+        std::vector<Line> lines{square(0, 0, sheet, "sheet")};
+        double valley = 0;
+        if (!edge) {
+          const Vec from(at == "part-way" ? 0.9 * sheet : end.x(), end.y());
+          lines.push_back(line({{0.1 * sheet, end.y()}, from}, LineKind::Valley, 90, "straight"));
+          valley = (from - Vec(0.1 * sheet, end.y())).norm();
+          if (at == "vertex") {
+            lines.push_back(line({end, {end.x(), 0.1 * sheet}}, LineKind::Valley, 90, "across"));
+            valley += end.y() - 0.1 * sheet;
+          }
+        }
+        // Drawn last: the rule for lines alongside each other moves a later
+        // line onto an earlier one.
+        lines.push_back(line(pts, LineKind::Mountain, -90, "arc"));
+        const auto p = pattern_of(lines);
+        const auto m = checked_mesh(p, {}, "gentle arc ending tangent");
+        std::string cleaned;
+        for (const auto& c : m.summary.cleaned) cleaned += c + "; ";
+        const double drawn = polyline_length(pts);
+        EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, drawn, 1e-3 * drawn) << cleaned;
+        EXPECT_NEAR(m.summary.of(LineKind::Valley).length_mm, valley, 1e-9);
+        EXPECT_NEAR(m.summary.of(LineKind::Boundary).length_mm, 4 * sheet, 1e-9);
+        const double input = testing::sharpest_input_angle(m);
+        EXPECT_GE(m.summary.smallest_angle_deg, std::min(25.0, input) - 1e-6) << cleaned;
+        EXPECT_EQ(cleaned.find("alongside"), std::string::npos) << cleaned;
+      }
+}
+
 // Lines meeting at one vertex drawn as scattered ends (Sweet_Dreams: seven
 // lines end at points 0.026-0.13 mm apart, Illustrator's coordinates rounded
 // to 0.1 unit, where the merge tolerance is 0.0135 mm) meet at one point,

@@ -513,6 +513,75 @@ TEST(CurvefoldMesh, ACurveEndingTangentPartWayAlongALineIsOpened) {
   }
 }
 
+// The smallest angle (degrees) between two drawn edges (M, V or B) meeting
+// at a vertex of `doc`: the sharpest angle the input leaves.
+double sharpest_drawn_wedge(const cf::io::FoldDocument& doc) {
+  std::vector<std::vector<Eigen::Vector2d>> dirs(doc.vertices_coords.rows());
+  for (Eigen::Index e = 0; e < doc.edges_vertices.rows(); ++e) {
+    const char k = doc.edges_assignment[e];
+    if (k != 'M' && k != 'V' && k != 'B') continue;
+    const int a = doc.edges_vertices(e, 0), b = doc.edges_vertices(e, 1);
+    const Eigen::Vector2d d = (doc.vertices_coords.row(b) - doc.vertices_coords.row(a)).head<2>().transpose();
+    dirs[a].push_back(d), dirs[b].push_back(-d);
+  }
+  double wedge = 180;
+  for (const auto& at : dirs)
+    for (size_t i = 0; i < at.size(); ++i)
+      for (size_t j = i + 1; j < at.size(); ++j)
+        wedge =
+            std::min(wedge, std::atan2(std::abs(at[i].x() * at[j].y() - at[i].y() * at[j].x()), at[i].dot(at[j])) *
+                                180 / std::numbers::pi);
+  return wedge;
+}
+
+// SVG arcs too gentle for a 4° chord within the snap distance of them (R over
+// about 410 snap distances) ending tangent on a straight valley drawn before
+// them: part-way along it, at its dangling end, and on the sheet's edge; R
+// 100 and 200 mm on a 100 mm sheet (snap distance 0.141 mm), R 200 mm on a
+// 400 mm one (0.566 mm). Flattened, the arc's first point lay within the
+// snap distance of the valley, and the rule for lines alongside each other
+// moved it there: the arc lost its first chord (R 100 mm on the 100 mm
+// sheet: 12.5% of it, R 200 mm 16.7%, on the 400 mm sheet 10.0%). Now it
+// keeps its length within 0.1% of the exact arc's, the valley and outline
+// theirs, no line is moved alongside another, and the smallest triangle
+// angle is the bound or the sharpest drawn wedge, no sharper.
+TEST(CurvefoldMesh, GentleArcsEndingTangentOnALineKeepTheirLength) {
+  for (const auto& [sheet, r] : {std::pair{100.0, 100.0}, std::pair{100.0, 200.0}, std::pair{400.0, 200.0}})
+    for (const std::string at : {"part-way", "dangling end", "sheet's edge"}) {
+      SCOPED_TRACE(at);
+      SCOPED_TRACE(r);
+      SCOPED_TRACE(sheet);
+      const double span = 0.38 * sheet / r, c = sheet / 2;
+      const bool edge = at == "sheet's edge";
+      // SVG coordinates (y down): the arc ends at (c, y) bending up from the
+      // valley, or down into the sheet from its top edge.
+      const double y = edge ? 0 : c, bend = edge ? 1 : -1;
+      char head[512], valley[256], arc[256];
+      std::snprintf(head, sizeof head,
+                    R"(<svg xmlns="http://www.w3.org/2000/svg" width="%gmm" height="%gmm" viewBox="0 0 %g %g">)"
+                    R"(<rect x="0" y="0" width="%g" height="%g" stroke="#000"/>)",
+                    sheet, sheet, sheet, sheet, sheet, sheet);
+      std::snprintf(valley, sizeof valley,
+                    R"(<line id="valley" x1="%g" y1="%g" x2="%g" y2="%g" stroke="#00f" )"
+                    R"(opacity="0.5"/>)",
+                    0.1 * sheet, c, at == "part-way" ? 0.9 * sheet : c, c);
+      std::snprintf(arc, sizeof arc,
+                    R"(<path id="arc" d="M%.6f,%.6f A%g,%g 0 0 %d %g,%g" stroke="#f00" opacity="0.5" )"
+                    R"(fill="none"/></svg>)",
+                    c - r * std::sin(span), y + bend * r * (1 - std::cos(span)), r, r, edge ? 1 : 0, c, y);
+      const std::string svg = std::string(head) + (edge ? "" : valley) + arc;
+      const MeshRun run = run_mesh("gentle.svg", svg);
+      ASSERT_EQ(run.status, 0) << run.err;
+      EXPECT_EQ(run.err.find("alongside"), std::string::npos) << run.err;
+      const auto m = cf::io::read_fold(run.dir / "mesh.fold");
+      EXPECT_NEAR(edge_length(m, 'M'), r * span, 1e-3 * r * span) << run.err;
+      EXPECT_NEAR(edge_length(m, 'V'), edge ? 0 : (at == "part-way" ? 0.8 : 0.4) * sheet, 1e-9);
+      EXPECT_NEAR(edge_length(m, 'B'), 4 * sheet, 1e-9);
+      const double wedge = sharpest_drawn_wedge(m), smallest = near(m, {c, c}, sheet).smallest_angle_deg;
+      EXPECT_GE(smallest, std::min(25.0, wedge) - 1e-6) << run.err;
+    }
+}
+
 // A curve ending on a line part-way along it at a clear angle (20°, drawn
 // on it or 0.1 mm short; 8° drawn on it) is no near-tangent meeting and
 // meshes as without the rule, to the byte.

@@ -13,7 +13,12 @@ drawn length is corrected for them, each figure printed on its own:
 - a stretch drawn twice (a crease stroked again on top of an earlier one,
   within the merge tolerance and 3 degrees of parallel for at least 50 merge
   tolerances, so not two curves touching tangentially) is one crease: it
-  counts once, for the stroke drawn first;
+  counts once, for the stroke drawn first. A run that drifts into or out of
+  the tolerance still within 3 degrees of parallel (the piece before or after
+  it beside the earlier stroke's inside) is a tangential touch however long it
+  is: a gentle arc, R 100 mm on a 100 mm sheet, ending tangent on a line stays
+  within the tolerance of it for 119 of them; a stroke drawn on another leaves
+  it at an angle or past its end (comet.svg: 16.6 degrees);
 - a gap under the merge tolerance between the end of one stroke and a point
   drawn earlier (a chain of strokes that do not quite meet) is closed: the
   stroke's end moves onto that point, which lengthens or shortens it.
@@ -115,6 +120,33 @@ def point_segment_distance(p, a, b):
     return math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy)
 
 
+def alongside(pieces, p, d, reach):
+    """Whether an earlier piece within 3 degrees of direction d passes within reach of p."""
+    return any(
+        abs(d[0] * d2[1] - d[1] * d2[0]) < PARALLEL_SINE and point_segment_distance(p, a2, b2) <= reach
+        for a2, b2, d2 in pieces.near(p)
+    )
+
+
+def drifting(pieces, at, a, b, tol):
+    """Whether piece a-b, one end `at` at the edge of a run drawn twice, drifts
+    off (or onto) an earlier piece passing by `at`: within 3 degrees of it, its
+    middle beside that piece's inside, no further than the tolerance plus what
+    3 degrees take over half the piece. A stroke drawn on another leaves it at
+    an angle, or past the earlier stroke's end."""
+    L = math.dist(a, b)
+    d = ((b[0] - a[0]) / L, (b[1] - a[1]) / L)
+    m = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+    for a2, b2, d2 in pieces.near(at):
+        if abs(d[0] * d2[1] - d[1] * d2[0]) >= PARALLEL_SINE:
+            continue
+        dx, dy = b2[0] - a2[0], b2[1] - a2[1]
+        t = ((m[0] - a2[0]) * dx + (m[1] - a2[1]) * dy) / (dx * dx + dy * dy)
+        if 0 < t < 1 and point_segment_distance(m, a2, b2) <= tol + L / 2 * PARALLEL_SINE:
+            return True
+    return False
+
+
 def svg_lengths(path):
     """Red and blue stroke lengths in mm measured by svgelements: as drawn, the
     stretches drawn twice, and the change closing the gaps makes."""
@@ -132,22 +164,28 @@ def svg_lengths(path):
             drawn[kind] += length
             mine = []
             run = 0.0  # length of the current run of pieces drawn twice
+            # Whether the run began with a tangential approach (drifting()).
+            approached = False
+            before = None
             for a, b in zip(pts, pts[1:]):
                 L = math.dist(a, b)
                 if L == 0:
                     continue
                 d = ((b[0] - a[0]) / L, (b[1] - a[1]) / L)
                 m = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
-                if any(
-                    abs(d[0] * d2[1] - d[1] * d2[0]) < PARALLEL_SINE and point_segment_distance(m, a2, b2) <= tol
-                    for a2, b2, d2 in pieces.near(m)
-                ):
+                if alongside(pieces, m, d, tol):
+                    if run == 0.0:
+                        approached = before is not None and drifting(pieces, a, before[0], a, tol)
                     run += L
                 else:
-                    twice[kind] += run if run >= MIN_TWICE_RUN * tol else 0.0
+                    # ... or ends so, the next piece drifting off.
+                    if run > 0 and not approached and not drifting(pieces, a, a, b, tol):
+                        twice[kind] += run if run >= MIN_TWICE_RUN * tol else 0.0
                     run = 0.0
+                before = (a, b)
                 mine.append((a, b, d))
-            twice[kind] += run if run >= MIN_TWICE_RUN * tol else 0.0
+            if not approached:
+                twice[kind] += run if run >= MIN_TWICE_RUN * tol else 0.0
             for end, inner in ((pts[0], pts[1]), (pts[-1], pts[-2])):
                 best = None
                 for q in ends.near(end):
