@@ -22,3 +22,15 @@ add_test(NAME mesh.svg_lengths
           ${PROJECT_SOURCE_DIR}/../shared/corpus ${PROJECT_SOURCE_DIR}/patterns
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(mesh.svg_lengths PROPERTIES SKIP_RETURN_CODE 77 LABELS mesh)
+# The same check on drawings of curves ending tangent on a straight valley or
+# the sheet's edge, too gentle for a 4-degree chord within the snap distance
+# (tangent_ends/: SVG arcs of R 100 and 200 mm on 100 and 400 mm sheets, at a
+# vertex, a dangling end, part-way along the line and on the edge; R 1000 mm
+# in 1 mm chords). Main's build lost the stretch the alongside rule moved onto
+# the line: 7 of the 8 files disagree there (-7.1% to -16.7% of the arc).
+add_test(NAME mesh.svg_lengths_tangent_ends
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/svg_lengths.py --mesh $<TARGET_FILE:curvefold-mesh>
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/svg_lengths_tangent_ends --tolerance 0.001
+          ${CMAKE_CURRENT_SOURCE_DIR}/tangent_ends
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(mesh.svg_lengths_tangent_ends PROPERTIES SKIP_RETURN_CODE 77 LABELS mesh)
