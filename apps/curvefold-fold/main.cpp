@@ -67,9 +67,11 @@ int main(int argc, char** argv) {
   app.add_option("--strain-bar", o.strain_bar,
                  "> 0: the back-off and the lag weigh a line's neighbourhood strain, projected to the schedule's "
                  "end at the rate it grew over the last two steps, against "
-                 "this bar instead of --hold-strain "
+                 "this bar "
                  "(lag beyond 3/4 of it; a line more than a step behind its schedule lags on beyond 1/2 and "
-                 "catches up below, its offset rising at most a step's advance a step); "
+                 "catches up below, its offset rising at most a step's advance a step); with --hold-strain > 0 "
+                 "a line within a step of its schedule also lags where its neighbourhood passes --hold-strain, "
+                 "and one behind is judged by the bar alone (--hold-strain 0: the bar alone); "
                  "0: the absolute --hold-strain rule")
       ->capture_default_str()
       ->check(non_negative());

@@ -126,7 +126,8 @@ constexpr const char* kBarLagText =
     "; hold_lag: it aims no further than the mean it reached in the last step plus this step's advance, "
     "lowered by half the advance after each round its projection stays beyond 3/4 of the bar; a line so "
     "strained when a step starts, or more than a step behind its schedule with its "
-    "projection beyond 1/2 of the bar, starts the step backed off so, and a line more than a step behind "
+    "projection beyond 1/2 of the bar (judged by the bar alone), starts the step backed off so, and a line "
+    "more than a step behind "
     "below that catches up, its offset rising by at most the step's advance a step)";
 
 namespace {
@@ -148,7 +149,11 @@ std::string hold_text(const FoldOptions& o) {
            "; a line whose raise left more stretch (sum of L0 strain^2 over the "
            "edges of the faces beside its hinges) than before the raise, with the "
            "peak strain there, projected to the schedule's end at the rate it grew "
-           "since the step before last, beyond 3/4 of strain_bar, goes back to the "
+           "since the step before last, beyond 3/4 of strain_bar" +
+           std::string(o.hold_strain > 0 ? " (or, for a line within a step of its schedule, with an edge "
+                                           "there strained beyond hold_strain)"
+                                         : "") +
+           ", goes back to the "
            "offset it held at the end of the last step and gets no more raises that "
            "step (hold_backed_off)" +
            (o.hold_lag ? kBarLagText : ")");

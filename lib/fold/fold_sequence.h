@@ -100,12 +100,20 @@ struct FoldOptions {
   /// than a step's advance behind its schedule keeps lagging while the
   /// projection stays above 1/2 of the bar (hysteresis), and below that it
   /// catches up: its offset rises by at most the step's advance a step.
+  /// With hold_strain > 0 as well (the default 1e-3), a line within a step
+  /// of its schedule also backs off and lags where its neighbourhood's peak
+  /// passes hold_strain, as under the absolute rule, and a line more than a
+  /// step behind is judged by the bar alone, so it is released once the
+  /// projection falls below 1/2 of the bar (the absolute rule releases it
+  /// only below hold_strain, which the lagging lines of Tri-Wing and
+  /// Sweet_Dreams never were again); hold_strain 0: the bar alone.
   /// 0: the absolute hold_strain rule, bit for bit. Off by default:
   /// measured on the corpus (3x the default edge, step 5, 480 CPU s) 0.01
   /// keeps Tri-Wing_Boomerang_Tiling's lines on schedule (a median 0.2°
   /// behind at 55°, max strain 0.386%; hold_strain: 21.6°, 0.232%) but
   /// leaves comet at 0.977% at 90° with its lines a median 13.9° behind
-  /// (hold_strain: 0.487%, 11.4°).
+  /// (hold_strain: 0.487%, 11.4°). Those figures are the bar alone; for
+  /// the bar with hold_strain see mean_hold.cpp (over_trigger).
   double strain_bar = 0;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a

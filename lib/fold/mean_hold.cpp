@@ -75,6 +75,7 @@ void MeanHold::start_step(int step, bool seed, primo::PrimoSolver& solver,
   m_lag.assign(n, 0.0);
   m_step_advance.assign(n, 0.0);
   m_catch_limit.assign(n, std::numeric_limits<double>::infinity());
+  m_behind.assign(n, false);
   std::vector<LineFigures> was;
   if (tracks_mean() && step > 0) {
     was = line_figures(m_mesh, m_units, m_lines, start_angles, m_schedule.crease_angles(step - 1));
@@ -167,6 +168,36 @@ bool MeanHold::strained(double peak, size_t l, double sched, double fraction) co
   return projected > fraction * m_strain_bar;
 }
 
+// Does a driving line, its neighbourhood's peak strain `peak` in a state
+// posed at |schedule| `sched`, trip the back-off and the lag: strained at
+// kLagTrigger (strained), or, with both FoldOptions::strain_bar and
+// hold_strain, a line within a step of its schedule (not m_behind) whose
+// peak is beyond hold_strain. So a line starts lagging as early as under
+// the absolute rule, and once behind it is judged by the bar alone
+// (released below kLagRelease of it, start_lagging).
+// Why (3x edge, --step 5, the corpus table's runs of 954d3d1): the
+// absolute rule (hold_strain 1e-3, strain_bar 0, what the table ran)
+// lags a line while its neighbourhood's peak is beyond hold_strain and
+// releases it only below that again; the lagging lines' peaks sat at
+// 0.13-0.17% (median, end of step) from 20 degrees to 90 on Tri-Wing and
+// Sweet_Dreams, flat while they lagged, a tenth of the 1% bar, so they
+// never came back (Tri-Wing: 83-109 of 119 lines backed off a step, their
+// median 34.0 degrees at 60, 34.2 at 90). Lowering a lagging line's aim
+// only while its peak rose over the step (a trial judged by its cost) was
+// measured and dropped: comet to 90 degrees nearly unchanged (0.698% against
+// 0.717%, lines 79.7 against 80.2 degrees), the synthetic sheets bit for bit.
+// With --strain-bar 0.01 (and hold_strain 1e-3), against the absolute
+// rule: comet at 90 degrees 0.742% (0.717%; the bar alone 0.977%), its
+// lines a median 83.8 degrees (80.2); Tri-Wing (folded to 60) 52.2 degrees
+// at 60, 0.379% (34.0, 0.377%); Sweet_Dreams at 90 30.0 degrees, 0.666%
+// (17.1, 0.369%; its worst step 0.886% at 85), mean 0.017% (0.009%).
+// Sweet_Dreams's sheet locks: pulled on schedule (hold_strain 0) its lines
+// reach 27.6 degrees at 30 with 1.14% (0.87% at 25, 2.36% at 45).
+bool MeanHold::over_trigger(double peak, size_t l, double sched) const {
+  if (strained(peak, l, sched, kLagTrigger)) return true;
+  return m_strain_bar > 0 && m_hold_strain > 0 && !m_behind[l] && peak > m_hold_strain;
+}
+
 // The offsets a line's hinges can aim at: |schedule| + offset within [0,
 // m_aim_limit] (see m_aim_limit).
 double MeanHold::bounded_offset(double offset, double scheduled_deg, size_t l) const {
@@ -256,7 +287,7 @@ bool MeanHold::back_off(const primo::PrimoSolver& solver, const std::vector<Line
     const auto [stretch, peak] = hold_stretch(X, l);
     const double s = figures[l].scheduled_deg;
     if (m_backed_off[l]) {
-      if (!m_hold_lag || !strained(peak, l, std::abs(s), kLagTrigger)) continue;
+      if (!m_hold_lag || !over_trigger(peak, l, std::abs(s))) continue;
       const double lowered = std::max(m_lag[l] - m_step_advance[l], m_offset[l] - m_step_advance[l] / 2);
       const double next = bounded_offset(lowered, s, l);
       // Only ever lowered (a tiny move would cost a round for nothing).
@@ -266,7 +297,7 @@ bool MeanHold::back_off(const primo::PrimoSolver& solver, const std::vector<Line
       }
       continue;
     }
-    if (!(stretch > m_prev_stretch[l] && strained(peak, l, std::abs(s), kLagTrigger))) continue;
+    if (!(stretch > m_prev_stretch[l] && over_trigger(peak, l, std::abs(s)))) continue;
     const double next = bounded_offset(m_hold_lag ? std::min(m_kept[l], m_lag[l]) : m_kept[l], s, l);
     moved = moved || next != m_offset[l];
     m_offset[l] = next;
@@ -292,10 +323,10 @@ bool MeanHold::back_off(const primo::PrimoSolver& solver, const std::vector<Line
 // 0.39 -> 2.89 degrees).
 // `figures`: the lines in that state against this step's schedule.
 // With FoldOptions::strain_bar the state is judged against the bar
-// (strained at kLagTrigger), and a line more than this step's advance
-// behind its schedule there keeps lagging while strained at kLagRelease;
-// below that it catches up, its offset at most this step's advance above
-// the last step's (m_catch_limit).
+// (strained at kLagTrigger; with hold_strain as well, over_trigger), and a
+// line more than this step's advance behind its schedule there keeps
+// lagging while strained at kLagRelease; below that it catches up, its
+// offset at most this step's advance above the last step's (m_catch_limit).
 // `was`: the same lines against the last step's schedule.
 std::vector<bool> MeanHold::start_lagging(const primo::PrimoSolver& solver,
                                           const std::vector<LineFigures>& figures,
@@ -306,17 +337,16 @@ std::vector<bool> MeanHold::start_lagging(const primo::PrimoSolver& solver,
   for (size_t l = 0; l < m_lines.size(); ++l) {
     if (!m_line_driving[l] || m_step_advance[l] == 0) continue;
     const double peak = hold_stretch(X, l).second, sched = std::abs(was[l].scheduled_deg);
-    bool lags = strained(peak, l, sched, kLagTrigger);
-    if (!lags && m_strain_bar > 0) {
+    const double reached = (figures[l].scheduled_deg < 0 ? -1 : 1) * was[l].mean_deg;
+    m_behind[l] = m_strain_bar > 0 && sched - reached > m_step_advance[l];
+    bool lags = over_trigger(peak, l, sched);
+    if (!lags && m_behind[l]) {
       // More than a step behind its schedule: keeps lagging while strained
       // at kLagRelease, catches up below it.
-      const double reached = (figures[l].scheduled_deg < 0 ? -1 : 1) * was[l].mean_deg;
-      if (sched - reached > m_step_advance[l]) {
-        lags = strained(peak, l, sched, kLagRelease);
-        if (!lags) {
-          m_catch_limit[l] = m_kept[l] + m_step_advance[l];
-          m_offset[l] = std::min(m_offset[l], m_catch_limit[l]);
-        }
+      lags = strained(peak, l, sched, kLagRelease);
+      if (!lags) {
+        m_catch_limit[l] = m_kept[l] + m_step_advance[l];
+        m_offset[l] = std::min(m_offset[l], m_catch_limit[l]);
       }
     }
     if (!lags) continue;

@@ -72,6 +72,7 @@ class MeanHold {
   void set_bar_basis(primo::PrimoSolver& solver, int step, const std::vector<primo::RigidMotion>& last,
                      const std::vector<primo::RigidMotion>& before);
   bool strained(double peak, size_t l, double sched, double fraction) const;
+  bool over_trigger(double peak, size_t l, double sched) const;
   double bounded_offset(double offset, double scheduled_deg, size_t l) const;
   void set_aim_limits(const std::vector<LineFigures>& figures);
   bool hold_means(const primo::PrimoSolver& solver, const std::vector<LineFigures>& figures);
@@ -120,6 +121,10 @@ class MeanHold {
   // Per line, within a step: the largest offset a line catching up may take
   // (FoldOptions::strain_bar; infinite for every other line).
   std::vector<double> m_catch_limit;
+  // Per line, within a step (FoldOptions::strain_bar): more than the step's
+  // advance behind its schedule in the state the last step ended in
+  // (start_lagging); such a line is judged by the bar alone (over_trigger).
+  std::vector<bool> m_behind;
   // Per line, within a step's hold rounds: the last round's offset (0 before
   // the first) and mean (NaN before the first), and the neighbourhood stretch before the round
   // of each line it raised (NaN for the others; back_off judges them).

@@ -122,13 +122,14 @@ FoldMesh valley_hub() {
 }
 
 struct Folded {
-  std::vector<Eigen::MatrixX3d> X;        // every step's positions
-  double strain_max = 0;                  // the last step's
-  double worst_aim = 0, least_aim = 180;  // over steps and driving lines: |schedule| + offset
-  int backed_off = 0;                     // line-steps the hold backed off for stretch
-  std::vector<LineFigures> last;          // the last step's lines
-  std::vector<double> step_strain;        // every step's max strain
-  std::vector<int> step_rounds;           // every step's hold rounds
+  std::vector<Eigen::MatrixX3d> X;              // every step's positions
+  double strain_max = 0;                        // the last step's
+  double worst_aim = 0, least_aim = 180;        // over steps and driving lines: |schedule| + offset
+  int backed_off = 0;                           // line-steps the hold backed off for stretch
+  std::vector<LineFigures> last;                // the last step's lines
+  std::vector<double> step_strain;              // every step's max strain
+  std::vector<int> step_rounds;                 // every step's hold rounds
+  std::vector<std::vector<double>> step_means;  // every step's line means, degrees
 };
 
 Folded fold(const FoldMesh& m, const FoldOptions& o) {
@@ -148,6 +149,8 @@ Folded fold(const FoldMesh& m, const FoldOptions& o) {
     f.strain_max = r.figures.strain_max;
     f.step_strain.push_back(r.figures.strain_max);
     f.step_rounds.push_back(r.hold_rounds);
+    f.step_means.emplace_back();
+    for (const LineFigures& L : r.lines) f.step_means.back().push_back(L.mean_deg);
     f.last = r.lines;
   }
   return f;
@@ -269,17 +272,18 @@ TEST(FoldHold, LinesBackedOffForStretchLagAndTheSheetStretchesLess) {
   }
 }
 
-// FoldOptions::strain_bar: the back-off and the lag weigh a line's stretch
-// against the bar. On the valley hub with stiff hinges (drive weight 100)
-// the sheet, held on schedule, ends far below the corpus bar of 1%: the
-// absolute rule (hold_strain 1e-3, strain_bar 0) still lags its lines well
-// behind, the bar rule keeps them on their schedule and the strain under
-// the bar.
+// FoldOptions::strain_bar alone (hold_strain 0): the back-off and the lag
+// weigh a line's stretch against the bar. On the valley hub with stiff
+// hinges (drive weight 100) the sheet, held on schedule, ends far below the
+// corpus bar of 1%: the absolute rule (hold_strain 1e-3, strain_bar 0)
+// still lags its lines well behind, the bar rule keeps them on their
+// schedule and the strain under the bar.
 TEST(FoldHold, UnderTheStrainBarLinesKeepTheirSchedule) {
   const FoldMesh m = valley_hub();
   FoldOptions o = all_driving_to_60();
   o.drive_weight = 100;
   o.strain_bar = 0.01;
+  o.hold_strain = 0;  // the bar alone
   const Folded barred = fold(m, o);
   o.strain_bar = 0;
   o.hold_strain = 1e-3;
@@ -295,7 +299,7 @@ TEST(FoldHold, UnderTheStrainBarLinesKeepTheirSchedule) {
   EXPECT_LE(barred.worst_aim, 180);
 }
 
-// Where holding the schedule would pass the bar, the lines lag and the
+// Where holding the schedule would pass the bar (alone, hold_strain 0), the lines lag and the
 // sheet stays under it: the hub and the crossing grid with stiff hinges
 // against a bar of 0.4%, which the hold that pulls whatever the stretch
 // passes on both.
@@ -305,6 +309,7 @@ TEST(FoldHold, WhereHoldingWouldPassTheStrainBarLinesLag) {
     FoldOptions o = all_driving_to_60();
     o.drive_weight = 100;
     o.strain_bar = 0.004;
+    o.hold_strain = 0;  // the bar alone
     const Folded barred = fold(m, o);
     o.strain_bar = 0;
     o.hold_strain = 0;
@@ -324,6 +329,77 @@ TEST(FoldHold, WhereHoldingWouldPassTheStrainBarLinesLag) {
   }
 }
 
+// A sequence restored after step `after` of one folded with `o` folds the
+// rest bit for bit as `whole`, which never stopped.
+void expect_resumes_exactly(const FoldMesh& m, const FoldOptions& o, const Folded& whole, int after) {
+  FoldSequence first(m, o);
+  for (int k = 0; k <= after; ++k) first.solve_step(k);
+  FoldSequence resumed(m, o);
+  resumed.restore(after, first.unit_motions(), first.previous_unit_motions(), first.drive_offsets(),
+                  first.previous_drive_offsets());
+  for (int k = after + 1; k <= resumed.last_step(); ++k) {
+    const StepResult r = resumed.solve_step(k);
+    EXPECT_TRUE((r.X.array() == whole.X[static_cast<size_t>(k)].array()).all()) << k;
+  }
+}
+
+// The fold of `o` pulled whatever the stretch (no back-off, no bar).
+Folded fold_pulled(const FoldMesh& m, FoldOptions o) {
+  o.strain_bar = 0;
+  o.hold_strain = 0;
+  return fold(m, o);
+}
+
+// The largest step-to-step advance of any line's mean, degrees.
+double largest_advance(const Folded& f) {
+  double most = 0;
+  for (size_t k = 1; k < f.step_means.size(); ++k)
+    for (size_t l = 0; l < f.step_means[k].size(); ++l)
+      most = std::max(most, std::abs(f.step_means[k][l]) - std::abs(f.step_means[k - 1][l]));
+  return most;
+}
+
+// With both FoldOptions::strain_bar and hold_strain a line lags as early as
+// under the absolute rule, but once more than a step behind it is judged by
+// the bar alone, and released: on the valley hub with stiff hinges (drive
+// weight 100, 10° steps) the absolute rule lags its lines from the first
+// step and never lets one gain on its schedule (no line's mean advances by
+// more than a step); under both, a line that fell behind catches up (a step
+// in which its mean advances more than the schedule), the lines end
+// further than under the absolute rule, and the sheet stays under the bar,
+// and under what it stretches to when the lines are pulled on schedule.
+TEST(FoldHold, LinesThatFellBehindAreReleasedUnderTheBar) {
+  const FoldMesh m = valley_hub();
+  FoldOptions o = all_driving_to_60();
+  o.drive_weight = 100;
+  const Folded absolute = fold(m, o);  // the default: the absolute rule
+  ASSERT_EQ(o.strain_bar, 0);
+  o.strain_bar = 0.01;  // both, hold_strain 1e-3
+  const Folded both = fold(m, o);
+  const Folded pulled = fold_pulled(m, o);
+  std::printf(
+      "valley hub to 60°: absolute rule %.2f° (largest advance %.2f°), max strain %.3g; with the bar 1%%: "
+      "%.2f° (%.2f°), %.3g; pulled %.2f°, %.3g\n",
+      mean_of_means(absolute), largest_advance(absolute), absolute.strain_max, mean_of_means(both),
+      largest_advance(both), both.strain_max, mean_of_means(pulled), pulled.strain_max);
+  // Not vacuous: the absolute rule lags and never releases a line.
+  ASSERT_GT(absolute.backed_off, 0);
+  ASSERT_LT(mean_of_means(absolute), 50);
+  ASSERT_LE(largest_advance(absolute), o.step_deg);
+  EXPECT_GT(both.backed_off, 0);
+  EXPECT_GT(largest_advance(both), o.step_deg);
+  EXPECT_GT(mean_of_means(both), mean_of_means(absolute));
+  for (size_t k = 0; k < both.step_strain.size(); ++k) {
+    EXPECT_LT(both.step_strain[k], 0.01) << k;
+    EXPECT_LE(both.step_strain[k], pulled.strain_max) << k;
+  }
+  EXPECT_GE(both.least_aim, 0);
+  EXPECT_LE(both.worst_aim, 180);
+  // Decided from the state a step starts in and the one before: restored
+  // after step 3 (the release comes at step 5), the rest folds bit for bit.
+  expect_resumes_exactly(m, o, both, 3);
+}
+
 // The bar rule decides from the state a step starts in and the one before
 // (the units' motions and the lines' offsets, what state.json carries): a
 // sequence restored after step 3 folds the rest bit for bit as one that
@@ -333,17 +409,10 @@ TEST(FoldHold, TheStrainBarRuleResumesExactly) {
   FoldOptions o = all_driving_to_60();
   o.drive_weight = 100;
   o.strain_bar = 0.004;
+  o.hold_strain = 0;  // the bar alone
   const Folded whole = fold(m, o);
   ASSERT_GT(whole.backed_off, 0);
-  FoldSequence first(m, o);
-  for (int k = 0; k <= 3; ++k) first.solve_step(k);
-  FoldSequence resumed(m, o);
-  resumed.restore(3, first.unit_motions(), first.previous_unit_motions(), first.drive_offsets(),
-                  first.previous_drive_offsets());
-  for (int k = 4; k <= resumed.last_step(); ++k) {
-    const StepResult r = resumed.solve_step(k);
-    EXPECT_TRUE((r.X.array() == whole.X[static_cast<size_t>(k)].array()).all()) << k;
-  }
+  expect_resumes_exactly(m, o, whole, 3);
 }
 
 }  // namespace
