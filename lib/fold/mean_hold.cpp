@@ -188,8 +188,9 @@ bool MeanHold::strained(double peak, size_t l, double sched, double fraction) co
 // 0.717%, lines 79.7 against 80.2 degrees), the synthetic sheets bit for bit.
 // With --strain-bar 0.01 (and hold_strain 1e-3), against the absolute
 // rule: comet at 90 degrees 0.742% (0.717%; the bar alone 0.977%), its
-// lines a median 83.8 degrees (80.2); Tri-Wing (folded to 60) 52.2 degrees
-// at 60, 0.379% (34.0, 0.377%); Sweet_Dreams at 90 30.0 degrees, 0.666%
+// lines a median 83.8 degrees (80.2); Tri-Wing at 90 71.5 degrees, 0.443%
+// (34.2, 0.502%), at 60 49.2, 0.260% (34.0, 0.377%), mean 0.0095% at 90
+// (0.0073%); Sweet_Dreams at 90 30.0 degrees, 0.666%
 // (17.1, 0.369%; its worst step 0.886% at 85), mean 0.017% (0.009%).
 // Sweet_Dreams's sheet locks: pulled on schedule (hold_strain 0) its lines
 // reach 27.6 degrees at 30 with 1.14% (0.87% at 25, 2.36% at 45).
