@@ -1,4 +1,5 @@
-// curvefold-bench-fold [--steps N] [--big-steps N]: folds a curved pleat (two
+// curvefold-bench-fold [--steps N] [--big-steps N] [--only-faces N] [--trace]:
+// folds a curved pleat (two
 // concentric arcs, valley and mountain) meshed to about 2.5k, 10k and 40k
 // triangles from 0° toward 90° and reports, per size, ms per 1° step,
 // iterations and numeric factorisations per step, and the mean time of one
@@ -6,6 +7,9 @@
 // baseline: a step costs step_over_factorization factorisations' worth of
 // time). The 40k sheet folds only the first --big-steps steps (default 10) to
 // keep the benchmark near ten minutes on two cores. Last line: JSON.
+// --only-faces N folds only the size whose target is N (2500, 10000 or 40000)
+// and prints no summary or JSON; --trace prints each solve (FoldOptions::trace,
+// as curvefold-fold --trace) to stderr, each line headed by the step.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,12 +33,18 @@ struct Figures {
   double final_strain_max = 0, final_error_mean = 0;
 };
 
-Figures fold(int target_faces, int steps) {
+Figures fold(int target_faces, int steps, bool trace) {
   const double r_in = 60, r_out = 180, span = 120;
   const auto [nr, na] = testing::arc_grid_for(target_faces, r_in, r_out, span);
   const FoldMesh mesh = fold_mesh_from_document(
       testing::arc_crease_sheet(nr, na, r_in, r_out, span, {{nr / 3, 'V'}, {2 * nr / 3, 'M'}}, 90), "pleat");
-  FoldSequence seq(mesh, FoldOptions{});
+  FoldOptions options;
+  int step = 0;
+  if (trace)
+    options.trace = [&](const std::string& line) {
+      std::fprintf(stderr, "[%d faces step %d] %s\n", target_faces, step, line.c_str());
+    };
+  FoldSequence seq(mesh, options);
   Figures f;
   f.faces = static_cast<int>(mesh.F.rows());
   f.steps = std::min(steps, seq.last_step());
@@ -42,6 +52,7 @@ Figures fold(int target_faces, int steps) {
   double seconds = 0, fact_s = 0;
   long iterations = 0, facts = 0;
   for (int k = 1; k <= f.steps; ++k) {
+    step = k;
     const StepResult r = seq.solve_step(k);
     seconds += r.seconds;
     iterations += r.iterations;
@@ -67,15 +78,27 @@ Figures fold(int target_faces, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 90, big_steps = 10;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--steps"))
-      steps = std::atoi(argv[i + 1]);
+  int steps = 90, big_steps = 10, only_faces = 0;
+  bool trace = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--trace"))
+      trace = true;
+    else if (i + 1 >= argc)
+      break;
+    else if (!std::strcmp(argv[i], "--only-faces"))
+      only_faces = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--big-steps"))
-      big_steps = std::atoi(argv[i + 1]);
+      big_steps = std::atoi(argv[++i]);
   }
   std::printf("fold benchmark: curved pleat, default options (1 deg steps)\n");
-  const Figures small = fold(2500, steps), mid = fold(10000, steps), big = fold(40000, big_steps);
+  if (only_faces) {
+    fold(only_faces, only_faces >= 40000 ? big_steps : steps, trace);
+    return 0;
+  }
+  const Figures small = fold(2500, steps, trace), mid = fold(10000, steps, trace),
+                big = fold(40000, big_steps, trace);
   // Growth of the time per step with size, least squares over the three sizes.
   const double xs[3] = {std::log(small.faces), std::log(mid.faces), std::log(big.faces)};
   const double ys[3] = {std::log(small.ms_per_step), std::log(mid.ms_per_step), std::log(big.ms_per_step)};
