@@ -16,7 +16,8 @@ constexpr int kChunk = 2;
 
 // One trace line for a solver call: step, phase, the largest vertex move, energies, the stop rule's
 // gain against its threshold, and per iteration λ / halvings / indefinite
-// pivots / factorisations.
+// pivots / factorisations / Newton decrement −gᵀu / the accepted step's system
+// (g Gauss–Newton, x exact Hessian, c clamped curvature).
 void trace_solve(const std::function<void(const std::string&)>& trace, int step, const std::string& phase,
                  const primo::SolveStats& st, double threshold, double moved_mm) {
   std::string line = "step " + std::to_string(step) + " " + phase + ": moved " + format_number(moved_mm) +
@@ -27,6 +28,7 @@ void trace_solve(const std::function<void(const std::string&)>& trace, int step,
   for (const primo::IterationStats& it : st.iterations)
     line += " [" + format_number(it.energy) + " l" + format_number(it.lambda) + " h" +
             std::to_string(it.halvings) + " i" + std::to_string(it.indefinite) + (it.refactored ? " f" : "") +
+            " d" + format_number(it.decrement) + " " + "gxc"[std::clamp(it.curvature, 0, 2)] +
             (it.secant_pairs > 0 ? " q" + std::to_string(it.secant_pairs) : "") +
             (it.anderson_columns > 0 ? " a" + std::to_string(it.anderson_columns) : "") + "]";
   trace(line);
