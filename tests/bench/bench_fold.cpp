@@ -81,16 +81,21 @@ int main(int argc, char** argv) {
   int steps = 90, big_steps = 10, only_faces = 0;
   bool trace = false;
   for (int i = 1; i < argc; ++i) {
+    const bool valued = i + 1 < argc;
     if (!std::strcmp(argv[i], "--trace"))
       trace = true;
-    else if (i + 1 >= argc)
-      break;
-    else if (!std::strcmp(argv[i], "--only-faces"))
+    else if (valued && !std::strcmp(argv[i], "--only-faces"))
       only_faces = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--steps"))
+    else if (valued && !std::strcmp(argv[i], "--steps"))
       steps = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--big-steps"))
+    else if (valued && !std::strcmp(argv[i], "--big-steps"))
       big_steps = std::atoi(argv[++i]);
+    else {
+      // An unknown option (or one without its value) ran the whole
+      // benchmark, some minutes, before it was refused.
+      std::fprintf(stderr, "usage: curvefold-bench-fold [--steps N] [--big-steps N] [--only-faces N] [--trace]\n");
+      return 2;
+    }
   }
   std::printf("fold benchmark: curved pleat, default options (1 deg steps)\n");
   if (only_faces) {
