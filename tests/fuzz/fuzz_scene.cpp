@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,6 +15,14 @@
 
 namespace {
 std::filesystem::path g_scene;
+
+// The folder goes when the run ends (libFuzzer exits through exit() at its
+// time or run limit), so smoke runs leave nothing in the temporary folder;
+// a crash keeps it beside the crash input.
+void remove_folder() {
+  std::error_code ignored;
+  std::filesystem::remove_all(g_scene.parent_path(), ignored);
+}
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -22,6 +31,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   std::ofstream(dir / "sheet.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
                                       "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
   g_scene = dir / "fuzz.json";
+  std::atexit(remove_folder);
   return 0;
 }
 
