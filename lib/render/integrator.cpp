@@ -325,22 +325,24 @@ struct Renderer::Impl {
     }
   }
 
-  // Ray origin moved off the surface at p (geometric normal n) to the side
-  // direction d leaves on, by a margin above single-precision hit error.
-  Eigen::Vector3d offset(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& d) const {
-    const double eps = 2e-5 * (p.cwiseAbs().maxCoeff() + 1e-3 * offset_scale);
-    return p + (d.dot(n) > 0 ? eps : -eps) * n;
+  // How far a ray origin at p moves off the surface along its normal: a
+  // margin above single-precision hit error.
+  double offset_margin(const Eigen::Vector3d& p) const {
+    return 2e-5 * (p.cwiseAbs().maxCoeff() + 1e-3 * offset_scale);
   }
 
   struct Surface {
     Eigen::Vector3d p, n;  // position, unit geometric (front) normal
     Eigen::Vector3d ns;    // unit shading normal, on n's side (n when flat)
     // Hanika's shading points: p moved onto the corners' tangent planes on
-    // the front side and on the back side (p when flat).
+    // the front side and on the back side (p when flat), and their offset
+    // margins (found once per hit, not once per ray leaving it).
     Eigen::Vector3d p_front, p_back;
+    double eps_front = 0, eps_back = 0;
     Eigen::Vector2d uv{0, 0};
     int material = 0;
     bool has_uv = false;
+    bool smooth = false;  // ns differs from n
   };
 
   // Hanika, "Hacking the shadow terminator" (Ray Tracing Gems II, 2021): the
@@ -387,10 +389,15 @@ struct Renderer::Impl {
       const double len = ns.norm();
       if (len > 1e-6 && ns.dot(t.n) > 0) {
         sf.ns = ns / len;
+        sf.smooth = true;
         sf.p_front = shading_point(t, cn, b0, h.u, h.v, sf.p, 1);
         sf.p_back = shading_point(t, cn, b0, h.u, h.v, sf.p, -1);
+        sf.eps_front = offset_margin(sf.p_front);
+        sf.eps_back = offset_margin(sf.p_back);
+        return sf;
       }
     }
+    sf.eps_front = sf.eps_back = offset_margin(sf.p);
     return sf;
   }
 
@@ -495,15 +502,17 @@ struct Renderer::Impl {
     // sides contributes nothing, so no light leaks through the sheet.
     const double wo_g = -d.dot(sf.n);
     if (wo_g == 0) return false;
-    const Frame frame((-d).dot(sf.ns) * wo_g > 0 ? sf.ns : sf.n);
+    const Frame frame(sf.smooth && (-d).dot(sf.ns) * wo_g > 0 ? sf.ns : sf.n);
     const Eigen::Vector3d wo = frame.to_local(-d);
     if (wo.z() == 0) return false;
     auto consistent = [&](const Eigen::Vector3d& w_world, const Eigen::Vector3d& w_local) {
       return w_world.dot(sf.n) * w_local.z() > 0;
     };
-    // The origin for rays leaving towards direction v (Hanika's point on v's side).
-    auto origin = [&](const Eigen::Vector3d& v) {
-      return offset(v.dot(sf.n) > 0 ? sf.p_front : sf.p_back, sf.n, v);
+    // The origin for rays leaving towards direction v: Hanika's point on v's
+    // side, moved off the surface to that side.
+    auto origin = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+      if (v.dot(sf.n) > 0) return sf.p_front + sf.eps_front * sf.n;
+      return sf.p_back + (-sf.eps_back) * sf.n;
     };
     HitBsdf& bsdf = w.bsdf;
     bsdf_at(sf, wo.z() > 0, bsdf);

@@ -127,11 +127,14 @@ class Lights {
 inline std::optional<LightSample> Lights::sample(const Eigen::Vector3d& p, double u_choice,
                                                  const Eigen::Vector2d& u) const {
   if (m_entries.empty()) return std::nullopt;
+  // The entry whose cdf interval holds u_choice (in [0, 1)): how many of the
+  // inner bounds it has passed, counted without branches (the same entry
+  // as a bisection; a handful of lights).
   const size_t n = m_entries.size();
-  const size_t k = static_cast<size_t>(std::upper_bound(m_choice_cdf.begin(), m_choice_cdf.end(), u_choice) -
-                                       m_choice_cdf.begin()) -
-                   1;
-  const Entry& e = m_entries[std::min(n - 1, k)];
+  const double* cdf = m_choice_cdf.data();
+  size_t k = 0;
+  for (size_t i = 1; i < n; ++i) k += cdf[i] <= u_choice;
+  const Entry& e = m_entries[k];
   if (e.kind != Kind::kQuad) return sample_distant(e, u);
   const auto& q = m_quads[static_cast<size_t>(e.index)];
   const Eigen::Vector3d x = q.corner + u.x() * q.u + u.y() * q.v;
