@@ -66,18 +66,32 @@ struct Frame {
   Eigen::Vector3d to_world(const Eigen::Vector3d& w) const { return w.x() * s + w.y() * t + w.z() * n; }
 };
 
-// The BSDF at one hit, built in place (no allocation per hit).
+// The BSDF at one hit, built in place (no allocation per hit). A Lambertian
+// one is called directly, inline, not through the interface.
 class HitBsdf {
  public:
-  const Bsdf& get() const { return *m_bsdf; }
-  void use(const Bsdf* bsdf) { m_bsdf = bsdf; }
-  void diffuse(const Color& albedo) { m_bsdf = &m_diffuse.emplace(albedo); }
-  void paper(const PaperParams& p) { m_bsdf = &m_paper.emplace(p); }
+  void use(const Bsdf* bsdf, const DiffuseBsdf* lambert) {
+    m_bsdf = bsdf;
+    m_lambert = lambert;
+  }
+  void diffuse(const Color& albedo) { m_bsdf = m_lambert = &m_diffuse.emplace(albedo); }
+  void paper(const PaperParams& p) {
+    m_bsdf = &m_paper.emplace(p);
+    m_lambert = nullptr;
+  }
+  Color albedo(const Eigen::Vector3d& wo) const { return m_lambert ? m_lambert->albedo(wo) : m_bsdf->albedo(wo); }
+  Color eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
+    return m_lambert ? m_lambert->eval_pdf(wo, wi, pdf) : m_bsdf->eval_pdf(wo, wi, pdf);
+  }
+  std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, double u_lobe, const Eigen::Vector2d& u) const {
+    return m_lambert ? m_lambert->sample(wo, u_lobe, u) : m_bsdf->sample(wo, u_lobe, u);
+  }
 
  private:
   std::optional<DiffuseBsdf> m_diffuse;
   std::optional<PaperBsdf> m_paper;
   const Bsdf* m_bsdf = nullptr;
+  const DiffuseBsdf* m_lambert = nullptr;  // m_bsdf when it is Lambertian
 };
 
 // Restores the caller's MXCSR after a tile: denormals flushed to zero inside
@@ -161,7 +175,8 @@ struct Renderer::Impl {
   std::vector<int> geometry_material;
   // Untextured materials are the same BSDF at every hit: built once.
   std::vector<std::unique_ptr<Bsdf>> fixed_bsdf;
-  double offset_scale;  // self-intersection offsets grow with coordinates
+  std::vector<const DiffuseBsdf*> fixed_lambert;  // per material: fixed_bsdf's when Lambertian
+  double offset_scale;                            // self-intersection offsets grow with coordinates
   PixelSampler::SeedKey seed_key;
   // Pixels some camera ray of which may meet a triangle (row-major over
   // the film); empty with a thin lens or a triangle reaching behind the eye:
@@ -305,12 +320,16 @@ struct Renderer::Impl {
     }
     accel.commit();
     for (const MaterialDesc& m : s.materials) {
-      if (textured(m))
+      fixed_lambert.push_back(nullptr);
+      if (textured(m)) {
         fixed_bsdf.push_back(nullptr);
-      else if (m.type == MaterialDesc::Type::kDiffuse)
-        fixed_bsdf.push_back(std::make_unique<DiffuseBsdf>(m.albedo));
-      else
+      } else if (m.type == MaterialDesc::Type::kDiffuse) {
+        auto lambert = std::make_unique<DiffuseBsdf>(m.albedo);
+        fixed_lambert.back() = lambert.get();
+        fixed_bsdf.push_back(std::move(lambert));
+      } else {
         fixed_bsdf.push_back(std::make_unique<PaperBsdf>(m.paper));
+      }
     }
     offset_scale = s.bounds_center.cwiseAbs().maxCoeff() + s.bounds_radius;
     seed_key = PixelSampler::seed_key(s.film.seed);
@@ -402,11 +421,12 @@ struct Renderer::Impl {
   }
 
   void bsdf_at(const Surface& sf, bool front_side, HitBsdf& out) const {
-    if (const Bsdf* fixed = fixed_bsdf[static_cast<size_t>(sf.material)].get()) {
-      out.use(fixed);
+    const size_t material = static_cast<size_t>(sf.material);
+    if (const Bsdf* fixed = fixed_bsdf[material].get()) {
+      out.use(fixed, fixed_lambert[material]);
       return;
     }
-    const MaterialDesc& m = scene.materials[static_cast<size_t>(sf.material)];
+    const MaterialDesc& m = scene.materials[material];
     if (m.type == MaterialDesc::Type::kDiffuse) {
       Color a = m.albedo;
       const Texture* tex = front_side ? m.front_texture.get() : m.back_texture.get();
@@ -517,7 +537,7 @@ struct Renderer::Impl {
     HitBsdf& bsdf = w.bsdf;
     bsdf_at(sf, wo.z() > 0, bsdf);
     if (p.bounce == 0) {
-      p.aov.albedo = bsdf.get().albedo(wo);
+      p.aov.albedo = bsdf.albedo(wo);
       p.aov.normal = wo.z() > 0 ? frame.n : Eigen::Vector3d(-frame.n);
     }
     if (p.bounce >= scene.film.max_depth) return false;
@@ -528,8 +548,8 @@ struct Renderer::Impl {
       if (const auto ls = lights.sample(sf.p, uc, ul)) {
         const Eigen::Vector3d wi = frame.to_local(ls->wi);
         double bsdf_pdf = 0;
-        const Color f = consistent(ls->wi, wi) ? Color(bsdf.get().eval_pdf(wo, wi, bsdf_pdf) * std::abs(wi.z()))
-                                               : Color::Zero();
+        const Color f =
+            consistent(ls->wi, wi) ? Color(bsdf.eval_pdf(wo, wi, bsdf_pdf) * std::abs(wi.z())) : Color::Zero();
         if ((f > 0).any()) {
           // Aimed at the sampled light point itself from the moved origin:
           // stopping short along ls->wi instead can overshoot the light's
@@ -558,7 +578,7 @@ struct Renderer::Impl {
 
     const double ulobe = p.rng.next();
     const Eigen::Vector2d ud = p.rng.next2();
-    const auto bs = bsdf.get().sample(wo, ulobe, ud);
+    const auto bs = bsdf.sample(wo, ulobe, ud);
     if (!bs || !(bs->pdf > 0) || !bs->weight.allFinite()) return false;
     p.d = frame.to_world(bs->wi).normalized();
     if (!consistent(p.d, bs->wi)) return false;
