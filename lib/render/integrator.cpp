@@ -381,7 +381,10 @@ struct Renderer::Impl {
     return b0 * lifted(t.v0, cn.n0) + b1 * lifted(t.v1, cn.n1) + b2 * lifted(t.v2, cn.n2);
   }
 
-  Surface surface(const RayHit& h) const {
+  // The hit's surface. Inline in shade(), its one caller (GCC kept it out of
+  // line; inline, the Surface is not stored and reloaded: measured 0.8 % fewer
+  // instructions on the paper scene, 1.2 % on the Lambertian one).
+  [[gnu::always_inline]] Surface surface(const RayHit& h) const {
     Surface sf;
     const size_t g = static_cast<size_t>(h.geometry);
     const Triangle& t = tris[g][static_cast<size_t>(h.primitive)];
