@@ -227,6 +227,13 @@ double PaperBsdf::pdf_lobe(Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Ve
 
 std::optional<Eigen::Vector3d> PaperBsdf::sample_lobe(Lobe lobe, const Eigen::Vector3d& wo,
                                                       const Eigen::Vector2d& u) const {
+  return lobe_direction(lobe, wo, u);
+}
+
+// Inline in sample() (measured: fewer instructions than GCC's own choice
+// to call it; the same for eval_pdf(at_wo, ...) below).
+[[gnu::always_inline]] inline std::optional<Eigen::Vector3d> PaperBsdf::lobe_direction(
+    Lobe lobe, const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const {
   if (wo.z() == 0) return std::nullopt;
   const int so = side_of(wo);
   const Optics& o = m_table->key;
@@ -328,9 +335,9 @@ Color PaperBsdf::eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, 
 
 // eval(), and with pdf also mixture_pdf() into *pdf (the same expressions):
 // wo's cell and lookups from at_wo, wi's and the face's GGX half vector
-// computed once.
-Color PaperBsdf::eval_pdf(const WoTerms& at_wo, const Eigen::Vector3d& wo, const Eigen::Vector3d& wi,
-                          double* pdf) const {
+// computed once. Inline in its callers (measured, as lobe_direction()).
+[[gnu::always_inline]] inline Color PaperBsdf::eval_pdf(const WoTerms& at_wo, const Eigen::Vector3d& wo,
+                                                        const Eigen::Vector3d& wi, double* pdf) const {
   if (pdf) *pdf = 0;
   if (wo.z() == 0 || wi.z() == 0) return Color::Zero();
   const int so = side_of(wo), si = side_of(wi);
@@ -392,7 +399,7 @@ std::optional<BsdfSample> PaperBsdf::sample(const Eigen::Vector3d& wo, double u_
     if (u_lobe < acc) break;
   }
   if (lobe < 0) return std::nullopt;
-  const auto wi = sample_lobe(Lobe(lobe), wo, u);
+  const auto wi = lobe_direction(Lobe(lobe), wo, u);
   if (!wi || wi->z() == 0) return std::nullopt;
   BsdfSample s;
   s.wi = *wi;

@@ -83,6 +83,9 @@ class PaperBsdf final : public Bsdf {
   double diffuse_transmittance() const { return m_Td; }
 
  private:
+  // sample_lobe(), inline in sample().
+  std::optional<Eigen::Vector3d> lobe_direction(Lobe lobe, const Eigen::Vector3d& wo,
+                                                const Eigen::Vector2d& u) const;
   // Bilinear lookup in a [τ][μ] table at this BSDF's τ.
   double table_value(const std::vector<double>& values, double mu) const;
   double table_value(const std::vector<double>& values, detail::MuCell c) const;
