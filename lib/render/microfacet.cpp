@@ -11,23 +11,6 @@
 
 namespace cf::render {
 
-GgxReflection::GgxReflection(double alpha, double eta) : m_alpha(std::clamp(alpha, 1e-3, 1.0)), m_eta(eta) {}
-
-double GgxReflection::distribution(const Eigen::Vector3d& h) const {
-  const double c2 = h.z() * h.z();
-  if (c2 <= 0) return 0;
-  const double a2 = m_alpha * m_alpha;
-  const double d = c2 * (a2 - 1) + 1;
-  return a2 / (std::numbers::pi * d * d);
-}
-
-double GgxReflection::smith_lambda(const Eigen::Vector3d& w) const {
-  const double c2 = w.z() * w.z();
-  if (c2 <= 0) return 1e30;
-  const double t2 = std::max(0.0, 1 - c2) / c2;
-  return 0.5 * (-1 + std::sqrt(1 + m_alpha * m_alpha * t2));
-}
-
 double GgxReflection::eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
   if (wo.z() <= 0 || wi.z() <= 0) return 0;
   const Eigen::Vector3d h = (wo + wi).normalized();
@@ -45,17 +28,6 @@ double GgxReflection::pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) 
   // reflection Jacobian 1 / (4 wo·h) cancels wo·h.
   const double G1 = 1 / (1 + smith_lambda(wo));
   return G1 * distribution(h) / (4 * wo.z());
-}
-
-double GgxReflection::eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
-  pdf = 0;
-  if (wo.z() <= 0 || wi.z() <= 0) return 0;
-  const Eigen::Vector3d h = (wo + wi).normalized();
-  const double D = distribution(h), lambda_o = smith_lambda(wo);
-  pdf = 1 / (1 + lambda_o) * D / (4 * wo.z());
-  const double F = fresnel_dielectric(wo.dot(h), m_eta);
-  const double G2 = 1 / (1 + lambda_o + smith_lambda(wi));
-  return F * D * G2 / (4 * wo.z() * wi.z());
 }
 
 Eigen::Vector3d GgxReflection::visible_normal(const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const {

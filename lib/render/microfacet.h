@@ -5,7 +5,12 @@
 // z is the face normal, both directions on the z > 0 side.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <optional>
+
+#include "render/fresnel.h"
 
 namespace cf::render {
 
@@ -35,6 +40,36 @@ class GgxReflection {
   Eigen::Vector3d visible_normal(const Eigen::Vector3d& wo, const Eigen::Vector2d& u) const;
   double m_alpha, m_eta;
 };
+
+// Inline: the paper BSDF evaluates a face at every light sample and bounce.
+inline GgxReflection::GgxReflection(double alpha, double eta)
+    : m_alpha(std::clamp(alpha, 1e-3, 1.0)), m_eta(eta) {}
+
+inline double GgxReflection::distribution(const Eigen::Vector3d& h) const {
+  const double c2 = h.z() * h.z();
+  if (c2 <= 0) return 0;
+  const double a2 = m_alpha * m_alpha;
+  const double d = c2 * (a2 - 1) + 1;
+  return a2 / (std::numbers::pi * d * d);
+}
+
+inline double GgxReflection::smith_lambda(const Eigen::Vector3d& w) const {
+  const double c2 = w.z() * w.z();
+  if (c2 <= 0) return 1e30;
+  const double t2 = std::max(0.0, 1 - c2) / c2;
+  return 0.5 * (-1 + std::sqrt(1 + m_alpha * m_alpha * t2));
+}
+
+inline double GgxReflection::eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
+  pdf = 0;
+  if (wo.z() <= 0 || wi.z() <= 0) return 0;
+  const Eigen::Vector3d h = (wo + wi).normalized();
+  const double D = distribution(h), lambda_o = smith_lambda(wo);
+  pdf = 1 / (1 + lambda_o) * D / (4 * wo.z());
+  const double F = fresnel_dielectric(wo.dot(h), m_eta);
+  const double G2 = 1 / (1 + lambda_o + smith_lambda(wi));
+  return F * D * G2 / (4 * wo.z() * wi.z());
+}
 
 /// Directional albedo ∫ f cos θi dωi of GgxReflection(alpha, eta) at cos θo = mu
 /// by a midpoint rule over the visible-normal square (n × n points; the error
