@@ -66,18 +66,32 @@ struct Frame {
   Eigen::Vector3d to_world(const Eigen::Vector3d& w) const { return w.x() * s + w.y() * t + w.z() * n; }
 };
 
-// The BSDF at one hit, built in place (no allocation per hit).
+// The BSDF at one hit, built in place (no allocation per hit). A Lambertian
+// one is called directly, inline, not through the interface.
 class HitBsdf {
  public:
-  const Bsdf& get() const { return *m_bsdf; }
-  void use(const Bsdf* bsdf) { m_bsdf = bsdf; }
-  void diffuse(const Color& albedo) { m_bsdf = &m_diffuse.emplace(albedo); }
-  void paper(const PaperParams& p) { m_bsdf = &m_paper.emplace(p); }
+  void use(const Bsdf* bsdf, const DiffuseBsdf* lambert) {
+    m_bsdf = bsdf;
+    m_lambert = lambert;
+  }
+  void diffuse(const Color& albedo) { m_bsdf = m_lambert = &m_diffuse.emplace(albedo); }
+  void paper(const PaperParams& p) {
+    m_bsdf = &m_paper.emplace(p);
+    m_lambert = nullptr;
+  }
+  Color albedo(const Eigen::Vector3d& wo) const { return m_lambert ? m_lambert->albedo(wo) : m_bsdf->albedo(wo); }
+  Color eval_pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, double& pdf) const {
+    return m_lambert ? m_lambert->eval_pdf(wo, wi, pdf) : m_bsdf->eval_pdf(wo, wi, pdf);
+  }
+  std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, double u_lobe, const Eigen::Vector2d& u) const {
+    return m_lambert ? m_lambert->sample(wo, u_lobe, u) : m_bsdf->sample(wo, u_lobe, u);
+  }
 
  private:
   std::optional<DiffuseBsdf> m_diffuse;
   std::optional<PaperBsdf> m_paper;
   const Bsdf* m_bsdf = nullptr;
+  const DiffuseBsdf* m_lambert = nullptr;  // m_bsdf when it is Lambertian
 };
 
 // Restores the caller's MXCSR after a tile: denormals flushed to zero inside
@@ -161,7 +175,8 @@ struct Renderer::Impl {
   std::vector<int> geometry_material;
   // Untextured materials are the same BSDF at every hit: built once.
   std::vector<std::unique_ptr<Bsdf>> fixed_bsdf;
-  double offset_scale;  // self-intersection offsets grow with coordinates
+  std::vector<const DiffuseBsdf*> fixed_lambert;  // per material: fixed_bsdf's when Lambertian
+  double offset_scale;                            // self-intersection offsets grow with coordinates
   PixelSampler::SeedKey seed_key;
   // Pixels some camera ray of which may meet a triangle (row-major over
   // the film); empty with a thin lens or a triangle reaching behind the eye:
@@ -305,12 +320,16 @@ struct Renderer::Impl {
     }
     accel.commit();
     for (const MaterialDesc& m : s.materials) {
-      if (textured(m))
+      fixed_lambert.push_back(nullptr);
+      if (textured(m)) {
         fixed_bsdf.push_back(nullptr);
-      else if (m.type == MaterialDesc::Type::kDiffuse)
-        fixed_bsdf.push_back(std::make_unique<DiffuseBsdf>(m.albedo));
-      else
+      } else if (m.type == MaterialDesc::Type::kDiffuse) {
+        auto lambert = std::make_unique<DiffuseBsdf>(m.albedo);
+        fixed_lambert.back() = lambert.get();
+        fixed_bsdf.push_back(std::move(lambert));
+      } else {
         fixed_bsdf.push_back(std::make_unique<PaperBsdf>(m.paper));
+      }
     }
     offset_scale = s.bounds_center.cwiseAbs().maxCoeff() + s.bounds_radius;
     seed_key = PixelSampler::seed_key(s.film.seed);
@@ -325,22 +344,24 @@ struct Renderer::Impl {
     }
   }
 
-  // Ray origin moved off the surface at p (geometric normal n) to the side
-  // direction d leaves on, by a margin above single-precision hit error.
-  Eigen::Vector3d offset(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& d) const {
-    const double eps = 2e-5 * (p.cwiseAbs().maxCoeff() + 1e-3 * offset_scale);
-    return p + (d.dot(n) > 0 ? eps : -eps) * n;
+  // How far a ray origin at p moves off the surface along its normal: a
+  // margin above single-precision hit error.
+  double offset_margin(const Eigen::Vector3d& p) const {
+    return 2e-5 * (p.cwiseAbs().maxCoeff() + 1e-3 * offset_scale);
   }
 
   struct Surface {
     Eigen::Vector3d p, n;  // position, unit geometric (front) normal
     Eigen::Vector3d ns;    // unit shading normal, on n's side (n when flat)
     // Hanika's shading points: p moved onto the corners' tangent planes on
-    // the front side and on the back side (p when flat).
+    // the front side and on the back side (p when flat), and their offset
+    // margins (found once per hit, not once per ray leaving it).
     Eigen::Vector3d p_front, p_back;
+    double eps_front = 0, eps_back = 0;
     Eigen::Vector2d uv{0, 0};
     int material = 0;
     bool has_uv = false;
+    bool smooth = false;  // ns differs from n
   };
 
   // Hanika, "Hacking the shadow terminator" (Ray Tracing Gems II, 2021): the
@@ -360,7 +381,10 @@ struct Renderer::Impl {
     return b0 * lifted(t.v0, cn.n0) + b1 * lifted(t.v1, cn.n1) + b2 * lifted(t.v2, cn.n2);
   }
 
-  Surface surface(const RayHit& h) const {
+  // The hit's surface. Inline in shade(), its one caller (GCC kept it out of
+  // line; inline, the Surface is not stored and reloaded: measured 0.8 % fewer
+  // instructions on the paper scene, 1.2 % on the Lambertian one).
+  [[gnu::always_inline]] Surface surface(const RayHit& h) const {
     Surface sf;
     const size_t g = static_cast<size_t>(h.geometry);
     const Triangle& t = tris[g][static_cast<size_t>(h.primitive)];
@@ -387,19 +411,25 @@ struct Renderer::Impl {
       const double len = ns.norm();
       if (len > 1e-6 && ns.dot(t.n) > 0) {
         sf.ns = ns / len;
+        sf.smooth = true;
         sf.p_front = shading_point(t, cn, b0, h.u, h.v, sf.p, 1);
         sf.p_back = shading_point(t, cn, b0, h.u, h.v, sf.p, -1);
+        sf.eps_front = offset_margin(sf.p_front);
+        sf.eps_back = offset_margin(sf.p_back);
+        return sf;
       }
     }
+    sf.eps_front = sf.eps_back = offset_margin(sf.p);
     return sf;
   }
 
   void bsdf_at(const Surface& sf, bool front_side, HitBsdf& out) const {
-    if (const Bsdf* fixed = fixed_bsdf[static_cast<size_t>(sf.material)].get()) {
-      out.use(fixed);
+    const size_t material = static_cast<size_t>(sf.material);
+    if (const Bsdf* fixed = fixed_bsdf[material].get()) {
+      out.use(fixed, fixed_lambert[material]);
       return;
     }
-    const MaterialDesc& m = scene.materials[static_cast<size_t>(sf.material)];
+    const MaterialDesc& m = scene.materials[material];
     if (m.type == MaterialDesc::Type::kDiffuse) {
       Color a = m.albedo;
       const Texture* tex = front_side ? m.front_texture.get() : m.back_texture.get();
@@ -495,20 +525,22 @@ struct Renderer::Impl {
     // sides contributes nothing, so no light leaks through the sheet.
     const double wo_g = -d.dot(sf.n);
     if (wo_g == 0) return false;
-    const Frame frame((-d).dot(sf.ns) * wo_g > 0 ? sf.ns : sf.n);
+    const Frame frame(sf.smooth && (-d).dot(sf.ns) * wo_g > 0 ? sf.ns : sf.n);
     const Eigen::Vector3d wo = frame.to_local(-d);
     if (wo.z() == 0) return false;
     auto consistent = [&](const Eigen::Vector3d& w_world, const Eigen::Vector3d& w_local) {
       return w_world.dot(sf.n) * w_local.z() > 0;
     };
-    // The origin for rays leaving towards direction v (Hanika's point on v's side).
-    auto origin = [&](const Eigen::Vector3d& v) {
-      return offset(v.dot(sf.n) > 0 ? sf.p_front : sf.p_back, sf.n, v);
+    // The origin for rays leaving towards direction v: Hanika's point on v's
+    // side, moved off the surface to that side.
+    auto origin = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+      if (v.dot(sf.n) > 0) return sf.p_front + sf.eps_front * sf.n;
+      return sf.p_back + (-sf.eps_back) * sf.n;
     };
     HitBsdf& bsdf = w.bsdf;
     bsdf_at(sf, wo.z() > 0, bsdf);
     if (p.bounce == 0) {
-      p.aov.albedo = bsdf.get().albedo(wo);
+      p.aov.albedo = bsdf.albedo(wo);
       p.aov.normal = wo.z() > 0 ? frame.n : Eigen::Vector3d(-frame.n);
     }
     if (p.bounce >= scene.film.max_depth) return false;
@@ -519,8 +551,8 @@ struct Renderer::Impl {
       if (const auto ls = lights.sample(sf.p, uc, ul)) {
         const Eigen::Vector3d wi = frame.to_local(ls->wi);
         double bsdf_pdf = 0;
-        const Color f = consistent(ls->wi, wi) ? Color(bsdf.get().eval_pdf(wo, wi, bsdf_pdf) * std::abs(wi.z()))
-                                               : Color::Zero();
+        const Color f =
+            consistent(ls->wi, wi) ? Color(bsdf.eval_pdf(wo, wi, bsdf_pdf) * std::abs(wi.z())) : Color::Zero();
         if ((f > 0).any()) {
           // Aimed at the sampled light point itself from the moved origin:
           // stopping short along ls->wi instead can overshoot the light's
@@ -549,7 +581,7 @@ struct Renderer::Impl {
 
     const double ulobe = p.rng.next();
     const Eigen::Vector2d ud = p.rng.next2();
-    const auto bs = bsdf.get().sample(wo, ulobe, ud);
+    const auto bs = bsdf.sample(wo, ulobe, ud);
     if (!bs || !(bs->pdf > 0) || !bs->weight.allFinite()) return false;
     p.d = frame.to_world(bs->wi).normalized();
     if (!consistent(p.d, bs->wi)) return false;
