@@ -9,7 +9,8 @@
 // deform(k) call; PriMo: one iteration per solve(), the check off the clock).
 // Sizes of about 2k, 8k and 32k faces; the last line is the JSON summary of
 // every task and size. --trace prints PriMo's reference iterations (energy,
-// Newton decrement, step size, factorisations).
+// Newton decrement, step size, factorisations). Options are checked before
+// any work (--help lists them); a bad one is a line on stderr and exit 2.
 //
 // A benchmark, not a test: only curvefold's benchmarks may see CGAL outside
 // lib/mesh, and this one does so to measure the baseline in the same run.
@@ -20,11 +21,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "common/app_main.h"
+#include "common/option_checks.h"
 #include "deform/demo_meshes.h"
 #include "primo/primo_solver.h"
 #include "util/number_format.h"
@@ -273,24 +275,9 @@ void print_outcome(const char* name, const Outcome& o) {
       o.reference_converged ? ", converged" : ", NOT converged (iteration cap or time budget)");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::string> tasks = {"bend", "twist"};
-  long long max_faces = 1LL << 40;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--trace")
-      g_trace = true;
-    else if (arg == "--task" && i + 1 < argc)
-      tasks = {argv[++i]};
-    else if (arg == "--max-faces" && i + 1 < argc)
-      max_faces = std::atoll(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: curvefold-bench-deform [--task bend|twist] [--max-faces N] [--trace]\n");
-      return 2;
-    }
-  }
+// The whole benchmark over `tasks` (bend, twist) and the bars of at most
+// `max_faces` faces: exit status 0.
+int deform_bench(const std::vector<std::string>& tasks, long long max_faces) {
   const std::vector<Eigen::Vector3i> sizes = {{50, 5, 5}, {100, 10, 10}, {200, 20, 20}};
   std::string runs;
   double worst = 0;
@@ -352,4 +339,21 @@ int main(int argc, char** argv) {
       "\"runs\":[%s]}\n",
       num(worst).c_str(), all_converged ? "true" : "false", runs.c_str());
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"PriMo against CGAL's ARAP and SRE_ARAP on bending and twisting bars; the last line is JSON."};
+  std::string task;
+  long long max_faces = 1LL << 40;
+  app.add_option("--task", task, "run only this task (default: bend, then twist)")
+      ->check(CLI::IsMember({"bend", "twist"}));
+  app.add_option("--max-faces", max_faces, "skip the bars of more faces (they have 2.1k, 8.4k and 33.6k)")
+      ->check(cf::app::integer_in(1, 1LL << 40));
+  app.add_flag("--trace", g_trace, "print PriMo's reference iterations (energy, decrement, step, factorisations)");
+  return cf::app::run_app("curvefold-bench-deform", app, argc, argv, [&] {
+    return deform_bench(task.empty() ? std::vector<std::string>{"bend", "twist"} : std::vector<std::string>{task},
+                        max_faces);
+  });
 }

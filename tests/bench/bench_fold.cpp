@@ -10,14 +10,16 @@
 // --only-faces N folds only the size whose target is N (2500, 10000 or 40000)
 // and prints no summary or JSON; --trace prints each solve (FoldOptions::trace,
 // as curvefold-fold --trace) to stderr, each line headed by the step.
+// Options are checked before any work (--help lists them); a bad one is a
+// line on stderr and exit 2.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
+#include "common/app_main.h"
+#include "common/option_checks.h"
 #include "fold/fold_sequence.h"
 #include "fold_test_meshes.h"
 #include "util/number_format.h"
@@ -75,28 +77,8 @@ Figures fold(int target_faces, int steps, bool trace) {
   return f;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  int steps = 90, big_steps = 10, only_faces = 0;
-  bool trace = false;
-  for (int i = 1; i < argc; ++i) {
-    const bool valued = i + 1 < argc;
-    if (!std::strcmp(argv[i], "--trace"))
-      trace = true;
-    else if (valued && !std::strcmp(argv[i], "--only-faces"))
-      only_faces = std::atoi(argv[++i]);
-    else if (valued && !std::strcmp(argv[i], "--steps"))
-      steps = std::atoi(argv[++i]);
-    else if (valued && !std::strcmp(argv[i], "--big-steps"))
-      big_steps = std::atoi(argv[++i]);
-    else {
-      // An unknown option (or one without its value) ran the whole
-      // benchmark, some minutes, before it was refused.
-      std::fprintf(stderr, "usage: curvefold-bench-fold [--steps N] [--big-steps N] [--only-faces N] [--trace]\n");
-      return 2;
-    }
-  }
+// The whole benchmark: exit status 0.
+int fold_bench(int steps, int big_steps, int only_faces, bool trace) {
   std::printf("fold benchmark: curved pleat, default options (1 deg steps)\n");
   if (only_faces) {
     fold(only_faces, only_faces >= 40000 ? big_steps : steps, trace);
@@ -133,4 +115,28 @@ int main(int argc, char** argv) {
   std::printf("{\"bench\":\"fold\",\"max_step_over_factorization\":%s,\"scaling_exponent\":%s,\"runs\":[%s]}\n",
               cf::format_number(std::round(worst * 100) / 100).c_str(),
               cf::format_number(std::round(exponent * 100) / 100).c_str(), runs.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fold a curved pleat at about 2.5k, 10k and 40k triangles in 1 deg steps; the last line is JSON."};
+  int steps = 90, big_steps = 10, only_faces = 0;
+  bool trace = false;
+  using cf::app::integer_in;
+  app.add_option("--steps", steps, "steps folded at 2.5k and 10k triangles (the fold has 90)")
+      ->capture_default_str()
+      ->check(integer_in(1, 90));
+  app.add_option("--big-steps", big_steps, "steps folded at 40k triangles")
+      ->capture_default_str()
+      ->check(integer_in(1, 90));
+  app.add_option("--only-faces", only_faces,
+                 "fold only the size whose target is this many triangles (2500, 10000 or 40000; from 40000 "
+                 "--big-steps steps), with no summary or JSON")
+      ->check(integer_in(100, 1000000));
+  app.add_flag("--trace", trace,
+               "print each solve on stderr, headed by size and step (as curvefold-fold --trace)");
+  return cf::app::run_app("curvefold-bench-fold", app, argc, argv,
+                          [&] { return fold_bench(steps, big_steps, only_faces, trace); });
 }

@@ -13,18 +13,21 @@
 // each mesh folded to 90 degrees in 30-degree steps by the fold stage,
 // solved far past its default (tolerance 1e-12, up to 1000 iterations per
 // step; --fold-* change it), with its max strain, the iterations spent and
-// whether every step converged. Ends with one JSON line.
+// whether every step converged. Ends with one JSON line. Options are checked
+// before any work (--help lists them); a bad one is a line on stderr and exit 2.
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <numbers>
 #include <string>
 
 #include "arc_pattern.h"
+#include "common/app_main.h"
+#include "common/option_checks.h"
 #include "fold/fold_mesh.h"
 #include "fold/fold_sequence.h"
 #include "mesh/crease_mesh.h"
+#include "util/error.h"
 #include "util/timer.h"
 
 namespace {
@@ -107,56 +110,28 @@ FoldFigure folded_arc(double scale, const cf::fold::FoldOptions& fold_options) {
   return f;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  double max_edge = 1.0;
-  int rings = 40, fold_levels = 3;
-  bool fold_only = false;
-  int first_level = 0;  // 1: start at half the default size
+// What the command line sets.
+struct BenchOptions {
+  double max_edge_mm = 1;  // the big pattern's largest triangle edge
+  int rings = 40;          // the big pattern's circles
+  bool fold_only = false;  // a 1-ring big pattern at 10 mm: the arc's figures are what is wanted
+  int first_level = 0;     // the arc folded at levels first_level .. fold_levels - 1,
+  int fold_levels = 3;     // level l at 2^-l times the default size
   // The fold of the arc: solved to convergence by default (see the README's
   // benchmark note), so that its strain is the mesh's discretisation error.
-  cf::fold::FoldOptions fo;
-  fo.step_deg = 30;
-  fo.tolerance = 1e-12;
-  fo.max_iterations = 1000;
-  for (int i = 1; i < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--fold-only")) {
-      fold_only = true, --i;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "curvefold-bench-mesh: %s needs a value\n", argv[i]);
-      return 2;
-    }
-    if (!std::strcmp(argv[i], "--fold-creases"))
-      fo.creases =
-          std::strcmp(argv[i + 1], "rigid") ? cf::fold::CreaseModel::kHinged : cf::fold::CreaseModel::kRigid;
-    else if (!std::strcmp(argv[i], "--fold-tolerance"))
-      fo.tolerance = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--fold-iterations"))
-      fo.max_iterations = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--fold-step"))
-      fo.step_deg = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--fold-first-level"))
-      first_level = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--fold-stretch"))
-      fo.stretch_weight = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--max-edge"))
-      max_edge = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--rings"))
-      rings = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--fold-levels"))
-      fold_levels = std::atoi(argv[i + 1]);
-    else {
-      std::fprintf(stderr,
-                   "usage: curvefold-bench-mesh [--max-edge MM] [--rings N] [--fold-levels K] [--fold-only]\n"
-                   "       [--fold-creases hinged|rigid] [--fold-tolerance T] [--fold-iterations N]\n"
-                   "       [--fold-step DEG] [--fold-stretch W] [--fold-first-level L]\n");
-      return 2;
-    }
-  }
-  if (fold_only) rings = 1;
+  cf::fold::FoldOptions fold = [] {
+    cf::fold::FoldOptions fo;
+    fo.step_deg = 30;
+    fo.tolerance = 1e-12;
+    fo.max_iterations = 1000;
+    return fo;
+  }();
+};
+
+// The whole benchmark: exit status 0.
+int mesh_bench(const BenchOptions& b) {
+  const cf::fold::FoldOptions& fo = b.fold;
+  const int rings = b.fold_only ? 1 : b.rings;
   const auto pattern = big_pattern(rings);
 
   cf::mesh::MeshOptions plain;
@@ -167,8 +142,7 @@ int main(int argc, char** argv) {
   const double base_s = t0.seconds();
 
   cf::mesh::MeshOptions options;
-  options.max_edge_mm = max_edge;
-  if (fold_only) options.max_edge_mm = 10;
+  options.max_edge_mm = b.fold_only ? 10 : b.max_edge_mm;
   cf::Timer t1;
   const auto mesh = cf::mesh::crease_mesh(pattern, options);
   const double s = t1.seconds();
@@ -199,7 +173,7 @@ int main(int argc, char** argv) {
     prev = r.strain_max;
   }
   std::string strains, ratios, iterations, converged;
-  for (int level = first_level; level < fold_levels; ++level) {
+  for (int level = b.first_level; level < b.fold_levels; ++level) {
     const double scale = std::pow(0.5, level);
     const FoldFigure f = folded_arc(scale, fo);
     std::printf(
@@ -207,11 +181,11 @@ int main(int argc, char** argv) {
         scale, f.triangles, 100 * f.strain_max, f.iterations, f.converged ? "converged" : "NOT converged",
         f.seconds);
     std::fflush(stdout);
-    const bool first = level == first_level;
+    const bool first = level == b.first_level;
     strains += (first ? "" : ",") + number(f.strain_max);
     iterations += (first ? "" : ",") + std::to_string(f.iterations);
     converged += std::string(first ? "" : ",") + (f.converged ? "true" : "false");
-    if (!first) ratios += (level > first_level + 1 ? "," : "") + number(prev / f.strain_max);
+    if (!first) ratios += (level > b.first_level + 1 ? "," : "") + number(prev / f.strain_max);
     prev = f.strain_max;
   }
   std::printf(
@@ -225,4 +199,54 @@ int main(int argc, char** argv) {
       fo.creases == cf::fold::CreaseModel::kRigid ? "rigid" : "hinged", fo.tolerance, fo.max_iterations,
       fo.step_deg);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Mesh a large generated curved-crease pattern against its unrefined CDT, then the discretisation error of a "
+      "circular valley meshed at 1, 1/2 and 1/4 of the default size; the last line is JSON."};
+  BenchOptions b;
+  cf::fold::FoldOptions& fo = b.fold;
+  using namespace cf::app;
+  app.add_option("--max-edge", b.max_edge_mm, "the big pattern's largest triangle edge, mm (0: diagonal / 40)")
+      ->capture_default_str()
+      ->check(non_negative("mm"));
+  app.add_option("--rings", b.rings, "the big pattern's concentric circles")
+      ->capture_default_str()
+      ->check(integer_in(1, 1000));
+  app.add_flag("--fold-only", b.fold_only, "a 1-ring big pattern at 10 mm, for the arc's figures");
+  // Level 5 is about 3.7M triangles, level 6 would pass CF_MAX_TRIANGLES (1e7).
+  app.add_option("--fold-levels", b.fold_levels,
+                 "fold the arc at levels --fold-first-level to this - 1 (level L: 2^-L x the default size; 0: "
+                 "no fold)")
+      ->capture_default_str()
+      ->check(integer_in(0, 6));
+  app.add_option("--fold-first-level", b.first_level, "the first level the arc is folded at")
+      ->capture_default_str()
+      ->check(integer_in(0, 5));
+  std::string creases = "hinged";
+  app.add_option("--fold-creases", creases, "the arc fold's crease model")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hinged", "rigid"}));
+  app.add_option("--fold-tolerance", fo.tolerance, "the arc fold's tolerance (as curvefold-fold --tolerance)")
+      ->capture_default_str()
+      ->check(positive());
+  app.add_option("--fold-iterations", fo.max_iterations, "the arc fold's iterations per step at most")
+      ->capture_default_str()
+      ->check(integer_in(1, 100000));
+  app.add_option("--fold-step", fo.step_deg, "the arc fold's step, degrees (it folds to 90)")
+      ->capture_default_str()
+      ->check(number_in_open_closed(0, 90, "degrees"));
+  app.add_option("--fold-stretch", fo.stretch_weight, "the arc fold's stretch weight (the bend term has 1)")
+      ->capture_default_str()
+      ->check(positive());
+  return run_app("curvefold-bench-mesh", app, argc, argv, [&] {
+    if (b.first_level > b.fold_levels)
+      throw cf::Error("--fold-first-level: must be at most --fold-levels (" + std::to_string(b.fold_levels) +
+                      "), got \"" + std::to_string(b.first_level) + "\"");
+    fo.creases = creases == "rigid" ? cf::fold::CreaseModel::kRigid : cf::fold::CreaseModel::kHinged;
+    return mesh_bench(b);
+  });
 }

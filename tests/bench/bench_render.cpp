@@ -6,6 +6,9 @@
 // (sampling, BSDF evaluation, shadow rays count as rays). Runs at 1 thread
 // and at all threads; each ratio is given per wall second and per CPU-second
 // (steadier when other processes share the cores). The last line is JSON.
+// curvefold-bench-render [WIDTH [SPP]]: 320 pixels across (3/4 of it down)
+// and 8 samples per pixel by default. Options are checked before any work
+// (--help lists them); a bad one is a line on stderr and exit 2.
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -18,6 +21,8 @@
 #include <string>
 #include <thread>
 
+#include "common/app_main.h"
+#include "common/option_checks.h"
 #include "render/integrator.h"
 #include "render/scene.h"
 #include "test_meshes.h"
@@ -46,9 +51,9 @@ double raw_rays_per_s(const Accel& accel, const std::vector<RawRay>& rays, int t
   return static_cast<double>(rays.size()) / s;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The whole benchmark at `width` pixels across (3/4 of it down) and `spp`
+// samples per pixel: exit status 0.
+int render_bench(int width, int spp) {
   const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // The machine's load as the run starts: wall-clock rates mean little when it exceeds the cores.
   double load = -1;
@@ -56,8 +61,7 @@ int main(int argc, char** argv) {
     if (std::fscanf(f, "%lf", &load) != 1) load = -1;
     std::fclose(f);
   }
-  const int width = argc > 1 ? std::atoi(argv[1]) : 320, height = width * 3 / 4;
-  const int spp = argc > 2 ? std::atoi(argv[2]) : 8;
+  const int height = width * 3 / 4;
   // A fresh scratch folder of this run, removed at the end.
   const auto dir =
       std::filesystem::temp_directory_path() / ("curvefold-bench-render-" + std::to_string(::getpid()));
@@ -166,4 +170,19 @@ int main(int argc, char** argv) {
       pt_cpu[1] / raw_cpu[1], pt_cpu[0] / raw_cpu[0], pt_diffuse_cpu / raw_diffuse_cpu, untraced_share, load,
       static_cast<long long>(sheet.F.rows()));
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Path-tracer throughput on a folded paper sheet against Embree alone tracing the same rays, at 1 and all "
+      "threads; the last line is JSON."};
+  int width = 320, spp = 8;
+  using cf::app::integer_in;
+  app.add_option("WIDTH", width, "image width in pixels (the height is 3/4 of it)")
+      ->capture_default_str()
+      ->check(integer_in(2, 8192));
+  app.add_option("SPP", spp, "samples per pixel")->capture_default_str()->check(integer_in(1, 1 << 20));
+  return cf::app::run_app("curvefold-bench-render", app, argc, argv, [&] { return render_bench(width, spp); });
 }
