@@ -1,7 +1,7 @@
 # The benchmarks of scripts/bench NAME: executables, not tests. Each measures
 # its own baseline in the same run and ends with one JSON line. Their command
 # lines are parsed and checked as the tools' are (cf_app: CLI11, option checks,
-# the exit status).
+# the exit status), which bench.args_test holds them to.
 add_executable(curvefold-bench-mesh bench_mesh.cpp)
 target_include_directories(curvefold-bench-mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesh)  # arc_pattern.h
 target_link_libraries(curvefold-bench-mesh PRIVATE cf_mesh cf_fold cf_app cf_warnings)
@@ -21,3 +21,9 @@ add_executable(curvefold-bench-render bench_render.cpp)
 target_include_directories(curvefold-bench-render PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)  # test_meshes.h
 target_link_libraries(curvefold-bench-render PRIVATE cf_render TBB::tbb cf_app cf_warnings)
 
+# Each bench's --help, an unknown option and bad values: exit 0 or 2 at once,
+# nothing run. Quick; no benchmark is run.
+add_test(NAME bench.args_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/args_test.sh)
+set_tests_properties(bench.args_test PROPERTIES
+  LABELS bench TIMEOUT 300
+  ENVIRONMENT "CF_SOURCE_DIR=${PROJECT_SOURCE_DIR};CF_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
