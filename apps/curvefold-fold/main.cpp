@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
   CLI::Option* drive_opt =
       app.add_option("--drive", o.drive,
                      "crease lines that drive: auto (every curved line and the longest straight one), all, "
-                     "longest, or source ids separated by commas")
+                     "longest, free (the longest lines first, each unless it would give a drawn vertex inside "
+                     "the sheet more driving creases than a rigid fold of it leaves free, its degree minus 3; "
+                     "report.json says why per line), or source ids separated by commas")
           ->capture_default_str();
   app.add_option("--schedule", schedule,
                  "same: every crease at the driving angle; proportional: at the same fraction of "
@@ -129,7 +131,7 @@ int main(int argc, char** argv) {
     if (rigid && stretch_opt->count() == 0) o.stretch_weight = cf::fold::kRigidStretchWeight;
     o.schedule = schedule.empty() ? (rigid ? cf::fold::Schedule::kSame : cf::fold::Schedule::kProportional)
                                   : schedules.at(schedule);
-    if (o.drive.empty()) throw cf::Error("--drive: must be auto, all, longest or crease line ids");
+    if (o.drive.empty()) throw cf::Error("--drive: must be auto, all, longest, free or crease line ids");
     run.input = input;
     run.output_dir = dir;
     const cf::fold::FoldRunResult r = cf::fold::fold_to_directory(run);

@@ -10,6 +10,8 @@ add_library(cf_fold STATIC
   fold_report.cpp
   fold_run.cpp
   fold_schedule.cpp
+  drawn_vertices.cpp
+  free_drive.cpp
   unit_motions.cpp
   step_predictor.cpp
   step_iterations.cpp

@@ -196,13 +196,14 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
   std::vector<std::string> line_list;
   for (size_t i = 0; i < seq.lines().size(); ++i) {
     const CreaseLine& l = seq.lines()[i];
-    line_list.push_back(Object()
-                            .str("id", l.id)
-                            .integer("edges", static_cast<long long>(l.edges.size()))
-                            .num("length_mm", l.length_mm)
-                            .num("target_deg", l.target_deg)
-                            .boolean("driving", seq.line_driving()[i])
-                            .text());
+    Object line;
+    line.str("id", l.id)
+        .integer("edges", static_cast<long long>(l.edges.size()))
+        .num("length_mm", l.length_mm)
+        .num("target_deg", l.target_deg)
+        .boolean("driving", seq.line_driving()[i]);
+    if (i < seq.line_drive_reasons().size()) line.str("drive_reason", seq.line_drive_reasons()[i]);
+    line_list.push_back(line.text());
   }
   const std::string lines = array_of(line_list);
   const bool hinged = o.creases == CreaseModel::kHinged;

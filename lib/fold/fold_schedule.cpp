@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
+#include "fold/free_drive.h"
 #include "util/error.h"
 #include "util/number_format.h"
 #include "util/resource_limit.h"
@@ -24,8 +26,14 @@ std::string trimmed(const std::string& s) {
 }  // namespace
 
 std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
-                                const std::string& drive) {
+                                const std::string& drive, std::vector<std::string>* why) {
   std::vector<bool> d(lines.size(), false);
+  if (why) why->clear();
+  if (drive == "free") {
+    DriveChoice c = free_drive(mesh, lines);
+    if (why) *why = std::move(c.why);
+    return c.driving;
+  }
   if (drive == "all") {
     d.assign(lines.size(), true);
   } else if (drive == "longest" || drive == "auto") {

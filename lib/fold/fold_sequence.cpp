@@ -38,6 +38,7 @@ struct FoldSequence::Impl {
   const FoldMesh& mesh;
   FoldOptions options;
   std::vector<CreaseLine> lines;
+  std::vector<std::string> drive_why;  // per line with drive "free", else empty
   std::vector<bool> line_driving;
   CreaseUnits units;
   primo::PrimoSolver solver;
@@ -56,7 +57,7 @@ struct FoldSequence::Impl {
       : mesh(mesh_),
         options(o),
         lines(crease_lines(mesh_)),
-        line_driving(driving_lines(mesh_, lines, o.drive)),
+        line_driving(driving_lines(mesh_, lines, o.drive, &drive_why)),
         units(crease_units(mesh_, driving_edges(mesh_, lines, line_driving, o.creases),
                            line_of_edges(mesh_, lines), o.creases == CreaseModel::kRigid || o.drive_weight <= 0)),
         solver(mesh_.V, mesh_.F, fold_solver_options(o, o.stretch_weight), units.face_unit),
@@ -225,6 +226,7 @@ std::vector<double> FoldSequence::crease_angles_deg(int step) const { return m->
 const CreaseUnits& FoldSequence::units() const { return m->units; }
 const std::vector<CreaseLine>& FoldSequence::lines() const { return m->lines; }
 const std::vector<bool>& FoldSequence::line_driving() const { return m->line_driving; }
+const std::vector<std::string>& FoldSequence::line_drive_reasons() const { return m->drive_why; }
 const primo::PrimoSolver& FoldSequence::solver() const { return m->solver; }
 double FoldSequence::prism_half_height() const { return m->solver.prism_half_height(); }
 

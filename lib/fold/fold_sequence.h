@@ -51,7 +51,8 @@ struct FoldOptions {
   /// Which crease lines drive: "auto" (every curved line and the longest
   /// straight one), "all", "longest" (the longest drawn line; lines within
   /// 0.1% of its length too) or a comma-separated list of crease line ids
-  /// (crease_lines()).
+  /// (crease_lines()), or "free": the longest lines first, each unless it
+  /// would over-constrain a drawn vertex (free_drive.h).
   std::string drive = "auto";
   Schedule schedule = Schedule::kProportional;
   /// Weight of a spring crease's face term (rest dihedral at its scheduled
@@ -234,6 +235,8 @@ class FoldSequence {
   const std::vector<CreaseLine>& lines() const;
   /// Per line: does the schedule drive it.
   const std::vector<bool>& line_driving() const;
+  /// Per line with drive "free": why it drives or is a spring; else empty.
+  const std::vector<std::string>& line_drive_reasons() const;
   const primo::PrimoSolver& solver() const;
   double prism_half_height() const;
 

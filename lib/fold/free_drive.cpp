@@ -1,0 +1,73 @@
+#include "fold/free_drive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "fold/drawn_vertices.h"
+#include "util/number_format.h"
+
+namespace cf::fold {
+namespace {
+
+// The vertex's flat position to 0.1 mm.
+std::string place(const FoldMesh& mesh, const DrawnVertex& d) {
+  const auto mm = [&](int k) { return format_number(std::round(mesh.flat(d.vertex, k) * 10) / 10); };
+  return "(" + mm(0) + ", " + mm(1) + ")";
+}
+
+}  // namespace
+
+DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& lines) {
+  const std::vector<DrawnVertex> vertices = drawn_vertices(mesh, lines);
+  // Per line: (index into vertices, its edges there).
+  std::vector<std::vector<std::pair<size_t, int>>> meets(lines.size());
+  for (size_t v = 0; v < vertices.size(); ++v)
+    for (const auto& [l, k] : vertices[v].lines) meets[static_cast<size_t>(l)].push_back({v, k});
+  std::vector<size_t> order(lines.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return lines[a].length_mm > lines[b].length_mm; });
+
+  DriveChoice c{std::vector<bool>(lines.size(), false), std::vector<std::string>(lines.size())};
+  std::vector<int> driving_at(vertices.size(), 0);
+  const auto drive = [&](size_t l) {
+    c.driving[l] = true;
+    for (const auto& [v, k] : meets[l]) driving_at[v] += k;
+  };
+  // The first vertex a line would over-constrain, or -1.
+  const auto blocked_at = [&](size_t l) {
+    for (const auto& [v, k] : meets[l])
+      if (driving_at[v] + k > vertices[v].free_creases()) return static_cast<long>(v);
+    return -1L;
+  };
+  if (!order.empty() && std::all_of(order.begin(), order.end(), [&](size_t l) { return blocked_at(l) >= 0; })) {
+    const size_t l = order.front();
+    const DrawnVertex& d = vertices[static_cast<size_t>(blocked_at(l))];
+    drive(l);
+    c.why[l] = "driving although it over-constrains the drawn vertex " + place(mesh, d) + ", of degree " +
+               std::to_string(d.degree) + ": every line over-constrains some drawn vertex alone, and it is the "
+               "longest";
+  }
+  for (const size_t l : order) {
+    if (c.driving[l]) continue;
+    const long at = blocked_at(l);
+    if (at < 0) {
+      drive(l);
+      c.why[l] = meets[l].empty() ? "driving: it meets no drawn vertex"
+                                  : "driving: no drawn vertex it meets gets more driving creases than its degree "
+                                    "minus 3";
+      continue;
+    }
+    const DrawnVertex& d = vertices[static_cast<size_t>(at)];
+    int here = 0;
+    for (const auto& [v, k] : meets[l])
+      if (v == static_cast<size_t>(at)) here = k;
+    c.why[l] = "spring: driving it would give the drawn vertex " + place(mesh, d) + ", of degree " +
+               std::to_string(d.degree) + ", " + std::to_string(driving_at[static_cast<size_t>(at)] + here) +
+               " driving creases (a rigid fold leaves it " + std::to_string(d.free_creases()) + " free)";
+  }
+  return c;
+}
+
+}  // namespace cf::fold

@@ -1,0 +1,28 @@
+#pragma once
+// FoldOptions::drive "free": driving lines chosen so that no drawn vertex is
+// over-constrained. A rigid fold of a drawn vertex of degree d leaves d - 3
+// of its crease angles free to set (drawn_vertices.h); a vertex held by more
+// driving creases than that can follow the schedule only by stretching or
+// bending the paper around it. Lines are taken longest first; one drives
+// unless it would give some drawn vertex it meets more than d - 3 driving
+// creases (a line passing straight through counts twice). When every line
+// over-constrains some vertex on its own, the longest drives anyway (a fold
+// needs a driver) and the choice goes on around it. Undriven lines are
+// springs toward their schedule. Private to lib/fold.
+
+#include <string>
+#include <vector>
+
+#include "fold/crease_lines.h"
+#include "fold/fold_mesh.h"
+
+namespace cf::fold {
+
+struct DriveChoice {
+  std::vector<bool> driving;     ///< per line
+  std::vector<std::string> why;  ///< per line: why it drives or not (report.json's drive_reason)
+};
+
+DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& lines);
+
+}  // namespace cf::fold
