@@ -20,7 +20,8 @@ std::vector<DrawnVertex> drawn_vertices(const FoldMesh& mesh, const std::vector<
   }
   std::map<int, DrawnVertex> at;
   for (size_t v = 0; v < nv; ++v)
-    if (degree[v] >= 3 && !on_outline[v]) at[static_cast<int>(v)] = DrawnVertex{static_cast<int>(v), degree[v], {}};
+    if (degree[v] >= 3 && !on_outline[v])
+      at[static_cast<int>(v)] = DrawnVertex{static_cast<int>(v), degree[v], {}};
   const std::vector<int> line_of = line_of_edges(mesh, lines);
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
     const int l = line_of[static_cast<size_t>(e)];

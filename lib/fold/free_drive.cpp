@@ -46,7 +46,8 @@ DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& line
     const DrawnVertex& d = vertices[static_cast<size_t>(blocked_at(l))];
     drive(l);
     c.why[l] = "driving although it over-constrains the drawn vertex " + place(mesh, d) + ", of degree " +
-               std::to_string(d.degree) + ": every line over-constrains some drawn vertex alone, and it is the "
+               std::to_string(d.degree) +
+               ": every line over-constrains some drawn vertex alone, and it is the "
                "longest";
   }
   for (const size_t l : order) {

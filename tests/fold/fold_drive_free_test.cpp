@@ -42,6 +42,16 @@ Chosen choose_free(const fs::path& svg, const fs::path& dir) {
           nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"))};
 }
 
+bool tools_built() { return fs::exists(kBin / "curvefold-mesh") && fs::exists(kBin / "curvefold-fold"); }
+
+// choose_free on an SVG given as text, written to the test's folder NAME.
+Chosen choose_drawn(const std::string& name, const char* svg_text) {
+  const fs::path dir = cf::test::test_path(name);
+  fs::create_directories(dir);
+  cf::write_file_atomic(dir / (name + ".svg"), svg_text);
+  return choose_free(dir / (name + ".svg"), dir);
+}
+
 struct VertexCount {
   int degree = 0, driving = 0, forced = 0;  // forced: driving creases of a line chosen although over-constraining
   bool outline = false;
@@ -93,12 +103,8 @@ const char* kFourCurves = R"(<?xml version="1.0" encoding="UTF-8"?>
 )";
 
 TEST(DriveFree, DrivesOneOfFourCurvedCreasesMeetingAtADegreeFourVertex) {
-  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
-    if (!fs::exists(kBin / tool)) GTEST_SKIP() << tool << " is not built";
-  const fs::path dir = cf::test::test_path("four-curves");
-  fs::create_directories(dir);
-  cf::write_file_atomic(dir / "four-curves.svg", kFourCurves);
-  const Chosen c = choose_free(dir / "four-curves.svg", dir);
+  if (!tools_built()) GTEST_SKIP() << "curvefold-mesh or curvefold-fold is not built";
+  const Chosen c = choose_drawn("four-curves", kFourCurves);
   int driving = 0, springs = 0;
   for (const auto& l : c.report["model"]["lines"]) {
     if (l["driving"].get<bool>()) {
@@ -137,20 +143,18 @@ const char* kCross = R"(<?xml version="1.0" encoding="UTF-8"?>
 )";
 
 TEST(DriveFree, WhenEveryLineOverConstrainsAVertexAloneTheLongestDrivesAndSaysSo) {
-  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
-    if (!fs::exists(kBin / tool)) GTEST_SKIP() << tool << " is not built";
-  const fs::path dir = cf::test::test_path("cross");
-  fs::create_directories(dir);
-  cf::write_file_atomic(dir / "cross.svg", kCross);
-  const Chosen c = choose_free(dir / "cross.svg", dir);
+  if (!tools_built()) GTEST_SKIP() << "curvefold-mesh or curvefold-fold is not built";
+  const Chosen c = choose_drawn("cross", kCross);
   std::map<std::string, nlohmann::json> by_id;
   for (const auto& l : c.report["model"]["lines"]) by_id[l["id"].get<std::string>()] = l;
   ASSERT_EQ(by_id.size(), 2u);
   EXPECT_TRUE(by_id["long"]["driving"].get<bool>());
-  EXPECT_NE(by_id["long"]["drive_reason"].get<std::string>().find("although it over-constrains"), std::string::npos)
+  EXPECT_NE(by_id["long"]["drive_reason"].get<std::string>().find("although it over-constrains"),
+            std::string::npos)
       << by_id["long"]["drive_reason"];
   EXPECT_FALSE(by_id["short"]["driving"].get<bool>());
-  EXPECT_EQ(by_id["short"]["drive_reason"].get<std::string>().rfind("spring:", 0), 0u) << by_id["short"]["drive_reason"];
+  EXPECT_EQ(by_id["short"]["drive_reason"].get<std::string>().rfind("spring:", 0), 0u)
+      << by_id["short"]["drive_reason"];
 }
 
 class FreePattern : public ::testing::TestWithParam<const char*> {};
@@ -159,8 +163,7 @@ class FreePattern : public ::testing::TestWithParam<const char*> {};
 // from a line the report names as driving although it over-constrains (when
 // every line does so alone); at least one line drives.
 TEST_P(FreePattern, NoDrawnVertexGetsMoreDrivingCreasesThanItsDegreeMinusThree) {
-  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
-    if (!fs::exists(kBin / tool)) GTEST_SKIP() << tool << " is not built";
+  if (!tools_built()) GTEST_SKIP() << "curvefold-mesh or curvefold-fold is not built";
   const fs::path svg = fs::path(CF_SOURCE_DIR) / "patterns" / GetParam();
   const Chosen c = choose_free(svg, cf::test::test_path(svg.stem().string()));
   int driving = 0;
