@@ -34,9 +34,9 @@ int main(int argc, char** argv) {
   CLI::Option* drive_opt =
       app.add_option("--drive", o.drive,
                      "crease lines that drive: auto (every curved line and the longest straight one), all, "
-                     "longest, free (the longest lines first, each unless it would give a drawn vertex inside "
-                     "the sheet more driving creases than a rigid fold of it leaves free, its degree minus 3; "
-                     "report.json says why per line), or source ids separated by commas")
+                     "longest, free (auto's lines, longest first, each unless it would give a drawn vertex "
+                     "inside the sheet more driving creases than a rigid fold of it leaves free, its degree "
+                     "minus 3; report.json says why per line), or source ids separated by commas")
           ->capture_default_str();
   app.add_option("--schedule", schedule,
                  "same: every crease at the driving angle; proportional: at the same fraction of "

@@ -23,6 +23,22 @@ std::string trimmed(const std::string& s) {
   return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
 }
 
+// drive "longest", or with by_curve "auto": every curved line, and the
+// longest straight one. Straight creases meeting at vertices fold as a
+// mechanism, so one driver sets them all; a curved crease's angle is not tied
+// to its neighbours' (the panels beside it bend), and a spring far weaker
+// than bending does not fold it. Lines as long as the longest to within
+// kLongestTie drive together (a Miura patch's zigzags).
+std::vector<bool> longest_lines(const std::vector<CreaseLine>& lines, bool by_curve) {
+  double longest = 0;
+  for (const CreaseLine& l : lines)
+    if (!(by_curve && l.curved)) longest = std::max(longest, l.length_mm);
+  std::vector<bool> d(lines.size(), false);
+  for (size_t i = 0; i < lines.size(); ++i)
+    d[i] = (by_curve && lines[i].curved) || lines[i].length_mm >= longest * (1 - kLongestTie);
+  return d;
+}
+
 }  // namespace
 
 std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
@@ -30,25 +46,14 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
   std::vector<bool> d(lines.size(), false);
   if (why) why->clear();
   if (drive == "free") {
-    DriveChoice c = free_drive(mesh, lines);
+    DriveChoice c = free_drive(mesh, lines, longest_lines(lines, true));
     if (why) *why = std::move(c.why);
     return c.driving;
   }
   if (drive == "all") {
     d.assign(lines.size(), true);
   } else if (drive == "longest" || drive == "auto") {
-    // auto: every curved line, and the longest straight one. Straight creases
-    // meeting at vertices fold as a mechanism, so one driver sets them all;
-    // a curved crease's angle is not tied to its neighbours' (the panels
-    // beside it bend), and a spring far weaker than bending does not fold it.
-    // Lines as long as the longest to within kLongestTie drive together (a
-    // Miura patch's zigzags).
-    const bool by_curve = drive == "auto";
-    double longest = 0;
-    for (const CreaseLine& l : lines)
-      if (!(by_curve && l.curved)) longest = std::max(longest, l.length_mm);
-    for (size_t i = 0; i < lines.size(); ++i)
-      d[i] = (by_curve && lines[i].curved) || lines[i].length_mm >= longest * (1 - kLongestTie);
+    d = longest_lines(lines, drive == "auto");
   } else {
     size_t start = 0;
     while (start <= drive.size()) {

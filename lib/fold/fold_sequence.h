@@ -51,8 +51,8 @@ struct FoldOptions {
   /// Which crease lines drive: "auto" (every curved line and the longest
   /// straight one), "all", "longest" (the longest drawn line; lines within
   /// 0.1% of its length too) or a comma-separated list of crease line ids
-  /// (crease_lines()), or "free": the longest lines first, each unless it
-  /// would over-constrain a drawn vertex (free_drive.h).
+  /// (crease_lines()), or "free": auto's lines, longest first, each unless
+  /// it would over-constrain a drawn vertex (free_drive.h).
   std::string drive = "auto";
   Schedule schedule = Schedule::kProportional;
   /// Weight of a spring crease's face term (rest dihedral at its scheduled

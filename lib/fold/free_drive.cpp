@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "fold/drawn_vertices.h"
 #include "util/number_format.h"
@@ -18,18 +17,23 @@ std::string place(const FoldMesh& mesh, const DrawnVertex& d) {
 
 }  // namespace
 
-DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& lines) {
+DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
+                       const std::vector<bool>& candidates) {
   const std::vector<DrawnVertex> vertices = drawn_vertices(mesh, lines);
   // Per line: (index into vertices, its edges there).
   std::vector<std::vector<std::pair<size_t, int>>> meets(lines.size());
   for (size_t v = 0; v < vertices.size(); ++v)
     for (const auto& [l, k] : vertices[v].lines) meets[static_cast<size_t>(l)].push_back({v, k});
-  std::vector<size_t> order(lines.size());
-  std::iota(order.begin(), order.end(), size_t{0});
+  std::vector<size_t> order;
+  for (size_t l = 0; l < lines.size(); ++l)
+    if (candidates[l]) order.push_back(l);
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return lines[a].length_mm > lines[b].length_mm; });
 
-  DriveChoice c{std::vector<bool>(lines.size(), false), std::vector<std::string>(lines.size())};
+  DriveChoice c{std::vector<bool>(lines.size(), false),
+                std::vector<std::string>(lines.size(),
+                                         "spring: not a candidate (only curved lines and the longest "
+                                         "straight one drive, as with auto)")};
   std::vector<int> driving_at(vertices.size(), 0);
   const auto drive = [&](size_t l) {
     c.driving[l] = true;
@@ -47,7 +51,7 @@ DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& line
     drive(l);
     c.why[l] = "driving although it over-constrains the drawn vertex " + place(mesh, d) + ", of degree " +
                std::to_string(d.degree) +
-               ": every line over-constrains some drawn vertex alone, and it is the "
+               ": every candidate over-constrains some drawn vertex alone, and it is the "
                "longest";
   }
   for (const size_t l : order) {

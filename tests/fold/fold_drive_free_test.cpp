@@ -130,8 +130,9 @@ TEST(DriveFree, DrivesOneOfFourCurvedCreasesMeetingAtADegreeFourVertex) {
 
 // Two straight creases crossing in the middle of the sheet: the one drawn
 // vertex has degree 4 and each line passes straight through it (two
-// creases), so every line over-constrains it alone. The longer drives
-// anyway, named as such; the other is a spring.
+// creases), so each over-constrains it alone. The longer, the only
+// candidate (auto drives the longest straight line), drives anyway, named
+// as such; the other is a spring.
 const char* kCross = R"(<?xml version="1.0" encoding="UTF-8"?>
 <svg xmlns="http://www.w3.org/2000/svg" width="200mm" height="100mm" viewBox="0 0 200 100">
   <g fill="none" stroke-width="0.5">
@@ -153,7 +154,7 @@ TEST(DriveFree, WhenEveryLineOverConstrainsAVertexAloneTheLongestDrivesAndSaysSo
             std::string::npos)
       << by_id["long"]["drive_reason"];
   EXPECT_FALSE(by_id["short"]["driving"].get<bool>());
-  EXPECT_EQ(by_id["short"]["drive_reason"].get<std::string>().rfind("spring:", 0), 0u)
+  EXPECT_NE(by_id["short"]["drive_reason"].get<std::string>().find("spring: not a candidate"), std::string::npos)
       << by_id["short"]["drive_reason"];
 }
 
