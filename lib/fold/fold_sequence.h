@@ -108,14 +108,12 @@ struct FoldOptions {
   /// projection falls below 1/2 of the bar (the absolute rule releases it
   /// only below hold_strain, which the lagging lines of Tri-Wing and
   /// Sweet_Dreams never were again); hold_strain 0: the bar alone.
-  /// 0: the absolute hold_strain rule, bit for bit. Off by default:
-  /// measured on the corpus (3x the default edge, step 5, 480 CPU s) 0.01
-  /// keeps Tri-Wing_Boomerang_Tiling's lines on schedule (a median 0.2°
-  /// behind at 55°, max strain 0.386%; hold_strain: 21.6°, 0.232%) but
-  /// leaves comet at 0.977% at 90° with its lines a median 13.9° behind
-  /// (hold_strain: 0.487%, 11.4°). Those figures are the bar alone; for
-  /// the bar with hold_strain see mean_hold.cpp (over_trigger).
-  double strain_bar = 0;
+  /// 0: the absolute hold_strain rule, bit for bit. On by default at the
+  /// corpus bar: under the absolute rule alone a lagging line came back only
+  /// below hold_strain, which on the corpus tessellations it never did
+  /// (Tri-Wing's lines a median 34.2° at 90°, 71.5° with the bar; see
+  /// mean_hold.cpp, over_trigger, and patterns/README.md's table).
+  double strain_bar = 0.01;
   /// Hinged model, > 0 and below stretch_weight: each step is first solved
   /// with this stretch weight, on at most half the iteration budget (a
   /// continuation: a mechanism's large motions converge fast under a soft

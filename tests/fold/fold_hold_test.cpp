@@ -372,10 +372,11 @@ TEST(FoldHold, LinesThatFellBehindAreReleasedUnderTheBar) {
   const FoldMesh m = valley_hub();
   FoldOptions o = all_driving_to_60();
   o.drive_weight = 100;
-  const Folded absolute = fold(m, o);  // the default: the absolute rule
-  ASSERT_EQ(o.strain_bar, 0);
-  o.strain_bar = 0.01;  // both, hold_strain 1e-3
+  ASSERT_EQ(o.strain_bar, 0.01);  // the default: both, hold_strain 1e-3
   const Folded both = fold(m, o);
+  o.strain_bar = 0;  // the absolute rule
+  const Folded absolute = fold(m, o);
+  o.strain_bar = 0.01;
   const Folded pulled = fold_pulled(m, o);
   std::printf(
       "valley hub to 60°: absolute rule %.2f° (largest advance %.2f°), max strain %.3g; with the bar 1%%: "
