@@ -12,8 +12,8 @@
 #include <ostream>
 #include <string>
 
+#include "drawn_fold.h"
 #include "test_dir.h"
-#include "tool_run.h"
 #include "util/atomic_file.h"
 
 namespace {
@@ -42,14 +42,9 @@ TEST_P(DrawnPattern, FoldsTo90DegreesWithinOnePercentStrain) {
     if (!fs::exists(kBin / tool)) GTEST_SKIP() << tool << " is not built";
   const fs::path dir = cf::test::test_path(svg.stem().string());
   fs::create_directories(dir);
-  const cf::ToolRun mesh =
-      cf::run_tool((kBin / "curvefold-mesh").string() + " " + svg.string() + " -o " + (dir / "mesh.fold").string(),
-                   dir / "mesh.log");
-  ASSERT_EQ(mesh.status, 0) << mesh.err;
-  const cf::ToolRun fold = cf::run_tool(
-      (kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() + " -o " + (dir / "out").string(),
-      dir / "fold.log");
-  ASSERT_EQ(fold.status, 0) << fold.err;
+  const cf::test::DrawnFold run = cf::test::mesh_and_fold(svg, dir, "", "");
+  ASSERT_EQ(run.mesh.status, 0) << run.mesh.err;
+  ASSERT_EQ(run.fold.status, 0) << run.fold.err;
   const nlohmann::json r = nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"));
   EXPECT_EQ(r["status"], "complete");
   ASSERT_EQ(r["steps"].size(), 91u);

@@ -13,8 +13,8 @@
 #include <set>
 #include <string>
 
+#include "drawn_fold.h"
 #include "test_dir.h"
-#include "tool_run.h"
 #include "util/atomic_file.h"
 
 namespace {
@@ -30,14 +30,9 @@ struct Chosen {
 // Meshes svg into dir and runs the free choice; the report's model and the mesh.
 Chosen choose_free(const fs::path& svg, const fs::path& dir) {
   fs::create_directories(dir);
-  const cf::ToolRun mesh =
-      cf::run_tool((kBin / "curvefold-mesh").string() + " " + svg.string() + " -o " + (dir / "mesh.fold").string(),
-                   dir / "mesh.log");
-  EXPECT_EQ(mesh.status, 0) << mesh.err;
-  const cf::ToolRun fold = cf::run_tool((kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() +
-                                            " -o " + (dir / "out").string() + " --drive free --stop-after 0",
-                                        dir / "fold.log");
-  EXPECT_EQ(fold.status, 0) << fold.err;
+  const cf::test::DrawnFold run = cf::test::mesh_and_fold(svg, dir, "", " --drive free --stop-after 0");
+  EXPECT_EQ(run.mesh.status, 0) << run.mesh.err;
+  EXPECT_EQ(run.fold.status, 0) << run.fold.err;
   return {nlohmann::json::parse(cf::read_file(dir / "mesh.fold")),
           nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"))};
 }

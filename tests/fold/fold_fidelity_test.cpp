@@ -11,15 +11,13 @@
 #include <numbers>
 #include <string>
 
+#include "drawn_fold.h"
 #include "test_dir.h"
-#include "tool_run.h"
 #include "util/atomic_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kBin(CF_BIN_DIR);
 
 double rad(double deg) { return deg * std::numbers::pi / 180; }
 double deg(double rad) { return rad * 180 / std::numbers::pi; }
@@ -28,14 +26,9 @@ double deg(double rad) { return rad * 180 / std::numbers::pi; }
 // mesh; it keeps the test fast) and folds it with default options.
 nlohmann::json folded_report(const std::string& name, const fs::path& dir, const std::string& fold_args = "") {
   const fs::path svg = fs::path(CF_SOURCE_DIR) / "patterns" / (name + ".svg");
-  const cf::ToolRun mesh = cf::run_tool((kBin / "curvefold-mesh").string() + " " + svg.string() +
-                                            " --max-edge 20 -o " + (dir / "mesh.fold").string(),
-                                        dir / "mesh.log");
-  EXPECT_EQ(mesh.status, 0) << mesh.err;
-  const cf::ToolRun fold = cf::run_tool((kBin / "curvefold-fold").string() + " " + (dir / "mesh.fold").string() +
-                                            " -o " + (dir / "out").string() + " " + fold_args,
-                                        dir / "fold.log");
-  EXPECT_EQ(fold.status, 0) << fold.err;
+  const cf::test::DrawnFold run = cf::test::mesh_and_fold(svg, dir, " --max-edge 20", " " + fold_args);
+  EXPECT_EQ(run.mesh.status, 0) << run.mesh.err;
+  EXPECT_EQ(run.fold.status, 0) << run.fold.err;
   return nlohmann::json::parse(cf::read_file(dir / "out" / "report.json"));
 }
 
