@@ -1,11 +1,10 @@
 // curvefold-bench-fold [--steps N] [--big-steps N] [--only-faces N] [--trace]:
-// folds a curved pleat (two
-// concentric arcs, valley and mountain) meshed to about 2.5k, 10k and 40k
-// triangles from 0° toward 90° and reports, per size, ms per 1° step,
-// iterations and numeric factorisations per step, and the mean time of one
-// numeric factorisation of the same system measured in the same run (the
-// baseline: a step costs step_over_factorization factorisations' worth of
-// time). The 40k sheet folds only the first --big-steps steps (default 10) to
+// folds a curved pleat (two concentric arcs, valley and mountain) meshed to
+// about 2.5k, 10k and 40k triangles from 0° toward 90° and reports, per
+// size, ms per 1° step, iterations and numeric factorisations per step, and
+// the mean time of one numeric factorisation of the same system measured in
+// the same run (the baseline: a step costs step_over_factorization
+// factorisations' worth of time). The 40k sheet folds only the first --big-steps steps (default 10) to
 // keep the benchmark near ten minutes on two cores. Last line: JSON.
 // --only-faces N folds only the size whose target is N (2500, 10000 or 40000)
 // and prints no summary or JSON; --trace prints each solve (FoldOptions::trace,
