@@ -115,6 +115,12 @@ int main(int argc, char** argv) {
                  "one) is opened to this angle, degrees (0: off)")
       ->capture_default_str()
       ->check(number_in(0, 20, "degrees"));
+  app.add_option("--clean-curls", mesh_options.clean_curls_deg,
+                 "a curve ending on a junction that turns by more than this within the snap distance of it "
+                 "(a curl drawn smaller than the snap): its points there are replaced by one chord, degrees "
+                 "(0: off)")
+      ->capture_default_str()
+      ->check(number_in(0, 180, "degrees"));
   app.add_option("--width-mm", pattern_options.width_mm, "physical width of the drawing, mm (0: from the file)")
       ->check(non_negative("mm"));
   app.add_flag("--snap-colors", pattern_options.snap_colors,

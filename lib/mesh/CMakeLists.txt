@@ -3,6 +3,7 @@
 find_package(CGAL REQUIRED)
 add_library(cf_mesh STATIC
   angle_smoothing.cpp
+  cleaned_curls.cpp
   crease_mesh.cpp
   gathered_ends.cpp
   joined_junctions.cpp

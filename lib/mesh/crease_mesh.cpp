@@ -110,23 +110,27 @@ double checked_diagonal(const pattern::CreasePattern& pat) {
   return diagonal;
 }
 
-// Per line kind (kind_slot), how far gathering moved its lines' ends in
-// all (mm): moving an end by d changes a line's length by at most d.
-std::array<double, 6> gathered_moved(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all) {
+// Per line kind (kind_slot), the sum of moved_mm over the cleanings of
+// `kind` (mm): how far gathering moved its lines' ends in all (moving an
+// end by d changes a line's length by at most d), or the length the chords
+// replacing curls took.
+std::array<double, 6> moved_by_kind(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all,
+                                    Cleaning::Kind kind) {
   std::array<double, 6> moved{};
   for (const auto& c : all)
-    if (c.kind == Cleaning::Kind::Gathered && c.line >= 0) moved[kind_slot(pat.lines[c.line].kind)] += c.moved_mm;
+    if (c.kind == kind && c.line >= 0) moved[kind_slot(pat.lines[c.line].kind)] += c.moved_mm;
   return moved;
 }
 
-// " (ends moved: M 0.0812 mm, V 0.0903 mm)": the moves by kind, rounded up to
-// 0.1 µm so that a check reading them as a bound never gets less.
-std::string gathered_moves(const std::array<double, 6>& moved) {
+// " (ends moved: M 0.0812 mm, V 0.0903 mm)" (`head` "ends moved"): the
+// figures by kind, rounded up to 0.1 µm so that a check reading them as a
+// bound never gets less.
+std::string moves_by_kind(const char* head, const std::array<double, 6>& moved) {
   std::string out;
   for (size_t k = 0; k < moved.size(); ++k) {
     if (moved[k] <= 0) continue;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%s%c %.4f mm", out.empty() ? " (ends moved: " : ", ",
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s%s%c %.4f mm", out.empty() ? " (" : ", ", out.empty() ? head : "",
                   pattern::kLineKindLetters[k], std::ceil(moved[k] * 1e4) / 1e4);
     out += buf;
   }
@@ -134,10 +138,10 @@ std::string gathered_moves(const std::array<double, 6>& moved) {
 }
 
 // One line per kind of repair: how many, and which lines moved onto which;
-// for gathering also how far it moved the ends of each kind (`moved`, from
-// gathered_moved).
+// for gathering also how far it moved the ends of each kind (`moved`), for
+// curls the length their chords took (`curled`; both from moved_by_kind).
 std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all,
-                                         const std::array<double, 6>& moved) {
+                                         const std::array<double, 6>& moved, const std::array<double, 6>& curled) {
   const std::pair<Cleaning::Kind, const char*> kinds[] = {
       {Cleaning::Kind::Merged, "near-coincident point(s) merged"},
       {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
@@ -153,7 +157,10 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
        "the chord that opens the wedge"},
       {Cleaning::Kind::CuspEnd,
        "point(s) of a line ending on another less than 4 degrees from it (a near-tangent meeting) moved onto the "
-       "chord that opens the wedge"}};
+       "chord that opens the wedge"},
+      {Cleaning::Kind::Curl,
+       "curl(s) of a curve ending on a junction (turning by more than --clean-curls within the snap distance) "
+       "replaced by a chord"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -165,7 +172,9 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       if (c.onto >= 0 && c.onto != c.line) p += " onto " + pat.lines[c.onto].source;
       if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
     }
-    const std::string how_far = kind == Cleaning::Kind::Gathered ? gathered_moves(moved) : "";
+    const std::string how_far = kind == Cleaning::Kind::Gathered ? moves_by_kind("ends moved: ", moved)
+                                : kind == Cleaning::Kind::Curl   ? moves_by_kind("length taken: ", curled)
+                                                                 : "";
     if (n) out.push_back(std::to_string(n) + " " + what + how_far + ": " + short_list(pairs));
   }
   return out;
@@ -184,9 +193,10 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
   // arrangement's own crossings (below) only by the merge tolerance.
   // Only the drawing's own line ends are gathered (the first round).
   const double open_cusps_deg = std::max(0.0, options.open_cusps_deg);
-  SegmentSoup first =
-      cleaned_soup(segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm,
-                   toggles, creases, std::max(0.0, options.gather_ends) * sum.merge_tolerance_mm, open_cusps_deg);
+  const double curl_deg = std::max(0.0, options.clean_curls_deg);
+  SegmentSoup first = cleaned_soup(
+      segment_soup(pat), sum.merge_tolerance_mm, sum.snap_tolerance_mm, sum.snap_tolerance_mm, toggles, creases,
+      std::max(0.0, options.gather_ends) * sum.merge_tolerance_mm, open_cusps_deg, curl_deg);
   std::vector<Cleaning> cleanings = first.cleanings;
   SheetPieces pieces = sheet_pieces(first, toggles, has_boundary);
   // Crossings computed by the arrangement may land within the tolerance of
@@ -197,8 +207,8 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
     again.points = pieces.points;
     for (size_t p = 0; p < pieces.pieces.size(); ++p)
       for (int l : pieces.lines[p]) again.segments.push_back(pieces.pieces[p]), again.segment_line.push_back(l);
-    again =
-        cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles, creases, 0, open_cusps_deg);
+    again = cleaned_soup(again, sum.merge_tolerance_mm, sum.snap_tolerance_mm, 0, toggles, creases, 0,
+                         open_cusps_deg, curl_deg);
     cleanings.insert(cleanings.end(), again.cleanings.begin(), again.cleanings.end());
     if (!again.changed) break;
     pieces = sheet_pieces(again, toggles, has_boundary);
@@ -208,9 +218,11 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
   if (!(pieces.area > 0))
     throw Error(pat.file, has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
   sum.sheet_area_mm2 = pieces.area;
-  const std::array<double, 6> moved = gathered_moved(pat, cleanings);
+  const std::array<double, 6> moved = moved_by_kind(pat, cleanings, Cleaning::Kind::Gathered),
+                              curled = moved_by_kind(pat, cleanings, Cleaning::Kind::Curl);
   std::copy(moved.begin(), moved.end(), sum.gathered_moved_mm);
-  sum.cleaned = cleaning_report(pat, cleanings, moved);
+  std::copy(curled.begin(), curled.end(), sum.curl_taken_mm);
+  sum.cleaned = cleaning_report(pat, cleanings, moved, curled);
   return pieces;
 }
 

@@ -79,6 +79,14 @@ struct MeshOptions {
   /// the same wedge: it is opened from where its end lands.
   /// <= 0: off.
   double open_cusps_deg = 6;
+  /// A curve ending on a junction (a point where three or more segments
+  /// end) that turns by more than this (degrees) within the snap distance
+  /// of it (HexSpiralTess's spirals leave their hubs with 0.5 mm hooks,
+  /// about 55° in the first 0.5 mm) has its points there replaced by one
+  /// chord from the junction to where it leaves that distance, wherever the
+  /// chord stays clear of the other lines (MeshSummary::curl_taken_mm: the
+  /// length it takes). <= 0: off.
+  double clean_curls_deg = 20;
   /// Split each triangle that has an edge on one crease and its third vertex
   /// on another (a triangle spanning the strip between nearby creases), so
   /// that such strips have triangles on no crease: the folder moves the two
@@ -134,6 +142,9 @@ struct MeshSummary {
   /// its length by at most d, so a kind's length may differ from the
   /// drawing's by this much more than cleaning otherwise allows.
   double gathered_moved_mm[6] = {};
+  /// Per line kind (indexed as kinds), the length the chords replacing
+  /// curls (clean_curls_deg) took off its lines, in all (mm).
+  double curl_taken_mm[6] = {};
   /// Problems that did not stop meshing (lines outside the sheet, a capped refinement).
   std::vector<std::string> warnings;
   const KindTotals& of(pattern::LineKind k) const;

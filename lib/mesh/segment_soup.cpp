@@ -73,7 +73,7 @@ SegmentSoup split_soup(const std::vector<Seg>& segs, const std::vector<Eigen::Ve
 
 SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, double hub_reach,
                          const std::vector<char>& boundary_line, const std::vector<char>& crease_line,
-                         double gather, double open_deg) {
+                         double gather, double open_deg, double curl_deg) {
   std::vector<Eigen::Vector2d> raw = in.points;
   const std::vector<Cleaning> gathered =
       gather > 0 ? cleaning::gathered_ends(raw, in, gather, tolerance) : std::vector<Cleaning>{};
@@ -92,6 +92,11 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
 
   std::vector<Cleaning> joined = cleaning::joined_junctions(segs, pos, 2 * tolerance);
   changed |= !joined.empty();
+  const std::vector<Cleaning> curls =
+      curl_deg > 0
+          ? cleaning::cleaned_curls(segs, pos, tolerance, snap, curl_deg * std::numbers::pi / 180, boundary_line)
+          : std::vector<Cleaning>{};
+  changed |= !curls.empty();
   std::vector<char> placed(pos.size(), 0), kept(pos.size(), 0);
   const std::vector<Cleaning> cusps =
       open_deg > 0
@@ -122,6 +127,7 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
   }
   soup.cleanings.insert(soup.cleanings.end(), gathered.begin(), gathered.end());
   soup.cleanings.insert(soup.cleanings.end(), joined.begin(), joined.end());
+  soup.cleanings.insert(soup.cleanings.end(), curls.begin(), curls.end());
   soup.cleanings.insert(soup.cleanings.end(), cusps.begin(), cusps.end());
   soup.cleanings.insert(soup.cleanings.end(), sn.cleanings.begin(), sn.cleanings.end());
   return soup;

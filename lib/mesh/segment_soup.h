@@ -31,8 +31,11 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern);
 /// to `open_deg` (0: not): the points of one, up to where the two lie that
 /// angle apart as seen from the point, move onto the chord to there; so is
 /// a line ending on another (or snapped onto it), from where its end lands.
+/// Before that (after junctions a hair apart are joined), a curve ending on
+/// a junction that turns by more than `curl_deg` (degrees; 0: none) within
+/// `snap` of it has its points there replaced by one chord.
 SegmentSoup cleaned_soup(const SegmentSoup& soup, double tolerance, double snap, double hub_reach,
                          const std::vector<char>& boundary_line, const std::vector<char>& crease_line,
-                         double gather = 0, double open_deg = 0);
+                         double gather = 0, double open_deg = 0, double curl_deg = 0);
 
 }  // namespace cf::mesh

@@ -30,12 +30,15 @@ struct Cleaning {
     Cusp,       ///< points of a line leaving a vertex less than 4° from another line there, moved onto the
                 ///< chord to where the two are --open-cusps apart
     CuspEnd,    ///< the same for a line ending on another line (drawn there or snapped onto it)
+    Curl,       ///< a curve's points within the snap distance of the junction it ends on, where it turns by
+                ///< more than --clean-curls, replaced by one chord
   };
   Kind kind;
   int line = -1;
   int onto = -1;
   /// How far the point moved (mm), for Gathered: moving a line's end by d
   /// changes its length by at most d, which bounds what gathering can take.
+  /// For Curl, the length the chord took off the curve (mm).
   double moved_mm = 0;
 };
 

@@ -87,6 +87,12 @@ std::vector<Cleaning> gathered_ends(std::vector<Eigen::Vector2d>& raw, const Seg
 /// short, made one point, `segs` and `pos` rewritten (joined_junctions.cpp).
 std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double reach);
 
+/// Curves ending on a junction that turn by more than `curl` (radians)
+/// within `snap` (mm) of it, their points there replaced by one chord
+/// (cleaned_curls.cpp); `segs` and `pos` rewritten, never a boundary line's.
+std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double tolerance,
+                                    double snap, double curl, const std::vector<char>& boundary_line);
+
 /// Wedges between two lines leaving a point nearly tangent, or a line
 /// ending nearly tangent on another's inside, opened to `open_sine` by
 /// moving one line's points in `pos` (opened_cusps.cpp). placed[point]: a

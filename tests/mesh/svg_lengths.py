@@ -203,20 +203,23 @@ def svg_lengths(path):
     return drawn, twice, gaps
 
 
-def gathered_moves(summary):
-    """Per kind, how far curvefold-mesh's summary says gathering moved line ends (mm)."""
+def summary_bounds(summary):
+    """Per kind, how far curvefold-mesh's summary says gathering moved line ends (mm),
+    plus the length it says the chords replacing curls took (mm): both bound how far
+    a kind's length may move beyond the tolerance."""
     moved = {"M": 0.0, "V": 0.0}
-    m = re.search(r"gathered onto one \(ends moved: ([^)]*)\)", summary)
-    if m:
-        for kind, mm in re.findall(r"([BMVCFU]) ([0-9.]+) mm", m.group(1)):
-            if kind in moved:
-                moved[kind] = float(mm)
+    for pattern in (r"gathered onto one \(ends moved: ([^)]*)\)", r"replaced by a chord \(length taken: ([^)]*)\)"):
+        m = re.search(pattern, summary)
+        if m:
+            for kind, mm in re.findall(r"([BMVCFU]) ([0-9.]+) mm", m.group(1)):
+                if kind in moved:
+                    moved[kind] += float(mm)
     return moved
 
 
 def mesh_lengths(mesh_tool, path, workdir):
     """Mountain and valley lengths of mesh.fold, by the kind each edge was drawn as,
-    and how far gathering moved the ends of each kind."""
+    and how far gathering moved the ends of each kind and curls' chords took off it."""
     out = os.path.join(workdir, "mesh.fold")
     run = subprocess.run([mesh_tool, path, "-o", out], capture_output=True, text=True)
     if run.returncode != 0:
@@ -229,7 +232,7 @@ def mesh_lengths(mesh_tool, path, workdir):
     for (a, b), s in zip(doc["edges_vertices"], doc["curvefold:edges_source"]):
         if s >= 0 and drawn[s] in totals:
             totals[drawn[s]] += math.dist(xy[a], xy[b])
-    return totals, "", gathered_moves(run.stderr)
+    return totals, "", summary_bounds(run.stderr)
 
 
 def main():
@@ -278,7 +281,7 @@ def main():
             tolerance = file_tolerance.get(os.path.basename(path), args.tolerance)
             for kind in ("M", "V"):
                 w, g = drawn[kind] - twice[kind] + gaps[kind], got[kind]
-                # The tolerance, plus the bound on what gathered ends can change.
+                # The tolerance, plus the bound on what gathered ends and curls' chords can change.
                 ok = abs(g - w) <= tolerance * w + moved[kind] + 1e-6
                 failed += not ok
                 rel = (g - w) / w * 100 if w > 0 else 0.0
@@ -288,7 +291,7 @@ def main():
                     f"{twice[kind]:.3f} drawn twice, {gaps[kind]:+.3f} closing gaps; mesh {g:.3f} mm "
                     f"({rel:+.3f}%; {raw:+.3f}% against the drawn length)"
                     + (
-                        f"; gathering moved ends {moved[kind]:.4f} mm, allowed "
+                        f"; gathering moved ends and curls' chords took {moved[kind]:.4f} mm, allowed "
                         f"{(tolerance * w + moved[kind]) / w * 100:.3f}%"
                         if moved[kind] > 0 and w > 0
                         else ""
