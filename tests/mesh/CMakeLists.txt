@@ -2,9 +2,11 @@ cf_add_module_test(mesh
   arc_fold_strain_test.cpp
   corpus_test.cpp
   crease_mesh_test.cpp
+  curl_fold_strain_test.cpp
   curvefold_mesh_cli_test.cpp
   mesh_invariants.cpp)
-# The arc test folds a mesh to measure its discretisation strain.
+# The arc test folds a mesh to measure its discretisation strain, the curl
+# test a hub's with its curls as drawn and as chords.
 target_link_libraries(mesh_tests PRIVATE cf_fold)
 # The command-line tests run the tool itself.
 add_dependencies(mesh_tests curvefold-mesh)

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "error_of.h"
+#include "hooked_hub.h"
 #include "io/fold_document.h"
 #include "io/triangle_mesh_check.h"
 #include "mesh_invariants.h"
@@ -1109,6 +1110,118 @@ TEST(CreaseMesh, LocalAngleRuleBesideSharpInputAngles) {
     EXPECT_EQ(check.violations, 0) << c.name << ": worst " << check.worst << "° against " << check.worst_bound
                                    << "° " << check.worst_where;
   }
+}
+
+// Issue 12's curls (hooked_hub.h): the snap distance is 0.5 mm there.
+using testing::hooked_curve;
+using testing::hooked_hub;
+using testing::kHookedHubCentre;
+constexpr double kCurlSnap = 10 * testing::kHookedHubTolerance;
+
+MeshOptions curl_options(double clean_curls_deg = MeshOptions{}.clean_curls_deg) {
+  MeshOptions o;
+  o.merge_tolerance_mm = testing::kHookedHubTolerance;
+  o.clean_curls_deg = clean_curls_deg;
+  return o;
+}
+
+std::string curl_line(const CreaseMesh& m) {
+  for (const auto& c : m.summary.cleaned)
+    if (c.find("curl(s) of a curve ending on a junction") != std::string::npos) return c;
+  return "";
+}
+
+double taken_of(const CreaseMesh& m, LineKind kind) {
+  return m.summary.curl_taken_mm[pattern::kLineKindLetters.find(static_cast<char>(kind))];
+}
+
+// The shortest mesh edge with an end within r of c.
+double shortest_edge_near(const CreaseMesh& m, Vec c, double r) {
+  double out = INFINITY;
+  for (int e = 0; e < m.E.rows(); ++e) {
+    const Vec a = m.V.row(m.E(e, 0)).transpose(), b = m.V.row(m.E(e, 1)).transpose();
+    if ((a - c).norm() < r || (b - c).norm() < r) out = std::min(out, (a - b).norm());
+  }
+  return out;
+}
+
+// By default each hook's points within the snap distance of the hub become
+// one chord from it: every crease edge with an end inside that distance
+// lies on a line through the hub, the summary names each curve and the
+// length the chords took, which is exactly what the creases lost against the
+// drawing (the chord is shorter than the hook it replaces), and the hub's
+// shortest edge within 1 mm grows to the chords' 0.07 mm (measured, 4 hooks
+// of 0.4 mm: 0.0444 -> 0.0697 mm, 4,790 -> 4,373 triangles).
+TEST(CreaseMesh, CurlsOfCurvesEndingOnAJunctionAreReplacedByAChord) {
+  const auto p = hooked_hub(4, 0.4);
+  const auto m = checked_mesh(p, curl_options(), "hooked hub");
+  const std::string c = curl_line(m);
+  EXPECT_EQ(c.rfind("4 curl(s)", 0), 0u) << c;
+  EXPECT_NE(c.find("(length taken: M "), std::string::npos) << c;
+  EXPECT_NE(c.find(": c0, c1, c2, c3"), std::string::npos) << c;
+  int at_hub = 0;
+  for (int e = 0; e < m.E.rows(); ++e) {
+    if (m.assignment[e] != 'M' && m.assignment[e] != 'V') continue;
+    const Vec a = Vec(m.V.row(m.E(e, 0)).transpose()) - kHookedHubCentre,
+              b = Vec(m.V.row(m.E(e, 1)).transpose()) - kHookedHubCentre;
+    if (std::min(a.norm(), b.norm()) > kCurlSnap - 1e-9) continue;
+    at_hub += std::min(a.norm(), b.norm()) < 1e-12;
+    EXPECT_LT(std::abs(a.x() * b.y() - a.y() * b.x()), 1e-9 * std::max(a.norm(), b.norm()))
+        << "a crease edge within the snap distance off the chords: " << a.transpose() << " " << b.transpose();
+  }
+  EXPECT_EQ(at_hub, 4);
+  for (LineKind k : {LineKind::Mountain, LineKind::Valley}) {
+    const double lost = drawn_length(p, k) - mesh_length(p, m, k);
+    EXPECT_GT(taken_of(m, k), 0.01) << static_cast<char>(k);
+    EXPECT_NEAR(lost, taken_of(m, k), 1e-9) << static_cast<char>(k);
+  }
+  const auto raw = checked_mesh(p, curl_options(0), "hooked hub, as drawn");
+  EXPECT_EQ(curl_line(raw), "");
+  for (double x : raw.summary.curl_taken_mm) EXPECT_EQ(x, 0);
+  EXPECT_NEAR(drawn_length(p, LineKind::Mountain), mesh_length(p, raw, LineKind::Mountain), 1e-9);
+  const double before = shortest_edge_near(raw, kHookedHubCentre, 1),
+               after = shortest_edge_near(m, kHookedHubCentre, 1);
+  std::printf("hooked hub: shortest edge within 1 mm %.4f -> %.4f mm, triangles %ld -> %ld\n", before, after,
+              static_cast<long>(raw.F.rows()), static_cast<long>(m.F.rows()));
+  EXPECT_GT(after, 1.5 * before);
+}
+
+// Left as drawn, the same bytes as with the rule off: a gentle curve ending
+// on the hub (R 3 mm in 2° chords, turning about 9.5° within the snap
+// distance), a hook too gentle for the threshold (R 1.5 mm: 90° turned over
+// 2.4 mm, about 19° within it), and a hook at a curve's free end (its other
+// end on the sheet's edge), which no junction fixes in place: a dangling end
+// is the snapping pass's to place, and a curl there is a drawn feature the
+// rule has no reason to straighten.
+TEST(CreaseMesh, GentleCurvesAndCurlsAtFreeEndsAreLeftAsDrawn) {
+  const auto same_as_off = [](const CreasePattern& p, const std::string& name) {
+    SCOPED_TRACE(name);
+    const auto m = checked_mesh(p, curl_options(), name);
+    EXPECT_EQ(curl_line(m), "");
+    const auto raw = crease_mesh(p, curl_options(0));
+    ASSERT_EQ(m.V.rows(), raw.V.rows());
+    EXPECT_EQ(m.V, raw.V);
+    EXPECT_EQ(m.F, raw.F);
+  };
+  for (const double r : {3.0, 1.5}) {
+    std::vector<Line> lines{square(0, 0, 40, "sheet")};
+    lines.push_back(line({kHookedHubCentre, {20, 38}}, LineKind::Mountain, -90, "up"));
+    lines.push_back(line({kHookedHubCentre, {3, 10}}, LineKind::Valley, 90, "left"));
+    std::vector<Vec> arc_pts =
+        arc(kHookedHubCentre + Vec(0, -r), r, std::numbers::pi / 2, -std::numbers::pi / 6, 60);
+    const Vec tail = arc_pts.back();
+    arc_pts.push_back(tail + Vec(12, 0));
+    lines.push_back(line(arc_pts, LineKind::Mountain, -90, "gentle"));
+    // Points of the drawn curve lie within the snap distance, so the rule looked at it.
+    ASSERT_LT((lines.back().points[2] - kHookedHubCentre).norm(), kCurlSnap);
+    same_as_off(pattern_of(lines), "R " + std::to_string(r));
+  }
+  std::vector<Line> lines{square(0, 0, 40, "sheet")};
+  std::vector<Vec> free_end = hooked_curve({20, 20}, std::numbers::pi, 0.4);
+  free_end.push_back({0, free_end.back().y()});
+  lines.push_back(line(free_end, LineKind::Mountain, -90, "free"));
+  lines.push_back(line({{30, 0}, {30, 40}}, LineKind::Valley, 90, "across"));
+  same_as_off(pattern_of(lines), "curl at a free end");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "hooked_hub.h"
 #include "io/fold_document.h"
 #include "io/obj_file.h"
 #include "test_dir.h"
@@ -294,6 +295,41 @@ TEST(CurvefoldMesh, GatherEndsNamesTheLinesItGathered) {
   const MeshRun bad = run_mesh("vertex.svg", svg, "--gather-ends -1");
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(bad.files, std::vector<std::string>{"vertex.svg"});
+}
+
+// Issue 12's curls as a user meets them (hooked_hub.h: four creases leaving
+// a hub with 0.4 mm hooks, the snap distance 0.5 mm at this merge
+// tolerance): the summary names each curve and the length the chords took by
+// kind (two hooks of 0.0436 mm each), rounded up; --clean-curls 0 keeps them,
+// and a negative angle is refused.
+TEST(CurvefoldMesh, CleanCurlsNamesTheCurvesAndTheLengthTaken) {
+  std::string svg = R"(<svg xmlns="http://www.w3.org/2000/svg" width="40mm" height="40mm" viewBox="0 0 40 40">)"
+                    R"(<rect x="0" y="0" width="40" height="40" fill="none" stroke="#000"/>)";
+  const cf::pattern::CreasePattern hub = cf::mesh::testing::hooked_hub(4, 0.4);
+  for (size_t l = 1; l < hub.lines.size(); ++l) {
+    svg += R"(<polyline id=")" + hub.lines[l].source + R"(" fill="none" stroke=")" + (l % 2 ? "#f00" : "#00f") +
+           R"(" points=")";
+    for (const auto& p : hub.lines[l].points) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6f,%.6f ", p.x(), p.y());
+      svg += buf;
+    }
+    svg += R"("/>)";
+  }
+  svg += "</svg>";
+  const MeshRun on = run_mesh("hub.svg", svg, "--merge-tolerance 0.05");
+  ASSERT_EQ(on.status, 0) << on.err;
+  EXPECT_NE(on.err.find("curvefold-mesh: cleaned: 4 curl(s) of a curve ending on a junction (turning by more than "
+                        "--clean-curls within the snap distance) replaced by a chord (length taken: M 0.0872 mm, "
+                        "V 0.0872 mm): c0, c1, c2, c3\n"),
+            std::string::npos)
+      << on.err;
+  const MeshRun off = run_mesh("hub.svg", svg, "--merge-tolerance 0.05 --clean-curls 0");
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_EQ(off.err.find("curl(s)"), std::string::npos) << off.err;
+  const MeshRun bad = run_mesh("hub.svg", svg, "--clean-curls -1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.files, std::vector<std::string>{"hub.svg"});
 }
 
 // The drawn length of the mesh edges of assignment `kind` in `doc`, and the
