@@ -13,9 +13,11 @@ add_dependencies(mesh_tests curvefold-mesh)
 # The independent length check: svgelements measures the SVGs' red and blue
 # strokes (less stretches drawn twice, plus the gaps the merge tolerance
 # closes), compared with mesh.fold's mountain and valley edges: within 0.1%
-# for every file (HexSpiralTess, the closest, -0.080% / -0.096%: the chords
-# of its small spirals, bounded by the flattening's length rule, and the hooks
-# its curve ends draw within the snap distance of a hub; see
+# for every file, plus the moves of gathered ends and the length curls'
+# chords took, as the summary reports them (HexSpiralTess, the closest,
+# -0.110% / -0.127% against 0.143% / 0.147% allowed: the chords of its small
+# spirals, bounded by the flattening's length rule, and the 115 hooks its
+# curve ends draw within the snap distance of a hub, now chords; see
 # lib/mesh/README.md, "Sheet"). The python3 on PATH, the one scripts/deps
 # installs svgelements for; exit 77 (skipped) without it.
 add_test(NAME mesh.svg_lengths
