@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 
 TEST(SheetThickness, TheDefaultIsTheSameForACoarseAndAFineMeshOfOneSheet) {
   // 120 x 80 mm, one straight valley; 8 x 4 quads and 32 x 16.
-  const FoldMesh coarse =
-      fold_mesh_from_document(testing::straight_crease_sheet(8, 4, 120, 80, 'V', 90), "coarse");
+  const FoldMesh coarse = fold_mesh_from_document(testing::straight_crease_sheet(8, 4, 120, 80, 'V', 90), "coarse");
   const FoldMesh fine = fold_mesh_from_document(testing::straight_crease_sheet(32, 16, 120, 80, 'V', 90), "fine");
   const double expected = std::hypot(120.0, 80.0) * kHalfHeightPerDiagonal;
   EXPECT_DOUBLE_EQ(sheet_diagonal(coarse.flat), std::hypot(120.0, 80.0));
