@@ -87,10 +87,8 @@ int main(int argc, char** argv) {
                  "no crease edge folds beyond this, degrees (180: folded flat, paper's own limit)")
       ->capture_default_str()
       ->check(number_in_open_closed(0, 180, "degrees"));
-  app.add_option(
-         "--prism-half-height,--prism-height", o.prism_half_height,
-         "prism half-height, mm: the modelled sheet's half thickness (0: 1/128 of the flat "
-         "sheet's bounding-box diagonal, the same at every mesh size; --creases rigid: half the mean edge length)")
+  app.add_option("--prism-half-height,--prism-height", o.prism_half_height,
+                 "prism half-height, mm (0: half the mean edge length)")
       ->capture_default_str()
       ->check(non_negative("mm"));
   CLI::Option* stretch_opt =

@@ -2,7 +2,6 @@
 # rigid units, the step-by-step sequence, its figures and files.
 add_library(cf_fold STATIC
   fold_mesh.cpp
-  sheet_thickness.cpp
   crease_lines.cpp
   crease_units.cpp
   fold_metrics.cpp

@@ -1,6 +1,5 @@
 #include "fold/fold_report.h"
 
-#include "fold/sheet_thickness.h"
 #include "io/json.h"
 #include "util/error.h"
 
@@ -282,7 +281,6 @@ std::string model_json(const FoldMesh& mesh, const FoldSequence& seq, const Fold
       .integer("units", u.num_units)
       .raw("anchor_faces", anchors)
       .num("prism_half_height", seq.prism_half_height())
-      .num("sheet_diagonal", sheet_diagonal(mesh.flat))
       .integer("vertices", mesh.V.rows())
       .integer("faces", mesh.F.rows())
       .integer("edges", mesh.E.rows())

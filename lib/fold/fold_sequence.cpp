@@ -7,7 +7,6 @@
 #include "fold/edge_caps.h"
 #include "fold/fold_schedule.h"
 #include "fold/mean_hold.h"
-#include "fold/sheet_thickness.h"
 #include "fold/step_iterations.h"
 #include "fold/step_predictor.h"
 #include "fold/unit_motions.h"
@@ -42,10 +41,6 @@ struct FoldSequence::Impl {
   std::vector<std::string> drive_why;  // per line with drive "free", else empty
   std::vector<bool> line_driving;
   CreaseUnits units;
-  // mm, sheet_half_height: from the sheet's size unless asked for; the rigid
-  // model keeps the solver's default (half the mean edge), on which its
-  // straight creases converge to rounding (with 1/128 of the diagonal: 4e-6 strain).
-  double half_height;
   primo::PrimoSolver solver;
   // The same sheet with a softer stretch term (continuation_stretch), or
   // null: each step is first solved on it, then polished on `solver`.
@@ -65,9 +60,7 @@ struct FoldSequence::Impl {
         line_driving(driving_lines(mesh_, lines, o.drive, &drive_why)),
         units(crease_units(mesh_, driving_edges(mesh_, lines, line_driving, o.creases),
                            line_of_edges(mesh_, lines), o.creases == CreaseModel::kRigid || o.drive_weight <= 0)),
-        half_height(o.creases == CreaseModel::kRigid ? o.prism_half_height
-                                                     : sheet_half_height(mesh_.flat, o.prism_half_height)),
-        solver(mesh_.V, mesh_.F, fold_solver_options(o, o.stretch_weight, half_height), units.face_unit),
+        solver(mesh_.V, mesh_.F, fold_solver_options(o, o.stretch_weight), units.face_unit),
         schedule(units, line_driving, o),
         caps(units, o),
         hold(mesh_, units, lines, line_driving, schedule, o),
@@ -75,7 +68,7 @@ struct FoldSequence::Impl {
     if (o.creases == CreaseModel::kHinged && o.continuation_stretch > 0 &&
         o.continuation_stretch < o.stretch_weight)
       soft = std::make_unique<primo::PrimoSolver>(
-          mesh_.V, mesh_.F, fold_solver_options(o, options.continuation_stretch, half_height), units.face_unit);
+          mesh_.V, mesh_.F, fold_solver_options(o, options.continuation_stretch), units.face_unit);
     for (primo::PrimoSolver* s : solvers()) {
       for (int unit : units.anchor_units) s->set_fixed(unit, true);
       // A free hinge bends freely: no face (bending) term across it, the edge

@@ -129,9 +129,7 @@ struct FoldOptions {
   /// edge more than 0.01° past it is held at it by a hinge as stiff as
   /// stretch. 180: paper's own limit, folded flat.
   double edge_limit_deg = 180;
-  /// Prism half-height, mm: the modelled sheet's half thickness (bending stiffness grows as its
-  /// square). <= 0: kHalfHeightPerDiagonal of the sheet's bounding-box diagonal (sheet_thickness.h),
-  /// the same for every mesh of one drawing; with creases rigid, half the mean edge length.
+  /// Prism half-height, mm; <= 0 lets the solver pick half the mean edge length.
   double prism_half_height = 0;
   /// Weight of the edge (stretch) term; the face (bend) term has weight 1.
   /// The rigid model was tuned with 1000 (kRigidStretchWeight).
@@ -238,7 +236,6 @@ class FoldSequence {
   /// Per line with drive "free": why it drives or is a spring; else empty.
   const std::vector<std::string>& line_drive_reasons() const;
   const primo::PrimoSolver& solver() const;
-  /// The prism half-height the solvers use, mm (sheet_half_height of the options' value).
   double prism_half_height() const;
 
  private:

@@ -36,9 +36,9 @@ void trace_solve(const std::function<void(const std::string&)>& trace, int step,
 
 }  // namespace
 
-primo::PrimoOptions fold_solver_options(const FoldOptions& o, double stretch, double half_height) {
+primo::PrimoOptions fold_solver_options(const FoldOptions& o, double stretch) {
   primo::PrimoOptions p;
-  p.prism_half_height = half_height;
+  p.prism_half_height = o.prism_half_height;
   p.face_weight = 1;
   p.edge_weight = stretch;
   // A few iterations per solve() call (the solver refreshes a stale lagged

@@ -12,9 +12,8 @@
 
 namespace cf::fold {
 
-/// The solver options of a fold, with stretch (edge) weight `stretch` and prism half-height
-/// `half_height` (mm, sheet_half_height's).
-primo::PrimoOptions fold_solver_options(const FoldOptions& options, double stretch, double half_height);
+/// The solver options of a fold, with stretch (edge) weight `stretch`.
+primo::PrimoOptions fold_solver_options(const FoldOptions& options, double stretch);
 
 /// The solver calls of one step, counted; made per step.
 class StepIterations {

@@ -57,7 +57,6 @@ TEST(FoldBranch, SpringCreasesOfAFreeStripStayOnTheirBranch) {
     o.step_deg = 5;
     o.max_angle_deg = 30;
     o.max_iterations = iterations;
-    o.prism_half_height = testing::half_mean_edge(m);  // the scenario's sheet
     FoldSequence seq(m, o);
     double least = 180;  // over steps and spring edges (all valleys): the least angle
     StepResult r;

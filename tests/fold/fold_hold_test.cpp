@@ -132,14 +132,7 @@ struct Folded {
   std::vector<std::vector<double>> step_means;  // every step's line means, degrees
 };
 
-// `o` on the sheet these scenarios were written for (testing::half_mean_edge).
-FoldOptions on_scenario_sheet(const FoldMesh& m, FoldOptions o) {
-  if (o.prism_half_height <= 0) o.prism_half_height = testing::half_mean_edge(m);
-  return o;
-}
-
-Folded fold(const FoldMesh& m, const FoldOptions& given) {
-  const FoldOptions o = on_scenario_sheet(m, given);
+Folded fold(const FoldMesh& m, const FoldOptions& o) {
   FoldSequence seq(m, o);
   Folded f;
   for (int k = 0; k <= seq.last_step(); ++k) {
@@ -338,8 +331,7 @@ TEST(FoldHold, WhereHoldingWouldPassTheStrainBarLinesLag) {
 
 // A sequence restored after step `after` of one folded with `o` folds the
 // rest bit for bit as `whole`, which never stopped.
-void expect_resumes_exactly(const FoldMesh& m, const FoldOptions& given, const Folded& whole, int after) {
-  const FoldOptions o = on_scenario_sheet(m, given);
+void expect_resumes_exactly(const FoldMesh& m, const FoldOptions& o, const Folded& whole, int after) {
   FoldSequence first(m, o);
   for (int k = 0; k <= after; ++k) first.solve_step(k);
   FoldSequence resumed(m, o);

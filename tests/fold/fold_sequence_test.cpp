@@ -15,7 +15,6 @@ namespace {
 
 using testing::arc_crease_sheet;
 using testing::arc_grid_for;
-using testing::half_mean_edge;
 using testing::straight_crease_sheet;
 
 FoldMesh straight(char letter, double target) {
@@ -256,8 +255,7 @@ TEST(FoldSequence, DrivingMeansMeetTheScheduleAtEveryStepAndNoEdgePassesTheEdgeL
       fold_mesh_from_document(arc_crease_sheet(6, 16, 60, 140, 90, {{2, 'V'}, {4, 'M'}}, 90), "pleat.fold");
   FoldOptions o;
   o.max_angle_deg = 20;
-  o.edge_limit_deg = 20;                    // where the schedule ends, so that the limit is reached cheaply
-  o.prism_half_height = half_mean_edge(m);  // the sheet this was measured on
+  o.edge_limit_deg = 20;  // where the schedule ends, so that the limit is reached cheaply
   FoldSequence seq(m, o);
   double worst_mean = 0, worst_edge = 0, spread = 0;
   int at_cap = 0;

@@ -13,7 +13,6 @@
 #include <utility>
 #include <vector>
 
-#include "fold/fold_mesh.h"
 #include "io/fold_document.h"
 
 namespace cf::fold::testing {
@@ -147,17 +146,6 @@ inline std::pair<int, int> arc_grid_for(int faces, double r_in, double r_out, do
   const int nr = std::max(2, static_cast<int>(std::lround(std::sqrt(faces / 2.0 / ratio))));
   const int na = std::max(2, static_cast<int>(std::lround(faces / 2.0 / nr)));
   return {nr, na};
-}
-
-/// Half the mesh's mean edge length, mm: the fold's default prism half-height
-/// before it came from the sheet's size (fold/sheet_thickness.h). The hold,
-/// branch and mean-hold scenarios were written on that sheet (their coarse
-/// grids then modelled paper 2–5 times thicker than the sheet-size default,
-/// which is what stretches where a line is held), and still fold it.
-inline double half_mean_edge(const FoldMesh& m) {
-  double total = 0;
-  for (Eigen::Index e = 0; e < m.E.rows(); ++e) total += (m.V.row(m.E(e, 1)) - m.V.row(m.E(e, 0))).norm();
-  return 0.5 * total / static_cast<double>(m.E.rows());
 }
 
 }  // namespace cf::fold::testing
