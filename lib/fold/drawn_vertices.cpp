@@ -1,5 +1,6 @@
 #include "fold/drawn_vertices.h"
 
+#include <algorithm>
 #include <map>
 
 #include "fold/fold_schedule.h"
@@ -29,9 +30,9 @@ std::vector<DrawnVertex> drawn_vertices(const FoldMesh& mesh, const std::vector<
     for (int k = 0; k < 2; ++k) {
       const auto it = at.find(mesh.E(e, k));
       if (it == at.end()) continue;
-      std::vector<std::pair<int, int>>& here = it->second.lines;
-      auto pos = here.begin();
-      while (pos != here.end() && pos->first < l) ++pos;
+      std::vector<std::pair<int, int>>& here = it->second.lines;  // sorted by line
+      const auto pos = std::lower_bound(here.begin(), here.end(), l,
+                                        [](const std::pair<int, int>& p, int line) { return p.first < line; });
       if (pos != here.end() && pos->first == l)
         ++pos->second;
       else
