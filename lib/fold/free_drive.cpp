@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "fold/drawn_vertices.h"
 #include "util/number_format.h"
@@ -39,15 +40,17 @@ DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& line
     c.driving[l] = true;
     for (const auto& [v, k] : meets[l]) driving_at[v] += k;
   };
-  // The first vertex a line would over-constrain, or -1.
-  const auto blocked_at = [&](size_t l) {
-    for (const auto& [v, k] : meets[l])
-      if (driving_at[v] + k > vertices[v].free_creases()) return static_cast<long>(v);
-    return -1L;
+  // The first vertex a line would over-constrain and the line's edges
+  // there, or null.
+  const auto blocked_at = [&](size_t l) -> const std::pair<size_t, int>* {
+    for (const auto& m : meets[l])
+      if (driving_at[m.first] + m.second > vertices[m.first].free_creases()) return &m;
+    return nullptr;
   };
-  if (!order.empty() && std::all_of(order.begin(), order.end(), [&](size_t l) { return blocked_at(l) >= 0; })) {
+  if (!order.empty() &&
+      std::all_of(order.begin(), order.end(), [&](size_t l) { return blocked_at(l) != nullptr; })) {
     const size_t l = order.front();
-    const DrawnVertex& d = vertices[static_cast<size_t>(blocked_at(l))];
+    const DrawnVertex& d = vertices[blocked_at(l)->first];
     drive(l);
     c.why[l] = "driving although it over-constrains the drawn vertex " + place(mesh, d) + ", of degree " +
                std::to_string(d.degree) +
@@ -56,20 +59,18 @@ DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& line
   }
   for (const size_t l : order) {
     if (c.driving[l]) continue;
-    const long at = blocked_at(l);
-    if (at < 0) {
+    const std::pair<size_t, int>* at = blocked_at(l);
+    if (!at) {
       drive(l);
       c.why[l] = meets[l].empty() ? "driving: it meets no drawn vertex"
                                   : "driving: no drawn vertex it meets gets more driving creases than its degree "
                                     "minus 3";
       continue;
     }
-    const DrawnVertex& d = vertices[static_cast<size_t>(at)];
-    int here = 0;
-    for (const auto& [v, k] : meets[l])
-      if (v == static_cast<size_t>(at)) here = k;
+    const auto [v, here] = *at;
+    const DrawnVertex& d = vertices[v];
     c.why[l] = "spring: driving it would give the drawn vertex " + place(mesh, d) + ", of degree " +
-               std::to_string(d.degree) + ", " + std::to_string(driving_at[static_cast<size_t>(at)] + here) +
+               std::to_string(d.degree) + ", " + std::to_string(driving_at[v] + here) +
                " driving creases (a rigid fold leaves it " + std::to_string(d.free_creases()) + " free)";
   }
   return c;
