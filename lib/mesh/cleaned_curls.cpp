@@ -34,13 +34,40 @@ struct Curl {
   bool to_exit = false;     // the chord ends at the exit point (the circle is a hair from it)
   double turn = 0;          // the curve's turning inside the distance (radians)
   double taken = 0;         // the curve's length there less the chord's (mm)
+  // Other lines' ends on the curl's points inside the distance, which move
+  // onto the junction with it: (their segment, the curl point it ends on).
+  std::vector<std::pair<int, int>> carried;
 };
 
+// Where the cleaning puts a new segment from the junction: the curl's chord
+// (to c.end) or a carried end's segment (to its other point), and the point
+// whose segments it meets there (-1: none).
+struct Spoke {
+  Eigen::Vector2d to;
+  int far = -1;
+};
+
+std::vector<Spoke> spokes_of(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
+                             const Curl& c) {
+  std::vector<Spoke> out{{c.end, c.to_exit ? c.exit : -1}};
+  for (const auto& [t, p] : c.carried) {
+    const int far = segs[t].a == p ? segs[t].b : segs[t].a;
+    out.push_back({pos[far], far});
+  }
+  return out;
+}
+
 // The curve of line `s`'s segment from junction j, followed through points
-// of its own line only, up to the first point beyond `snap` of j; false if
-// it meets another line's point, or ends, before that.
+// of its own line, up to the first point beyond `snap` of j; false if it
+// ends, or meets a line passing through one of its points, or the
+// boundary, before that. Other lines ending on its points there are
+// carried (HexSpiralTess: a valley ends on a mountain's first curl point,
+// 0.0956 mm from the hub, a junction just beyond the join reach of
+// 0.0898 mm). A carried line whose segment runs back to j, or to another of
+// the curl's points, would collapse or lose its place: none is followed.
 bool follow(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos,
-            const std::vector<std::vector<int>>& own, int j, int s, double snap, Curl& c) {
+            const std::vector<std::vector<int>>& own, int j, int s, double snap,
+            const std::vector<char>& boundary_line, Curl& c) {
   c.line = segs[s].line;
   c.points = {j};
   c.segs = {s};
@@ -48,11 +75,29 @@ bool follow(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& po
   for (size_t steps = 0; steps < segs.size(); ++steps) {
     if ((pos[cur] - pos[j]).norm() > snap) {
       c.exit = cur;
-      return c.points.size() > 1;
+      if (c.points.size() < 2) return false;
+      for (const auto& [t, p] : c.carried) {
+        const int far = segs[t].a == p ? segs[t].b : segs[t].a;
+        if (std::find(c.points.begin(), c.points.end(), far) != c.points.end()) return false;
+      }
+      return true;
     }
-    if (own[cur].size() != 2 || cur == j) return false;
-    const int next = own[cur][0] == at ? own[cur][1] : own[cur][0];
-    if (segs[next].line != c.line) return false;
+    if (cur == j) return false;
+    int next = -1;
+    for (int t : own[cur]) {
+      if (t == at) continue;
+      const int l = segs[t].line;
+      if (l == c.line) {
+        if (next >= 0) return false;
+        next = t;
+        continue;
+      }
+      int of_line = 0;
+      for (int u : own[cur]) of_line += segs[u].line == l;
+      if (of_line != 1 || boundary_line[l]) return false;  // it passes here, or is the sheet's edge
+      c.carried.push_back({t, cur});
+    }
+    if (next < 0) return false;
     c.points.push_back(cur);
     c.segs.push_back(next);
     at = next;
@@ -82,9 +127,10 @@ void measure(const std::vector<Eigen::Vector2d>& pos, double tolerance, double s
   c.taken = std::max(0.0, arc - (c.end - j).norm());
 }
 
-// The chord of curl `c` stays clear of every other line: it leaves the
-// junction at least kCuspAngle from the lines there and from the chords of
-// the other curls there (`curls`, whose own segments it is not checked
+// The chord of curl `c`, and the segments its carried ends will run from
+// the junction on, stay clear of every other line: each leaves the junction
+// at least kCuspAngle from the lines there and from the others of these
+// (`curls`' chords and carried ends, whose own segments none is checked
 // against), and no other segment but those at its far end comes within
 // `tolerance` of it. A dangling end within `snap` of the junction counts as
 // there, as the snapping pass will put it (HexSpiralTess: valleys ending
@@ -94,24 +140,47 @@ bool chord_clear(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d
                  const std::vector<Curl>& curls, double tolerance, double snap) {
   constexpr double kCuspAngle = 4 * std::numbers::pi / 180;
   const int j = c.points.front();
-  const Eigen::Vector2d from = pos[j], chord = c.end - from;
+  const Eigen::Vector2d from = pos[j];
   const auto at_junction = [&](int v) { return v == j || (own[v].size() == 1 && (pos[v] - from).norm() <= snap); };
-  bool clear = true;
-  for (const Curl& o : curls)
-    if (&o != &c) clear = clear && angle_between(o.end - from, chord) >= kCuspAngle;
-  grid.near(from, snap, [&](int s) {
-    if (!clear) return;
-    for (const Curl& o : curls)
-      if (std::find(o.segs.begin(), o.segs.end(), s) != o.segs.end()) return;
-    const Seg& g = segs[s];
-    if (at_junction(g.a) || at_junction(g.b)) {
-      const Eigen::Vector2d other = pos[at_junction(g.a) ? g.b : g.a] - from;
-      clear = angle_between(other, chord) >= kCuspAngle;
-      return;
+  const auto replaced = [&](int s) {
+    for (const Curl& o : curls) {
+      if (std::find(o.segs.begin(), o.segs.end(), s) != o.segs.end()) return true;
+      for (const auto& [t, p] : o.carried)
+        if (t == s) return true;
     }
-    if (c.to_exit && (g.a == c.exit || g.b == c.exit)) return;
-    clear = segment_distance(from, c.end, pos[g.a], pos[g.b]) > tolerance;
-  });
+    return false;
+  };
+  const std::vector<Spoke> mine = spokes_of(segs, pos, c);
+  bool clear = true;
+  for (size_t k = 0; k < mine.size() && clear; ++k) {
+    const Spoke& sp = mine[k];
+    const Eigen::Vector2d dir = sp.to - from;
+    for (const Curl& o : curls)
+      if (&o != &c)
+        for (const Spoke& other : spokes_of(segs, pos, o))
+          clear = clear && angle_between(other.to - from, dir) >= kCuspAngle;
+    for (size_t m = 0; m < mine.size(); ++m)
+      if (m != k) clear = clear && angle_between(mine[m].to - from, dir) >= kCuspAngle;
+    const auto check = [&](int s) {
+      if (!clear || replaced(s)) return;
+      const Seg& g = segs[s];
+      if (at_junction(g.a) || at_junction(g.b)) {
+        const Eigen::Vector2d other = pos[at_junction(g.a) ? g.b : g.a] - from;
+        clear = angle_between(other, dir) >= kCuspAngle;
+        return;
+      }
+      if (sp.far >= 0 && (g.a == sp.far || g.b == sp.far)) return;
+      // A carried end's line meets what it met at its far point before (a
+      // line it ends on, split there by the snapping pass later).
+      if (k > 0 && pos[g.a] != pos[g.b] &&
+          (pos[sp.far] - foot_on_segment(pos[sp.far], pos[g.a], pos[g.b] - pos[g.a])).norm() <= tolerance)
+        return;
+      clear = segment_distance(from, sp.to, pos[g.a], pos[g.b]) > tolerance;
+    };
+    grid.near(from, snap, check);
+    // A carried end's segment may reach beyond the distance.
+    if (k > 0) grid.near((from + sp.to) / 2, dir.norm() / 2 + tolerance, check);
+  }
   return clear;
 }
 
@@ -129,9 +198,14 @@ bool chord_clear(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d
 // first point beyond it, if that lies within twice `tolerance` of the
 // circle). Only where the chord stays clear of the other lines (see
 // chord_clear) and the curve is one line from the junction to beyond the
-// distance; never a boundary line. Curls are found on the segments as they
-// were, then all applied; `segs` and `pos` are rewritten, the points left
-// out keep their place but no segment.
+// distance; never a boundary line. Other lines' ends on the curl's points
+// there move onto the junction with it (their segment from the junction on
+// kept clear as the chord is): such a point is the junction drawn a second
+// time, on the hook, as HexSpiralTess draws its hub at (199, 326), and kept
+// it would hold the hook's first chord, the short edge this rule removes.
+// Curls are found on the segments as they were, then all applied; `segs`
+// and `pos` are rewritten, the points left out keep their place but no
+// segment.
 std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double tolerance,
                                     double snap, double curl, const std::vector<char>& boundary_line) {
   std::vector<Cleaning> out;
@@ -149,10 +223,11 @@ std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::V
       for (int t : own[j]) of_line += segs[t].line == l;
       if (of_line != 1) continue;  // the line passes the junction rather than ending there
       Curl c;
-      if (!follow(segs, pos, own, static_cast<int>(j), s, snap, c)) continue;
+      if (!follow(segs, pos, own, static_cast<int>(j), s, snap, boundary_line, c)) continue;
       measure(pos, tolerance, snap, c);
       bool fresh = c.turn > curl;
       for (int t : c.segs) fresh = fresh && !taken[t];
+      for (const auto& [t, p] : c.carried) fresh = fresh && !taken[t];
       if (fresh) here.push_back(std::move(c));
     }
     // A curl whose chord is not clear stays as drawn, and the others are
@@ -166,6 +241,7 @@ std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::V
     }
     for (Curl& c : here) {
       for (int t : c.segs) taken[t] = 1;
+      for (const auto& [t, p] : c.carried) taken[t] = 1;
       found.push_back(std::move(c));
     }
   }
@@ -182,6 +258,12 @@ std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::V
     const auto put = [&](int t, int inner, int outer) {
       segs[t] = onward ? Seg{inner, outer, c.line} : Seg{outer, inner, c.line};
     };
+    // A carried end moves onto the junction (moving a line's end by d
+    // changes its length by at most d), before the chord's end moves.
+    for (const auto& [t, p] : c.carried) {
+      out.push_back({Cleaning::Kind::CurlEnd, segs[t].line, c.line, (pos[p] - pos[j]).norm()});
+      (segs[t].a == p ? segs[t].a : segs[t].b) = j;
+    }
     for (int t : c.segs) drop[t] = 1;
     drop[first] = 0;
     put(first, j, c.to_exit ? c.exit : last);

@@ -139,9 +139,11 @@ std::string moves_by_kind(const char* head, const std::array<double, 6>& moved) 
 
 // One line per kind of repair: how many, and which lines moved onto which;
 // for gathering also how far it moved the ends of each kind (`moved`), for
-// curls the length their chords took (`curled`; both from moved_by_kind).
+// curls the length their chords took (`curled`) and how far the ends they
+// carried moved (`carried`; all from moved_by_kind).
 std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, const std::vector<Cleaning>& all,
-                                         const std::array<double, 6>& moved, const std::array<double, 6>& curled) {
+                                         const std::array<double, 6>& moved, const std::array<double, 6>& curled,
+                                         const std::array<double, 6>& carried) {
   const std::pair<Cleaning::Kind, const char*> kinds[] = {
       {Cleaning::Kind::Merged, "near-coincident point(s) merged"},
       {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
@@ -160,7 +162,8 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
        "chord that opens the wedge"},
       {Cleaning::Kind::Curl,
        "curl(s) of a curve ending on a junction (turning by more than --clean-curls within the snap distance) "
-       "replaced by a chord"}};
+       "replaced by a chord"},
+      {Cleaning::Kind::CurlEnd, "line end(s) on a curl's points moved onto its junction with the chord"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;
@@ -172,9 +175,10 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       if (c.onto >= 0 && c.onto != c.line) p += " onto " + pat.lines[c.onto].source;
       if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
     }
-    const std::string how_far = kind == Cleaning::Kind::Gathered ? moves_by_kind("ends moved: ", moved)
-                                : kind == Cleaning::Kind::Curl   ? moves_by_kind("length taken: ", curled)
-                                                                 : "";
+    const std::string how_far = kind == Cleaning::Kind::Gathered  ? moves_by_kind("ends moved: ", moved)
+                                : kind == Cleaning::Kind::Curl    ? moves_by_kind("length taken: ", curled)
+                                : kind == Cleaning::Kind::CurlEnd ? moves_by_kind("ends moved: ", carried)
+                                                                  : "";
     if (n) out.push_back(std::to_string(n) + " " + what + how_far + ": " + short_list(pairs));
   }
   return out;
@@ -219,10 +223,12 @@ SheetPieces arranged_sheet(const pattern::CreasePattern& pat, const MeshOptions&
     throw Error(pat.file, has_boundary ? "boundary lines enclose no area" : "lines enclose no area");
   sum.sheet_area_mm2 = pieces.area;
   const std::array<double, 6> moved = moved_by_kind(pat, cleanings, Cleaning::Kind::Gathered),
-                              curled = moved_by_kind(pat, cleanings, Cleaning::Kind::Curl);
+                              curled = moved_by_kind(pat, cleanings, Cleaning::Kind::Curl),
+                              carried = moved_by_kind(pat, cleanings, Cleaning::Kind::CurlEnd);
   std::copy(moved.begin(), moved.end(), sum.gathered_moved_mm);
   std::copy(curled.begin(), curled.end(), sum.curl_taken_mm);
-  sum.cleaned = cleaning_report(pat, cleanings, moved, curled);
+  std::copy(carried.begin(), carried.end(), sum.curl_ends_moved_mm);
+  sum.cleaned = cleaning_report(pat, cleanings, moved, curled, carried);
   return pieces;
 }
 

@@ -145,6 +145,10 @@ struct MeshSummary {
   /// Per line kind (indexed as kinds), the length the chords replacing
   /// curls (clean_curls_deg) took off its lines, in all (mm).
   double curl_taken_mm[6] = {};
+  /// Per line kind (indexed as kinds), how far the ends of other lines on
+  /// those curls' points moved onto the junction with the chord, in all
+  /// (mm): a bound on the length change, as for gathered_moved_mm.
+  double curl_ends_moved_mm[6] = {};
   /// Problems that did not stop meshing (lines outside the sheet, a capped refinement).
   std::vector<std::string> warnings;
   const KindTotals& of(pattern::LineKind k) const;

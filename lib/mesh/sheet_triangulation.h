@@ -32,13 +32,15 @@ struct Cleaning {
     CuspEnd,    ///< the same for a line ending on another line (drawn there or snapped onto it)
     Curl,       ///< a curve's points within the snap distance of the junction it ends on, where it turns by
                 ///< more than --clean-curls, replaced by one chord
+    CurlEnd,    ///< another line's end on such a curl's point, moved onto the junction with the chord
   };
   Kind kind;
   int line = -1;
   int onto = -1;
   /// How far the point moved (mm), for Gathered: moving a line's end by d
   /// changes its length by at most d, which bounds what gathering can take.
-  /// For Curl, the length the chord took off the curve (mm).
+  /// For Curl, the length the chord took off the curve (mm); for CurlEnd,
+  /// how far the end moved, as for Gathered.
   double moved_mm = 0;
 };
 

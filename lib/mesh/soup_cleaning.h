@@ -89,7 +89,8 @@ std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen
 
 /// Curves ending on a junction that turn by more than `curl` (radians)
 /// within `snap` (mm) of it, their points there replaced by one chord
-/// (cleaned_curls.cpp); `segs` and `pos` rewritten, never a boundary line's.
+/// (cleaned_curls.cpp), other lines' ends on those points moved onto the
+/// junction; `segs` and `pos` rewritten, never a boundary line's.
 std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double tolerance,
                                     double snap, double curl, const std::vector<char>& boundary_line);
 

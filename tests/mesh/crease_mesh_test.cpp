@@ -1224,5 +1224,76 @@ TEST(CreaseMesh, GentleCurvesAndCurlsAtFreeEndsAreLeftAsDrawn) {
   same_as_off(pattern_of(lines), "curl at a free end");
 }
 
+// A curl whose first point carries another line's end (HexSpiralTess's hub
+// at (199, 326): a valley ends on a mountain's first curl point, a second
+// junction just beyond the join reach). Here a 0.6 mm hook c0 ends on a hub
+// a straight mountain passes through (so no three line ends lie near
+// enough to gather), and valley v ends on c0's first point, 0.105 mm from
+// the hub, past the join reach of 0.1 mm. By default the curl is still
+// cleaned: v's end moves onto the hub, the summary names it and how far
+// it moved, which bounds v's length change; v still reaches the hub and
+// every crease edge within the snap distance lies on a line through it.
+TEST(CreaseMesh, CurlsCarryTheLineEndsOnTheirPointsOntoTheJunction) {
+  std::vector<Line> lines{square(0, 0, 40, "sheet")};
+  lines.push_back(line({{5, 5}, kHookedHubCentre, {35, 35}}, LineKind::Mountain, -90, "d"));
+  const std::vector<Vec> hook = hooked_curve(kHookedHubCentre, 0, 0.6);
+  const Vec first = hook[1], far{10, 0};
+  ASSERT_GT((first - kHookedHubCentre).norm(), 2 * testing::kHookedHubTolerance);  // beyond the join reach
+  lines.push_back(line(hook, LineKind::Mountain, -90, "c0"));
+  lines.push_back(line({first, far}, LineKind::Valley, 90, "v"));
+  const auto p = pattern_of(lines);
+  const auto m = checked_mesh(p, curl_options(), "curl carrying a valley's end");
+  const std::string c = curl_line(m);
+  EXPECT_EQ(c.rfind("1 curl(s)", 0), 0u) << c;
+  std::string carried;
+  for (const auto& l : m.summary.cleaned)
+    if (l.find("line end(s) on a curl's points") != std::string::npos) carried = l;
+  EXPECT_EQ(
+      carried.rfind("1 line end(s) on a curl's points moved onto its junction with the chord (ends moved: V ", 0),
+      0u)
+      << carried;
+  EXPECT_NE(carried.find(": v onto c0"), std::string::npos) << carried;
+  const size_t V = pattern::kLineKindLetters.find('V'), M = pattern::kLineKindLetters.find('M');
+  EXPECT_NEAR(m.summary.curl_ends_moved_mm[V], (first - kHookedHubCentre).norm(), 1e-9);
+  EXPECT_EQ(m.summary.curl_ends_moved_mm[M], 0);
+  int at_hub = 0, valley_at_hub = 0;
+  for (int e = 0; e < m.E.rows(); ++e) {
+    if (m.assignment[e] != 'M' && m.assignment[e] != 'V') continue;
+    const Vec a = Vec(m.V.row(m.E(e, 0)).transpose()) - kHookedHubCentre,
+              b = Vec(m.V.row(m.E(e, 1)).transpose()) - kHookedHubCentre;
+    if (std::min(a.norm(), b.norm()) > kCurlSnap - 1e-9) continue;
+    const bool on_hub = std::min(a.norm(), b.norm()) < 1e-12;
+    at_hub += on_hub;
+    valley_at_hub += on_hub && m.assignment[e] == 'V';
+    EXPECT_LT(std::abs(a.x() * b.y() - a.y() * b.x()), 1e-9 * std::max(a.norm(), b.norm()))
+        << "a crease edge within the snap distance off the lines through the hub: " << a.transpose() << " "
+        << b.transpose();
+  }
+  EXPECT_EQ(at_hub, 4);  // d twice, c0's chord, v
+  EXPECT_EQ(valley_at_hub, 1);
+  // The mountains lose exactly the chord's take; the valley changes by at
+  // most the distance its end moved (here it is longer: the hub lies
+  // beyond its end, nearly in line).
+  EXPECT_NEAR(drawn_length(p, LineKind::Mountain) - mesh_length(p, m, LineKind::Mountain),
+              taken_of(m, LineKind::Mountain), 1e-9);
+  EXPECT_GT(taken_of(m, LineKind::Mountain), 0.01);
+  const double valley_change = mesh_length(p, m, LineKind::Valley) - drawn_length(p, LineKind::Valley);
+  EXPECT_LE(std::abs(valley_change), m.summary.curl_ends_moved_mm[V] + 1e-9);
+  EXPECT_GT(std::abs(valley_change), 0.05);  // it did move
+  const double input = sharpest_input_angle(m);
+  EXPECT_GE(m.summary.smallest_angle_deg, std::min(input, m.summary.min_angle_deg) - 1e-6);
+  const auto raw = checked_mesh(p, curl_options(0), "curl carrying a valley's end, as drawn");
+  EXPECT_EQ(curl_line(raw), "");
+  for (double x : raw.summary.curl_ends_moved_mm) EXPECT_EQ(x, 0);
+  const double before = shortest_edge_near(raw, kHookedHubCentre, 1),
+               after = shortest_edge_near(m, kHookedHubCentre, 1);
+  std::printf(
+      "curl carrying an end: shortest edge within 1 mm %.4f -> %.4f mm, smallest angle %.2f -> %.2f, "
+      "triangles %ld -> %ld\n",
+      before, after, raw.summary.smallest_angle_deg, m.summary.smallest_angle_deg, static_cast<long>(raw.F.rows()),
+      static_cast<long>(m.F.rows()));
+  EXPECT_GT(after, 1.5 * before);
+}
+
 }  // namespace
 }  // namespace cf::mesh

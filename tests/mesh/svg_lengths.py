@@ -205,10 +205,15 @@ def svg_lengths(path):
 
 def summary_bounds(summary):
     """Per kind, how far curvefold-mesh's summary says gathering moved line ends (mm),
-    plus the length it says the chords replacing curls took (mm): both bound how far
-    a kind's length may move beyond the tolerance."""
+    plus the length it says the chords replacing curls took and how far the line ends
+    on those curls moved with them (mm): all bound how far a kind's length may move
+    beyond the tolerance."""
     moved = {"M": 0.0, "V": 0.0}
-    for pattern in (r"gathered onto one \(ends moved: ([^)]*)\)", r"replaced by a chord \(length taken: ([^)]*)\)"):
+    for pattern in (
+        r"gathered onto one \(ends moved: ([^)]*)\)",
+        r"replaced by a chord \(length taken: ([^)]*)\)",
+        r"onto its junction with the chord \(ends moved: ([^)]*)\)",
+    ):
         m = re.search(pattern, summary)
         if m:
             for kind, mm in re.findall(r"([BMVCFU]) ([0-9.]+) mm", m.group(1)):
@@ -281,7 +286,7 @@ def main():
             tolerance = file_tolerance.get(os.path.basename(path), args.tolerance)
             for kind in ("M", "V"):
                 w, g = drawn[kind] - twice[kind] + gaps[kind], got[kind]
-                # The tolerance, plus the bound on what gathered ends and curls' chords can change.
+                # The tolerance, plus the bound on what gathered ends, curls' chords and the ends they carry can change.
                 ok = abs(g - w) <= tolerance * w + moved[kind] + 1e-6
                 failed += not ok
                 rel = (g - w) / w * 100 if w > 0 else 0.0
@@ -291,7 +296,7 @@ def main():
                     f"{twice[kind]:.3f} drawn twice, {gaps[kind]:+.3f} closing gaps; mesh {g:.3f} mm "
                     f"({rel:+.3f}%; {raw:+.3f}% against the drawn length)"
                     + (
-                        f"; gathering moved ends and curls' chords took {moved[kind]:.4f} mm, allowed "
+                        f"; gathering, curls' chords and the ends they carry moved or took {moved[kind]:.4f} mm, allowed "
                         f"{(tolerance * w + moved[kind]) / w * 100:.3f}%"
                         if moved[kind] > 0 and w > 0
                         else ""
