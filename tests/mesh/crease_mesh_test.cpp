@@ -1295,5 +1295,27 @@ TEST(CreaseMesh, CurlsCarryTheLineEndsOnTheirPointsOntoTheJunction) {
   EXPECT_GT(after, 1.5 * before);
 }
 
+// A carried end's segment from the hub is held to the chord's rules: where
+// it would leave the hub less than 4° from another line there (valley v
+// drawn 3.3° off mountain d, so no rule for lines alongside each other
+// takes it, reaching a point 3.5° off d seen from the hub), the curl stays
+// as drawn, the same bytes as with the rule off.
+TEST(CreaseMesh, CurlsWhoseCarriedEndWouldNotBeClearAreLeftAsDrawn) {
+  std::vector<Line> lines{square(0, 0, 40, "sheet")};
+  lines.push_back(line({{5, 5}, kHookedHubCentre, {35, 35}}, LineKind::Mountain, -90, "d"));
+  const std::vector<Vec> hook = hooked_curve(kHookedHubCentre, 0, 0.6);
+  const double off = (225 + 3.5) * std::numbers::pi / 180;
+  lines.push_back(line(hook, LineKind::Mountain, -90, "c0"));
+  lines.push_back(
+      line({hook[1], kHookedHubCentre + 20 * Vec(std::cos(off), std::sin(off))}, LineKind::Valley, 90, "v"));
+  const auto p = pattern_of(lines);
+  const auto m = checked_mesh(p, curl_options(), "curl carrying an end that would not be clear");
+  EXPECT_EQ(curl_line(m), "");
+  const auto raw = crease_mesh(p, curl_options(0));
+  ASSERT_EQ(m.V.rows(), raw.V.rows());
+  EXPECT_EQ(m.V, raw.V);
+  EXPECT_EQ(m.F, raw.F);
+}
+
 }  // namespace
 }  // namespace cf::mesh
