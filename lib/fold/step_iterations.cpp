@@ -131,12 +131,22 @@ bool StepIterations::iterate(primo::PrimoSolver& solver, primo::PrimoSolver* sof
     const std::string outer = m_phase;
     m_phase += " soft";
     iterate_on(*soft, soft->energy().total(), (budget + 1) / 2);
-    budget = std::max(1, budget - (m_iterations - before_soft));
+    const int soft_iterations = m_iterations - before_soft;
+    budget = std::max(1, budget - soft_iterations);
     m_phase = outer;
     const double before = solver.energy().total();
     const std::vector<primo::RigidMotion> kept = motions_of(solver);
     set_unit_motions(solver, motions_of(*soft));
-    if (!(solver.energy().total() < before)) set_unit_motions(solver, kept);
+    const double after = solver.energy().total();
+    // The trace says whether the twin's iterations were spent for nothing
+    // (Improvisation-62 at 3x edge, --step 5, from 60 degrees: dropped at
+    // every step, 24 of the step's 60 iterations).
+    if (m_options.trace)
+      m_options.trace("step " + std::to_string(m_step) + " " + outer +
+                      " soft: " + std::to_string(soft_iterations) + " iterations, real energy " +
+                      format_number(after) + " against " + format_number(before) + " at the start, " +
+                      (after < before ? "kept" : "dropped"));
+    if (!(after < before)) set_unit_motions(solver, kept);
     solver.drop_factorization();
   }
   return iterate_on(solver, E_scale, budget);
