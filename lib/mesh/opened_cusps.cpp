@@ -18,7 +18,7 @@ namespace cf::mesh::cleaning {
 // the chord to that point, which then leaves the vertex at least that far
 // from the other line. Only where the chord is shorter than the curve it
 // replaces by at most `tolerance` (so the line keeps its length; where
-// `open_sine` costs more, to the first point 4° off; within kCuspRun snap
+// `open_sine` costs more, to the widest chord at least 4° off that fits; within kCuspRun snap
 // distances too), the points moved are the line's own
 // (two segments, no other line there) and the other line stays on one side
 // of the chord. A chord is its own answer on a later round (its first point
@@ -128,6 +128,7 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     size_t e = 0, least = 0;
     double arc = 0;
     std::vector<std::pair<double, size_t>> ends;  // (sine off q, index): where a chord may end
+    std::vector<std::pair<double, size_t>> wide;  // those of them within reach, least_sine off or more
     for (size_t i = 1; i < p.size() && !e; ++i) {
       Eigen::Vector2d along = Eigen::Vector2d::Zero();
       const double r = (pos[p[i]] - apex).norm(), d = distance_to(pos[p[i]], q, along);
@@ -142,7 +143,10 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       if (d <= tolerance || beside) continue;
       ends.emplace_back(d / r, i);
       if (r > reach) continue;
-      if (d >= least_sine * r && !least) least = i;
+      if (d >= least_sine * r) {
+        wide.emplace_back(d / r, i);
+        if (!least) least = i;
+      }
       if (d >= open_sine * r) e = i;
     }
     // Whether the chord to p[k] keeps the line within the snap distance of
@@ -177,7 +181,17 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     if (first_sine < least_sine && p.size() > 2 &&
         std::abs(cross(pos[p[2]] - apex, first)) <= 1e-6 * tolerance * (pos[p[2]] - apex).norm())
       return keep(p, q), Opened::Already;
-    if (!fits(e)) e = least;
+    // Where the chord to e does not fit, the widest that does from
+    // least_sine up: scale's mountains leave their valleys' ends tangent on
+    // R 12.9 mm, and `--open-cusps 15` fell back to the first point 4° off
+    // (a 4.8° wedge), narrower than the default's 8.1°.
+    if (!fits(e)) {
+      double widest = 0;
+      size_t best = least;
+      for (const auto& [sine, k] : wide)
+        if (k != e && sine > widest && fits(k)) widest = sine, best = k;
+      e = best;
+    }
     if (!fits(e)) {
       if (least == 1) return keep(p, q), Opened::Already;
       // No chord that wide fits: a curve too gentle for it within the snap

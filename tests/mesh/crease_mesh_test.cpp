@@ -677,6 +677,37 @@ TEST(CreaseMesh, ACurveEndingTangentPartWayAlongALineKeepsItsLength) {
   }
 }
 
+// A mountain arc too tight for a wide chord within the merge tolerance of
+// its length (R 12.9 mm, scale's mountains leaving their valleys' ends
+// tangent, 0.5° chords) opens as far as fits: a wider --open-cusps never
+// leaves a narrower wedge (at 15° and 20° it fell back to the first point
+// 4° off, narrower than at 6°), and the arc keeps its length.
+TEST(CreaseMesh, AWiderOpenCuspsNeverLeavesANarrowerWedge) {
+  std::vector<Vec> pts;
+  constexpr double R = 12.9;
+  for (int i = 0; i <= 180; ++i) {
+    const double t = 0.5 * i * std::numbers::pi / 180;
+    pts.emplace_back(50 + R * (1 - std::cos(t)), 50 + R * std::sin(t));
+  }
+  const auto p =
+      pattern_of({square(0, 0, 100, "sheet"), line({{50, 50}, {50, 95}}, LineKind::Valley, 90, "straight"),
+                  line(pts, LineKind::Mountain, -90, "arc")});
+  const double drawn = polyline_length(pts);
+  double last = 0;
+  for (const double deg : {6.0, 10.0, 15.0, 20.0}) {
+    SCOPED_TRACE(deg);
+    MeshOptions o;
+    o.open_cusps_deg = deg;
+    const auto m = checked_mesh(p, o, "tight arc ending tangent");
+    const double wedge = testing::sharpest_input_angle(m);
+    std::printf("--open-cusps %.0f: wedge %.3f deg\n", deg, wedge);
+    EXPECT_GE(wedge, 4 - 1e-6);
+    EXPECT_GE(wedge, last - 1e-9);
+    last = wedge;
+    EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, drawn, 1e-3 * drawn);
+  }
+}
+
 // Mountain arcs too gentle for a 4° chord within the snap distance of them
 // (R(1 - cos 4°) beyond it: R over about 410 snap distances; R 1000 mm on
 // the 100 mm sheet stays within it of the valley for 16.8 mm) ending tangent
