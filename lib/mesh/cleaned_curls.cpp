@@ -51,7 +51,7 @@ std::vector<Spoke> spokes_of(const std::vector<Seg>& segs, const std::vector<Eig
                              const Curl& c) {
   std::vector<Spoke> out{{c.end, c.to_exit ? c.exit : -1}};
   for (const auto& [t, p] : c.carried) {
-    const int far = segs[t].a == p ? segs[t].b : segs[t].a;
+    const int far = segs[t].other(p);
     out.push_back({pos[far], far});
   }
   return out;
@@ -71,15 +71,13 @@ bool follow(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& po
   c.line = segs[s].line;
   c.points = {j};
   c.segs = {s};
-  int cur = segs[s].a == j ? segs[s].b : segs[s].a, at = s;
+  int cur = segs[s].other(j), at = s;
   for (size_t steps = 0; steps < segs.size(); ++steps) {
     if ((pos[cur] - pos[j]).norm() > snap) {
       c.exit = cur;
       if (c.points.size() < 2) return false;
-      for (const auto& [t, p] : c.carried) {
-        const int far = segs[t].a == p ? segs[t].b : segs[t].a;
-        if (std::find(c.points.begin(), c.points.end(), far) != c.points.end()) return false;
-      }
+      for (const auto& [t, p] : c.carried)
+        if (std::find(c.points.begin(), c.points.end(), segs[t].other(p)) != c.points.end()) return false;
       return true;
     }
     if (cur == j) return false;
@@ -101,7 +99,7 @@ bool follow(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& po
     c.points.push_back(cur);
     c.segs.push_back(next);
     at = next;
-    cur = segs[next].a == cur ? segs[next].b : segs[next].a;
+    cur = segs[next].other(cur);
   }
   return false;
 }
@@ -151,14 +149,15 @@ bool chord_clear(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d
     return false;
   };
   const std::vector<Spoke> mine = spokes_of(segs, pos, c);
+  std::vector<Spoke> theirs;
+  for (const Curl& o : curls)
+    if (&o != &c)
+      for (const Spoke& sp : spokes_of(segs, pos, o)) theirs.push_back(sp);
   bool clear = true;
   for (size_t k = 0; k < mine.size() && clear; ++k) {
     const Spoke& sp = mine[k];
     const Eigen::Vector2d dir = sp.to - from;
-    for (const Curl& o : curls)
-      if (&o != &c)
-        for (const Spoke& other : spokes_of(segs, pos, o))
-          clear = clear && angle_between(other.to - from, dir) >= kCuspAngle;
+    for (const Spoke& other : theirs) clear = clear && angle_between(other.to - from, dir) >= kCuspAngle;
     for (size_t m = 0; m < mine.size(); ++m)
       if (m != k) clear = clear && angle_between(mine[m].to - from, dir) >= kCuspAngle;
     const auto check = [&](int s) {

@@ -47,18 +47,17 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
   placed.assign(pos.size(), 0);
   kept.assign(pos.size(), 0);
   const std::vector<std::vector<int>> own = segments_at(segs, pos.size());
-  auto other = [&](int s, int p) { return segs[s].a == p ? segs[s].b : segs[s].a; };
   // The points along s's line from p through s, until `len` mm along it or
   // where the line ends or branches.
   auto run = [&](int p, int s, double len) {
     const int line = segs[s].line;
-    std::vector<int> out{p, other(s, p)};
+    std::vector<int> out{p, segs[s].other(p)};
     double along = (pos[out[1]] - pos[p]).norm();
     while (along <= len && out.size() < 4096) {
       const int prev = out[out.size() - 2], cur = out.back();
       int next = -1, count = 0;
       for (int t : own[cur])
-        if (segs[t].line == line) ++count, next = other(t, cur) != prev ? other(t, cur) : next;
+        if (segs[t].line == line) ++count, next = segs[t].other(cur) != prev ? segs[t].other(cur) : next;
       if (count != 2 || next < 0 || next == p) break;
       along += (pos[next] - pos[cur]).norm();
       out.push_back(next);
@@ -181,17 +180,19 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
     if (first_sine < least_sine && p.size() > 2 &&
         std::abs(cross(pos[p[2]] - apex, first)) <= 1e-6 * tolerance * (pos[p[2]] - apex).norm())
       return keep(p, q), Opened::Already;
+    // The end of the widest chord among `candidates` wider than `above`
+    // that fits, or 0.
+    auto widest_fitting = [&](const std::vector<std::pair<double, size_t>>& candidates, double above) {
+      size_t best = 0;
+      for (const auto& [sine, k] : candidates)
+        if (sine > above && fits(k)) above = sine, best = k;
+      return best;
+    };
     // Where the chord to e does not fit, the widest that does from
     // least_sine up: scale's mountains leave their valleys' ends tangent on
     // R 12.9 mm, and `--open-cusps 15` fell back to the first point 4° off
     // (a 4.8° wedge), narrower than the default's 8.1°.
-    if (!fits(e)) {
-      double widest = 0;
-      size_t best = least;
-      for (const auto& [sine, k] : wide)
-        if (k != e && sine > widest && fits(k)) widest = sine, best = k;
-      e = best;
-    }
+    if (!fits(e)) e = widest_fitting(wide, 0);
     if (!fits(e)) {
       if (least == 1) return keep(p, q), Opened::Already;
       // No chord that wide fits: a curve too gentle for it within the snap
@@ -202,10 +203,7 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
       // widest chord that fits opens it instead, less than 4° but wider than
       // drawn, and its points there are kept from that rule: the wedge is
       // then the input's own angle, which the triangulation keeps.
-      double widest = first_sine;
-      e = 0;
-      for (const auto& [sine, k] : ends)
-        if (sine > widest && fits(k)) widest = sine, e = k;
+      e = widest_fitting(ends, first_sine);
       if (!e) return keep(p, q), Opened::No;
     }
     const Eigen::Vector2d c = pos[p[e]] - apex;
@@ -225,7 +223,8 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
         int s1 = at[i], s2 = at[j];
         const int l1 = segs[s1].line, l2 = segs[s2].line;
         if (l1 == l2 || (boundary_line[l1] && boundary_line[l2])) continue;
-        if (!near_tangent((pos[other(s1, xi)] - pos[x]).normalized(), (pos[other(s2, xi)] - pos[x]).normalized()))
+        if (!near_tangent((pos[segs[s1].other(xi)] - pos[x]).normalized(),
+                          (pos[segs[s2].other(xi)] - pos[x]).normalized()))
           continue;
         // The later drawn line moves, unless it is the boundary; failing
         // that (a straight line against a curve: nothing to move), the other.

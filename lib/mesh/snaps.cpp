@@ -57,7 +57,7 @@ SnapTarget snap_target(const std::vector<Seg>& segs, const std::vector<Eigen::Ve
     int nx = -1;
     for (int s : own[cur]) {
       if (segs[s].line != line) continue;
-      const int o = segs[s].a == cur ? segs[s].b : segs[s].a;
+      const int o = segs[s].other(cur);
       if (o != prev) nx = o;
     }
     if (nx >= 0) along += (pos[nx] - pos[cur]).norm();

@@ -50,6 +50,8 @@ class Grid {
 // A segment between representative points, of one pattern line.
 struct Seg {
   int a, b, line;
+  // The end that is not `p` (p one of a, b).
+  int other(int p) const { return a == p ? b : a; }
 };
 
 // Per point, the segments that end there.

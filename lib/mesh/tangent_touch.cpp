@@ -38,7 +38,7 @@ Touch tangent_touch(const SoupView& soup, size_t v, const Seg& t, double toleran
     int count = 0, out = -1;
     for (int s : own[cur]) {
       if (segs[s].line != v_line[v]) continue;
-      const int o = segs[s].a == cur ? segs[s].b : segs[s].a;
+      const int o = segs[s].other(cur);
       ++count;
       if (o != prev) out = o;
     }
@@ -52,7 +52,7 @@ Touch tangent_touch(const SoupView& soup, size_t v, const Seg& t, double toleran
   bool left[2];
   int k = 0;
   for (int s : own[v]) {
-    int prev = vi, cur = segs[s].a == vi ? segs[s].b : segs[s].a;
+    int prev = vi, cur = segs[s].other(vi);
     for (int i = 0;; ++i) {
       if (i == kMaxSteps || crosses(cur)) return Touch::Route;
       if (std::abs(dist(cur)) > band) {
