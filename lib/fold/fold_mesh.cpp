@@ -127,6 +127,10 @@ FoldMesh fold_mesh_from_document(const io::FoldDocument& doc, const std::string&
   }
   if (m.num_driven() == 0)
     fail("no mountain or valley crease between two faces: nothing to fold", "edges_assignment");
+  // A drawing whose creases are all at opacity 0 (or edges_foldAngle 0) has
+  // no angle to schedule: refused here rather than dividing by it.
+  if (m.target_deg.cwiseAbs().maxCoeff() == 0)
+    fail("every mountain and valley crease has a 0° target: nothing to fold", "edges_foldAngle");
   return m;
 }
 

@@ -44,7 +44,8 @@ struct FoldMesh {
 /// degenerate, coordinates are not flat, a face edge is missing from
 /// edges_vertices, an edge has more than two faces or none, a cut has faces on
 /// both sides, a crease's angle sign contradicts its assignment, or it has no
-/// mountain or valley crease at all (nothing to fold).
+/// mountain or valley crease at all, or only ones with a 0° target (nothing
+/// to fold).
 FoldMesh fold_mesh_from_document(const io::FoldDocument& doc, const std::string& name);
 
 /// read_fold + fold_mesh_from_document.

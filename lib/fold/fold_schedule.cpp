@@ -28,15 +28,31 @@ std::string trimmed(const std::string& s) {
 // mechanism, so one driver sets them all; a curved crease's angle is not tied
 // to its neighbours' (the panels beside it bend), and a spring far weaker
 // than bending does not fold it. Lines as long as the longest to within
-// kLongestTie drive together (a Miura patch's zigzags).
+// kLongestTie drive together (a Miura patch's zigzags). A line with a 0°
+// target (drawn at opacity 0) is never the longest: its schedule is 0 at
+// every step, so it cannot lead the fold (the proportional schedule divides
+// by the driving lines' largest target).
 std::vector<bool> longest_lines(const std::vector<CreaseLine>& lines, bool by_curve) {
   double longest = 0;
   for (const CreaseLine& l : lines)
-    if (!(by_curve && l.curved)) longest = std::max(longest, l.length_mm);
+    if (!(by_curve && l.curved) && l.target_deg != 0) longest = std::max(longest, l.length_mm);
   std::vector<bool> d(lines.size(), false);
   for (size_t i = 0; i < lines.size(); ++i)
-    d[i] = (by_curve && lines[i].curved) || lines[i].length_mm >= longest * (1 - kLongestTie);
+    d[i] = (by_curve && lines[i].curved) ||
+           (lines[i].target_deg != 0 && lines[i].length_mm >= longest * (1 - kLongestTie));
   return d;
+}
+
+// Refuses a choice of driving lines that all have a 0° target: nothing
+// would fold, and the proportional schedule would divide by 0.
+void check_drive_targets(const FoldMesh& mesh, const std::vector<CreaseLine>& lines, const std::vector<bool>& d) {
+  std::string zero;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (!d[i]) continue;
+    if (lines[i].target_deg != 0) return;
+    zero += (zero.empty() ? "" : ", ") + lines[i].id;
+  }
+  throw Error(mesh.name, "--drive: every line it drives has a 0° target, so nothing would fold: " + zero);
 }
 
 }  // namespace
@@ -48,6 +64,7 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
   if (drive == "free") {
     DriveChoice c = free_drive(mesh, lines, longest_lines(lines, true));
     if (why) *why = std::move(c.why);
+    check_drive_targets(mesh, lines, c.driving);
     return c.driving;
   }
   if (drive == "all") {
@@ -75,6 +92,7 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
     for (bool b : d) any = any || b;
     if (!any) throw Error(mesh.name, "--drive: names no crease line");
   }
+  check_drive_targets(mesh, lines, d);
   return d;
 }
 

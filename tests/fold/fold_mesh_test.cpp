@@ -120,6 +120,15 @@ TEST(FoldMesh, BadInputsNameTheFileAndTheElement) {
     if (a == 'V') a = 'F';
   EXPECT_NE(error_of(no_creases).find("nothing to fold"), std::string::npos) << error_of(no_creases);
 
+  // Every crease at 0° (all strokes at opacity 0): refused as nothing to fold,
+  // not a NaN schedule the solver refuses without naming the file.
+  io::FoldDocument zero_targets = good;
+  for (Eigen::Index e = 0; e < zero_targets.edges_foldAngle.size(); ++e)
+    if (zero_targets.edges_assignment[static_cast<size_t>(e)] == 'V') zero_targets.edges_foldAngle(e) = 0;
+  EXPECT_NE(error_of(zero_targets).find("0° target"), std::string::npos) << error_of(zero_targets);
+  EXPECT_NE(error_of(zero_targets).find("nothing to fold (edges_foldAngle)"), std::string::npos)
+      << error_of(zero_targets);
+
   io::FoldDocument missing_edge = good;
   missing_edge.edges_vertices.conservativeResize(missing_edge.edges_vertices.rows() - 1, Eigen::NoChange);
   missing_edge.edges_assignment.pop_back();

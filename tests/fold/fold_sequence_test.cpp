@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "fold/crease_lines.h"
 #include "fold_test_meshes.h"
 #include "util/error.h"
 
@@ -56,6 +58,53 @@ TEST(FoldSequence, AutoDriveTakesEveryCurvedLineAndTheLongestStraightOne) {
   ASSERT_EQ(line.lines().size(), 1u);
   EXPECT_FALSE(line.lines()[0].curved);
   EXPECT_TRUE(line.line_driving()[0]);
+}
+
+// A line drawn with a 0° target (stroke opacity 0, edges_foldAngle 0) cannot
+// lead a fold: its schedule is 0 at every step. Before, when such a line was
+// the longest straight one it was --drive auto's driver, the proportional
+// schedule divided by its 0° target and step 0 failed in the solver ("hinge
+// needs a finite angle", no file named). Now the longest line with a target
+// drives, and a --drive list naming only 0° lines is refused, naming them.
+TEST(FoldSequence, ALineWithAZeroTargetNeverLeadsTheFold) {
+  io::FoldDocument doc = straight_crease_sheet(6, 4, 60, 40, 'V', 90);  // valley x = 30, 40 mm
+  for (Eigen::Index e = 0; e < doc.edges_vertices.rows(); ++e) {
+    const int a = doc.edges_vertices(e, 0), b = doc.edges_vertices(e, 1);
+    if (a / 7 == 2 && b / 7 == 2)  // row y = 20: a mountain across the sheet, 60 mm, at 0°
+      doc.edges_assignment[static_cast<size_t>(e)] = 'M', doc.edges_foldAngle(e) = 0;
+  }
+  const FoldMesh m = fold_mesh_from_document(doc, "zero.fold");
+  // No sources: one line per chain, split at the crossing (valley 2 x 20 mm, mountain 2 x 30 mm).
+  const std::vector<CreaseLine> lines = crease_lines(m);
+  ASSERT_EQ(lines.size(), 4u);
+  double zero_longest = 0, valley_longest = 0;
+  size_t zero = lines.size();
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].target_deg == 0) zero = i, zero_longest = std::max(zero_longest, lines[i].length_mm);
+    if (lines[i].target_deg == 90) valley_longest = std::max(valley_longest, lines[i].length_mm);
+  }
+  ASSERT_LT(zero, lines.size());
+  ASSERT_GT(zero_longest, valley_longest * 1.1);  // the 0° lines are the longest
+  for (const char* drive : {"auto", "longest"}) {
+    FoldOptions o;
+    o.drive = drive;
+    const FoldSequence seq(m, o);
+    for (size_t i = 0; i < lines.size(); ++i)
+      EXPECT_EQ(seq.line_driving()[i], lines[i].target_deg == 90) << drive << " " << lines[i].id;
+    EXPECT_EQ(seq.last_step(), 90) << drive;
+    for (double a : seq.crease_angles_deg(30)) EXPECT_TRUE(a == 0 || a == 30) << drive << ": " << a;
+  }
+  FoldOptions named;
+  named.drive = lines[zero].id;
+  std::string error;
+  try {
+    FoldSequence seq(m, named);
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("zero.fold"), std::string::npos) << error;
+  EXPECT_NE(error.find("0° target"), std::string::npos) << error;
+  EXPECT_NE(error.find(lines[zero].id), std::string::npos) << error;
 }
 
 TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {

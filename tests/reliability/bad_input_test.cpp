@@ -142,7 +142,8 @@ TEST(BadInput, MeshFold) {
       {"out-of-range", "index 9 out of range (4 vertices) (faces_vertices[1][2])"},
       {"inf", "malformed JSON: number overflow parsing '1e999' (line 1)"},
       {"quads", "face has 4 vertices; mesh.fold must be triangles (faces_vertices[0])"},
-      {"no-creases", "no mountain or valley crease between two faces: nothing to fold (edges_assignment)"}};
+      {"no-creases", "no mountain or valley crease between two faces: nothing to fold (edges_assignment)"},
+      {"zero-targets", "every mountain and valley crease has a 0° target: nothing to fold (edges_foldAngle)"}};
   for (const auto& [f, what] : cases) corpus_case("mesh_fold", std::string("mesh_fold/") + f + ".fold", what);
 }
 
