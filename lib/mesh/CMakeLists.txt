@@ -12,6 +12,7 @@ add_library(cf_mesh STATIC
   opened_cusps.cpp
   segment_soup.cpp
   sheet_triangulation.cpp
+  short_ends.cpp
   snaps.cpp
   tangent_touch.cpp)
 target_include_directories(cf_mesh PUBLIC ${PROJECT_SOURCE_DIR}/lib)

@@ -14,6 +14,7 @@
 #include "mesh/plane_angle.h"
 #include "mesh/segment_soup.h"
 #include "mesh/sheet_triangulation.h"
+#include "mesh/short_ends.h"
 #include "util/check.h"
 #include "util/error.h"
 #include "util/number_format.h"
@@ -529,6 +530,8 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   const SheetPieces pieces = arranged_sheet(pat, options, sum);
   warn_outside(pat, pieces, sum);
   const KeptPieces kept = kept_pieces(pat, pieces, sum);
+  const std::string short_ends = short_ends_warning(pat, kept.pieces, sum.snap_tolerance_mm);
+  if (!short_ends.empty()) sum.warnings.push_back(short_ends);
   // Refused before refinement when the size bound alone asks for more
   // triangles than could be built (equilateral ones of the max edge tiling the sheet).
   check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm), "triangles",

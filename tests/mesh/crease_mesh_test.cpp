@@ -183,6 +183,34 @@ TEST(CreaseMesh, ACreaseEndingInARegionMakesItSheet) {
   EXPECT_NEAR(checked_mesh(empty, {}, "empty ring").summary.sheet_area_mm2, 1e4 - 3600 + 400, 1e-6);
 }
 
+// A crease drawn a little further short of a line than the snap distance
+// (0.141 mm on a 100 mm sheet) stays apart from it, and the strip of paper
+// left at its end holds the fold: a held-out pleat drawn 0.15-0.3 mm short of
+// the sheet's edge folded nothing (every line 90° behind its schedule at 90°,
+// the report "complete"), and the summary said nothing. Now such ends, up to
+// three snap distances short, are named with their gap; an end the snapping
+// closes, one stopping well inside the sheet and a curve's own end are not.
+TEST(CreaseMesh, CreaseEndsJustBeyondTheSnapDistanceAreNamed) {
+  auto p = pattern_of({square(0, 0, 100, "outer"), line({{20, 0.25}, {20, 99.75}}, LineKind::Mountain, -90, "m1"),
+                       line({{40, 0.05}, {40, 99.95}}, LineKind::Valley, 90, "snapped"),
+                       line({{60, 5}, {60, 95}}, LineKind::Mountain, -90, "inside"),
+                       line(arc({80, 50}, 10, -1.5, 1.5, 60), LineKind::Valley, 90, "curve")});
+  auto m = checked_mesh(p, {}, "short ends");
+  ASSERT_NEAR(m.summary.snap_tolerance_mm, 0.1414, 1e-4);
+  std::vector<std::string> named;
+  for (const auto& w : m.summary.warnings)
+    if (w.find("stop short") != std::string::npos) named.push_back(w);
+  ASSERT_EQ(named.size(), 1u);
+  EXPECT_EQ(named[0].rfind("2 crease end(s) stop short of a line by more than the snap distance (0.1414 mm)", 0),
+            0u)
+      << named[0];
+  EXPECT_NE(named[0].find("m1 (0.25 mm short of outer)"), std::string::npos) << named[0];
+  EXPECT_EQ(named[0].find("snapped"), std::string::npos) << named[0];
+  EXPECT_EQ(named[0].find("inside"), std::string::npos) << named[0];
+  EXPECT_EQ(named[0].find("curve"), std::string::npos) << named[0];
+  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 99.5 + 90, 1e-9);  // as drawn: nothing moved
+}
+
 TEST(CreaseMesh, CutsOpenTheSheet) {
   // A slit inside the sheet and a cut from edge to edge.
   auto p = pattern_of({square(0, 0, 100, "sheet"), line({{20, 20}, {50, 60}, {80, 20}}, LineKind::Cut, 0, "slit"),

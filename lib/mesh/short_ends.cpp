@@ -1,0 +1,78 @@
+#include "mesh/short_ends.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+#include "util/text.h"
+
+namespace cf::mesh {
+namespace {
+
+// How far past the snap distance an end still counts as meant to meet the
+// line: a pleat drawn 0.15-0.3 mm short of the edge of a 100 mm sheet (snap
+// 0.141 mm) folded nothing; an end a few snap distances off is a design's.
+constexpr double kReachInSnaps = 3;
+
+bool is_crease(pattern::LineKind k) {
+  return k == pattern::LineKind::Mountain || k == pattern::LineKind::Valley || k == pattern::LineKind::Unassigned;
+}
+
+bool shares_line(const std::vector<int>& a, const std::vector<int>& b) {
+  for (int l : a)
+    if (std::binary_search(b.begin(), b.end(), l)) return true;
+  return false;
+}
+
+double point_piece_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+}  // namespace
+
+std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPieces& pieces, double snap) {
+  std::vector<int> degree(pieces.points.size(), 0), piece_at(pieces.points.size(), -1);
+  for (size_t p = 0; p < pieces.pieces.size(); ++p)
+    for (int v : pieces.pieces[p])
+      ++degree[static_cast<size_t>(v)], piece_at[static_cast<size_t>(v)] = static_cast<int>(p);
+  // Per crease line, its widest such gap and the line it stops short of.
+  std::map<int, std::pair<double, int>> short_of;
+  int ends = 0;
+  for (size_t v = 0; v < pieces.points.size(); ++v) {
+    if (degree[v] != 1) continue;
+    const std::vector<int>& own = pieces.lines[static_cast<size_t>(piece_at[v])];
+    const int line = own.front();
+    if (!is_crease(pat.lines[static_cast<size_t>(line)].kind)) continue;
+    double best = INFINITY;
+    int target = -1;
+    for (size_t p = 0; p < pieces.pieces.size(); ++p) {
+      if (shares_line(pieces.lines[p], own)) continue;
+      const double d = point_piece_distance(pieces.points[v], pieces.points[pieces.pieces[p][0]],
+                                            pieces.points[pieces.pieces[p][1]]);
+      if (d < best) best = d, target = pieces.lines[p].front();
+    }
+    if (!(best > snap && best <= kReachInSnaps * snap)) continue;
+    ++ends;
+    auto it = short_of.find(line);
+    if (it == short_of.end() || best > it->second.first) short_of[line] = {best, target};
+  }
+  if (!ends) return "";
+  std::vector<std::string> named;
+  for (const auto& [line, gap] : short_of) {
+    char mm[32];
+    std::snprintf(mm, sizeof mm, "%.3g", gap.first);
+    named.push_back(pat.lines[static_cast<size_t>(line)].source + " (" + mm + " mm short of " +
+                    pat.lines[static_cast<size_t>(gap.second)].source + ")");
+  }
+  char reach[32];
+  std::snprintf(reach, sizeof reach, "%.4g", snap);
+  return std::to_string(ends) + " crease end(s) stop short of a line by more than the snap distance (" + reach +
+         " mm) and stay apart from it, so the paper left there holds the fold: " + short_list(named) +
+         "; draw them onto the line, or a larger --merge-tolerance joins them";
+}
+
+}  // namespace cf::mesh
