@@ -71,8 +71,8 @@ std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPie
   char reach[32];
   std::snprintf(reach, sizeof reach, "%.4g", snap);
   return std::to_string(ends) + " crease end(s) stop short of a line by more than the snap distance (" + reach +
-         " mm) and stay apart from it, so the paper left there holds the fold: " + short_list(named) +
-         "; draw them onto the line, or a larger --merge-tolerance joins them";
+         " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
+         "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance";
 }
 
 }  // namespace cf::mesh

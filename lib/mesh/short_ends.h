@@ -14,7 +14,9 @@ namespace cf::mesh {
 /// another line of `pieces` (the kept ones, inside the sheet): "N crease
 /// end(s) stop short of a line by more than the snap distance (…): m1 (0.25 mm
 /// short of outer), …". Such an end stays apart from the line, and the strip
-/// of paper between holds the fold there. Empty when there is none.
+/// of paper between holds the fold there (a pleat drawn 0.15–0.3 mm short of
+/// the edge folds nothing; comet.svg draws 13 curve ends, the five named 0.45 mm short
+/// of the curves they run into). Empty when there is none.
 std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPieces& pieces, double snap);
 
 }  // namespace cf::mesh

@@ -163,7 +163,8 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
           }
           if (touch != Touch::Route) continue;
           out.splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
-          out.cleanings.push_back({Cleaning::Kind::Routed, sg.line, v_line[v]});
+          if (dist > kRoundingMiss * tolerance)
+            out.cleanings.push_back({Cleaning::Kind::Routed, sg.line, v_line[v]});
         } else if (degree[v] == 2 && !kept[v] && dist < best_d && alongside(v, sg) &&
                    (sg.line < v_line[v] || boundary_line[sg.line]) &&
                    !(boundary_line[v_line[v]] && !boundary_line[sg.line])) {

@@ -18,6 +18,12 @@ namespace cf::mesh::cleaning {
 // Two segments within 3° of parallel run alongside each other.
 inline const double kParallelSine = std::sin(3 * std::numbers::pi / 180);
 
+// A point a line misses, or an end moves, by less than this fraction of the
+// merge tolerance (1e-10 of the diagonal by default) was drawn on it: the gap
+// is the arithmetic's rounding (a transform, the foot of a perpendicular), so
+// the summary does not report the split or the move as a repair.
+inline constexpr double kRoundingMiss = 1e-6;
+
 // A uniform grid over the plane for neighbour queries within the tolerance.
 class Grid {
  public:

@@ -211,6 +211,32 @@ TEST(CreaseMesh, CreaseEndsJustBeyondTheSnapDistanceAreNamed) {
   EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 99.5 + 90, 1e-9);  // as drawn: nothing moved
 }
 
+// A drawing exact but for the arithmetic's rounding is not reported as
+// repaired: a diagonal through the sheet's corners and a valley ending on it
+// (a T-junction) are met within 1e-14 mm, which the summary called "routed
+// through a point they missed by a hair" and "snapped onto the line they
+// stopped short of" (held-out drawings from Inkscape and Illustrator: T-junctions
+// and lines through corners, drawn exactly). A real 0.05 mm miss is still named.
+TEST(CreaseMesh, ExactMeetingsAreNotReportedAsRepairs) {
+  // The diagonal y = 120 - x from corner to corner; "tee" ends on it at (60, 60),
+  // "vee" turns on it at (35, 85): on it but for the rounding of the foot.
+  auto exact = [](double tee_end) {
+    return pattern_of({square(10, 10, 100, "outer"),
+                       line({{10, 110}, {110, 10}}, LineKind::Mountain, -90, "diagonal"),
+                       line({{60, 10}, {60, tee_end}}, LineKind::Valley, 90, "tee"),
+                       line({{20, 110}, {35, 85}, {50, 110}}, LineKind::Valley, 90, "vee")});
+  };
+  auto m = checked_mesh(exact(60), {}, "exact");
+  for (const auto& c : m.summary.cleaned) ADD_FAILURE() << c;
+  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 100 * std::sqrt(2.0), 1e-9);
+  auto n = checked_mesh(exact(59.95), {}, "missed");
+  ASSERT_EQ(n.summary.cleaned.size(), 1u);
+  EXPECT_EQ(n.summary.cleaned[0].rfind(
+                "1 dangling end(s) snapped onto the line they stopped short of: tee onto diagonal", 0),
+            0u)
+      << n.summary.cleaned[0];
+}
+
 TEST(CreaseMesh, CutsOpenTheSheet) {
   // A slit inside the sheet and a cut from edge to edge.
   auto p = pattern_of({square(0, 0, 100, "sheet"), line({{20, 20}, {50, 60}, {80, 20}}, LineKind::Cut, 0, "slit"),
