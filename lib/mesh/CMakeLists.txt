@@ -5,6 +5,7 @@ add_library(cf_mesh STATIC
   angle_smoothing.cpp
   cleaned_curls.cpp
   crease_mesh.cpp
+  curve_points.cpp
   gathered_ends.cpp
   joined_junctions.cpp
   merged_points.cpp

@@ -164,7 +164,9 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Curl,
        "curl(s) of a curve ending on a junction (turning by more than --clean-curls within the snap distance) "
        "replaced by a chord"},
-      {Cleaning::Kind::CurlEnd, "line end(s) on a curl's points moved onto its junction with the chord"}};
+      {Cleaning::Kind::CurlEnd, "line end(s) on a curl's points moved onto its junction with the chord"},
+      {Cleaning::Kind::Flattened,
+       "point(s) the curve flattening made moved along their chord onto a line end landing beside them"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;

@@ -29,11 +29,16 @@ SegmentSoup segment_soup(const pattern::CreasePattern& pattern) {
                     line.source);
       soup.points.push_back(p);
     }
+    if (!line.made.empty()) {
+      soup.made.resize(first, 0);
+      soup.made.insert(soup.made.end(), line.made.begin(), line.made.end());
+    }
     const int n = static_cast<int>(line.points.size());
     for (int i = 0; i + 1 < n; ++i) soup.segments.push_back({first + i, first + i + 1});
     if (line.closed && n > 2) soup.segments.push_back({first + n - 1, first});
     soup.segment_line.resize(soup.segments.size(), static_cast<int>(l));
   }
+  if (!soup.made.empty()) soup.made.resize(soup.points.size(), 0);
   return soup;
 }
 
@@ -97,6 +102,16 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
           ? cleaning::cleaned_curls(segs, pos, tolerance, snap, curl_deg * std::numbers::pi / 180, boundary_line)
           : std::vector<Cleaning>{};
   changed |= !curls.empty();
+  // A point made by merging is made by the flattener only if all its points were.
+  std::vector<char> made;
+  if (!in.made.empty()) {
+    made.assign(pos.size(), 1);
+    for (size_t i = 0; i < raw.size(); ++i) made[rep[i]] = made[rep[i]] && in.made[i];
+  }
+  const std::vector<Cleaning> curve_points =
+      made.empty() ? std::vector<Cleaning>{}
+                   : cleaning::curve_points_onto_ends(segs, pos, made, tolerance, snap, boundary_line);
+  changed |= !curve_points.empty();
   std::vector<char> placed(pos.size(), 0), kept(pos.size(), 0);
   const std::vector<Cleaning> cusps =
       open_deg > 0
@@ -129,6 +144,7 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
   soup.cleanings.insert(soup.cleanings.end(), gathered.begin(), gathered.end());
   soup.cleanings.insert(soup.cleanings.end(), joined.begin(), joined.end());
   soup.cleanings.insert(soup.cleanings.end(), curls.begin(), curls.end());
+  soup.cleanings.insert(soup.cleanings.end(), curve_points.begin(), curve_points.end());
   soup.cleanings.insert(soup.cleanings.end(), cusps.begin(), cusps.end());
   soup.cleanings.insert(soup.cleanings.end(), sn.cleanings.begin(), sn.cleanings.end());
   return soup;

@@ -33,6 +33,8 @@ struct Cleaning {
     Curl,       ///< a curve's points within the snap distance of the junction it ends on, where it turns by
                 ///< more than --clean-curls, replaced by one chord
     CurlEnd,    ///< another line's end on such a curl's point, moved onto the junction with the chord
+    Flattened,  ///< a point the curve flattening made, beside where a line's end lands on the curve,
+                ///< moved along its chord onto the end's landing point
   };
   Kind kind;
   int line = -1;
@@ -51,6 +53,9 @@ struct SegmentSoup {
   std::vector<int> segment_line;             ///< per segment, index of its pattern line
   bool changed = false;                      ///< cleaning merged or split something
   std::vector<Cleaning> cleanings;           ///< what cleaning changed
+  /// Per point, 1 where the curve flattening made it (pattern::Line::made);
+  /// empty: none (the arrangement's own rounds).
+  std::vector<char> made;
 };
 
 /// Where a piece lies relative to the sheet.

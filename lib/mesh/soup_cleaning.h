@@ -102,6 +102,15 @@ std::vector<Cleaning> joined_junctions(std::vector<Seg>& segs, std::vector<Eigen
 std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos, double tolerance,
                                     double snap, double curl, const std::vector<char>& boundary_line);
 
+/// Dangling ends landing on a curve's chord, where the snapping pass would
+/// split it: the chord's nearer end, if the flattening made it (made[point]:
+/// pattern::Line::made, merged), moved along the chord onto the end's
+/// landing point and the end joined to it, wherever the curve stays within
+/// `snap` (mm) of where it was (curve_points.cpp); `segs` and `pos` rewritten.
+std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos,
+                                             const std::vector<char>& made, double tolerance, double snap,
+                                             const std::vector<char>& boundary_line);
+
 /// Wedges between two lines leaving a point nearly tangent, or a line
 /// ending nearly tangent on another's inside, opened to `open_sine` by
 /// moving one line's points in `pos` (opened_cusps.cpp). placed[point]: a

@@ -38,6 +38,10 @@ inline bool is_driven(LineKind k) { return k == LineKind::Mountain || k == LineK
 struct Line {
   std::vector<Eigen::Vector2d> points;  ///< >= 2 points, mm, y up (SVG y is flipped on reading)
   bool closed = false;                  ///< last point joins the first (not repeated)
+  /// Per point, 1 where the curve flattening made it (inside a Bézier or
+  /// arc, not a drawn vertex), so cleaning may slide it along the curve;
+  /// empty: every point drawn (FOLD edges, polylines).
+  std::vector<char> made;
   LineKind kind = LineKind::Boundary;
   /// Target fold angle in degrees with FOLD's signs: valley +, mountain −.
   /// 0 for B, C, F; for U the angle is not driven and is 0.

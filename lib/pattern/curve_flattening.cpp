@@ -154,10 +154,18 @@ void append_flattened(const Vector2d& start, const PathSegment& s, double tolera
 }
 
 std::vector<Vector2d> flattened(const Subpath& p, double tolerance) {
+  std::vector<char> made;
+  return flattened(p, tolerance, made);
+}
+
+std::vector<Vector2d> flattened(const Subpath& p, double tolerance, std::vector<char>& made) {
   std::vector<Vector2d> out{p.start};
+  made.assign(1, 0);
   Vector2d cur = p.start;
   for (const auto& s : p.segments) {
     append_flattened(cur, s, tolerance, out);
+    made.resize(out.size(), 1);
+    made.back() = 0;  // the segment's end, exactly
     cur = s.end;
   }
   return out;

@@ -30,4 +30,9 @@ double flattened_size_bound(const Subpath& p, double tolerance);
 /// The whole subpath as a polyline: start, then every segment's points.
 std::vector<Eigen::Vector2d> flattened(const Subpath& p, double tolerance);
 
+/// The same, with made[i] set to 1 where point i is one the flattener made
+/// inside a curved segment (not the subpath's start nor any segment's end,
+/// which the drawing placed).
+std::vector<Eigen::Vector2d> flattened(const Subpath& p, double tolerance, std::vector<char>& made);
+
 }  // namespace cf::pattern

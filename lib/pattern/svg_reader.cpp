@@ -649,14 +649,24 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
   for (const auto& [c, kind] : kept) {
     for (const Subpath& sp0 : c.drawn->subpaths) {
       Subpath sp = scale == 1 ? sp0 : transformed(sp0, Affine2d(Eigen::Scaling(scale, scale)));
-      std::vector<Vector2d> pts = flattened(sp, tol);
-      // Repeated points (zero-length segments such as "l0,0") carry nothing.
+      std::vector<char> made_raw;
+      std::vector<Vector2d> pts = flattened(sp, tol, made_raw);
+      // Repeated points (zero-length segments such as "l0,0") carry nothing;
+      // of a run of them one stays, drawn if any of them was.
       const double eps = 1e-12 * std::max(1.0, diagonal);
       std::vector<Vector2d> clean;
-      for (const auto& p : pts)
-        if (clean.empty() || (p - clean.back()).norm() > eps) clean.push_back(p);
+      std::vector<char> made;
+      for (size_t i = 0; i < pts.size(); ++i) {
+        if (clean.empty() || (pts[i] - clean.back()).norm() > eps)
+          clean.push_back(pts[i]), made.push_back(made_raw[i]);
+        else
+          made.back() = made.back() && made_raw[i];
+      }
       bool closed = sp.closed;
-      if (closed && clean.size() > 1 && (clean.front() - clean.back()).norm() <= eps) clean.pop_back();
+      if (closed && clean.size() > 1 && (clean.front() - clean.back()).norm() <= eps) {
+        made.front() = made.front() && made.back();
+        clean.pop_back(), made.pop_back();
+      }
       if (clean.size() < 2) {
         degenerate.push_back(c.drawn->source);
         continue;
@@ -664,6 +674,7 @@ void SvgReader::add_lines(const std::vector<KeptElement>& kept, double scale, do
       if (clean.size() == 2) closed = false;  // "M a L b Z" is the segment a b
       Line l;
       l.points = std::move(clean);
+      if (std::find(made.begin(), made.end(), 1) != made.end()) l.made = std::move(made);
       l.closed = closed;
       l.kind = kind;
       l.source = c.drawn->source;

@@ -3,6 +3,7 @@ cf_add_module_test(mesh
   corpus_test.cpp
   crease_mesh_test.cpp
   curl_fold_strain_test.cpp
+  curve_points_test.cpp
   curvefold_mesh_cli_test.cpp
   mesh_invariants.cpp)
 # The arc test folds a mesh to measure its discretisation strain, the curl
