@@ -9,23 +9,29 @@
 // a point, where the fold reached 4% strain; the same design with the hole
 // drawn through the ends folds at 0.1%; split 1/3 of a chord from one,
 // 0.38 mm, a line still stopped at 40° of 90° and the edge reached 1.2%).
-// Moving the nearer made point instead leaves every piece of the curve at
-// least half its chord: the point moves at most half the chord along it,
-// its other chord grows by at most half. The polyline then lies within the
-// snap distance of where it was (checked: the point's old place from its
-// new chord), the distance cleaning moves any snapped end by; a chord
-// 1.5 times as long has 2.25 times the sagitta (the curve tolerance is a
-// quarter of the snap distance by default) and is short by 2.25 times
-// θ²/24 of that one chord. Drawn points (a path's nodes, a polyline's
-// corners, a subpath's start) never move.
+// Moving the nearer made point instead leaves the pieces there at least
+// half a chord: the point moves at most half the chord along it, its other
+// chord grows by at most half (sagitta 2.25 times, over that one chord). It
+// moves only where the curve stays within a quarter of the snap distance of
+// where it was (the point's old place from its new chord; the default curve
+// tolerance is that, 2.5e-4 of the sheet's diagonal): on the hole, 0.03 mm
+// for the largest move, half a chord (0.57 mm); on HexSpiralTess's circular
+// outline (chords of 14.5 mm, turning by 0.076 rad) moves past about 2 mm
+// are refused. Measured on that hole (snap 0.226 mm): split at the middle
+// of a chord (0.57 mm pieces), a line still stalled at 41° and the edge
+// reached 0.58%; with the point moved half a chord, 0.24% and every line
+// within 3° of 90°. Drawn points (a path's nodes, a polyline's corners, a
+// subpath's start) never move.
 #include "mesh/soup_cleaning.h"
 
 namespace cf::mesh::cleaning {
 namespace {
 
 // The farthest a made point moves, as a share of the chord the end lands
-// on: the nearer end of the chord always is within half of it.
+// on (the nearer end of the chord always is within half of it), and how far
+// the curve may shift, in snap distances.
 constexpr double kMoveShare = 0.5;
+constexpr double kShiftSnaps = 0.25;
 
 struct Decision {
   int end, point, curve;
@@ -56,7 +62,7 @@ std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector
     const int s0 = own[c][0], s1 = own[c][1];
     if (segs[s0].line != sg.line || segs[s1].line != sg.line || claimed[s0] || claimed[s1]) continue;
     const int w = segs[target.seg == s0 ? s1 : s0].other(c);  // across c from the chord
-    if ((foot_on_segment(pos[c], pos[w], onto - pos[w]) - pos[c]).norm() > snap) continue;
+    if ((foot_on_segment(pos[c], pos[w], onto - pos[w]) - pos[c]).norm() > kShiftSnaps * snap) continue;
     claimed[s0] = claimed[s1] = 1;
     decisions.push_back({static_cast<int>(v), c, sg.line, onto, moved, target.dist});
   }

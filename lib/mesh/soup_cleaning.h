@@ -106,7 +106,8 @@ std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::V
 /// split it: the chord's nearer end, if the flattening made it (made[point]:
 /// pattern::Line::made, merged), moved along the chord onto the end's
 /// landing point and the end joined to it, wherever the curve stays within
-/// `snap` (mm) of where it was (curve_points.cpp); `segs` and `pos` rewritten.
+/// a quarter of `snap` (mm) of where it was (curve_points.cpp); `segs` and
+/// `pos` rewritten.
 std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos,
                                              const std::vector<char>& made, double tolerance, double snap,
                                              const std::vector<char>& boundary_line);
