@@ -166,7 +166,7 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
        "replaced by a chord"},
       {Cleaning::Kind::CurlEnd, "line end(s) on a curl's points moved onto its junction with the chord"},
       {Cleaning::Kind::Flattened,
-       "point(s) the curve flattening made moved along their chord onto a line end landing beside them"}};
+       "point(s) the curve flattening made moved along their chords to meet a line end landing beside them"}};
   std::vector<std::string> out;
   for (const auto& [kind, what] : kinds) {
     int n = 0;

@@ -37,6 +37,8 @@ struct Decision {
   int end, point, curve;
   Eigen::Vector2d onto;
   double moved, gap;  // how far the point moves, and the end (mm)
+  int next = -1;      // the chord's other point, moved to even the two chords past the end, or -1
+  Eigen::Vector2d next_onto{0, 0};
 };
 
 }  // namespace
@@ -64,7 +66,22 @@ std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector
     const int w = segs[target.seg == s0 ? s1 : s0].other(c);  // across c from the chord
     if ((foot_on_segment(pos[c], pos[w], onto - pos[w]) - pos[c]).norm() > kShiftSnaps * snap) continue;
     claimed[s0] = claimed[s1] = 1;
-    decisions.push_back({static_cast<int>(v), c, sg.line, onto, moved, target.dist});
+    Decision x{static_cast<int>(v), c, sg.line, onto, moved, target.dist};
+    // Landing past a quarter of the chord, the rest of it would be a short
+    // piece beside a long one: the chord's other point, if made, moves along
+    // its next chord to halve the two pieces past the end.
+    const int b = sg.other(c);
+    const double rest = (pos[b] - onto).norm();
+    if (moved > kMoveShare / 2 * d.norm() && made[b] && own[b].size() == 2) {
+      const int sb = own[b][0] == target.seg ? own[b][1] : own[b][0];
+      const Eigen::Vector2d along = pos[segs[sb].other(b)] - pos[b];
+      const double step = (along.norm() - rest) / 2;
+      const Eigen::Vector2d next = pos[b] + step / along.norm() * along;
+      if (segs[sb].line == sg.line && !claimed[sb] && step > 0 &&
+          (foot_on_segment(pos[b], onto, next - onto) - pos[b]).norm() <= kShiftSnaps * snap)
+        claimed[sb] = 1, x.next = b, x.next_onto = next;
+    }
+    decisions.push_back(x);
   }
   std::vector<Cleaning> out;
   for (const Decision& x : decisions) {
@@ -72,6 +89,10 @@ std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector
     (s.a == x.end ? s.a : s.b) = x.point;
     pos[x.point] = x.onto;
     out.push_back({Cleaning::Kind::Flattened, x.curve, s.line, x.moved});
+    if (x.next >= 0) {
+      out.push_back({Cleaning::Kind::Flattened, x.curve, s.line, (x.next_onto - pos[x.next]).norm()});
+      pos[x.next] = x.next_onto;
+    }
     // The end moves onto the curve as the snapping pass would have moved it.
     if (x.gap > kRoundingMiss * tolerance) out.push_back({Cleaning::Kind::Snapped, s.line, x.curve});
   }

@@ -45,13 +45,15 @@ TEST(CurvePoints, CreaseEndOnAFlattenedHoleLeavesNoShortPiece) {
     shortest = std::min(shortest, len), longest = std::max(longest, len);
   }
   ASSERT_GT(longest, 0);
-  // The rule leaves pieces of at least half a chord beside ones of at most
-  // 1.5 (here 2/3 and 4/3); split at the ends: 0.191 mm against 1.149 mm.
-  EXPECT_GE(shortest, longest / 3) << shortest << " mm against " << longest << " mm";
+  // The rule leaves pieces of at least 3/4 of a chord beside ones of at
+  // most 1.5 (here 5/6 and 4/3: the 60° end moves its point a third of a
+  // chord, and the next point evens the two chords past it); split at the
+  // ends as before: 0.191 mm against 1.149 mm.
+  EXPECT_GE(shortest, longest / 2) << shortest << " mm against " << longest << " mm";
   bool reported = false;
   for (const auto& c : m.summary.cleaned)
-    reported |= c.rfind("2 point(s) the curve flattening made", 0) == 0 && c.find("onto v30") != std::string::npos &&
-                c.find("onto m60") != std::string::npos;
+    reported |= c.rfind("3 point(s) the curve flattening made", 0) == 0 &&
+                c.find("onto v30") != std::string::npos && c.find("onto m60") != std::string::npos;
   EXPECT_TRUE(reported);
   // Lengths as drawn: the outline within the flattening's 2.5e-4, each
   // crease within the sagitta of a chord (0.011 mm) its end moves by.
