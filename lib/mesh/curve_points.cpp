@@ -11,17 +11,19 @@
 // 0.38 mm, a line still stopped at 40° of 90° and the edge reached 1.2%).
 // Moving the nearer made point instead leaves the pieces there at least
 // half a chord: the point moves at most half the chord along it, its other
-// chord grows by at most half (sagitta 2.25 times, over that one chord). It
-// moves only where the curve stays within a quarter of the snap distance of
-// where it was (the point's old place from its new chord; the default curve
-// tolerance is that, 2.5e-4 of the sheet's diagonal): on the hole, 0.03 mm
-// for the largest move, half a chord (0.57 mm); on HexSpiralTess's circular
-// outline (chords of 14.5 mm, turning by 0.076 rad) moves past about 2 mm
-// are refused. Measured on that hole (snap 0.226 mm): split at the middle
-// of a chord (0.57 mm pieces), a line still stalled at 41° and the edge
-// reached 0.58%; with the point moved half a chord, 0.24% and every line
-// within 3° of 90°. Drawn points (a path's nodes, a polyline's corners, a
-// subpath's start) never move.
+// chord grows by at most half (sagitta 2.25 times, over that one chord);
+// landing past a quarter of the chord, the chord's other point evens the
+// two pieces past the end, so none is under 3/4 of a chord. A point moves
+// only where the polyline stays within the snap distance of where it was
+// (the point's old place from its new chord), the distance cleaning moves
+// any snapped end by. Measured on that hole with its R 80 mm outline (snap
+// 0.226 mm; at 2x edge, --step 10): with the hole's points moved but held
+// to a quarter of the snap distance (the default curve tolerance), the
+// outline's 6 mm chords stayed split where the ends land (2.1 / 3.9 mm)
+// and a line still backed off from 30° (0.42%, 54° of 90°); with the snap
+// distance, 0.13% and every line within 1° of 90°, as the same design with
+// the hole drawn as a polygon through the ends. Drawn points (a path's
+// nodes, a polyline's corners, a subpath's start) never move.
 #include "mesh/soup_cleaning.h"
 
 namespace cf::mesh::cleaning {
@@ -29,9 +31,9 @@ namespace {
 
 // The farthest a made point moves, as a share of the chord the end lands
 // on (the nearer end of the chord always is within half of it), and how far
-// the curve may shift, in snap distances.
+// the polyline may shift, in snap distances.
 constexpr double kMoveShare = 0.5;
-constexpr double kShiftSnaps = 0.25;
+constexpr double kShiftSnaps = 1;
 
 struct Decision {
   int end, point, curve;

@@ -105,9 +105,10 @@ std::vector<Cleaning> cleaned_curls(std::vector<Seg>& segs, std::vector<Eigen::V
 /// Dangling ends landing on a curve's chord, where the snapping pass would
 /// split it: the chord's nearer end, if the flattening made it (made[point]:
 /// pattern::Line::made, merged), moved along the chord onto the end's
-/// landing point and the end joined to it, wherever the curve stays within
-/// a quarter of `snap` (mm) of where it was (curve_points.cpp); `segs` and
-/// `pos` rewritten.
+/// landing point and the end joined to it (and, where the end lands past a
+/// quarter of the chord, its other point, if made, along its next chord to
+/// even the pieces past the end), wherever the curve stays within `snap`
+/// (mm) of where it was (curve_points.cpp); `segs` and `pos` rewritten.
 std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector<Eigen::Vector2d>& pos,
                                              const std::vector<char>& made, double tolerance, double snap,
                                              const std::vector<char>& boundary_line);
