@@ -114,6 +114,26 @@ TEST(CurveFlattening, CuspAndLoopCubics) {
   }
 }
 
+// The points the flattening makes are marked, the drawn ones (the start and
+// every segment's end, a line's too) are not: cleaning may slide only the
+// former along the curve (lib/mesh curve_points.cpp).
+TEST(CurveFlattening, MarksThePointsItMade) {
+  auto p = parse_path_data("M0 0 L 10 0 C 20 0 20 10 10 10 A 5 5 0 0 1 10 0");
+  std::vector<char> made;
+  const auto pts = flattened(p[0], 0.01, made);
+  ASSERT_EQ(made.size(), pts.size());
+  EXPECT_EQ(pts, flattened(p[0], 0.01));
+  std::vector<Vector2d> drawn;
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (!made[i]) drawn.push_back(pts[i]);
+  ASSERT_EQ(drawn.size(), 4u);
+  EXPECT_EQ(drawn[0], Vector2d(0, 0));
+  EXPECT_EQ(drawn[1], Vector2d(10, 0));
+  EXPECT_EQ(drawn[2], Vector2d(10, 10));
+  EXPECT_EQ(drawn[3], Vector2d(10, 0));
+  EXPECT_GT(pts.size() - drawn.size(), 8u);
+}
+
 TEST(CurveFlattening, WholeSubpath) {
   auto p = parse_path_data("M0 0 L 10 0 C 20 0 20 10 10 10 A 5 5 0 0 1 10 0");
   auto pts = flattened(p[0], 0.01);
