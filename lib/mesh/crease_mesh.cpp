@@ -70,8 +70,7 @@ PieceRole piece_role(const pattern::CreasePattern& pat, const std::vector<int>& 
     bool crease = false;
     for (int l : lines) {
       const LineKind k = pat.lines[l].kind;
-      const bool is_crease = k == LineKind::Mountain || k == LineKind::Valley || k == LineKind::Unassigned;
-      if (is_crease && !crease) {
+      if (pattern::is_crease(k) && !crease) {
         r.line = l, crease = true;
       } else if (!crease && k == LineKind::Boundary && pat.lines[r.line].kind != LineKind::Boundary) {
         r.line = l;

@@ -6,6 +6,7 @@
 #include <map>
 #include <vector>
 
+#include "mesh/soup_cleaning.h"
 #include "util/text.h"
 
 namespace cf::mesh {
@@ -16,20 +17,10 @@ namespace {
 // 0.141 mm) folded nothing; an end a few snap distances off is a design's.
 constexpr double kReachInSnaps = 3;
 
-bool is_crease(pattern::LineKind k) {
-  return k == pattern::LineKind::Mountain || k == pattern::LineKind::Valley || k == pattern::LineKind::Unassigned;
-}
-
 bool shares_line(const std::vector<int>& a, const std::vector<int>& b) {
   for (int l : a)
     if (std::binary_search(b.begin(), b.end(), l)) return true;
   return false;
-}
-
-double point_piece_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d d = b - a;
-  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
 }
 
 }  // namespace
@@ -39,6 +30,12 @@ std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPie
   for (size_t p = 0; p < pieces.pieces.size(); ++p)
     for (int v : pieces.pieces[p])
       ++degree[static_cast<size_t>(v)], piece_at[static_cast<size_t>(v)] = static_cast<int>(p);
+  // Only pieces within the reach matter: the pieces in a neighbour grid.
+  const double reach = kReachInSnaps * snap;
+  std::vector<cleaning::Seg> segs;
+  for (size_t p = 0; p < pieces.pieces.size(); ++p)
+    segs.push_back({pieces.pieces[p][0], pieces.pieces[p][1], static_cast<int>(p)});
+  const cleaning::Grid grid = cleaning::segment_grid(segs, pieces.points, reach);
   // Per crease line, its widest such gap and the line it stops short of.
   std::map<int, std::pair<double, int>> short_of;
   int ends = 0;
@@ -46,16 +43,18 @@ std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPie
     if (degree[v] != 1) continue;
     const std::vector<int>& own = pieces.lines[static_cast<size_t>(piece_at[v])];
     const int line = own.front();
-    if (!is_crease(pat.lines[static_cast<size_t>(line)].kind)) continue;
+    if (!pattern::is_crease(pat.lines[static_cast<size_t>(line)].kind)) continue;
     double best = INFINITY;
-    int target = -1;
-    for (size_t p = 0; p < pieces.pieces.size(); ++p) {
-      if (shares_line(pieces.lines[p], own)) continue;
-      const double d = point_piece_distance(pieces.points[v], pieces.points[pieces.pieces[p][0]],
-                                            pieces.points[pieces.pieces[p][1]]);
-      if (d < best) best = d, target = pieces.lines[p].front();
-    }
-    if (!(best > snap && best <= kReachInSnaps * snap)) continue;
+    int target = -1, nearest = -1;
+    // The grid visits pieces in its own order: ties go to the lowest piece.
+    grid.near(pieces.points[v], reach, [&](int p) {
+      const Eigen::Vector2d a = pieces.points[segs[p].a], d = pieces.points[segs[p].b] - a;
+      if (shares_line(pieces.lines[p], own)) return;
+      const Eigen::Vector2d x = pieces.points[v];
+      const double dist = ((d.squaredNorm() > 0 ? cleaning::foot_on_segment(x, a, d) : a) - x).norm();
+      if (dist < best || (dist == best && p < nearest)) best = dist, nearest = p, target = pieces.lines[p].front();
+    });
+    if (!(best > snap && best <= reach)) continue;
     ++ends;
     auto it = short_of.find(line);
     if (it == short_of.end() || best > it->second.first) short_of[line] = {best, target};
@@ -68,9 +67,9 @@ std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPie
     named.push_back(pat.lines[static_cast<size_t>(line)].source + " (" + mm + " mm short of " +
                     pat.lines[static_cast<size_t>(gap.second)].source + ")");
   }
-  char reach[32];
-  std::snprintf(reach, sizeof reach, "%.4g", snap);
-  return std::to_string(ends) + " crease end(s) stop short of a line by more than the snap distance (" + reach +
+  char snap_mm[32];
+  std::snprintf(snap_mm, sizeof snap_mm, "%.4g", snap);
+  return std::to_string(ends) + " crease end(s) stop short of a line by more than the snap distance (" + snap_mm +
          " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
          "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance";
 }

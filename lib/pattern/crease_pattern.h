@@ -33,6 +33,8 @@ inline std::optional<LineKind> line_kind_of(char letter) {
 
 /// True for M and V, the creases a fold sequence drives.
 inline bool is_driven(LineKind k) { return k == LineKind::Mountain || k == LineKind::Valley; }
+/// A crease of any kind: mountain, valley or unassigned (not B, C, F).
+inline bool is_crease(LineKind k) { return is_driven(k) || k == LineKind::Unassigned; }
 
 /// One drawn line (an SVG element or subpath, or one FOLD edge), flattened.
 struct Line {
