@@ -59,6 +59,20 @@ double unit_mm(const std::string& unit, const std::string& name) {
   return it->second;
 }
 
+// A file with no physical unit ("unit" or none) is read as mm. Where that
+// makes a sheet smaller than any paper (under 10 mm across, as the unit
+// squares of many FOLD writers are), says so and how to give it a size.
+std::optional<std::string> unitless_size_note(const std::string& unit, const std::vector<Vector2d>& P) {
+  if (!(unit.empty() || unit == "unit") || P.empty()) return std::nullopt;
+  Eigen::AlignedBox2d box;
+  for (const auto& p : P) box.extend(p);
+  if (!(box.sizes().maxCoeff() < 10)) return std::nullopt;
+  char size[64];
+  std::snprintf(size, sizeof size, "%.3g x %.3g", box.sizes().x(), box.sizes().y());
+  return std::string("no physical unit (") + (unit.empty() ? "no frame_unit" : "frame_unit \"unit\"") +
+         "): read as mm, a " + size + " mm sheet; --width-mm gives it its size";
+}
+
 const std::string kFolded = "is a folded state, not a crease pattern";
 
 // The vertices X (#V by 2 or 3, in the file's unit) on the sheet's plane, in
@@ -184,7 +198,7 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
   EdgeLines out;
   const bool has_assignment = !doc.edges_assignment.empty();
   if (!has_assignment) warnings.push_back("no edges_assignment: every edge read as unassigned (U)");
-  std::vector<std::string> sign_mismatch;
+  std::vector<std::string> sign_mismatch, angle_ignored;
   for (Eigen::Index e = 0; e < ne; ++e) {
     char a = has_assignment ? static_cast<char>(std::toupper(static_cast<unsigned char>(doc.edges_assignment[e])))
                             : 'U';
@@ -213,10 +227,18 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
         }
       }
       l.fold_angle_deg = angle;
+    } else if (doc.edges_foldAngle.size() && std::isfinite(doc.edges_foldAngle(e)) &&
+               doc.edges_foldAngle(e) != 0) {
+      angle_ignored.push_back(std::to_string(e));
     }
     out.any_crease = out.any_crease || is_driven(l.kind) || l.kind == LineKind::Unassigned;
     out.lines.push_back(std::move(l));
   }
+  if (!angle_ignored.empty())
+    warnings.push_back("edges_foldAngle ignored on " + std::to_string(angle_ignored.size()) +
+                       " edges that are not M or V (first: edges_foldAngle[" + angle_ignored.front() +
+                       "]): only mountains and valleys are driven, U creases fold freely; assign M or V to drive "
+                       "them");
   if (!sign_mismatch.empty())
     warnings.push_back("edges_foldAngle sign disagrees with the assignment (valley +, mountain -) on " +
                        std::to_string(sign_mismatch.size()) + " edges (first: edges_foldAngle[" +
@@ -387,7 +409,10 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
     cp.warnings.push_back("no creases: facet edges read as unassigned creases (U)");
   }
 
-  if (options.width_mm > 0) scale_to_width(cp, options.width_mm, name);
+  if (options.width_mm > 0)
+    scale_to_width(cp, options.width_mm, name);
+  else if (auto note = unitless_size_note(doc.frame_unit, P))
+    cp.warnings.push_back(*note);
   return cp;
 }
 

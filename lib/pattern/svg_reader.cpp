@@ -279,6 +279,7 @@ class SvgReader {
 
   pugi::xml_node parsed_root(pugi::xml_document& doc) const;
   Affine2d root_to_mm(const pugi::xml_node& root) const;
+  std::optional<std::string> relative_size_note(const pugi::xml_node& root) const;
   void add_reader_warnings(CreasePattern& cp) const;
   std::pair<double, double> scale_and_diagonal(const std::vector<KeptElement>& kept) const;
   void add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal, CreasePattern& cp) const;
@@ -531,6 +532,8 @@ CreasePattern SvgReader::read() {
   CreasePattern cp;
   cp.file = m_name;
   add_reader_warnings(cp);
+  if (m_options.width_mm <= 0)
+    if (auto note = relative_size_note(root)) cp.warnings.push_back(*note);
   const Classification classification = classified(m_drawn, m_options, m_name, cp);
   const Flattener budgeted = [this](const Subpath& sp, double tolerance) { return flat(sp, tolerance); };
   const std::vector<KeptElement> kept = kept_elements(classification, m_options, m_name, budgeted, cp);
@@ -582,6 +585,21 @@ Affine2d SvgReader::root_to_mm(const pugi::xml_node& root) const {
   Affine2d flip = Affine2d::Identity();
   flip.matrix() << 1, 0, 0, 0, -1, h.value_or(0), 0, 0, 1;
   return flip * to_mm;
+}
+
+// A root sized only in percent or "auto" has no physical size: its user
+// units are read as px, as when no size is given; unlike an absent size, a
+// designer who wrote one may expect it to count, so the summary says so.
+std::optional<std::string> SvgReader::relative_size_note(const pugi::xml_node& root) const {
+  if (viewport_mm(root, "width") || viewport_mm(root, "height")) return std::nullopt;
+  for (const char* attr : {"width", "height"}) {
+    const std::string value(trim(root.attribute(attr).value()));
+    if (!value.empty())
+      return std::string(attr) + "=\"" + value +
+             "\" gives no physical size: user units read as px (96 to the inch); --width-mm gives the sheet its "
+             "size";
+  }
+  return std::nullopt;
 }
 
 // What the walk skipped: unsupported CSS, elements not read or drawing nothing.

@@ -31,6 +31,15 @@ const char* kSquare = R"json({
   "faces_vertices": [[0,1,2],[0,2,3]]
 })json";
 
+// The warnings other than the note on a unitless sheet under 10 mm, which
+// the unit squares of these tests all get (FoldReader.UnitlessSmallSheet).
+std::vector<std::string> other_warnings(const CreasePattern& cp) {
+  std::vector<std::string> out;
+  for (const auto& w : cp.warnings)
+    if (!w.starts_with("no physical unit")) out.push_back(w);
+  return out;
+}
+
 double signed_area(const std::vector<Vector2d>& p) {
   double a = 0;
   for (size_t i = 0; i < p.size(); ++i)
@@ -50,7 +59,7 @@ TEST(FoldReader, TwoDimensionalCreasePattern) {
   EXPECT_DOUBLE_EQ(cp.lines[4].fold_angle_deg, 90);
   EXPECT_EQ(cp.lines[4].source, "edges_vertices[4]");
   EXPECT_EQ(cp.lines[2].points[0], Vector2d(1, 1));
-  EXPECT_TRUE(cp.warnings.empty());
+  EXPECT_TRUE(other_warnings(cp).empty());
 }
 
 TEST(FoldReader, MissingFoldAngleIsPlusMinus180ByAssignment) {
@@ -66,8 +75,8 @@ TEST(FoldReader, MissingFoldAngleIsPlusMinus180ByAssignment) {
     "edges_foldAngle": [null, -30, null]})json");
   EXPECT_DOUBLE_EQ(nulls.lines[0].fold_angle_deg, -180);
   EXPECT_DOUBLE_EQ(nulls.lines[1].fold_angle_deg, 30);  // sign from the assignment, with a warning
-  ASSERT_EQ(nulls.warnings.size(), 1u);
-  EXPECT_EQ(nulls.warnings[0],
+  ASSERT_EQ(other_warnings(nulls).size(), 1u);
+  EXPECT_EQ(other_warnings(nulls)[0],
             "edges_foldAngle sign disagrees with the assignment (valley +, mountain -) on 1 edges "
             "(first: "
             "edges_foldAngle[1]); the assignment was kept");
@@ -88,8 +97,8 @@ TEST(FoldReader, AssignmentLetters) {
 TEST(FoldReader, MissingAssignmentIsUnassigned) {
   auto cp = read(R"json({"vertices_coords": [[0,0],[1,0],[1,1]], "edges_vertices": [[0,1],[1,2],[2,0]]})json");
   for (const auto& l : cp.lines) EXPECT_EQ(l.kind, LineKind::Unassigned);
-  ASSERT_EQ(cp.warnings.size(), 1u);
-  EXPECT_EQ(cp.warnings[0], "no edges_assignment: every edge read as unassigned (U)");
+  ASSERT_EQ(other_warnings(cp).size(), 1u);
+  EXPECT_EQ(other_warnings(cp)[0], "no edges_assignment: every edge read as unassigned (U)");
 }
 
 TEST(FoldReader, Units) {
@@ -112,6 +121,49 @@ TEST(FoldReader, Units) {
             "t.fold: unknown frame_unit \"furlong\" (frame_unit)");
 }
 
+// "unit" (or no unit) is read as mm; a sheet that makes under 10 mm across,
+// as a unit square does, is named with its size and the option that sizes it.
+TEST(FoldReader, UnitlessSmallSheetIsNamedWithItsSize) {
+  const std::string note =
+      "no physical unit (no frame_unit): read as mm, a 1 x 1 mm sheet; --width-mm gives it its size";
+  EXPECT_EQ(read(kSquare).warnings, std::vector<std::string>{note});
+  auto unit = read(R"json({"frame_unit": "unit", "vertices_coords": [[0,0],[2,0],[2,0.5]],
+    "edges_vertices": [[0,1],[1,2]], "edges_assignment": ["V","M"]})json");
+  EXPECT_EQ(unit.warnings,
+            std::vector<std::string>{"no physical unit (frame_unit \"unit\"): read as mm, a 2 x 0.5 mm "
+                                     "sheet; --width-mm gives it its size"});
+  // A sheet of paper's size, a given unit, or a width given: no note.
+  const char* big = R"json({"vertices_coords": [[0,0],[200,0],[200,150]], "edges_vertices": [[0,1],[1,2]],
+    "edges_assignment": ["V","M"]})json";
+  EXPECT_TRUE(read(big).warnings.empty());
+  EXPECT_TRUE(read(R"json({"frame_unit": "in", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
+    "edges_assignment": ["V"]})json")
+                  .warnings.empty());
+  PatternOptions o;
+  o.width_mm = 150;
+  EXPECT_TRUE(read(kSquare, o).warnings.empty());
+}
+
+// Only mountains and valleys are driven; a fold angle on any other edge (a U
+// crease, which folds freely, or a facet) is ignored, and the file is told so.
+TEST(FoldReader, FoldAngleOnAnEdgeThatIsNotDrivenIsNamed) {
+  auto cp = read(R"json({"frame_unit": "mm", "vertices_coords": [[0,0],[100,0],[100,100],[0,100]],
+    "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2],[1,3]],
+    "edges_assignment": ["B","B","B","B","U","F"], "edges_foldAngle": [0,0,0,0,90,-45]})json");
+  EXPECT_EQ(cp.lines[4].kind, LineKind::Unassigned);
+  EXPECT_EQ(cp.lines[4].fold_angle_deg, 0);
+  EXPECT_EQ(cp.warnings,
+            std::vector<std::string>{
+                "edges_foldAngle ignored on 2 edges that are not M or V (first: edges_foldAngle[4]): "
+                "only mountains and valleys are driven, U creases fold freely; assign M or V to drive "
+                "them"});
+  // Zero and null angles on them are what writers put there: nothing to say.
+  auto quiet = read(R"json({"frame_unit": "mm", "vertices_coords": [[0,0],[100,0],[100,100],[0,100]],
+    "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]],
+    "edges_assignment": ["B","B","B","B","U"], "edges_foldAngle": [0,0,0,null,0]})json");
+  EXPECT_TRUE(quiet.warnings.empty());
+}
+
 TEST(FoldReader, OrigamiSimulatorXZPlaneIsProjectedWithFacesCounterClockwise) {
   // The square in x,0,z, faces drawn counter-clockwise as seen from +y.
   auto cp = read(
@@ -123,8 +175,8 @@ TEST(FoldReader, OrigamiSimulatorXZPlaneIsProjectedWithFacesCounterClockwise) {
   // The faces come out counter-clockwise in the 2-D pattern.
   std::vector<Vector2d> tri{cp.lines[0].points[0], cp.lines[1].points[0], cp.lines[2].points[0]};
   EXPECT_GT(signed_area(tri), 0);
-  ASSERT_EQ(cp.warnings.size(), 1u);
-  EXPECT_EQ(cp.warnings[0], "labelled foldedForm but flat and unfolded; read as a crease pattern");
+  ASSERT_EQ(other_warnings(cp).size(), 1u);
+  EXPECT_EQ(other_warnings(cp)[0], "labelled foldedForm but flat and unfolded; read as a crease pattern");
   // Reversed faces flip the projection so they are still counter-clockwise.
   auto rev = read(R"json({"vertices_coords": [[0,0,0],[0,0,1],[1,0,1],[1,0,0]],
     "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]], "edges_assignment": ["B","B","B","B","M"],
@@ -284,8 +336,8 @@ TEST(FoldReaderFaces, EdgesAreTakenFromFacesWhenTheFileHasNone) {
     ASSERT_EQ(kinds.size(), 2u);
     EXPECT_EQ(kinds.at('B'), (std::set<std::string>{"0-1", "1-2", "2-3", "3-4", "4-5", "0-5"}));
     EXPECT_EQ(kinds.at('U'), (std::set<std::string>{"1-4"}));
-    ASSERT_EQ(cp.warnings.size(), 1u);
-    EXPECT_EQ(cp.warnings[0],
+    ASSERT_EQ(other_warnings(cp).size(), 1u);
+    EXPECT_EQ(other_warnings(cp)[0],
               "no edges_vertices: 7 edges taken from faces_vertices, 6 on one face read as boundary (B), 1 "
               "between two faces as unassigned (U)");
   }

@@ -436,6 +436,30 @@ TEST(SvgReaderUnits, ViewBoxAndMissingSizes) {
               100, 1e-12);
 }
 
+// A size given only in percent or "auto" has no physical meaning in a file:
+// read as px like an absent one, and the file is told so (an absent size
+// is the SVG default and says nothing).
+TEST(SvgReaderUnits, RelativeSizeIsNamed) {
+  auto warnings = [](const std::string& root_attrs, PatternOptions o = {}) {
+    return read("<svg xmlns=\"http://www.w3.org/2000/svg\" " + root_attrs +
+                    "><line x1=\"0\" y1=\"0\" x2=\"10\" y2=\"0\" stroke=\"red\"/></svg>",
+                o)
+        .warnings;
+  };
+  using W = std::vector<std::string>;
+  EXPECT_EQ(warnings("width=\"50%\" height=\"50%\" viewBox=\"0 0 10 10\""),
+            W{"width=\"50%\" gives no physical size: user units read as px (96 to the inch); --width-mm gives the "
+              "sheet its size"});
+  EXPECT_EQ(warnings("height=\"auto\" viewBox=\"0 0 10 10\""),
+            W{"height=\"auto\" gives no physical size: user units read as px (96 to the inch); --width-mm gives "
+              "the sheet its size"});
+  EXPECT_TRUE(warnings("viewBox=\"0 0 10 10\"").empty());
+  EXPECT_TRUE(warnings("width=\"10cm\" height=\"auto\" viewBox=\"0 0 10 10\"").empty());  // height from the aspect
+  PatternOptions o;
+  o.width_mm = 100;
+  EXPECT_TRUE(warnings("width=\"100%\" viewBox=\"0 0 10 10\"", o).empty());
+}
+
 TEST(SvgReaderUnits, ViewBoxOffsetAndMeetCentring) {
   auto cp = read(
       R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="50mm" viewBox="10 20 10 10">
