@@ -7,6 +7,7 @@ add_library(cf_pattern STATIC
   read_pattern.cpp
   svg_classification.cpp
   svg_color.cpp
+  svg_illustrator_size.cpp
   svg_number.cpp
   svg_path.cpp
   svg_reader.cpp

@@ -13,6 +13,7 @@
 #include "pattern/curve_flattening.h"
 #include "pattern/svg_classification.h"
 #include "pattern/svg_color.h"
+#include "pattern/svg_illustrator_size.h"
 #include "pattern/svg_number.h"
 #include "pattern/svg_path.h"
 #include "pattern/svg_style.h"
@@ -281,7 +282,13 @@ class SvgReader {
   Affine2d root_to_mm(const pugi::xml_node& root) const;
   std::optional<std::string> relative_size_note(const pugi::xml_node& root) const;
   void add_reader_warnings(CreasePattern& cp) const;
-  std::pair<double, double> scale_and_diagonal(const std::vector<KeptElement>& kept) const;
+  struct Extent {
+    double scale;     // to the requested width (1 without one)
+    double diagonal;  // of the scaled drawing's box, mm
+    Vector2d size;    // of the unscaled drawing's box, mm
+  };
+  Extent scale_and_diagonal(const std::vector<KeptElement>& kept) const;
+  bool sized_in_px(const pugi::xml_node& root) const;
   void add_lines(const std::vector<KeptElement>& kept, double scale, double diagonal, CreasePattern& cp) const;
 
   std::vector<Subpath> shape_subpaths(const pugi::xml_node& n, const std::string& tag) const;
@@ -537,8 +544,10 @@ CreasePattern SvgReader::read() {
   const Classification classification = classified(m_drawn, m_options, m_name, cp);
   const Flattener budgeted = [this](const Subpath& sp, double tolerance) { return flat(sp, tolerance); };
   const std::vector<KeptElement> kept = kept_elements(classification, m_options, m_name, budgeted, cp);
-  const auto [scale, diagonal] = scale_and_diagonal(kept);
-  add_lines(kept, scale, diagonal, cp);
+  const Extent extent = scale_and_diagonal(kept);
+  if (m_options.width_mm <= 0 && sized_in_px(root) && written_by_illustrator(m_text) && extent.size.x() > 0)
+    cp.warnings.push_back(illustrator_px_warning(extent.size.x(), extent.size.y()));
+  add_lines(kept, extent.scale, extent.diagonal, cp);
   return cp;
 }
 
@@ -615,9 +624,24 @@ void SvgReader::add_reader_warnings(CreasePattern& cp) const {
     cp.warnings.push_back("elements with no stroke ignored: " + short_list(m_no_stroke_ids));
 }
 
-// The factor to the requested width (1 without one) and the scaled drawing's
-// diagonal, both measured on the boundary's box if there is one, else everything's.
-std::pair<double, double> SvgReader::scale_and_diagonal(const std::vector<KeptElement>& kept) const {
+// Whether the root's width and height are in px or not given (a percentage
+// is neither): its user units are then read at 96 px per inch.
+bool SvgReader::sized_in_px(const pugi::xml_node& root) const {
+  for (const char* attr : {"width", "height"}) {
+    const std::string s(trim(root.attribute(attr).value()));
+    size_t p = 0;
+    double x;
+    if (s.empty() || s == "auto") continue;
+    if (!read_svg_number(s, p, x)) return false;
+    if (const std::string unit = s.substr(p); !unit.empty() && unit != "px") return false;
+  }
+  return true;
+}
+
+// The factor to the requested width (1 without one), the scaled drawing's
+// diagonal and the unscaled one's size, measured on the boundary's box if
+// there is one, else everything's.
+SvgReader::Extent SvgReader::scale_and_diagonal(const std::vector<KeptElement>& kept) const {
   bool has_b = std::any_of(kept.begin(), kept.end(), [](const auto& k) { return k.second == LineKind::Boundary; });
   Eigen::AlignedBox2d box;
   for (const auto& [c, kind] : kept) {
@@ -650,7 +674,7 @@ std::pair<double, double> SvgReader::scale_and_diagonal(const std::vector<KeptEl
     scale = m_options.width_mm / bw;
   }
   const double diagonal = box.isEmpty() ? 0 : scale * box.diagonal().norm();
-  return {scale, diagonal};
+  return {scale, diagonal, box.isEmpty() ? Vector2d::Zero() : Vector2d(box.sizes())};
 }
 
 // Flattens the kept elements into cp.lines at the curve tolerance.

@@ -3,6 +3,7 @@ cf_add_module_test(pattern
   fold_reader_test.cpp
   read_pattern_test.cpp
   svg_color_test.cpp
+  svg_illustrator_size_test.cpp
   svg_path_test.cpp
   svg_reader_test.cpp
   svg_style_test.cpp
