@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
     run.input = input;
     run.output_dir = dir;
     const cf::fold::FoldRunResult r = cf::fold::fold_to_directory(run);
+    for (const auto& line : r.outcome) say("curvefold-fold", line);
     if (r.stopped_early) {
       say("curvefold-fold",
           "stopped after step " + std::to_string(r.last_complete_step) + " as asked; --resume continues");

@@ -5,6 +5,7 @@ add_library(cf_fold STATIC
   crease_lines.cpp
   crease_units.cpp
   fold_metrics.cpp
+  fold_outcome.cpp
   fold_state.cpp
   step_files.cpp
   fold_report.cpp

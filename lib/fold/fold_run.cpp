@@ -4,6 +4,7 @@
 #include <regex>
 #include <system_error>
 
+#include "fold/fold_outcome.h"
 #include "fold/fold_report.h"
 #include "fold/fold_state.h"
 #include "fold/step_files.h"
@@ -21,6 +22,14 @@ namespace fs = std::filesystem;
 // Both are options_json() texts; equal values dump to equal text.
 bool same_json(const std::string& a, const std::string& b) {
   return io::parse_json(a, "options").dump() == io::parse_json(b, "options").dump();
+}
+
+// The end-of-run lines, judged against the strain bar of the options (the
+// paper's 1% when it is off).
+std::vector<std::string> outcome(const FoldReport& report, const FoldSequence& seq, const FoldOptions& o) {
+  OutcomeBars bars;
+  if (o.strain_bar > 0) bars.strain_max = o.strain_bar;
+  return fold_outcome_lines(report, seq.lines(), seq.line_driving(), bars);
 }
 
 // The names a fold run writes in its folder.
@@ -130,6 +139,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
       write_file_atomic(dir / "report.json", report_text(report));
       result.stopped_at = k;
       result.message = e.what();
+      result.outcome = outcome(report, seq, o.fold);
       return result;
     }
     io::write_obj(dir / step_file_name(k), step_obj(mesh, r.X, k, r.angle_deg));
@@ -158,6 +168,7 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     progress->finish(first > seq.last_step() ? "already complete"
                                              : step_title(seq.last_step(), seq.angle_deg(seq.last_step())));
   result.complete = true;
+  result.outcome = outcome(report, seq, o.fold);
   return result;
 }
 

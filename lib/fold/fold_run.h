@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "fold/fold_sequence.h"
 
@@ -31,6 +32,8 @@ struct FoldRunResult {
   int stopped_at = -1;    ///< the step that diverged, -1 when none
   std::string message;    ///< what diverged
   int resumed_from = -1;  ///< first step solved by this run when resuming
+  /// Complete or diverged: what the last finished step says (fold_outcome_lines).
+  std::vector<std::string> outcome;
 };
 
 /// Runs the fold. Throws cf::Error for bad input or a resume that does not
