@@ -3,6 +3,7 @@ find_package(pugixml REQUIRED)
 add_library(cf_pattern STATIC
   crease_pattern.cpp
   curve_flattening.cpp
+  fold_edge_chains.cpp
   fold_reader.cpp
   read_pattern.cpp
   svg_classification.cpp

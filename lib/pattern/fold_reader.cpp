@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "io/fold_document.h"
 #include "io/json.h"
+#include "pattern/fold_edge_chains.h"
 #include "util/error.h"
 
 namespace cf::pattern {
@@ -189,7 +191,9 @@ std::optional<size_t> refuse_folded(const io::FoldDocument& doc, bool labelled_f
 // One Line per edge (join edges skipped), with the warnings the edges give.
 struct EdgeLines {
   std::vector<Line> lines;
-  bool any_crease = false;  // a driven or unassigned edge
+  std::vector<std::array<int, 2>> ends;  // each line's vertex indices
+  std::vector<int> edge;                 // each line's index in edges_vertices
+  bool any_crease = false;               // a driven or unassigned edge
 };
 
 EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P, const std::string& name,
@@ -233,6 +237,8 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
     }
     out.any_crease = out.any_crease || is_driven(l.kind) || l.kind == LineKind::Unassigned;
     out.lines.push_back(std::move(l));
+    out.ends.push_back({i, j});
+    out.edge.push_back(static_cast<int>(e));
   }
   if (!angle_ignored.empty())
     warnings.push_back("edges_foldAngle ignored on " + std::to_string(angle_ignored.size()) +
@@ -397,7 +403,7 @@ CreasePattern read_fold_pattern(const std::string& text, const std::string& name
       throw Error(name, "coordinate out of range (|x| > 1e7 mm)", "vertices_coords");
 
   EdgeLines edges = edge_lines(doc, P, name, cp.warnings);
-  cp.lines = std::move(edges.lines);
+  cp.lines = joined_edge_chains(std::move(edges.lines), edges.ends, edges.edge);
   if (!edges.any_crease) {
     if (!options.unassigned_when_no_creases)
       throw Error(name,

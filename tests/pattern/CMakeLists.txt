@@ -1,5 +1,6 @@
 cf_add_module_test(pattern
   curve_flattening_test.cpp
+  fold_edge_chains_test.cpp
   fold_reader_test.cpp
   read_pattern_test.cpp
   svg_color_test.cpp
