@@ -7,6 +7,9 @@
 namespace cf::fold {
 namespace {
 
+// A hold offset this large nears its 90° reach (kAimReach, mean_hold.cpp).
+constexpr double kSaturatedOffsetDeg = 60;
+
 // x to `digits` significant digits ("0.0153", "1.32", "90").
 std::string sig(double x, int digits = 3) {
   char buf[32];
@@ -27,6 +30,15 @@ std::string percent(double fraction) { return sig(100 * fraction) + "%"; }
 // (negative: past it).
 double behind_deg(const LineFigures& f) {
   return f.scheduled_deg >= 0 ? f.scheduled_deg - f.mean_deg : f.mean_deg - f.scheduled_deg;
+}
+
+// Why a driving line is behind, from what its hold did on the last step.
+std::string lag_reason(const LineFigures& f, bool converged) {
+  if (f.hold_backed_off) return ": held back, holding it would stretch the paper";
+  if (std::abs(f.hold_offset_deg) >= kSaturatedOffsetDeg)
+    return ": its hinges aim " + deg(std::abs(f.hold_offset_deg)) + " past it (at most 90°) and the sheet resists";
+  if (!converged) return ": the step ended unconverged";
+  return "";
 }
 
 // "a, b, c and 2 more".
@@ -80,7 +92,7 @@ std::string driving_line(const StepRecord& last, const std::vector<CreaseLine>& 
     if (worst == lines.size() || b > behind_deg(last.lines[worst])) worst = i;
     if (b > bars.behind_deg)
       lagging.push_back(lines[i].id + " (" + deg(last.lines[i].mean_deg) + " of " +
-                        deg(last.lines[i].scheduled_deg) + ")");
+                        deg(last.lines[i].scheduled_deg) + lag_reason(last.lines[i], last.converged) + ")");
   }
   if (behind.empty()) return "no driving line";
   std::vector<double> sorted = behind;
@@ -90,8 +102,7 @@ std::string driving_line(const StepRecord& last, const std::vector<CreaseLine>& 
   std::string s = std::to_string(n) + " driving line(s): median " + deg(median) + " behind their schedule";
   if (lagging.empty()) return s + ", most " + lines[worst].id + " " + deg(behind_deg(last.lines[worst]));
   return s + "; " + std::to_string(lagging.size()) + " more than " + deg(bars.behind_deg) +
-         " behind (mean of scheduled): " + named_list(lagging, bars.named) +
-         " (they lag where holding them would stretch the paper, or the solve ran out of iterations)";
+         " behind (mean of scheduled): " + named_list(lagging, bars.named) + "";
 }
 
 }  // namespace

@@ -57,23 +57,31 @@ std::string joined(const std::vector<std::string>& out) {
 }
 
 TEST(FoldOutcome, NamesTheStrainBarTheLaggingAndTheWrongWayLines) {
-  // Driving "on" on schedule, driving "lag" 30° behind, spring "flip" the
-  // wrong way, spring "slow" 10° off; strain over 1% from step 2; steps 1
-  // and 2 unconverged.
+  // Driving "on" on schedule, driving "lag" 30° behind and held back for
+  // stretch, driving "stiff" 20° behind with its hinges aiming 85° past it;
+  // spring "flip" the wrong way, spring "slow" 10° off; strain over 1% from
+  // step 2; steps 1 and 2 unconverged.
   FoldReport report;
-  report.steps = {step(0, 0, true, {figures(0, 0), figures(0, 0), figures(0, 0), figures(0, 0)}),
-                  step(1, 0.004, false, {figures(30, 30), figures(-30, -25), figures(15, 10), figures(-15, -12)}),
-                  step(2, 0.013, false, {figures(60, 60), figures(-60, -40), figures(30, -4), figures(-30, -22)}),
-                  step(3, 0.021, true, {figures(90, 90), figures(-90, -60), figures(45, -6), figures(-45, -35)})};
-  const std::vector<CreaseLine> lines = {line("on"), line("lag"), line("flip"), line("slow")};
-  const std::vector<std::string> out = fold_outcome_lines(report, lines, {true, true, false, false});
+  const auto flat = std::vector<LineFigures>(5, figures(0, 0));
+  report.steps = {step(0, 0, true, flat),
+                  step(1, 0.004, false,
+                       {figures(30, 30), figures(-30, -25), figures(30, 25), figures(15, 10), figures(-15, -12)}),
+                  step(2, 0.013, false,
+                       {figures(60, 60), figures(-60, -40), figures(60, 45), figures(30, -4), figures(-30, -22)}),
+                  step(3, 0.021, true,
+                       {figures(90, 90), figures(-90, -60), figures(90, 70), figures(45, -6), figures(-45, -35)})};
+  report.steps.back().lines[1].hold_backed_off = true;
+  report.steps.back().lines[2].hold_offset_deg = 85;
+  const std::vector<CreaseLine> lines = {line("on"), line("lag"), line("stiff"), line("flip"), line("slow")};
+  const std::vector<std::string> out = fold_outcome_lines(report, lines, {true, true, true, false, false});
   ASSERT_EQ(out.size(), 5u) << joined(out);
   EXPECT_EQ(out[0],
             "step 3 (90°): strain max 2.1%, mean 0.105% (paper: under 1% and 0.05%), average vertex error 0.105%; "
             "over the bar since step 2 (60°): the paper stretches");
-  EXPECT_EQ(out[1].rfind("2 driving line(s): median 15.0° behind their schedule; 1 more than 5.0° behind", 0), 0u)
-      << out[1];
-  EXPECT_NE(out[1].find("lag (-60.0° of -90.0°)"), std::string::npos) << out[1];
+  EXPECT_EQ(out[1],
+            "3 driving line(s): median 20.0° behind their schedule; 2 more than 5.0° behind (mean of scheduled): "
+            "lag (-60.0° of -90.0°: held back, holding it would stretch the paper), stiff (70.0° of 90.0°: its "
+            "hinges aim 85.0° past it (at most 90°) and the sheet resists)");
   EXPECT_EQ(out[2],
             "1 of 2 other crease line(s) more than 5.0° off their schedule (mean of scheduled): "
             "slow (-35.0° of -45.0°)");
