@@ -174,7 +174,7 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       if (c.kind != kind) continue;
       ++n;
       std::string p = c.line >= 0 ? pat.lines[c.line].source : "?";
-      if (c.onto >= 0 && c.onto != c.line) p += " onto " + pat.lines[c.onto].source;
+      if (c.onto >= 0) p += " onto " + (c.onto == c.line ? std::string("itself") : pat.lines[c.onto].source);
       if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
     }
     const std::string how_far = kind == Cleaning::Kind::Gathered  ? moves_by_kind("ends moved: ", moved)

@@ -297,6 +297,25 @@ TEST(CurvefoldMesh, GatherEndsNamesTheLinesItGathered) {
   EXPECT_EQ(bad.files, std::vector<std::string>{"vertex.svg"});
 }
 
+// A line whose end stops short of its own earlier piece (a hook drawn 0.05
+// mm above where it started, within the 0.141 mm snap distance) is named as
+// snapped onto itself, not by its bare name, which read as if onto nothing.
+TEST(CurvefoldMesh, AnEndSnappedOntoItsOwnLineIsNamedSo) {
+  const std::string svg =
+      std::string(kSquare) +
+      R"(<polyline id="hook" points="0,20 80,20 80,40 50,40 50,20.05" stroke="#f00" fill="none"/></svg>)";
+  const MeshRun r = run_mesh("hook.svg", svg);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("curvefold-mesh: cleaned: 1 dangling end(s) snapped onto the line they stopped short of: "
+                       "hook onto itself\n"),
+            std::string::npos)
+      << r.err;
+  // The hook's length moves by at most the snapped end's 0.05 mm: 149.95 mm drawn.
+  const size_t edges = r.err.find("edges: mountain ");
+  ASSERT_NE(edges, std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(150.0 mm)", edges), std::string::npos) << r.err;
+}
+
 // Issue 12's curls as a user meets them (hooked_hub.h: four creases leaving
 // a hub with 0.4 mm hooks, the snap distance 0.5 mm at this merge
 // tolerance): the summary names each curve and the length the chords took by
