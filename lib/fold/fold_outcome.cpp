@@ -133,6 +133,19 @@ std::vector<std::string> fold_outcome_lines(const FoldReport& report, const std:
                                     " crease line(s) folded the wrong way (mountain as valley or valley as "
                                     "mountain, mean of scheduled): " +
                                     named_list(wrong, bars.named));
+  if (bars.max_angle_deg > 0) {
+    std::vector<std::string> capped;
+    double largest = 0;
+    for (const auto& l : lines)
+      if (std::abs(l.target_deg) > bars.max_angle_deg + 1e-9) {
+        capped.push_back(l.id);
+        largest = std::max(largest, std::abs(l.target_deg));
+      }
+    if (!capped.empty())
+      out.push_back(std::to_string(capped.size()) + " crease line(s) with targets beyond --max-angle " +
+                    sig(bars.max_angle_deg, 4) + "° (up to " + sig(largest, 4) +
+                    "°) are scheduled at most to it: " + named_list(capped, bars.named));
+  }
   std::vector<int> unconverged;
   for (const auto& r : report.steps)
     if (!r.converged) unconverged.push_back(r.step);

@@ -20,6 +20,7 @@ struct OutcomeBars {
   double behind_deg = 5;      ///< a line further than this from its schedule lags, degrees
   double wrong_way_deg = 1;   ///< a line whose mean is this far against its assignment went the wrong way, degrees
   int named = 5;              ///< lines named per kind at most (the rest counted)
+  double max_angle_deg = 0;   ///< FoldOptions::max_angle_deg: targets beyond it are named (0: not checked)
 };
 
 /// One line each (no tool prefix): the last step's strain, the driving lines,

@@ -29,6 +29,7 @@ bool same_json(const std::string& a, const std::string& b) {
 std::vector<std::string> outcome(const FoldReport& report, const FoldSequence& seq, const FoldOptions& o) {
   OutcomeBars bars;
   if (o.strain_bar > 0) bars.strain_max = o.strain_bar;
+  bars.max_angle_deg = o.max_angle_deg;
   return fold_outcome_lines(report, seq.lines(), seq.line_driving(), bars);
 }
 

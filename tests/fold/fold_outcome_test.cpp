@@ -102,6 +102,15 @@ TEST(FoldOutcome, AGoodFoldSaysSoAndAnEmptyReportSaysNothing) {
   EXPECT_EQ(out[2], "no crease line folded the wrong way");
   EXPECT_EQ(out[3], "every step converged");
   EXPECT_TRUE(fold_outcome_lines(FoldReport{}, {line("m")}, {true}).empty());
+  // A target beyond --max-angle is named.
+  OutcomeBars capped;
+  capped.max_angle_deg = 90;
+  CreaseLine steep = line("m");
+  steep.target_deg = -100;
+  EXPECT_TRUE(
+      has(fold_outcome_lines(report, {steep}, {true}, capped),
+          "1 crease line(s) with targets beyond --max-angle 90° (up to 100°) are scheduled at most to it: m"));
+  EXPECT_EQ(fold_outcome_lines(report, {line("m")}, {true}, capped).size(), 4u);
   // A stricter bar judges the same step over it.
   OutcomeBars strict;
   strict.strain_max = 1e-4;
