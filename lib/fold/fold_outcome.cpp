@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "util/text.h"
+
 namespace cf::fold {
 namespace {
 
@@ -39,27 +41,6 @@ std::string lag_reason(const LineFigures& f, bool converged) {
     return ": its hinges aim " + deg(std::abs(f.hold_offset_deg)) + " past it (at most 90°) and the sheet resists";
   if (!converged) return ": the step ended unconverged";
   return "";
-}
-
-// "a, b, c and 2 more".
-std::string named_list(const std::vector<std::string>& items, int named) {
-  std::string s;
-  const size_t n = std::min(items.size(), static_cast<size_t>(named));
-  for (size_t i = 0; i < n; ++i) s += (i ? ", " : "") + items[i];
-  if (items.size() > n) s += " and " + std::to_string(items.size() - n) + " more";
-  return s;
-}
-
-// Step numbers as ranges: "54-56, 67, 69".
-std::string step_ranges(const std::vector<int>& steps) {
-  std::string s;
-  for (size_t i = 0; i < steps.size();) {
-    size_t j = i;
-    while (j + 1 < steps.size() && steps[j + 1] == steps[j] + 1) ++j;
-    s += (s.empty() ? "" : ", ") + std::to_string(steps[i]) + (j > i ? "-" + std::to_string(steps[j]) : "");
-    i = j + 1;
-  }
-  return s;
 }
 
 std::string strain_line(const FoldReport& report, const OutcomeBars& bars) {
@@ -102,7 +83,7 @@ std::string driving_line(const StepRecord& last, const std::vector<CreaseLine>& 
   std::string s = std::to_string(n) + " driving line(s): median " + deg(median) + " behind their schedule";
   if (lagging.empty()) return s + ", most " + lines[worst].id + " " + deg(behind_deg(last.lines[worst]));
   return s + "; " + std::to_string(lagging.size()) + " more than " + deg(bars.behind_deg) +
-         " behind (mean of scheduled): " + named_list(lagging, bars.named) + "";
+         " behind (mean of scheduled): " + short_list(lagging, bars.named);
 }
 
 }  // namespace
@@ -127,12 +108,12 @@ std::vector<std::string> fold_outcome_lines(const FoldReport& report, const std:
   if (!off.empty())
     out.push_back(std::to_string(off.size()) + " of " + std::to_string(springs) +
                   " other crease line(s) more than " + deg(bars.behind_deg) +
-                  " off their schedule (mean of scheduled): " + named_list(off, bars.named));
+                  " off their schedule (mean of scheduled): " + short_list(off, bars.named));
   out.push_back(wrong.empty() ? "no crease line folded the wrong way"
                               : std::to_string(wrong.size()) +
                                     " crease line(s) folded the wrong way (mountain as valley or valley as "
                                     "mountain, mean of scheduled): " +
-                                    named_list(wrong, bars.named));
+                                    short_list(wrong, bars.named));
   if (bars.max_angle_deg > 0) {
     std::vector<std::string> capped;
     double largest = 0;
@@ -144,7 +125,7 @@ std::vector<std::string> fold_outcome_lines(const FoldReport& report, const std:
     if (!capped.empty())
       out.push_back(std::to_string(capped.size()) + " crease line(s) with targets beyond --max-angle " +
                     sig(bars.max_angle_deg, 4) + "° (up to " + sig(largest, 4) +
-                    "°) are scheduled at most to it: " + named_list(capped, bars.named));
+                    "°) are scheduled at most to it: " + short_list(capped, bars.named));
   }
   std::vector<int> unconverged;
   for (const auto& r : report.steps)
@@ -152,7 +133,7 @@ std::vector<std::string> fold_outcome_lines(const FoldReport& report, const std:
   out.push_back(unconverged.empty()
                     ? "every step converged"
                     : std::to_string(unconverged.size()) + " of " + std::to_string(report.steps.size()) +
-                          " steps stopped at the iteration cap unconverged (" + step_ranges(unconverged) +
+                          " steps stopped at the iteration cap unconverged (" + index_ranges(unconverged) +
                           "): their figures are where the solve stopped");
   return out;
 }

@@ -5,6 +5,7 @@
 // and which steps stopped unconverged. report.json holds every figure; these
 // lines say what they mean, so a fold that went wrong does not end on "100%".
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct OutcomeBars {
   double strain_mean = 5e-4;  ///< mean edge strain, fraction
   double behind_deg = 5;      ///< a line further than this from its schedule lags, degrees
   double wrong_way_deg = 1;   ///< a line whose mean is this far against its assignment went the wrong way, degrees
-  int named = 5;              ///< lines named per kind at most (the rest counted)
+  size_t named = 5;           ///< lines named per kind at most (the rest counted)
   double max_angle_deg = 0;   ///< FoldOptions::max_angle_deg: targets beyond it are named (0: not checked)
 };
 

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "util/text.h"
+
 namespace cf::pattern {
 namespace {
 
@@ -14,19 +16,6 @@ bool joinable(const Line& l) { return l.kind == LineKind::Mountain || l.kind == 
 bool same_crease(const Line& a, const Line& b) {
   return a.kind == b.kind &&
          std::abs(a.fold_angle_deg - b.fold_angle_deg) <= 1e-9 * std::max(1.0, std::abs(a.fold_angle_deg));
-}
-
-// "edges_vertices[0-11,30]" for the sorted edge indices.
-std::string chain_source(std::vector<int> edges) {
-  std::sort(edges.begin(), edges.end());
-  std::string s;
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j + 1 < edges.size() && edges[j + 1] == edges[j] + 1) ++j;
-    s += (s.empty() ? "" : ",") + std::to_string(edges[i]) + (j > i ? "-" + std::to_string(edges[j]) : "");
-    i = j + 1;
-  }
-  return "edges_vertices[" + s + "]";
 }
 
 }  // namespace
@@ -93,7 +82,7 @@ std::vector<Line> joined_edge_chains(std::vector<Line> lines, const std::vector<
     l.closed = closed && l.points.size() > 2;
     l.kind = lines[i].kind;
     l.fold_angle_deg = lines[i].fold_angle_deg;
-    l.source = chain_source(chain_edges);
+    l.source = "edges_vertices[" + index_ranges(chain_edges, ",") + "]";
     out.push_back(std::move(l));
   }
   return out;

@@ -31,6 +31,20 @@ std::string short_list(const std::vector<std::string>& names, size_t shown) {
   return s;
 }
 
+std::string index_ranges(std::vector<int> indices, std::string_view separator) {
+  std::sort(indices.begin(), indices.end());
+  indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+  std::string s;
+  for (size_t i = 0; i < indices.size();) {
+    size_t j = i;
+    while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
+    if (i) s += separator;
+    s += std::to_string(indices[i]) + (j > i ? "-" + std::to_string(indices[j]) : "");
+    i = j + 1;
+  }
+  return s;
+}
+
 // memchr from one newline to the next: std::count compares every byte, which
 // the fuzz build instruments (it was 3% of the svg target's time).
 long line_at(std::string_view text, size_t offset) {

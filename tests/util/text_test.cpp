@@ -32,6 +32,13 @@ TEST(Text, ShortListNamesTheFirstFewAndCountsTheRest) {
   EXPECT_EQ(short_list({"1", "2", "3", "4", "5", "6", "7"}), "1, 2, 3, 4, 5 and 2 more");
 }
 
+TEST(Text, IndexRangesJoinsRunsInOrder) {
+  EXPECT_EQ(index_ranges({}), "");
+  EXPECT_EQ(index_ranges({7}), "7");
+  EXPECT_EQ(index_ranges({56, 54, 55, 67, 69, 70, 55}), "54-56, 67, 69-70");
+  EXPECT_EQ(index_ranges({0, 1, 2, 30}, ","), "0-2,30");
+}
+
 TEST(Text, LineAtCountsTheNewlinesBeforeTheOffset) {
   const std::string t = "a\nbc\n\nd";
   EXPECT_EQ(line_at(t, 0), 1);
