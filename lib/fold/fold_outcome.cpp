@@ -122,10 +122,13 @@ std::vector<std::string> fold_outcome_lines(const FoldReport& report, const std:
         capped.push_back(l.id);
         largest = std::max(largest, std::abs(l.target_deg));
       }
-    if (!capped.empty())
-      out.push_back(std::to_string(capped.size()) + " crease line(s) with targets beyond --max-angle " +
-                    sig(bars.max_angle_deg, 4) + "° (up to " + sig(largest, 4) +
-                    "°) are scheduled at most to it: " + short_list(capped, bars.named));
+    const std::string beyond = "target(s) up to " + sig(largest, 4) + "° pass --max-angle " +
+                               sig(bars.max_angle_deg, 4) + "°, where the fold ends (a larger one folds further)";
+    if (capped.size() == lines.size())
+      out.push_back("every crease line's " + beyond);
+    else if (!capped.empty())
+      out.push_back(std::to_string(capped.size()) + " crease line(s)' " + beyond + ": " +
+                    short_list(capped, bars.named));
   }
   std::vector<int> unconverged;
   for (const auto& r : report.steps)

@@ -109,7 +109,11 @@ TEST(FoldOutcome, AGoodFoldSaysSoAndAnEmptyReportSaysNothing) {
   steep.target_deg = -100;
   EXPECT_TRUE(
       has(fold_outcome_lines(report, {steep}, {true}, capped),
-          "1 crease line(s) with targets beyond --max-angle 90° (up to 100°) are scheduled at most to it: m"));
+          "every crease line's target(s) up to 100° pass --max-angle 90°, where the fold ends (a larger one "
+          "folds further)"));
+  EXPECT_TRUE(has(fold_outcome_lines(report, {steep, line("v")}, {true, false}, capped),
+                  "1 crease line(s)' target(s) up to 100° pass --max-angle 90°, where the fold ends (a larger one "
+                  "folds further): m"));
   EXPECT_EQ(fold_outcome_lines(report, {line("m")}, {true}, capped).size(), 4u);
   // A stricter bar judges the same step over it.
   OutcomeBars strict;
