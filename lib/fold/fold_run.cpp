@@ -140,7 +140,6 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
       write_file_atomic(dir / "report.json", report_text(report));
       result.stopped_at = k;
       result.message = e.what();
-      result.outcome = outcome(report, seq, o.fold);
       return result;
     }
     io::write_obj(dir / step_file_name(k), step_obj(mesh, r.X, k, r.angle_deg));

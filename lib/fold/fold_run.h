@@ -32,7 +32,8 @@ struct FoldRunResult {
   int stopped_at = -1;    ///< the step that diverged, -1 when none
   std::string message;    ///< what diverged
   int resumed_from = -1;  ///< first step solved by this run when resuming
-  /// Complete or diverged: what the last finished step says (fold_outcome_lines).
+  /// Complete: what the last step says (fold_outcome_lines). A diverged run
+  /// ends on one line naming the step (report.json holds the figures).
   std::vector<std::string> outcome;
 };
 
