@@ -137,6 +137,13 @@ std::string moves_by_kind(const char* head, const std::array<double, 6>& moved) 
   return out.empty() ? out : out + ")";
 }
 
+// x to two significant digits ("0.05", "0.00011").
+std::string two_digits(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", x);
+  return buf;
+}
+
 // One line per kind of repair: how many, and which lines moved onto which;
 // for gathering also how far it moved the ends of each kind (`moved`), for
 // curls the length their chords took (`curled`) and how far the ends they
@@ -181,7 +188,14 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
                                 : kind == Cleaning::Kind::Curl    ? moves_by_kind("length taken: ", curled)
                                 : kind == Cleaning::Kind::CurlEnd ? moves_by_kind("ends moved: ", carried)
                                                                   : "";
-    if (n) out.push_back(std::to_string(n) + " " + what + how_far + ": " + short_list(pairs));
+    // The widest gap a snap or a routing closed: one a designer cannot see
+    // (Inkscape's 8 digits through a rotated group) reads as such.
+    double farthest = 0;
+    for (const auto& c : all)
+      if (c.kind == kind) farthest = std::max(farthest, c.moved_mm);
+    const bool gap = kind == Cleaning::Kind::Snapped || kind == Cleaning::Kind::Routed;
+    const std::string at_most = gap && farthest > 0 ? " (at most " + two_digits(farthest) + " mm)" : "";
+    if (n) out.push_back(std::to_string(n) + " " + what + how_far + at_most + ": " + short_list(pairs));
   }
   return out;
 }

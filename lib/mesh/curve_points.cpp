@@ -96,7 +96,7 @@ std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector
       pos[x.next] = x.next_onto;
     }
     // The end moves onto the curve as the snapping pass would have moved it.
-    if (x.gap > kRoundingMiss * tolerance) out.push_back({Cleaning::Kind::Snapped, s.line, x.curve});
+    if (x.gap > kRoundingMiss * tolerance) out.push_back({Cleaning::Kind::Snapped, s.line, x.curve, x.gap});
   }
   return out;
 }

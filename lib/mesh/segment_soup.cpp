@@ -128,8 +128,10 @@ SegmentSoup cleaned_soup(const SegmentSoup& in, double tolerance, double snap, d
   // recompute the same foot, to a rounding error).
   for (size_t v = 0; v < raw.size(); ++v)
     if (sn.moves[v] && pos[v] != sn.moved[v] && !placed[v]) {
-      if ((sn.moved[v] - pos[v]).norm() > cleaning::kRoundingMiss * tolerance)
+      if (const double d = (sn.moved[v] - pos[v]).norm(); d > cleaning::kRoundingMiss * tolerance) {
         sn.cleanings.push_back(sn.move_notes[v]);
+        sn.cleanings.back().moved_mm = d;
+      }
       pos[v] = sn.moved[v], changed = true;
     }
 

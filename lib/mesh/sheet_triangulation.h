@@ -42,7 +42,9 @@ struct Cleaning {
   /// How far the point moved (mm), for Gathered: moving a line's end by d
   /// changes its length by at most d, which bounds what gathering can take.
   /// For Curl, the length the chord took off the curve (mm); for CurlEnd,
-  /// how far the end moved, as for Gathered.
+  /// how far the end moved, as for Gathered. For the other moves and for
+  /// Routed, how far the point moved or the line missed it (the summary's
+  /// "at most"; Snapped and Routed).
   double moved_mm = 0;
 };
 

@@ -164,7 +164,7 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
           if (touch != Touch::Route) continue;
           out.splits[s].emplace_back(t, static_cast<int>(v)), changed = true;
           if (dist > kRoundingMiss * tolerance)
-            out.cleanings.push_back({Cleaning::Kind::Routed, sg.line, v_line[v]});
+            out.cleanings.push_back({Cleaning::Kind::Routed, sg.line, v_line[v], dist});
         } else if (degree[v] == 2 && !kept[v] && dist < best_d && alongside(v, sg) &&
                    (sg.line < v_line[v] || boundary_line[sg.line]) &&
                    !(boundary_line[v_line[v]] && !boundary_line[sg.line])) {

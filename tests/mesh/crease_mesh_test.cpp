@@ -231,9 +231,11 @@ TEST(CreaseMesh, ExactMeetingsAreNotReportedAsRepairs) {
   EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 100 * std::sqrt(2.0), 1e-9);
   auto n = checked_mesh(exact(59.95), {}, "missed");
   ASSERT_EQ(n.summary.cleaned.size(), 1u);
-  EXPECT_EQ(n.summary.cleaned[0].rfind(
-                "1 dangling end(s) snapped onto the line they stopped short of: tee onto diagonal", 0),
-            0u)
+  EXPECT_EQ(
+      n.summary.cleaned[0].rfind(
+          "1 dangling end(s) snapped onto the line they stopped short of (at most 0.035 mm): tee onto diagonal",
+          0),
+      0u)
       << n.summary.cleaned[0];
 }
 

@@ -259,8 +259,8 @@ TEST(CurvefoldMesh, SummaryNamesWhatCleaningChanged) {
       run_mesh("gap.svg", std::string(kSquare) + R"(<line id="short-valley" x1="0.1" y1="50" x2="100" y2="50" )"
                                                  R"(stroke="#00f" opacity="0.5"/></svg>)");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("curvefold-mesh: cleaned: 1 dangling end(s) snapped onto the line they stopped short of: "
-                       "short-valley onto <rect> #1"),
+  EXPECT_NE(r.err.find("curvefold-mesh: cleaned: 1 dangling end(s) snapped onto the line they stopped short of "
+                       "(at most 0.1 mm): short-valley onto <rect> #1"),
             std::string::npos)
       << r.err;
 }
@@ -306,8 +306,8 @@ TEST(CurvefoldMesh, AnEndSnappedOntoItsOwnLineIsNamedSo) {
       R"(<polyline id="hook" points="0,20 80,20 80,40 50,40 50,20.05" stroke="#f00" fill="none"/></svg>)";
   const MeshRun r = run_mesh("hook.svg", svg);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("curvefold-mesh: cleaned: 1 dangling end(s) snapped onto the line they stopped short of: "
-                       "hook onto itself\n"),
+  EXPECT_NE(r.err.find("curvefold-mesh: cleaned: 1 dangling end(s) snapped onto the line they stopped short of "
+                       "(at most 0.05 mm): hook onto itself\n"),
             std::string::npos)
       << r.err;
   // The hook's length moves by at most the snapped end's 0.05 mm: 149.95 mm drawn.
@@ -553,8 +553,8 @@ TEST(CurvefoldMesh, ACurveEndingTangentPartWayAlongALineIsOpened) {
         moves)
         << on.err;
     if (end_x != 100)
-      EXPECT_NE(on.err.find("snapped onto the line they stopped short of: curve onto valley"), std::string::npos)
-          << on.err;
+      EXPECT_NE(on.err.find("snapped onto the line they stopped short of (at most "), std::string::npos) << on.err;
+    if (end_x != 100) EXPECT_NE(on.err.find(" mm): curve onto valley"), std::string::npos) << on.err;
     EXPECT_EQ(on.err.find("alongside"), std::string::npos) << on.err;
     const auto m = cf::io::read_fold(on.dir / "mesh.fold"), raw = cf::io::read_fold(off.dir / "mesh.fold");
     const double drawn = cubic_length({160, 120}, {137.5, 120}, {100.001, 82.5}, {end_x, 60});
