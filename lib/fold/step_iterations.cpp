@@ -26,11 +26,14 @@ void trace_solve(const std::function<void(const std::string&)>& trace, int step,
                      format_number(threshold) + (st.converged ? ", solver converged" : "") +
                      (st.restarted ? ", restart" : "") + " |";
   for (const primo::IterationStats& it : st.iterations)
-    line += " [" + format_number(it.energy) + " l" + format_number(it.lambda) + " h" +
-            std::to_string(it.halvings) + " i" + std::to_string(it.indefinite) + (it.refactored ? " f" : "") +
-            " d" + format_number(it.decrement) + " " + "gxc"[std::clamp(it.curvature, 0, 2)] +
-            (it.secant_pairs > 0 ? " q" + std::to_string(it.secant_pairs) : "") +
-            (it.anderson_columns > 0 ? " a" + std::to_string(it.anderson_columns) : "") + "]";
+    line +=
+        " [" + format_number(it.energy) + " l" + format_number(it.lambda) + " h" + std::to_string(it.halvings) +
+        " i" + std::to_string(it.indefinite) + (it.refactored ? " f" : "") + " d" + format_number(it.decrement) +
+        " " + "gxc"[std::clamp(it.curvature, 0, 2)] +
+        (it.secant_pairs > 0 ? " q" + std::to_string(it.secant_pairs) : "") +
+        (it.anderson_columns > 0 ? " a" + std::to_string(it.anderson_columns) : "") +
+        (it.cg_stop >= 0 ? " t" + std::to_string(it.cg_iterations) + "rnc"[std::clamp(it.cg_stop, 0, 2)] : "") +
+        "]";
   trace(line);
 }
 
@@ -87,6 +90,15 @@ primo::PrimoOptions fold_solver_options(const FoldOptions& o, double stretch) {
   // converges; patterns/curved-pleat.svg to 15 degrees, all steps
   // converging either way, took 164 iterations and 204 factorisations
   // instead of 158 and 197.
+  // No truncated Newton steps (PrimoOptions::truncated_newton, measured on
+  // Improvisation-62 at 3x edge, --step 5, from 60 degrees): conjugate
+  // gradients on the exact Hessian, preconditioned by the clamped factor,
+  // meet negative curvature at their second direction in 53 of 59 clamped
+  // steps (at the first in 5), so the step is the clamped one lengthened by
+  // its curvature ratio (median 0.42): lines' median 50.31 against 50.24
+  // degrees at 65, same 60 iterations and 77 factorisations. On
+  // patterns/curved-pleat.svg to 15 degrees (cap 10) 260 iterations and 319
+  // factorisations against 158 and 197, two steps unconverged.
   return p;
 }
 

@@ -28,7 +28,9 @@ add_library(cf_primo STATIC
   primo_solve.cpp
   primo_solver.cpp
   primo_system.cpp
-  secant_history.cpp)
+  primo_truncated_newton.cpp
+  secant_history.cpp
+  truncated_newton.cpp)
 target_include_directories(cf_primo PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(cf_primo SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cf_primo

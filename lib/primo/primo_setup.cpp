@@ -126,6 +126,9 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, c
   if (!(options.damping >= 0) || !(options.tolerance >= 0) || options.max_halvings < 0 ||
       options.max_iterations < 0)
     throw Error("PrimoSolver: damping, tolerance, max_halvings and max_iterations must be non-negative");
+  if (options.truncated_newton > 0 &&
+      !(options.truncated_newton_forcing > 0 && options.truncated_newton_forcing < 1))
+    throw Error("PrimoSolver: truncated_newton_forcing must lie in (0, 1)");
   s.V = V;
   s.F = F;
   s.topo = mesh_topology(V, F);
@@ -207,7 +210,7 @@ PrimoSolver::PrimoSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, c
   s.e_face.resize(nc);
   s.e_edge.resize(nc);
   s.diag.resize(size_t(nu));
-  if (options.negative_curvature) s.negative.assign(size_t(nu), Block6::Zero());
+  if (options.negative_curvature || options.truncated_newton > 0) s.negative.assign(size_t(nu), Block6::Zero());
   s.centroid.resize(size_t(nu));
   s.g = Eigen::VectorXd::Zero(6 * nu);
   s.build_pattern();

@@ -176,7 +176,9 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       else
         run.secants.clear();
     }
-    if (is.secant_pairs == 0) u = chol.solve(-g);
+    if (is.secant_pairs == 0)
+      u = o.truncated_newton > 0 && !lagged && curvature == Curvature::clamped ? truncated_newton_direction(is)
+                                                                               : Eigen::VectorXd(chol.solve(-g));
     is.solve_s += t.seconds();
     if (!u.allFinite()) throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
     predicted = -g.dot(u);  // decrease the quadratic model of this factor promises

@@ -72,6 +72,13 @@ struct PrimoOptions {
   /// Newton directions is tried too and kept if it lowers the energy further; else the history
   /// restarts. 0: off.
   int anderson = 0;
+  /// > 0: a step on clamped curvature is a truncated Newton step on the exact Hessian instead
+  /// (truncated_newton.h): conjugate gradients preconditioned by the clamped factor, at most this
+  /// many iterations (one solve with the factor each, no factorisation), stopped on negative
+  /// curvature or at a residual of truncated_newton_forcing of the start's. 0: the clamped step.
+  int truncated_newton = 0;
+  /// Relative residual (in the clamped factor's inverse norm) that ends the truncated Newton step.
+  double truncated_newton_forcing = 0.1;
 };
 
 /// Figures of one Newton-type iteration.
@@ -90,6 +97,9 @@ struct IterationStats {
   bool lagged_rejected = false;  ///< a step with the lagged factor was tried first and rejected
   int secant_pairs = 0;          ///< quasi_newton: secant pairs that corrected the step (0: a plain factor step)
   int anderson_columns = 0;      ///< anderson: past steps mixed into the kept accelerated step (0: none kept)
+  int cg_iterations = 0;         ///< truncated_newton: conjugate-gradient iterations of the step (0: none run)
+  int cg_stop = -1;              ///< truncated_newton: why they stopped, 0 residual, 1 negative curvature, 2 cap
+  double cg_gain = 0;            ///< truncated_newton: exact model's decrease at the step over the first iterate's
   int local_sweeps = 0;          ///< local shape-matching sweeps kept before the global step
   double max_rotation = 0;       ///< radians: largest unit rotation of the accepted global step
   double local_s = 0;            ///< seconds in local sweeps

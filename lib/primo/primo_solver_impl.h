@@ -230,6 +230,9 @@ struct PrimoSolver::Impl {
   // primo_anderson.cpp: the accelerated step after an accepted one.
   void anderson_step(const Eigen::VectorXd& u, double lambda, bool moved_off, IterationStats& is,
                      std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
+  // primo_truncated_newton.cpp: the step on the clamped factor at hand, as
+  // a truncated Newton step on the exact Hessian.
+  Eigen::VectorXd truncated_newton_direction(IterationStats& is);
   bool step_control(double E_before, double E_after, double predicted, const IterationStats& is);
 };
 

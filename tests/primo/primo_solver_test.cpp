@@ -457,6 +457,14 @@ TEST(PrimoSolver, AndersonAccelerationReachesTheSameMinimum) {
                               [](const IterationStats& it) { return it.anderson_columns > 0; });
 }
 
+// Truncated Newton on the exact Hessian, preconditioned by the clamped
+// factor: on the compressed strip's way to buckling its steps replace the
+// clamped ones, and it must reach the same minimum.
+TEST(PrimoSolver, TruncatedNewtonReachesTheSameMinimum) {
+  expect_same_buckled_minimum([](PrimoOptions& o) { o.truncated_newton = 10; },
+                              [](const IterationStats& it) { return it.cg_iterations > 1; });
+}
+
 TEST(PrimoSolver, UnitsMoveRigidly) {
   const int nx = 10;
   const Mesh m = grid(nx, 2);
@@ -644,6 +652,15 @@ TEST(PrimoSolver, AndersonThreadCountDoesNotChangeABit) {
         o.reuse_factorization = false;
       },
       [](const IterationStats& it) { return it.anderson_columns > 0; });
+}
+
+TEST(PrimoSolver, TruncatedNewtonThreadCountDoesNotChangeABit) {
+  expect_thread_count_bitwise(
+      [](PrimoOptions& o) {
+        o.truncated_newton = 10;
+        o.reuse_factorization = false;
+      },
+      [](const IterationStats& it) { return it.cg_iterations > 1; });
 }
 
 TEST(PrimoSolver, RecoversScrambledClosedMesh) {
