@@ -32,6 +32,7 @@ void trace_solve(const std::function<void(const std::string&)>& trace, int step,
         " " + "gxc"[std::clamp(it.curvature, 0, 2)] +
         (it.secant_pairs > 0 ? " q" + std::to_string(it.secant_pairs) : "") +
         (it.anderson_columns > 0 ? " a" + std::to_string(it.anderson_columns) : "") +
+        (it.corrected_lambda > 0 ? " s" + format_number(it.corrected_lambda) : "") +
         (it.cg_stop >= 0 ? " t" + std::to_string(it.cg_iterations) + "rnc"[std::clamp(it.cg_stop, 0, 2)] : "") +
         "]";
   trace(line);
@@ -99,6 +100,19 @@ primo::PrimoOptions fold_solver_options(const FoldOptions& o, double stretch) {
   // degrees at 65, same 60 iterations and 77 factorisations. On
   // patterns/curved-pleat.svg to 15 degrees (cap 10) 260 iterations and 319
   // factorisations against 158 and 197, two steps unconverged.
+  // No corrected steps (PrimoOptions::corrected_steps, one try at the
+  // step's λ), though they help the solver: Improvisation-62 (3x edge,
+  // --step 5, from 60 degrees) lines' median 50.54/53.35 degrees at 65/70
+  // against 50.24/52.51 with the same 60 iterations and 76-77
+  // factorisations a step, max strain 0.219%/0.242% against 0.223%/0.245%,
+  // 83 CPU s against 73 (three tries: the same bytes, 98 s);
+  // patterns/curved-pleat.svg to 15 degrees, every step converging either
+  // way, 128 iterations and 156 factorisations against 158 and 197, 9.2 CPU
+  // s against 14.0, the same energy. But on the stiff valley hub
+  // (tests/fold/fold_hold_test.cpp, unconverged steps) the hold's outcome
+  // moves: under the 1% bar the lines end at 55.8 degrees, not within 1.5
+  // of 60, and under the 0.4% bar the strain reaches 0.43-0.52%; the hold
+  // rules' tests would need re-judging first.
   return p;
 }
 

@@ -21,6 +21,7 @@ add_library(cf_primo STATIC
   mesh_topology.cpp
   primo_anderson.cpp
   primo_consensus_restart.cpp
+  primo_corrected_step.cpp
   primo_local_steps.cpp
   primo_quasi_newton.cpp
   primo_rest_geometry.cpp

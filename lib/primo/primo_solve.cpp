@@ -222,6 +222,9 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     bool moved_off = false;
     if (accepted && !lagged && curvature == Curvature::clamped && o.negative_curvature)
       moved_off = negative_curvature_step(u, lambda, is, trial, trial2, E1);
+    // A kept correction, like a move, is no step λu of the factor: the histories start afresh.
+    if (accepted && !moved_off && o.corrected_steps > 0)
+      moved_off = corrected_step(u, lambda, is, trial, trial2, E1);
     if (accepted && !moved_off) record_step(u, lambda);
     if (accepted && o.anderson > 0) anderson_step(u, lambda, moved_off, is, trial, trial2, E1);
     is.projection_s += t.seconds();

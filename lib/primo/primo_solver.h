@@ -79,6 +79,11 @@ struct PrimoOptions {
   int truncated_newton = 0;
   /// Relative residual (in the clamped factor's inverse norm) that ends the truncated Newton step.
   double truncated_newton_forcing = 0.1;
+  /// > 0: after an accepted step λu, also try it corrected by one step on the same factor with the
+  /// gradient at its end (a second-order correction: an assembly and a solve, no factorisation),
+  /// at λ, 2λ, … (this many tries at most) while the corrected energy keeps dropping; the lowest
+  /// corrected state is kept if it ends below the plain step. 0: off.
+  int corrected_steps = 0;
 };
 
 /// Figures of one Newton-type iteration.
@@ -100,6 +105,7 @@ struct IterationStats {
   int cg_iterations = 0;         ///< truncated_newton: conjugate-gradient iterations of the step (0: none run)
   int cg_stop = -1;              ///< truncated_newton: why they stopped, 0 residual, 1 negative curvature, 2 cap
   double cg_gain = 0;            ///< truncated_newton: exact model's decrease at the step over the first iterate's
+  double corrected_lambda = 0;   ///< corrected_steps: λ of the kept corrected step (0: none kept)
   int local_sweeps = 0;          ///< local shape-matching sweeps kept before the global step
   double max_rotation = 0;       ///< radians: largest unit rotation of the accepted global step
   double local_s = 0;            ///< seconds in local sweeps

@@ -230,6 +230,10 @@ struct PrimoSolver::Impl {
   // primo_anderson.cpp: the accelerated step after an accepted one.
   void anderson_step(const Eigen::VectorXd& u, double lambda, bool moved_off, IterationStats& is,
                      std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
+  // primo_corrected_step.cpp: the accepted step corrected on the same factor;
+  // returns whether the correction was kept.
+  bool corrected_step(const Eigen::VectorXd& u, double lambda, IterationStats& is, std::vector<RigidMotion>& trial,
+                      std::vector<RigidMotion>& trial2, double& E1);
   // primo_truncated_newton.cpp: the step on the clamped factor at hand, as
   // a truncated Newton step on the exact Hessian.
   Eigen::VectorXd truncated_newton_direction(IterationStats& is);

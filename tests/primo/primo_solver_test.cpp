@@ -465,6 +465,13 @@ TEST(PrimoSolver, TruncatedNewtonReachesTheSameMinimum) {
                               [](const IterationStats& it) { return it.cg_iterations > 1; });
 }
 
+// Each accepted step also tried corrected by one step on its own factor with
+// the gradient at its end (PrimoOptions::corrected_steps): the same minimum.
+TEST(PrimoSolver, CorrectedStepsReachTheSameMinimum) {
+  expect_same_buckled_minimum([](PrimoOptions& o) { o.corrected_steps = 1; },
+                              [](const IterationStats& it) { return it.corrected_lambda > 0; });
+}
+
 TEST(PrimoSolver, UnitsMoveRigidly) {
   const int nx = 10;
   const Mesh m = grid(nx, 2);
@@ -661,6 +668,15 @@ TEST(PrimoSolver, TruncatedNewtonThreadCountDoesNotChangeABit) {
         o.reuse_factorization = false;
       },
       [](const IterationStats& it) { return it.cg_iterations > 1; });
+}
+
+TEST(PrimoSolver, CorrectedStepsThreadCountDoesNotChangeABit) {
+  expect_thread_count_bitwise(
+      [](PrimoOptions& o) {
+        o.corrected_steps = 2;
+        o.reuse_factorization = false;
+      },
+      [](const IterationStats& it) { return it.corrected_lambda > 0; });
 }
 
 TEST(PrimoSolver, RecoversScrambledClosedMesh) {
