@@ -21,21 +21,25 @@
 
 namespace cf::primo {
 
+void PrimoSolver::Impl::relaxed_step(std::vector<RigidMotion>& at, std::vector<RigidMotion>& out) {
+  const std::vector<Vector3d> centroid_here = centroid;
+  const Eigen::VectorXd g_here = g;
+  std::swap(motion, at);  // assemble and project work from `motion`
+  assemble(false, 0, Curvature::none);
+  project(chol.solve(-g), 1, out);
+  std::swap(motion, at);
+  centroid = centroid_here;
+  g = g_here;
+}
+
 bool PrimoSolver::Impl::corrected_step(const Eigen::VectorXd& u, double lambda, IterationStats& is,
                                        std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2,
                                        double& E1) {
-  const std::vector<Vector3d> centroid_here = centroid;
-  const Eigen::VectorXd g_here = g;
   std::vector<RigidMotion> corrected(motion.size());
   double best = E1, best_lambda = 0;
   const auto try_lambda = [&](double l) {
     project(u, l, trial2);
-    std::swap(motion, trial2);  // assemble and project work from `motion`
-    assemble(false, 0, Curvature::none);
-    project(chol.solve(-g), 1, corrected);
-    std::swap(motion, trial2);
-    centroid = centroid_here;
-    g = g_here;
+    relaxed_step(trial2, corrected);
     const double Ec = energy_of(corrected).total();
     if (!(Ec < best)) return false;
     best = Ec;

@@ -290,18 +290,11 @@ bool PrimoSolver::Impl::negative_curvature_step(const Eigen::VectorXd& u, double
   // straight line ±τv, whose energy soon rises for want of the other units
   // following; relaxed, the search goes on far further along it (the 8.4k
   // twist: τ 11.8 instead of 2.95 at its first move).
-  const std::vector<Vector3d> centroid_here = centroid;
-  const Eigen::VectorXd g_here = g;
   std::vector<RigidMotion> relaxed(motion.size());
   const auto try_tau = [&](double ta) {
     project(base + ta * x, 1, trial2);
     double Et = energy_of(trial2).total();
-    std::swap(motion, trial2);  // assemble and project work from `motion`
-    assemble(false, 0, Curvature::none);
-    project(chol.solve(-g), 1, relaxed);
-    std::swap(motion, trial2);
-    centroid = centroid_here;
-    g = g_here;
+    relaxed_step(trial2, relaxed);
     const double Er = energy_of(relaxed).total();
     if (Er < Et) {
       Et = Er;

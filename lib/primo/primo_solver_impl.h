@@ -230,8 +230,11 @@ struct PrimoSolver::Impl {
   // primo_anderson.cpp: the accelerated step after an accepted one.
   void anderson_step(const Eigen::VectorXd& u, double lambda, bool moved_off, IterationStats& is,
                      std::vector<RigidMotion>& trial, std::vector<RigidMotion>& trial2, double& E1);
-  // primo_corrected_step.cpp: the accepted step corrected on the same factor;
-  // returns whether the correction was kept.
+  // primo_corrected_step.cpp: one step on the factor at hand from the state
+  // `at` with the gradient there (into out; motion, centroids and gradient
+  // left as they were), and the accepted step corrected by it; returns
+  // whether the correction was kept.
+  void relaxed_step(std::vector<RigidMotion>& at, std::vector<RigidMotion>& out);
   bool corrected_step(const Eigen::VectorXd& u, double lambda, IterationStats& is, std::vector<RigidMotion>& trial,
                       std::vector<RigidMotion>& trial2, double& E1);
   // primo_truncated_newton.cpp: the step on the clamped factor at hand, as

@@ -661,22 +661,21 @@ TEST(PrimoSolver, AndersonThreadCountDoesNotChangeABit) {
       [](const IterationStats& it) { return it.anderson_columns > 0; });
 }
 
-TEST(PrimoSolver, TruncatedNewtonThreadCountDoesNotChangeABit) {
-  expect_thread_count_bitwise(
-      [](PrimoOptions& o) {
-        o.truncated_newton = 10;
-        o.reuse_factorization = false;
-      },
-      [](const IterationStats& it) { return it.cg_iterations > 1; });
-}
-
-TEST(PrimoSolver, CorrectedStepsThreadCountDoesNotChangeABit) {
-  expect_thread_count_bitwise(
-      [](PrimoOptions& o) {
-        o.corrected_steps = 2;
-        o.reuse_factorization = false;
-      },
-      [](const IterationStats& it) { return it.corrected_lambda > 0; });
+// Truncated Newton and corrected steps, each on a fresh factor every iteration.
+TEST(PrimoSolver, TruncatedNewtonAndCorrectedStepsThreadCountDoesNotChangeABit) {
+  const std::pair<Accelerate, Accelerated> cases[] = {
+      {[](PrimoOptions& o) { o.truncated_newton = 10; },
+       [](const IterationStats& it) { return it.cg_iterations > 1; }},
+      {[](PrimoOptions& o) { o.corrected_steps = 2; },
+       [](const IterationStats& it) { return it.corrected_lambda > 0; }},
+  };
+  for (const auto& [accelerate, accelerated] : cases)
+    expect_thread_count_bitwise(
+        [&](PrimoOptions& o) {
+          accelerate(o);
+          o.reuse_factorization = false;
+        },
+        accelerated);
 }
 
 TEST(PrimoSolver, RecoversScrambledClosedMesh) {

@@ -35,6 +35,13 @@ Maps maps(const Eigen::MatrixXd& H, const Eigen::MatrixXd& M) {
           [llt](const Eigen::VectorXd& r) { return Eigen::VectorXd(llt.solve(r)); }};
 }
 
+// The step for H, preconditioned by preconditioner().
+TruncatedNewtonStep step_for(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, int max_iterations,
+                             double forcing) {
+  const Maps f = maps(H, preconditioner());
+  return truncated_newton_step(g, f.times_H, f.solve_M, max_iterations, forcing);
+}
+
 double model(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::VectorXd& x) {
   return g.dot(x) + 0.5 * x.dot(H * x);
 }
@@ -45,8 +52,7 @@ TEST(TruncatedNewton, SolvesAPositiveDefiniteSystemToTheForcingTerm) {
   H.diagonal() -= Eigen::VectorXd::LinSpaced(kN, 0.0, 0.9);  // M's eigenvalues exceed 1: H stays SPD
   ASSERT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues()(0), 0);
   const Eigen::VectorXd g = gradient();
-  const Maps f = maps(H, M);
-  const TruncatedNewtonStep s = truncated_newton_step(g, f.times_H, f.solve_M, 50, 1e-10);
+  const TruncatedNewtonStep s = step_for(H, g, 50, 1e-10);
   EXPECT_EQ(s.stop, TruncatedNewtonStop::residual);
   EXPECT_LE(s.iterations, kN);
   const Eigen::VectorXd exact = H.llt().solve(-g);
@@ -60,8 +66,7 @@ TEST(TruncatedNewton, FirstIterateIsThePreconditionedStepRescaledByItsCurvature)
   Eigen::MatrixXd H = M;
   H.diagonal() -= Eigen::VectorXd::LinSpaced(kN, 0.5, 2.0);
   const Eigen::VectorXd g = gradient();
-  const Maps f = maps(H, M);
-  const TruncatedNewtonStep s = truncated_newton_step(g, f.times_H, f.solve_M, 1, 0.1);
+  const TruncatedNewtonStep s = step_for(H, g, 1, 0.1);
   EXPECT_EQ(s.stop, TruncatedNewtonStop::cap);
   EXPECT_EQ(s.iterations, 1);
   const Eigen::VectorXd z = M.llt().solve(-g);
@@ -84,8 +89,7 @@ TEST(TruncatedNewton, StopsOnNegativeCurvatureWithADescentStep) {
   Eigen::VectorXd g = gradient();
   g(kN - 1) = 0;
   g(kN - 2) = 0;
-  const Maps f = maps(H, M);
-  const TruncatedNewtonStep s = truncated_newton_step(g, f.times_H, f.solve_M, 50, 1e-10);
+  const TruncatedNewtonStep s = step_for(H, g, 50, 1e-10);
   EXPECT_EQ(s.stop, TruncatedNewtonStop::negative_curvature);
   EXPECT_GE(s.iterations, 1);
   EXPECT_LT(g.dot(s.x), 0);
@@ -97,8 +101,7 @@ TEST(TruncatedNewton, NegativeCurvatureAlongTheFirstDirectionGivesThePreconditio
   const Eigen::MatrixXd M = preconditioner();
   const Eigen::MatrixXd H = M - 4 * Eigen::MatrixXd::Identity(kN, kN);  // negative definite
   const Eigen::VectorXd g = gradient();
-  const Maps f = maps(H, M);
-  const TruncatedNewtonStep s = truncated_newton_step(g, f.times_H, f.solve_M, 50, 0.1);
+  const TruncatedNewtonStep s = step_for(H, g, 50, 0.1);
   EXPECT_EQ(s.stop, TruncatedNewtonStop::negative_curvature);
   EXPECT_EQ(s.iterations, 0);
   const Eigen::VectorXd z = M.llt().solve(-g);
