@@ -21,6 +21,7 @@ add_library(cf_primo STATIC
   mesh_topology.cpp
   primo_anderson.cpp
   primo_consensus_restart.cpp
+  primo_corrected_step.cpp
   primo_local_steps.cpp
   primo_quasi_newton.cpp
   primo_rest_geometry.cpp
@@ -28,7 +29,9 @@ add_library(cf_primo STATIC
   primo_solve.cpp
   primo_solver.cpp
   primo_system.cpp
-  secant_history.cpp)
+  primo_truncated_newton.cpp
+  secant_history.cpp
+  truncated_newton.cpp)
 target_include_directories(cf_primo PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(cf_primo SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(cf_primo

@@ -176,7 +176,9 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
       else
         run.secants.clear();
     }
-    if (is.secant_pairs == 0) u = chol.solve(-g);
+    if (is.secant_pairs == 0)
+      u = o.truncated_newton > 0 && !lagged && curvature == Curvature::clamped ? truncated_newton_direction(is)
+                                                                               : Eigen::VectorXd(chol.solve(-g));
     is.solve_s += t.seconds();
     if (!u.allFinite()) throw Error("solver diverged: non-finite step at iteration " + std::to_string(it));
     predicted = -g.dot(u);  // decrease the quadratic model of this factor promises
@@ -220,6 +222,9 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     bool moved_off = false;
     if (accepted && !lagged && curvature == Curvature::clamped && o.negative_curvature)
       moved_off = negative_curvature_step(u, lambda, is, trial, trial2, E1);
+    // A kept correction, like a move, is no step λu of the factor: the histories start afresh.
+    if (accepted && !moved_off && o.corrected_steps > 0)
+      moved_off = corrected_step(u, lambda, is, trial, trial2, E1);
     if (accepted && !moved_off) record_step(u, lambda);
     if (accepted && o.anderson > 0) anderson_step(u, lambda, moved_off, is, trial, trial2, E1);
     is.projection_s += t.seconds();
@@ -285,18 +290,11 @@ bool PrimoSolver::Impl::negative_curvature_step(const Eigen::VectorXd& u, double
   // straight line ±τv, whose energy soon rises for want of the other units
   // following; relaxed, the search goes on far further along it (the 8.4k
   // twist: τ 11.8 instead of 2.95 at its first move).
-  const std::vector<Vector3d> centroid_here = centroid;
-  const Eigen::VectorXd g_here = g;
   std::vector<RigidMotion> relaxed(motion.size());
   const auto try_tau = [&](double ta) {
     project(base + ta * x, 1, trial2);
     double Et = energy_of(trial2).total();
-    std::swap(motion, trial2);  // assemble and project work from `motion`
-    assemble(false, 0, Curvature::none);
-    project(chol.solve(-g), 1, relaxed);
-    std::swap(motion, trial2);
-    centroid = centroid_here;
-    g = g_here;
+    relaxed_step(trial2, relaxed);
     const double Er = energy_of(relaxed).total();
     if (Er < Et) {
       Et = Er;

@@ -457,6 +457,21 @@ TEST(PrimoSolver, AndersonAccelerationReachesTheSameMinimum) {
                               [](const IterationStats& it) { return it.anderson_columns > 0; });
 }
 
+// Truncated Newton on the exact Hessian, preconditioned by the clamped
+// factor: on the compressed strip's way to buckling its steps replace the
+// clamped ones, and it must reach the same minimum.
+TEST(PrimoSolver, TruncatedNewtonReachesTheSameMinimum) {
+  expect_same_buckled_minimum([](PrimoOptions& o) { o.truncated_newton = 10; },
+                              [](const IterationStats& it) { return it.cg_iterations > 1; });
+}
+
+// Each accepted step also tried corrected by one step on its own factor with
+// the gradient at its end (PrimoOptions::corrected_steps): the same minimum.
+TEST(PrimoSolver, CorrectedStepsReachTheSameMinimum) {
+  expect_same_buckled_minimum([](PrimoOptions& o) { o.corrected_steps = 1; },
+                              [](const IterationStats& it) { return it.corrected_lambda > 0; });
+}
+
 TEST(PrimoSolver, UnitsMoveRigidly) {
   const int nx = 10;
   const Mesh m = grid(nx, 2);
@@ -644,6 +659,23 @@ TEST(PrimoSolver, AndersonThreadCountDoesNotChangeABit) {
         o.reuse_factorization = false;
       },
       [](const IterationStats& it) { return it.anderson_columns > 0; });
+}
+
+// Truncated Newton and corrected steps, each on a fresh factor every iteration.
+TEST(PrimoSolver, TruncatedNewtonAndCorrectedStepsThreadCountDoesNotChangeABit) {
+  const std::pair<Accelerate, Accelerated> cases[] = {
+      {[](PrimoOptions& o) { o.truncated_newton = 10; },
+       [](const IterationStats& it) { return it.cg_iterations > 1; }},
+      {[](PrimoOptions& o) { o.corrected_steps = 2; },
+       [](const IterationStats& it) { return it.corrected_lambda > 0; }},
+  };
+  for (const auto& [accelerate, accelerated] : cases)
+    expect_thread_count_bitwise(
+        [&](PrimoOptions& o) {
+          accelerate(o);
+          o.reuse_factorization = false;
+        },
+        accelerated);
 }
 
 TEST(PrimoSolver, RecoversScrambledClosedMesh) {
