@@ -201,11 +201,28 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
   const Eigen::Index ne = doc.edges_vertices.rows();
   EdgeLines out;
   const bool has_assignment = !doc.edges_assignment.empty();
-  if (!has_assignment) warnings.push_back("no edges_assignment: every edge read as unassigned (U)");
+  // Without assignments, a fold angle's sign is the assignment (FOLD: "positive
+  // for valley folds, negative for mountain folds, and zero for flat,
+  // unassigned, and border folds"); without either, every edge is unassigned.
+  auto angle_of = [&](Eigen::Index e) {
+    return doc.edges_foldAngle.size() && std::isfinite(doc.edges_foldAngle(e)) ? doc.edges_foldAngle(e) : 0.0;
+  };
+  int by_sign[2] = {0, 0};  // valleys, mountains
+  for (Eigen::Index e = 0; e < ne && !has_assignment; ++e)
+    if (angle_of(e) != 0) ++by_sign[angle_of(e) > 0 ? 0 : 1];
+  if (!has_assignment && by_sign[0] + by_sign[1] > 0)
+    warnings.push_back("no edges_assignment: edges read by the sign of edges_foldAngle, " +
+                       std::to_string(by_sign[0]) + " as valleys (+), " + std::to_string(by_sign[1]) +
+                       " as mountains (-), the other " + std::to_string(ne - by_sign[0] - by_sign[1]) +
+                       " as unassigned (U)");
+  else if (!has_assignment)
+    warnings.push_back("no edges_assignment: every edge read as unassigned (U)");
   std::vector<std::string> sign_mismatch, angle_ignored;
   for (Eigen::Index e = 0; e < ne; ++e) {
     char a = has_assignment ? static_cast<char>(std::toupper(static_cast<unsigned char>(doc.edges_assignment[e])))
-                            : 'U';
+             : angle_of(e) > 0 ? 'V'
+             : angle_of(e) < 0 ? 'M'
+                               : 'U';
     if (a == 'J') continue;  // join edges only split faces for rendering
     const std::string where = io::json_path("edges_vertices", static_cast<size_t>(e));
     const int i = doc.edges_vertices(e, 0), j = doc.edges_vertices(e, 1);

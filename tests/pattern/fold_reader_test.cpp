@@ -101,6 +101,31 @@ TEST(FoldReader, MissingAssignmentIsUnassigned) {
   EXPECT_EQ(other_warnings(cp)[0], "no edges_assignment: every edge read as unassigned (U)");
 }
 
+// A writer that gives fold angles but no assignments (both are optional in
+// FOLD) says M or V by the angle's sign: valleys positive, mountains
+// negative, zero for flat, unassigned and border edges. Read as all U, such
+// a file had nothing to fold ("no mountain or valley crease").
+TEST(FoldReader, MissingAssignmentIsTakenFromTheFoldAngleSign) {
+  auto cp = read(R"json({"frame_unit": "mm", "vertices_coords": [[0,0],[100,0],[100,100],[0,100],[50,0],[50,100]],
+    "edges_vertices": [[0,4],[4,1],[1,2],[2,5],[5,3],[3,0],[4,5],[0,2]],
+    "edges_foldAngle": [0,0,0,0,0,null,90,-120]})json");
+  std::map<LineKind, int> kinds;
+  for (const auto& l : cp.lines) ++kinds[l.kind];
+  EXPECT_EQ(kinds[LineKind::Valley], 1);
+  EXPECT_EQ(kinds[LineKind::Mountain], 1);
+  EXPECT_EQ(kinds[LineKind::Unassigned] + kinds[LineKind::Valley] + kinds[LineKind::Mountain],
+            static_cast<int>(cp.lines.size()));
+  EXPECT_DOUBLE_EQ(cp.length(LineKind::Valley), 100);
+  EXPECT_DOUBLE_EQ(cp.length(LineKind::Mountain), 100 * std::sqrt(2.0));
+  for (const auto& l : cp.lines) {
+    if (l.kind == LineKind::Valley) EXPECT_EQ(l.fold_angle_deg, 90);
+    if (l.kind == LineKind::Mountain) EXPECT_EQ(l.fold_angle_deg, -120);
+  }
+  EXPECT_EQ(cp.warnings,
+            std::vector<std::string>{"no edges_assignment: edges read by the sign of edges_foldAngle, 1 "
+                                     "as valleys (+), 1 as mountains (-), the other 6 as unassigned (U)"});
+}
+
 TEST(FoldReader, Units) {
   auto in = read(R"json({"frame_unit": "in", "vertices_coords": [[0,0],[1,0]], "edges_vertices": [[0,1]],
     "edges_assignment": ["V"]})json");
