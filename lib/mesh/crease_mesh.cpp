@@ -545,8 +545,8 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   const SheetPieces pieces = arranged_sheet(pat, options, sum);
   warn_outside(pat, pieces, sum);
   const KeptPieces kept = kept_pieces(pat, pieces, sum);
-  const std::string short_ends = short_ends_warning(pat, kept.pieces, sum.snap_tolerance_mm);
-  if (!short_ends.empty()) sum.warnings.push_back(short_ends);
+  for (std::string& w : short_ends_warnings(pat, kept.pieces, sum.snap_tolerance_mm))
+    sum.warnings.push_back(std::move(w));
   // Refused before refinement when the size bound alone asks for more
   // triangles than could be built (equilateral ones of the max edge tiling the sheet).
   check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm), "triangles",

@@ -25,20 +25,46 @@ bool shares_line(const std::vector<int>& a, const std::vector<int>& b) {
 
 }  // namespace
 
-std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPieces& pieces, double snap) {
+std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, const SheetPieces& pieces,
+                                             double snap) {
   std::vector<int> degree(pieces.points.size(), 0), piece_at(pieces.points.size(), -1);
+  std::vector<std::vector<int>> pieces_at(pieces.points.size());
   for (size_t p = 0; p < pieces.pieces.size(); ++p)
-    for (int v : pieces.pieces[p])
+    for (int v : pieces.pieces[p]) {
       ++degree[static_cast<size_t>(v)], piece_at[static_cast<size_t>(v)] = static_cast<int>(p);
+      pieces_at[static_cast<size_t>(v)].push_back(static_cast<int>(p));
+    }
   // Only pieces within the reach matter: the pieces in a neighbour grid.
   const double reach = kReachInSnaps * snap;
   std::vector<cleaning::Seg> segs;
   for (size_t p = 0; p < pieces.pieces.size(); ++p)
     segs.push_back({pieces.pieces[p][0], pieces.pieces[p][1], static_cast<int>(p)});
   const cleaning::Grid grid = cleaning::segment_grid(segs, pieces.points, reach);
-  // Per crease line, its widest such gap and the line it stops short of.
-  std::map<int, std::pair<double, int>> short_of;
-  int ends = 0;
+  // Whether the end v, walked back along its own line (through points only
+  // it passes) for at most the reach, comes to a point where `target` meets
+  // it: then v ends a stub past target, not short of it.
+  auto runs_past = [&](size_t v, int target) {
+    double walked = 0;
+    int p = piece_at[v];
+    for (size_t at = v; walked <= reach;) {
+      const auto& ends = pieces.pieces[static_cast<size_t>(p)];
+      const size_t next =
+          static_cast<size_t>(ends[0]) == at ? static_cast<size_t>(ends[1]) : static_cast<size_t>(ends[0]);
+      walked += (pieces.points[next] - pieces.points[at]).norm();
+      if (walked > reach) return false;
+      for (int q : pieces_at[next])
+        if (std::binary_search(pieces.lines[static_cast<size_t>(q)].begin(),
+                               pieces.lines[static_cast<size_t>(q)].end(), target))
+          return true;
+      if (degree[next] != 2) return false;
+      p = pieces_at[next][0] == p ? pieces_at[next][1] : pieces_at[next][0];
+      at = next;
+    }
+    return false;
+  };
+  // Per crease line, its widest such gap and the line it stops short of (or runs past).
+  std::map<int, std::pair<double, int>> gaps[2];  // short of, run past
+  int ends[2] = {0, 0};
   for (size_t v = 0; v < pieces.points.size(); ++v) {
     if (degree[v] != 1) continue;
     const std::vector<int>& own = pieces.lines[static_cast<size_t>(piece_at[v])];
@@ -55,23 +81,34 @@ std::string short_ends_warning(const pattern::CreasePattern& pat, const SheetPie
       if (dist < best || (dist == best && p < nearest)) best = dist, nearest = p, target = pieces.lines[p].front();
     });
     if (!(best > snap && best <= reach)) continue;
-    ++ends;
-    auto it = short_of.find(line);
-    if (it == short_of.end() || best > it->second.first) short_of[line] = {best, target};
-  }
-  if (!ends) return "";
-  std::vector<std::string> named;
-  for (const auto& [line, gap] : short_of) {
-    char mm[32];
-    std::snprintf(mm, sizeof mm, "%.3g", gap.first);
-    named.push_back(pat.lines[static_cast<size_t>(line)].source + " (" + mm + " mm short of " +
-                    pat.lines[static_cast<size_t>(gap.second)].source + ")");
+    const int kind = runs_past(v, target) ? 1 : 0;
+    ++ends[kind];
+    auto it = gaps[kind].find(line);
+    if (it == gaps[kind].end() || best > it->second.first) gaps[kind][line] = {best, target};
   }
   char snap_mm[32];
   std::snprintf(snap_mm, sizeof snap_mm, "%.4g", snap);
-  return std::to_string(ends) + " crease end(s) stop short of a line by more than the snap distance (" + snap_mm +
-         " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
-         "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance";
+  std::vector<std::string> out;
+  for (int kind : {0, 1}) {
+    if (!ends[kind]) continue;
+    std::vector<std::string> named;
+    for (const auto& [line, gap] : gaps[kind]) {
+      char mm[32];
+      std::snprintf(mm, sizeof mm, "%.3g", gap.first);
+      named.push_back(pat.lines[static_cast<size_t>(line)].source + " (" + mm +
+                      (kind ? " mm past " : " mm short of ") + pat.lines[static_cast<size_t>(gap.second)].source +
+                      ")");
+    }
+    out.push_back(
+        std::to_string(ends[kind]) +
+        (kind ? " crease end(s) run past a line they meet by more than the snap distance (" +
+                    std::string(snap_mm) + " mm), so a stub of crease is left beyond it: " + short_list(named) +
+                    "; if they are meant to end on it, draw them onto it or give a larger --merge-tolerance"
+              : " crease end(s) stop short of a line by more than the snap distance (" + std::string(snap_mm) +
+                    " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
+                    "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance"));
+  }
+  return out;
 }
 
 }  // namespace cf::mesh

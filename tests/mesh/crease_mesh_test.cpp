@@ -211,6 +211,35 @@ TEST(CreaseMesh, CreaseEndsJustBeyondTheSnapDistanceAreNamed) {
   EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 99.5 + 90, 1e-9);  // as drawn: nothing moved
 }
 
+// A crease that crosses a line and runs on a little past it, further than
+// the snap distance, does meet that line: its end is a stub beyond it, not a
+// gap. A held-out 20 mm sheet whose two mountains were drawn 0.05 mm past the
+// curved valley they end on was told they "stop short of" it and "stay apart
+// from it". Such ends are named in a warning of their own; one short of the
+// same line still reads as short.
+TEST(CreaseMesh, CreaseEndsRunningPastALineAreNotCalledShort) {
+  auto p = pattern_of({square(0, 0, 100, "outer"), line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "v"),
+                       line({{20, 0}, {20, 50.25}}, LineKind::Mountain, -90, "past"),
+                       line({{60, 0}, {60, 49.75}}, LineKind::Mountain, -90, "short")});
+  auto m = checked_mesh(p, {}, "past ends");
+  ASSERT_NEAR(m.summary.snap_tolerance_mm, 0.1414, 1e-4);
+  std::vector<std::string> short_of, past;
+  for (const auto& w : m.summary.warnings) {
+    if (w.find("stop short") != std::string::npos) short_of.push_back(w);
+    if (w.find("run past") != std::string::npos) past.push_back(w);
+  }
+  ASSERT_EQ(short_of.size(), 1u);
+  EXPECT_NE(short_of[0].find("short (0.25 mm short of v)"), std::string::npos) << short_of[0];
+  EXPECT_EQ(short_of[0].find("past"), std::string::npos) << short_of[0];
+  ASSERT_EQ(past.size(), 1u);
+  EXPECT_EQ(past[0].rfind("1 crease end(s) run past a line they meet by more than the snap distance (0.1414 mm), "
+                          "so a stub of crease is left beyond it: past (0.25 mm past v)",
+                          0),
+            0u)
+      << past[0];
+  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 50.25 + 49.75, 1e-9);  // as drawn: nothing moved
+}
+
 // A drawing exact but for the arithmetic's rounding is not reported as
 // repaired: a diagonal through the sheet's corners and a valley ending on it
 // (a T-junction) are met within 1e-14 mm, which the summary called "routed
