@@ -46,8 +46,15 @@ std::vector<CreaseLine> source_lines(const FoldMesh& mesh) {
   for (size_t s = 0; s < names.size(); ++s)
     if (line_of[s] == 0) {
       line_of[s] = static_cast<int>(lines.size());
-      lines.push_back(CreaseLine{names[s], {}, 0, 0});
+      lines.push_back(CreaseLine{names[s], names[s], {}, 0, 0});
     }
+  // One element drawn as several subpaths (a compound path) gives one source
+  // per subpath, all of its name: each part named so that it can be told apart.
+  std::map<std::string, int> parts, part;
+  for (const CreaseLine& l : lines) ++parts[l.id];
+  for (CreaseLine& l : lines)
+    if (const int n = parts[l.id]; n > 1)
+      l.id += " (part " + std::to_string(++part[l.element]) + " of " + std::to_string(n) + ")";
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
     if (mesh.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
     const int s = edge_source[static_cast<size_t>(e)];
@@ -55,8 +62,10 @@ std::vector<CreaseLine> source_lines(const FoldMesh& mesh) {
   }
   // A driven edge without a source (not written by curvefold-mesh) gets its own line.
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e)
-    if (mesh.role[static_cast<size_t>(e)] == EdgeRole::kDriven && edge_source[static_cast<size_t>(e)] < 0)
-      lines.push_back(CreaseLine{"edges_vertices[" + std::to_string(e) + "]", {static_cast<int>(e)}, 0, 0});
+    if (mesh.role[static_cast<size_t>(e)] == EdgeRole::kDriven && edge_source[static_cast<size_t>(e)] < 0) {
+      const std::string name = "edges_vertices[" + std::to_string(e) + "]";
+      lines.push_back(CreaseLine{name, name, {static_cast<int>(e)}, 0, 0});
+    }
   return lines;
 }
 
@@ -97,7 +106,8 @@ std::vector<CreaseLine> chain_lines(const FoldMesh& mesh) {
     auto it = line_of_root.find(r);
     if (it == line_of_root.end()) {
       it = line_of_root.emplace(r, lines.size()).first;
-      lines.push_back(CreaseLine{"chain " + std::to_string(lines.size()), {}, 0, 0});
+      const std::string chain = "chain " + std::to_string(lines.size());
+      lines.push_back(CreaseLine{chain, chain, {}, 0, 0});
     }
     lines[it->second].edges.push_back(static_cast<int>(e));
   }

@@ -13,7 +13,9 @@
 namespace cf::fold {
 
 struct CreaseLine {
-  std::string id;          ///< the drawn line's source id ("pleat-mountain", "<path> #7", "chain 3")
+  std::string id;          ///< the drawn line's source id ("pleat-mountain", "<path> #7", "chain 3"); the
+                           ///< parts of one element drawn as several subpaths "mountains (part 2 of 3)"
+  std::string element;     ///< the source id the parts of one element share ("mountains"); `--drive` takes either
   std::vector<int> edges;  ///< its driven mesh.fold edges, ascending
   double length_mm = 0;    ///< total rest length of those edges
   double target_deg = 0;   ///< signed target of its longest edge (valley +, mountain −)

@@ -80,7 +80,7 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
       if (id.empty()) continue;
       bool found = false;
       for (size_t i = 0; i < lines.size(); ++i)
-        if (lines[i].id == id) d[i] = found = true;
+        if (lines[i].id == id || lines[i].element == id) d[i] = found = true;
       if (!found) {
         std::string known;
         for (size_t i = 0; i < lines.size() && i < 8; ++i) known += (i ? ", " : "") + lines[i].id;
