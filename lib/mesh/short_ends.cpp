@@ -101,12 +101,15 @@ std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, 
     }
     out.push_back(
         std::to_string(ends[kind]) +
-        (kind ? " crease end(s) run past a line they meet by more than the snap distance (" +
-                    std::string(snap_mm) + " mm), so a stub of crease is left beyond it: " + short_list(named) +
-                    "; if they are meant to end on it, draw them onto it or give a larger --merge-tolerance"
-              : " crease end(s) stop short of a line by more than the snap distance (" + std::string(snap_mm) +
-                    " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
-                    "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance"));
+        (kind
+             ? " crease end(s) run past a line they meet by more than the snap distance (" + std::string(snap_mm) +
+                   " mm), so a stub of crease is left beyond it, which folds with its line and bends the paper at "
+                   "its end: " +
+                   short_list(named) +
+                   "; if they are meant to end on it, draw them onto it or give a larger --merge-tolerance"
+             : " crease end(s) stop short of a line by more than the snap distance (" + std::string(snap_mm) +
+                   " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
+                   "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance"));
   }
   return out;
 }

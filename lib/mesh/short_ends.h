@@ -20,7 +20,9 @@ namespace cf::mesh {
 /// of the curves they run into). An end whose own line meets that line within
 /// the reach has crossed it and run on: those are named in a second warning
 /// ("… run past a line they meet …: m1 (0.0476 mm past curve)"), not as
-/// short. Empty when there is none.
+/// short: the stub folds with its line and bends the paper at its end (a
+/// 20 mm sheet at 90°: 0.42% strain against 0.031% drawn without the stubs).
+/// Empty when there is none.
 std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, const SheetPieces& pieces,
                                              double snap);
 

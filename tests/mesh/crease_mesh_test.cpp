@@ -215,8 +215,10 @@ TEST(CreaseMesh, CreaseEndsJustBeyondTheSnapDistanceAreNamed) {
 // the snap distance, does meet that line: its end is a stub beyond it, not a
 // gap. A held-out 20 mm sheet whose two mountains were drawn 0.05 mm past the
 // curved valley they end on was told they "stop short of" it and "stay apart
-// from it". Such ends are named in a warning of their own; one short of the
-// same line still reads as short.
+// from it". Such ends are named in a warning of their own, which says what
+// the stub costs (that sheet at 90°: 0.42% strain, its lines 51° behind; drawn
+// to end on the curve, 0.031% and on schedule); one short of the same line
+// still reads as short.
 TEST(CreaseMesh, CreaseEndsRunningPastALineAreNotCalledShort) {
   auto p = pattern_of({square(0, 0, 100, "outer"), line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "v"),
                        line({{20, 0}, {20, 50.25}}, LineKind::Mountain, -90, "past"),
@@ -232,10 +234,12 @@ TEST(CreaseMesh, CreaseEndsRunningPastALineAreNotCalledShort) {
   EXPECT_NE(short_of[0].find("short (0.25 mm short of v)"), std::string::npos) << short_of[0];
   EXPECT_EQ(short_of[0].find("past"), std::string::npos) << short_of[0];
   ASSERT_EQ(past.size(), 1u);
-  EXPECT_EQ(past[0].rfind("1 crease end(s) run past a line they meet by more than the snap distance (0.1414 mm), "
-                          "so a stub of crease is left beyond it: past (0.25 mm past v)",
-                          0),
-            0u)
+  EXPECT_EQ(
+      past[0].rfind("1 crease end(s) run past a line they meet by more than the snap distance (0.1414 mm), "
+                    "so a stub of crease is left beyond it, which folds with its line and bends the paper at "
+                    "its end: past (0.25 mm past v)",
+                    0),
+      0u)
       << past[0];
   EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 50.25 + 49.75, 1e-9);  // as drawn: nothing moved
 }
