@@ -544,9 +544,14 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
 
   const SheetPieces pieces = arranged_sheet(pat, options, sum);
   warn_outside(pat, pieces, sum);
-  const KeptPieces kept = kept_pieces(pat, pieces, sum);
-  for (std::string& w : short_ends_warnings(pat, kept.pieces, sum.snap_tolerance_mm))
-    sum.warnings.push_back(std::move(w));
+  KeptPieces kept = kept_pieces(pat, pieces, sum);
+  ShortEnds ends = short_ends(pat, kept.pieces, sum.snap_tolerance_mm);
+  for (std::string& w : ends.warnings) sum.warnings.push_back(std::move(w));
+  for (int p : ends.stub_pieces) {
+    kept.roles[static_cast<size_t>(p)].kind = LineKind::Facet;
+    kept.roles[static_cast<size_t>(p)].angle = 0;
+    kept.is_crease[static_cast<size_t>(p)] = 0;
+  }
   // Refused before refinement when the size bound alone asks for more
   // triangles than could be built (equilateral ones of the max edge tiling the sheet).
   check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm), "triangles",

@@ -25,8 +25,8 @@ bool shares_line(const std::vector<int>& a, const std::vector<int>& b) {
 
 }  // namespace
 
-std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, const SheetPieces& pieces,
-                                             double snap) {
+ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& pieces, double snap) {
+  ShortEnds out;
   std::vector<int> degree(pieces.points.size(), 0), piece_at(pieces.points.size(), -1);
   std::vector<std::vector<int>> pieces_at(pieces.points.size());
   for (size_t p = 0; p < pieces.pieces.size(); ++p)
@@ -43,10 +43,12 @@ std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, 
   // Whether the end v, walked back along its own line (through points only
   // it passes) for at most the reach, comes to a point where `target` meets
   // it: then v ends a stub past target, not short of it.
-  auto runs_past = [&](size_t v, int target) {
+  auto runs_past = [&](size_t v, int target, std::vector<int>& stub) {
     double walked = 0;
     int p = piece_at[v];
+    stub.clear();
     for (size_t at = v; walked <= reach;) {
+      stub.push_back(p);
       const auto& ends = pieces.pieces[static_cast<size_t>(p)];
       const size_t next =
           static_cast<size_t>(ends[0]) == at ? static_cast<size_t>(ends[1]) : static_cast<size_t>(ends[0]);
@@ -81,14 +83,15 @@ std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, 
       if (dist < best || (dist == best && p < nearest)) best = dist, nearest = p, target = pieces.lines[p].front();
     });
     if (!(best > snap && best <= reach)) continue;
-    const int kind = runs_past(v, target) ? 1 : 0;
+    std::vector<int> stub;
+    const int kind = runs_past(v, target, stub) ? 1 : 0;
+    if (kind) out.stub_pieces.insert(out.stub_pieces.end(), stub.begin(), stub.end());
     ++ends[kind];
     auto it = gaps[kind].find(line);
     if (it == gaps[kind].end() || best > it->second.first) gaps[kind][line] = {best, target};
   }
   char snap_mm[32];
   std::snprintf(snap_mm, sizeof snap_mm, "%.4g", snap);
-  std::vector<std::string> out;
   for (int kind : {0, 1}) {
     if (!ends[kind]) continue;
     std::vector<std::string> named;
@@ -99,18 +102,21 @@ std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, 
                       (kind ? " mm past " : " mm short of ") + pat.lines[static_cast<size_t>(gap.second)].source +
                       ")");
     }
-    out.push_back(
+    out.warnings.push_back(
         std::to_string(ends[kind]) +
         (kind
              ? " crease end(s) run past a line they meet by more than the snap distance (" + std::string(snap_mm) +
-                   " mm), so a stub of crease is left beyond it, which folds with its line and bends the paper at "
-                   "its end: " +
+                   " mm): the stub beyond it is kept flat (a facet line), since as a crease it would fold with "
+                   "its "
+                   "line and bend the paper at its end: " +
                    short_list(named) +
                    "; if they are meant to end on it, draw them onto it or give a larger --merge-tolerance"
              : " crease end(s) stop short of a line by more than the snap distance (" + std::string(snap_mm) +
                    " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
                    "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance"));
   }
+  std::sort(out.stub_pieces.begin(), out.stub_pieces.end());
+  out.stub_pieces.erase(std::unique(out.stub_pieces.begin(), out.stub_pieces.end()), out.stub_pieces.end());
   return out;
 }
 

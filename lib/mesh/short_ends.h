@@ -10,6 +10,11 @@
 
 namespace cf::mesh {
 
+struct ShortEnds {
+  std::vector<std::string> warnings;
+  std::vector<int> stub_pieces;  ///< pieces of `pieces` past a line a crease ran past (ascending)
+};
+
 /// The warnings for crease ends (a crease piece's point no other piece ends
 /// at) lying more than `snap` mm but at most 3 × `snap` from a piece of
 /// another line of `pieces` (the kept ones, inside the sheet): "N crease
@@ -19,11 +24,10 @@ namespace cf::mesh {
 /// the edge folds nothing; comet.svg draws 13 curve ends, the five named 0.45 mm short
 /// of the curves they run into). An end whose own line meets that line within
 /// the reach has crossed it and run on: those are named in a second warning
-/// ("… run past a line they meet …: m1 (0.0476 mm past curve)"), not as
-/// short: the stub folds with its line and bends the paper at its end (a
-/// 20 mm sheet at 90°: 0.42% strain against 0.031% drawn without the stubs).
-/// Empty when there is none.
-std::vector<std::string> short_ends_warnings(const pattern::CreasePattern& pat, const SheetPieces& pieces,
-                                             double snap);
+/// ("… run past a line they meet …: m1 (0.0476 mm past curve)"), and the
+/// stub's pieces are returned, to be kept flat: as a crease the stub folds
+/// with its line and bends the paper at its end (a 20 mm sheet at 90°: 0.42%
+/// strain against 0.031% drawn without the stubs).
+ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& pieces, double snap);
 
 }  // namespace cf::mesh

@@ -215,10 +215,11 @@ TEST(CreaseMesh, CreaseEndsJustBeyondTheSnapDistanceAreNamed) {
 // the snap distance, does meet that line: its end is a stub beyond it, not a
 // gap. A held-out 20 mm sheet whose two mountains were drawn 0.05 mm past the
 // curved valley they end on was told they "stop short of" it and "stay apart
-// from it". Such ends are named in a warning of their own, which says what
-// the stub costs (that sheet at 90°: 0.42% strain, its lines 51° behind; drawn
-// to end on the curve, 0.031% and on schedule); one short of the same line
-// still reads as short.
+// from it". Such ends are named in a warning of their own, and the stub is
+// kept flat: as a crease it folded with its line and bent the paper at its
+// end (that sheet at 90°: 0.42% strain, its lines 51° behind; drawn to end on
+// the curve, 0.031% and on schedule). One short of the same line still reads
+// as short, and stays a crease.
 TEST(CreaseMesh, CreaseEndsRunningPastALineAreNotCalledShort) {
   auto p = pattern_of({square(0, 0, 100, "outer"), line({{0, 50}, {100, 50}}, LineKind::Valley, 90, "v"),
                        line({{20, 0}, {20, 50.25}}, LineKind::Mountain, -90, "past"),
@@ -235,13 +236,14 @@ TEST(CreaseMesh, CreaseEndsRunningPastALineAreNotCalledShort) {
   EXPECT_EQ(short_of[0].find("past"), std::string::npos) << short_of[0];
   ASSERT_EQ(past.size(), 1u);
   EXPECT_EQ(
-      past[0].rfind("1 crease end(s) run past a line they meet by more than the snap distance (0.1414 mm), "
-                    "so a stub of crease is left beyond it, which folds with its line and bends the paper at "
-                    "its end: past (0.25 mm past v)",
+      past[0].rfind("1 crease end(s) run past a line they meet by more than the snap distance (0.1414 mm): the "
+                    "stub beyond it is kept flat (a facet line), since as a crease it would fold with its line "
+                    "and bend the paper at its end: past (0.25 mm past v)",
                     0),
       0u)
       << past[0];
-  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 50.25 + 49.75, 1e-9);  // as drawn: nothing moved
+  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 50 + 49.75, 1e-9);  // the stub flat, nothing moved
+  EXPECT_NEAR(m.summary.of(LineKind::Facet).length_mm, 0.25, 1e-9);
 }
 
 // A drawing exact but for the arithmetic's rounding is not reported as
