@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <optional>
 
 #include "io/fold_document.h"
@@ -196,6 +197,31 @@ struct EdgeLines {
   bool any_crease = false;               // a driven or unassigned edge
 };
 
+// FOLD's fold angles are degrees, but some writers store radians: every
+// given angle of a mountain or valley within ±π, the largest over half a
+// degree and one of them not a whole number (3.14159, 1.5708) reads as a
+// fold of at most 3.14°, which is named; the values are kept as written.
+std::optional<std::string> radians_warning(const io::FoldDocument& doc, const std::vector<Line>& lines,
+                                           const std::vector<int>& edge) {
+  if (!doc.edges_foldAngle.size()) return std::nullopt;
+  double largest = 0;
+  int at = -1;
+  bool fractional = false;
+  for (size_t k = 0; k < lines.size(); ++k) {
+    const double a = doc.edges_foldAngle(edge[k]);
+    if (!is_driven(lines[k].kind) || !std::isfinite(a)) continue;
+    if (std::abs(a) > std::numbers::pi + 1e-6) return std::nullopt;
+    fractional = fractional || a != std::round(a);
+    if (std::abs(a) > largest) largest = std::abs(a), at = edge[k];
+  }
+  if (at < 0 || largest <= 0.5 || !fractional) return std::nullopt;
+  char value[32];
+  std::snprintf(value, sizeof value, "%.6g", largest);
+  return std::string("every mountain and valley edges_foldAngle lies within ±π (largest ") + value +
+         " at edges_foldAngle[" + std::to_string(at) + "]): FOLD gives degrees, so they fold at most " + value +
+         "°; if the file's writer stored radians, multiply them by 180/π";
+}
+
 EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P, const std::string& name,
                      std::vector<std::string>& warnings) {
   const Eigen::Index ne = doc.edges_vertices.rows();
@@ -257,6 +283,7 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
     out.ends.push_back({i, j});
     out.edge.push_back(static_cast<int>(e));
   }
+  if (const auto w = radians_warning(doc, out.lines, out.edge)) warnings.push_back(*w);
   if (!angle_ignored.empty())
     warnings.push_back("edges_foldAngle ignored on " + std::to_string(angle_ignored.size()) +
                        " edges that are not M or V (first: edges_foldAngle[" + angle_ignored.front() +

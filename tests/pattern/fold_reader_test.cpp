@@ -189,6 +189,28 @@ TEST(FoldReader, FoldAngleOnAnEdgeThatIsNotDrivenIsNamed) {
   EXPECT_TRUE(quiet.warnings.empty());
 }
 
+// FOLD's fold angles are degrees; a writer that stores radians gives a
+// flat-folded valley as 3.14159, which folds 3.14 degrees. Such a file is
+// named (values kept as written); whole degrees and larger angles are not.
+TEST(FoldReader, FoldAnglesThatLookLikeRadiansAreNamed) {
+  const auto with_angles = [](const std::string& angles) {
+    return read(R"json({"frame_unit": "mm", "vertices_coords": [[0,0],[100,0],[100,100],[0,100],[50,0],[50,100]],
+      "edges_vertices": [[0,4],[4,1],[1,2],[2,5],[5,3],[3,0],[4,5],[0,2]],
+      "edges_assignment": ["B","B","B","B","B","B","V","M"], "edges_foldAngle": )json" +
+                angles + "}");
+  };
+  const auto radians = with_angles("[0,0,0,0,0,0,3.14159,-1.5708]");
+  EXPECT_EQ(radians.lines[6].fold_angle_deg, 3.14159);
+  EXPECT_EQ(radians.warnings, std::vector<std::string>{
+                                  "every mountain and valley edges_foldAngle lies within ±π (largest 3.14159 at "
+                                  "edges_foldAngle[6]): FOLD gives degrees, so they fold at most 3.14159°; if "
+                                  "the file's writer stored radians, multiply them by 180/π"});
+  EXPECT_TRUE(with_angles("[0,0,0,0,0,0,3,-2]").warnings.empty());         // whole degrees
+  EXPECT_TRUE(with_angles("[0,0,0,0,0,0,3.14159,-90]").warnings.empty());  // one beyond π
+  EXPECT_TRUE(with_angles("[0,0,0,0,0,0,0.25,-0.125]").warnings.empty());  // too small to be a fold in radians
+  EXPECT_TRUE(with_angles("[0,0,0,0,0,0,null,null]").warnings.empty());    // none given: ±180
+}
+
 TEST(FoldReader, OrigamiSimulatorXZPlaneIsProjectedWithFacesCounterClockwise) {
   // The square in x,0,z, faces drawn counter-clockwise as seen from +y.
   auto cp = read(
