@@ -315,6 +315,28 @@ KeptPieces kept_pieces(const pattern::CreasePattern& pat, const SheetPieces& pie
   return out;
 }
 
+// The kept pieces without `drop` (ascending indices): their points are no
+// longer any piece's, so the triangulation does not take them either.
+void drop_pieces(KeptPieces& kept, const std::vector<int>& drop) {
+  if (drop.empty()) return;
+  KeptPieces out;
+  out.pieces.points = kept.pieces.points;
+  out.pieces.area = kept.pieces.area;
+  out.pieces.dimension = kept.pieces.dimension;
+  for (size_t p = 0, d = 0; p < kept.pieces.pieces.size(); ++p) {
+    if (d < drop.size() && static_cast<size_t>(drop[d]) == p) {
+      ++d;
+      continue;
+    }
+    out.pieces.pieces.push_back(kept.pieces.pieces[p]);
+    out.pieces.lines.push_back(kept.pieces.lines[p]);
+    out.pieces.side.push_back(kept.pieces.side[p]);
+    out.roles.push_back(kept.roles[p]);
+    out.is_crease.push_back(kept.is_crease[p]);
+  }
+  kept = std::move(out);
+}
+
 // 3. Refinement.
 Triangulation refined(const KeptPieces& kept, double area, const MeshOptions& options, MeshSummary& sum) {
   RefineOptions ro;
@@ -547,11 +569,7 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   KeptPieces kept = kept_pieces(pat, pieces, sum);
   ShortEnds ends = short_ends(pat, kept.pieces, sum.snap_tolerance_mm);
   for (std::string& w : ends.warnings) sum.warnings.push_back(std::move(w));
-  for (int p : ends.stub_pieces) {
-    kept.roles[static_cast<size_t>(p)].kind = LineKind::Facet;
-    kept.roles[static_cast<size_t>(p)].angle = 0;
-    kept.is_crease[static_cast<size_t>(p)] = 0;
-  }
+  drop_pieces(kept, ends.stub_pieces);
   // Refused before refinement when the size bound alone asks for more
   // triangles than could be built (equilateral ones of the max edge tiling the sheet).
   check_resource(kMaxTriangles, pieces.area / (0.433 * sum.max_edge_mm * sum.max_edge_mm), "triangles",

@@ -106,9 +106,8 @@ ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& piece
         std::to_string(ends[kind]) +
         (kind
              ? " crease end(s) run past a line they meet by more than the snap distance (" + std::string(snap_mm) +
-                   " mm): the stub beyond it is kept flat (a facet line), since as a crease it would fold with "
-                   "its "
-                   "line and bend the paper at its end: " +
+                   " mm): the stub beyond it is dropped, the crease ending where it crosses, since as a crease "
+                   "the stub would fold with its line and bend the paper at its end: " +
                    short_list(named) +
                    "; if they are meant to end on it, draw them onto it or give a larger --merge-tolerance"
              : " crease end(s) stop short of a line by more than the snap distance (" + std::string(snap_mm) +

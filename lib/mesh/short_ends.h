@@ -25,9 +25,10 @@ struct ShortEnds {
 /// of the curves they run into). An end whose own line meets that line within
 /// the reach has crossed it and run on: those are named in a second warning
 /// ("… run past a line they meet …: m1 (0.0476 mm past curve)"), and the
-/// stub's pieces are returned, to be kept flat: as a crease the stub folds
-/// with its line and bends the paper at its end (a 20 mm sheet at 90°: 0.42%
-/// strain against 0.031% drawn without the stubs).
+/// stub's pieces are returned, to be dropped from the mesh: as a crease the
+/// stub folds with its line and bends the paper at its end, and kept as a
+/// flat line it leaves a hair-short edge at the crossing (a 20 mm sheet at
+/// 90°: 0.42% strain as a crease, 0.31% flat, 0.031% drawn without them).
 ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& pieces, double snap);
 
 }  // namespace cf::mesh

@@ -237,13 +237,16 @@ TEST(CreaseMesh, CreaseEndsRunningPastALineAreNotCalledShort) {
   ASSERT_EQ(past.size(), 1u);
   EXPECT_EQ(
       past[0].rfind("1 crease end(s) run past a line they meet by more than the snap distance (0.1414 mm): the "
-                    "stub beyond it is kept flat (a facet line), since as a crease it would fold with its line "
-                    "and bend the paper at its end: past (0.25 mm past v)",
+                    "stub beyond it is dropped, the crease ending where it crosses, since as a crease the stub "
+                    "would fold with its line and bend the paper at its end: past (0.25 mm past v)",
                     0),
       0u)
       << past[0];
-  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 50 + 49.75, 1e-9);  // the stub flat, nothing moved
-  EXPECT_NEAR(m.summary.of(LineKind::Facet).length_mm, 0.25, 1e-9);
+  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 50 + 49.75, 1e-9);  // the stub dropped, nothing moved
+  EXPECT_EQ(m.summary.of(LineKind::Facet).length_mm, 0);
+  // No vertex is left where the stub ended: the crease stops at the crossing.
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+    EXPECT_GT((m.V.row(i) - Eigen::RowVector2d(20, 50.25)).norm(), 0.1) << m.V.row(i);
 }
 
 // A drawing exact but for the arithmetic's rounding is not reported as
