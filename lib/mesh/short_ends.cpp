@@ -27,13 +27,10 @@ bool shares_line(const std::vector<int>& a, const std::vector<int>& b) {
 
 ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& pieces, double snap) {
   ShortEnds out;
-  std::vector<int> degree(pieces.points.size(), 0), piece_at(pieces.points.size(), -1);
+  // The pieces at each point (its degree is their count).
   std::vector<std::vector<int>> pieces_at(pieces.points.size());
   for (size_t p = 0; p < pieces.pieces.size(); ++p)
-    for (int v : pieces.pieces[p]) {
-      ++degree[static_cast<size_t>(v)], piece_at[static_cast<size_t>(v)] = static_cast<int>(p);
-      pieces_at[static_cast<size_t>(v)].push_back(static_cast<int>(p));
-    }
+    for (int v : pieces.pieces[p]) pieces_at[static_cast<size_t>(v)].push_back(static_cast<int>(p));
   // Only pieces within the reach matter: the pieces in a neighbour grid.
   const double reach = kReachInSnaps * snap;
   std::vector<cleaning::Seg> segs;
@@ -45,7 +42,7 @@ ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& piece
   // it: then v ends a stub past target, not short of it.
   auto runs_past = [&](size_t v, int target, std::vector<int>& stub) {
     double walked = 0;
-    int p = piece_at[v];
+    int p = pieces_at[v][0];
     stub.clear();
     for (size_t at = v; walked <= reach;) {
       stub.push_back(p);
@@ -58,7 +55,7 @@ ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& piece
         if (std::binary_search(pieces.lines[static_cast<size_t>(q)].begin(),
                                pieces.lines[static_cast<size_t>(q)].end(), target))
           return true;
-      if (degree[next] != 2) return false;
+      if (pieces_at[next].size() != 2) return false;
       p = pieces_at[next][0] == p ? pieces_at[next][1] : pieces_at[next][0];
       at = next;
     }
@@ -68,8 +65,8 @@ ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& piece
   std::map<int, std::pair<double, int>> gaps[2];  // short of, run past
   int ends[2] = {0, 0};
   for (size_t v = 0; v < pieces.points.size(); ++v) {
-    if (degree[v] != 1) continue;
-    const std::vector<int>& own = pieces.lines[static_cast<size_t>(piece_at[v])];
+    if (pieces_at[v].size() != 1) continue;
+    const std::vector<int>& own = pieces.lines[static_cast<size_t>(pieces_at[v][0])];
     const int line = own.front();
     if (!pattern::is_crease(pat.lines[static_cast<size_t>(line)].kind)) continue;
     double best = INFINITY;
