@@ -27,11 +27,7 @@ std::string mm(double x) {
 
 // Four significant digits: a size to read, not to feed back (the exact
 // scaled size is --max-edge-scale).
-std::string size_mm(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
+std::string size_mm(double x) { return cf::format_significant(x, 4); }
 
 void print_summary(const cf::mesh::MeshSummary& s) {
   using cf::pattern::LineKind;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "util/number_format.h"
 #include "util/text.h"
 
 namespace cf::fold {
@@ -12,12 +13,7 @@ namespace {
 // A hold offset this large nears its 90° reach (kAimReach, mean_hold.cpp).
 constexpr double kSaturatedOffsetDeg = 60;
 
-// x to `digits` significant digits ("0.0153", "1.32", "90").
-std::string sig(double x, int digits = 3) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
+std::string sig(double x, int digits = 3) { return format_significant(x, digits); }
 
 // Degrees to 0.1.
 std::string deg(double x) {

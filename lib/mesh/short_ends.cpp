@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mesh/soup_cleaning.h"
+#include "util/number_format.h"
 #include "util/text.h"
 
 namespace cf::mesh {
@@ -87,29 +88,25 @@ ShortEnds short_ends(const pattern::CreasePattern& pat, const SheetPieces& piece
     auto it = gaps[kind].find(line);
     if (it == gaps[kind].end() || best > it->second.first) gaps[kind][line] = {best, target};
   }
-  char snap_mm[32];
-  std::snprintf(snap_mm, sizeof snap_mm, "%.4g", snap);
+  const std::string snap_mm = format_significant(snap, 4);
   for (int kind : {0, 1}) {
     if (!ends[kind]) continue;
     std::vector<std::string> named;
     for (const auto& [line, gap] : gaps[kind]) {
-      char mm[32];
-      std::snprintf(mm, sizeof mm, "%.3g", gap.first);
-      named.push_back(pat.lines[static_cast<size_t>(line)].source + " (" + mm +
+      named.push_back(pat.lines[static_cast<size_t>(line)].source + " (" + format_significant(gap.first, 3) +
                       (kind ? " mm past " : " mm short of ") + pat.lines[static_cast<size_t>(gap.second)].source +
                       ")");
     }
     out.warnings.push_back(
         std::to_string(ends[kind]) +
-        (kind
-             ? " crease end(s) run past a line they meet by more than the snap distance (" + std::string(snap_mm) +
-                   " mm): the stub beyond it is dropped, the crease ending where it crosses, since as a crease "
-                   "the stub would fold with its line and bend the paper at its end: " +
-                   short_list(named) +
-                   "; if they are meant to end on it, draw them onto it or give a larger --merge-tolerance"
-             : " crease end(s) stop short of a line by more than the snap distance (" + std::string(snap_mm) +
-                   " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
-                   "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance"));
+        (kind ? " crease end(s) run past a line they meet by more than the snap distance (" + snap_mm +
+                    " mm): the stub beyond it is dropped, the crease ending where it crosses, since as a crease "
+                    "the stub would fold with its line and bend the paper at its end: " +
+                    short_list(named) +
+                    "; if they are meant to end on it, draw them onto it or give a larger --merge-tolerance"
+              : " crease end(s) stop short of a line by more than the snap distance (" + snap_mm +
+                    " mm), so they stay apart from it and the paper between holds them: " + short_list(named) +
+                    "; if they are meant to meet it, draw them onto it or give a larger --merge-tolerance"));
   }
   std::sort(out.stub_pieces.begin(), out.stub_pieces.end());
   out.stub_pieces.erase(std::unique(out.stub_pieces.begin(), out.stub_pieces.end()), out.stub_pieces.end());

@@ -13,6 +13,7 @@
 #include "io/json.h"
 #include "pattern/fold_edge_chains.h"
 #include "util/error.h"
+#include "util/number_format.h"
 
 namespace cf::pattern {
 namespace {
@@ -70,8 +71,7 @@ std::optional<std::string> unitless_size_note(const std::string& unit, const std
   Eigen::AlignedBox2d box;
   for (const auto& p : P) box.extend(p);
   if (!(box.sizes().maxCoeff() < 10)) return std::nullopt;
-  char size[64];
-  std::snprintf(size, sizeof size, "%.3g x %.3g", box.sizes().x(), box.sizes().y());
+  const std::string size = format_significant(box.sizes().x(), 3) + " x " + format_significant(box.sizes().y(), 3);
   return std::string("no physical unit (") + (unit.empty() ? "no frame_unit" : "frame_unit \"unit\"") +
          "): read as mm, a " + size + " mm sheet; --width-mm gives it its size";
 }
@@ -95,9 +95,9 @@ std::vector<Vector2d> sheet_points(const Eigen::MatrixXd& X, double to_mm, const
     // Writers that store single-precision floats leave ~1e-7 of noise; a
     // folded form leaves the plane by a sizeable fraction of the sheet.
     if (off > 1e-6 * std::max(extent, 1e-300)) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.3g", off * to_mm);
-      throw Error(name, kFolded + ": its vertices leave their best-fit plane by up to " + buf + " mm",
+      throw Error(name,
+                  kFolded + ": its vertices leave their best-fit plane by up to " +
+                      format_significant(off * to_mm, 3) + " mm",
                   "vertices_coords");
     }
     Vector3d u, v;
@@ -215,8 +215,7 @@ std::optional<std::string> radians_warning(const io::FoldDocument& doc, const st
     if (std::abs(a) > largest) largest = std::abs(a), at = edge[k];
   }
   if (at < 0 || largest <= 0.5 || !fractional) return std::nullopt;
-  char value[32];
-  std::snprintf(value, sizeof value, "%.6g", largest);
+  const std::string value = format_significant(largest, 6);
   return std::string("every mountain and valley edges_foldAngle lies within ±π (largest ") + value +
          " at edges_foldAngle[" + std::to_string(at) + "]): FOLD gives degrees, so they fold at most " + value +
          "°; if the file's writer stored radians, multiply them by 180/π";
@@ -230,12 +229,16 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
   // Without assignments, a fold angle's sign is the assignment (FOLD: "positive
   // for valley folds, negative for mountain folds, and zero for flat,
   // unassigned, and border folds"); without either, every edge is unassigned.
-  auto angle_of = [&](Eigen::Index e) {
-    return doc.edges_foldAngle.size() && std::isfinite(doc.edges_foldAngle(e)) ? doc.edges_foldAngle(e) : 0.0;
+  auto assignment_by_angle = [&](Eigen::Index e) {
+    const double angle =
+        doc.edges_foldAngle.size() && std::isfinite(doc.edges_foldAngle(e)) ? doc.edges_foldAngle(e) : 0.0;
+    return angle > 0 ? 'V' : angle < 0 ? 'M' : 'U';
   };
   int by_sign[2] = {0, 0};  // valleys, mountains
-  for (Eigen::Index e = 0; e < ne && !has_assignment; ++e)
-    if (angle_of(e) != 0) ++by_sign[angle_of(e) > 0 ? 0 : 1];
+  for (Eigen::Index e = 0; e < ne && !has_assignment; ++e) {
+    const char a = assignment_by_angle(e);
+    if (a != 'U') ++by_sign[a == 'V' ? 0 : 1];
+  }
   if (!has_assignment && by_sign[0] + by_sign[1] > 0)
     warnings.push_back("no edges_assignment: edges read by the sign of edges_foldAngle, " +
                        std::to_string(by_sign[0]) + " as valleys (+), " + std::to_string(by_sign[1]) +
@@ -245,10 +248,9 @@ EdgeLines edge_lines(const io::FoldDocument& doc, const std::vector<Vector2d>& P
     warnings.push_back("no edges_assignment: every edge read as unassigned (U)");
   std::vector<std::string> sign_mismatch, angle_ignored;
   for (Eigen::Index e = 0; e < ne; ++e) {
-    char a = has_assignment ? static_cast<char>(std::toupper(static_cast<unsigned char>(doc.edges_assignment[e])))
-             : angle_of(e) > 0 ? 'V'
-             : angle_of(e) < 0 ? 'M'
-                               : 'U';
+    const char a = has_assignment
+                       ? static_cast<char>(std::toupper(static_cast<unsigned char>(doc.edges_assignment[e])))
+                       : assignment_by_angle(e);
     if (a == 'J') continue;  // join edges only split faces for rendering
     const std::string where = io::json_path("edges_vertices", static_cast<size_t>(e));
     const int i = doc.edges_vertices(e, 0), j = doc.edges_vertices(e, 1);

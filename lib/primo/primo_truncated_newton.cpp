@@ -5,7 +5,8 @@
 // M x − N x: one sparse product and a block-diagonal one, and each
 // conjugate-gradient iteration costs one solve with the factor at hand.
 //
-// Measured, not adopted (lib/primo/README.md "Solving a step"): on
+// Measured, not adopted (lib/primo/README.md "Truncated Newton on the
+// clamped factor, and corrected steps"): on
 // Improvisation-62's fold steps (3× edge, 65°) the clamped step's exact
 // curvature is a median 0.42 of its clamped one (0.004–0.88), and CG meets
 // negative curvature at its second direction in 53 of 59 clamped steps

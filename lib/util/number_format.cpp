@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace cf {
 
@@ -16,6 +17,12 @@ std::string format_number(double x) {
   std::string s;
   append_number(s, x);
   return s;
+}
+
+std::string format_significant(double x, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
 }
 
 }  // namespace cf
