@@ -137,13 +137,6 @@ std::string moves_by_kind(const char* head, const std::array<double, 6>& moved) 
   return out.empty() ? out : out + ")";
 }
 
-// x to two significant digits ("0.05", "0.00011").
-std::string two_digits(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2g", x);
-  return buf;
-}
-
 // One line per kind of repair: how many, and which lines moved onto which;
 // for gathering also how far it moved the ends of each kind (`moved`), for
 // curls the length their chords took (`curled`) and how far the ends they
@@ -155,6 +148,7 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
       {Cleaning::Kind::Merged, "near-coincident point(s) merged"},
       {Cleaning::Kind::Routed, "line(s) routed through a point they missed by a hair"},
       {Cleaning::Kind::Snapped, "dangling end(s) snapped onto the line they stopped short of"},
+      {Cleaning::Kind::Overshot, "dangling end(s) run a hair past a line, moved back onto it"},
       {Cleaning::Kind::Alongside, "point(s) of a line running alongside another (near-tangent) moved onto it"},
       {Cleaning::Kind::Joined, "junction(s) a hair from another joined to it"},
       {Cleaning::Kind::Touching,
@@ -193,8 +187,9 @@ std::vector<std::string> cleaning_report(const pattern::CreasePattern& pat, cons
     double farthest = 0;
     for (const auto& c : all)
       if (c.kind == kind) farthest = std::max(farthest, c.moved_mm);
-    const bool gap = kind == Cleaning::Kind::Snapped || kind == Cleaning::Kind::Routed;
-    const std::string at_most = gap && farthest > 0 ? " (at most " + two_digits(farthest) + " mm)" : "";
+    const bool gap =
+        kind == Cleaning::Kind::Snapped || kind == Cleaning::Kind::Overshot || kind == Cleaning::Kind::Routed;
+    const std::string at_most = gap && farthest > 0 ? " (at most " + format_significant(farthest, 2) + " mm)" : "";
     if (n) out.push_back(std::to_string(n) + " " + what + how_far + at_most + ": " + short_list(pairs));
   }
   return out;
@@ -578,8 +573,7 @@ CreaseMesh crease_mesh(const pattern::CreasePattern& pat, const MeshOptions& opt
   try {
     tri = refined(kept, pieces.area, options, sum);
   } catch (const RefinementFailed& e) {
-    char tolerance[32];
-    std::snprintf(tolerance, sizeof tolerance, "%.4g", sum.merge_tolerance_mm);
+    const std::string tolerance = format_significant(sum.merge_tolerance_mm, 4);
     throw Error(pat.file, "refining the triangulation failed where drawn lines nearly meet (CGAL's check " +
                               std::string(e.what()) + "); a larger --merge-tolerance (now " + tolerance +
                               " mm) merges such points");

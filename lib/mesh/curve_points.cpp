@@ -88,6 +88,7 @@ std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector
   std::vector<Cleaning> out;
   for (const Decision& x : decisions) {
     Seg& s = segs[own[x.end][0]];
+    const Cleaning::Kind reach = end_snap_kind(pos[x.end], pos[s.other(x.end)], x.onto);
     (s.a == x.end ? s.a : s.b) = x.point;
     pos[x.point] = x.onto;
     out.push_back({Cleaning::Kind::Flattened, x.curve, s.line, x.moved});
@@ -96,7 +97,7 @@ std::vector<Cleaning> curve_points_onto_ends(std::vector<Seg>& segs, std::vector
       pos[x.next] = x.next_onto;
     }
     // The end moves onto the curve as the snapping pass would have moved it.
-    if (x.gap > kRoundingMiss * tolerance) out.push_back({Cleaning::Kind::Snapped, s.line, x.curve, x.gap});
+    if (x.gap > kRoundingMiss * tolerance) out.push_back({reach, s.line, x.curve, x.gap});
   }
   return out;
 }

@@ -283,8 +283,9 @@ std::vector<Cleaning> opened_cusps(const std::vector<Seg>& segs, std::vector<Eig
         // judging lines alongside others by where it was drawn would move
         // the line's next points onto the other line (an end drawn 0.1 mm
         // short, the last chord running beside the line).
+        const Cleaning::Kind reach = end_snap_kind(pos[x], pos[segs[s].other(xi)], foot);
         if (open(foot, p, q, Cleaning::Kind::CuspEnd, line, t.line) != Opened::No && pos[x] != foot) {
-          out.push_back({Cleaning::Kind::Snapped, line, t.line, (foot - pos[x]).norm()});
+          out.push_back({reach, line, t.line, (foot - pos[x]).norm()});
           pos[x] = foot, placed[x] = 1;
         }
         break;

@@ -21,6 +21,7 @@ struct Cleaning {
     Merged,     ///< a point merged with a near-coincident one
     Routed,     ///< a line routed through a point it missed by a hair
     Snapped,    ///< a dangling end moved onto the point or line it stopped short of
+    Overshot,   ///< a dangling end run a hair past a line it crosses, moved back onto it
     Alongside,  ///< a line running within the snap tolerance of another, nearly parallel
                 ///< (near-tangent curve ends too), moved onto it
     Joined,     ///< two junctions joined by a segment under twice the merge tolerance made one

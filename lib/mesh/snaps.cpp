@@ -172,14 +172,17 @@ Snaps snaps(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& ra
         }
       }
     }
+    auto end_kind = [&](const Eigen::Vector2d& onto) {
+      return end_snap_kind(p, pos[segs[own[v][0]].other(static_cast<int>(v))], onto);
+    };
     if (best_end >= 0) {
       out.moved[v] = pos[best_end], out.moves[v] = 1;
-      out.move_notes[v] = {Cleaning::Kind::Snapped, v_line[v], v_line[best_end]};
+      out.move_notes[v] = {end_kind(pos[best_end]), v_line[v], v_line[best_end]};
     } else if (best_seg >= 0) {
       const auto& sg = segs[best_seg];
       out.moved[v] = pos[sg.a] + best_t * (pos[sg.b] - pos[sg.a]), out.moves[v] = 1;
       out.splits[best_seg].emplace_back(best_t, static_cast<int>(v));
-      out.move_notes[v] = {dangling ? Cleaning::Kind::Snapped : Cleaning::Kind::Alongside, v_line[v], sg.line};
+      out.move_notes[v] = {dangling ? end_kind(out.moved[v]) : Cleaning::Kind::Alongside, v_line[v], sg.line};
     }
   }
   return out;

@@ -76,6 +76,14 @@ inline Eigen::Vector2d foot_on_segment(const Eigen::Vector2d& x, const Eigen::Ve
 
 inline double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
 
+/// How a dangling end drawn at `end`, its line's previous point `before`,
+/// reaches `onto`: on along its line (Snapped: it stopped short) or back
+/// (Overshot: it ran a hair past what it meets).
+inline Cleaning::Kind end_snap_kind(const Eigen::Vector2d& end, const Eigen::Vector2d& before,
+                                    const Eigen::Vector2d& onto) {
+  return (onto - end).dot(end - before) < 0 ? Cleaning::Kind::Overshot : Cleaning::Kind::Snapped;
+}
+
 /// The segments in a Grid of cells at least twice `reach` (mm): a query
 /// within `reach` of a point finds every segment that near (snaps.cpp).
 Grid segment_grid(const std::vector<Seg>& segs, const std::vector<Eigen::Vector2d>& pos, double reach);

@@ -277,6 +277,32 @@ TEST(CreaseMesh, ExactMeetingsAreNotReportedAsRepairs) {
       << n.summary.cleaned[0];
 }
 
+// A crease end a hair past the line it meets (within the snap distance) is
+// moved back onto it and said to have run past, not to have stopped short;
+// one a hair short is said to stop short. Either way the crease ends on the
+// line: its length is the drawn length to the line.
+TEST(CreaseMesh, EndsRunAHairPastAreNotCalledShort) {
+  auto drawn = [](double m1_end, double m2_end) {
+    return pattern_of({square(0, 0, 100, "sheet"), line({{50, 0}, {50, 100}}, LineKind::Valley, 90, "v1"),
+                       line({{0, 30}, {m1_end, 30}}, LineKind::Mountain, -90, "m1"),
+                       line({{0, 70}, {m2_end, 70}}, LineKind::Mountain, -90, "m2")});
+  };
+  auto m = checked_mesh(drawn(50.05, 49.95), {}, "both");
+  ASSERT_EQ(m.summary.cleaned.size(), 2u);
+  EXPECT_EQ(m.summary.cleaned[0],
+            "1 dangling end(s) snapped onto the line they stopped short of (at most 0.05 mm): m2 onto v1");
+  EXPECT_EQ(m.summary.cleaned[1],
+            "1 dangling end(s) run a hair past a line, moved back onto it (at most 0.05 mm): m1 onto v1");
+  EXPECT_NEAR(m.summary.of(LineKind::Mountain).length_mm, 100, 1e-9);
+  auto past = checked_mesh(drawn(50.1, 50.02), {}, "past");
+  ASSERT_EQ(past.summary.cleaned.size(), 1u);
+  EXPECT_EQ(past.summary.cleaned[0].rfind(
+                "2 dangling end(s) run a hair past a line, moved back onto it (at most 0.1 mm)", 0),
+            0u)
+      << past.summary.cleaned[0];
+  EXPECT_NEAR(past.summary.of(LineKind::Mountain).length_mm, 100, 1e-9);
+}
+
 TEST(CreaseMesh, CutsOpenTheSheet) {
   // A slit inside the sheet and a cut from edge to edge.
   auto p = pattern_of({square(0, 0, 100, "sheet"), line({{20, 20}, {50, 60}, {80, 20}}, LineKind::Cut, 0, "slit"),

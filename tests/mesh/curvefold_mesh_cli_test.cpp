@@ -552,8 +552,11 @@ TEST(CurvefoldMesh, ACurveEndingTangentPartWayAlongALineIsOpened) {
             std::string::npos,
         moves)
         << on.err;
-    if (end_x != 100)
+    // The curve comes from x = 160: ending at x < 100 it ran past the valley.
+    if (end_x > 100)
       EXPECT_NE(on.err.find("snapped onto the line they stopped short of (at most "), std::string::npos) << on.err;
+    if (end_x < 100)
+      EXPECT_NE(on.err.find("run a hair past a line, moved back onto it (at most "), std::string::npos) << on.err;
     if (end_x != 100) EXPECT_NE(on.err.find(" mm): curve onto valley"), std::string::npos) << on.err;
     EXPECT_EQ(on.err.find("alongside"), std::string::npos) << on.err;
     const auto m = cf::io::read_fold(on.dir / "mesh.fold"), raw = cf::io::read_fold(off.dir / "mesh.fold");
