@@ -12,6 +12,7 @@ add_library(cf_fold STATIC
   fold_run.cpp
   fold_schedule.cpp
   drawn_vertices.cpp
+  line_sets.cpp
   free_drive.cpp
   unit_motions.cpp
   step_predictor.cpp

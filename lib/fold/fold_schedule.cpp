@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "fold/free_drive.h"
+#include "fold/line_sets.h"
 #include "util/error.h"
 #include "util/number_format.h"
 #include "util/resource_limit.h"
@@ -43,6 +44,60 @@ std::vector<bool> longest_lines(const std::vector<CreaseLine>& lines, bool by_cu
   return d;
 }
 
+// drive "auto": every curved line, the longest straight one, and in every
+// linked set of lines (line_sets.h) that has none of those the longest line
+// of the set (ties within kLongestTie drive together, 0° targets never): a
+// driver folds only the lines its rigid fold reaches, so a ring or pleat
+// linked to no driver would otherwise be left to its spring, which bending
+// far outweighs (two disjoint rings: the undriven one stayed near flat).
+// With why, the reason per line.
+std::vector<bool> auto_lines(const std::vector<CreaseLine>& lines, const std::vector<int>& set_of,
+                             std::vector<std::string>* why) {
+  std::vector<bool> d = longest_lines(lines, true);
+  const int num_sets = lines.empty() ? 0 : *std::max_element(set_of.begin(), set_of.end()) + 1;
+  std::vector<int> driver(static_cast<size_t>(num_sets), -1);  // per set: a driving line
+  std::vector<int> size(static_cast<size_t>(num_sets), 0);
+  std::vector<double> longest(static_cast<size_t>(num_sets), 0);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const size_t s = static_cast<size_t>(set_of[i]);
+    ++size[s];
+    if (d[i] && driver[s] < 0) driver[s] = static_cast<int>(i);
+    if (lines[i].target_deg != 0) longest[s] = std::max(longest[s], lines[i].length_mm);
+  }
+  std::vector<bool> by_set(lines.size(), false);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const size_t s = static_cast<size_t>(set_of[i]);
+    by_set[i] = driver[s] < 0 && longest[s] > 0 && lines[i].target_deg != 0 &&
+                lines[i].length_mm >= longest[s] * (1 - kLongestTie);
+  }
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (by_set[i]) {
+      d[i] = true;
+      const size_t s = static_cast<size_t>(set_of[i]);
+      if (driver[s] < 0) driver[s] = static_cast<int>(i);
+    }
+  if (!why) return d;
+  why->assign(lines.size(), "");
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const size_t s = static_cast<size_t>(set_of[i]);
+    const std::string set =
+        size[s] == 1 ? "it is linked to no other line" : "its linked set of " + std::to_string(size[s]) + " lines";
+    if (lines[i].curved)
+      (*why)[i] = "driving: curved (its angle is not tied to its neighbours')";
+    else if (by_set[i])
+      (*why)[i] = size[s] == 1 ? "driving: it is linked to no other line through a vertex inside the sheet"
+                               : "driving: the longest line of " + set + ", which no other driving line reaches";
+    else if (d[i])
+      (*why)[i] = "driving: the longest straight line";
+    else if (driver[s] >= 0)
+      (*why)[i] = "spring: straight, in " + set + " with the driving line " +
+                  lines[static_cast<size_t>(driver[s])].id + " (linked lines fold as one mechanism)";
+    else
+      (*why)[i] = "spring: every line of " + set + " has a 0° target";
+  }
+  return d;
+}
+
 // Refuses a choice of driving lines that all have a 0° target: nothing
 // would fold, and the proportional schedule would divide by 0.
 void check_drive_targets(const FoldMesh& mesh, const std::vector<CreaseLine>& lines, const std::vector<bool>& d) {
@@ -61,16 +116,18 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
                                 const std::string& drive, std::vector<std::string>* why) {
   std::vector<bool> d(lines.size(), false);
   if (why) why->clear();
-  if (drive == "free") {
-    DriveChoice c = free_drive(mesh, lines, longest_lines(lines, true));
-    if (why) *why = std::move(c.why);
-    check_drive_targets(mesh, lines, c.driving);
-    return c.driving;
-  }
-  if (drive == "all") {
+  if (drive == "free" || drive == "auto") {
+    const std::vector<int> set_of = linked_line_sets(mesh, lines);
+    d = auto_lines(lines, set_of, drive == "auto" ? why : nullptr);
+    if (drive == "free") {
+      DriveChoice c = free_drive(mesh, lines, d, set_of);
+      if (why) *why = std::move(c.why);
+      d = std::move(c.driving);
+    }
+  } else if (drive == "all") {
     d.assign(lines.size(), true);
-  } else if (drive == "longest" || drive == "auto") {
-    d = longest_lines(lines, drive == "auto");
+  } else if (drive == "longest") {
+    d = longest_lines(lines, false);
   } else {
     size_t start = 0;
     while (start <= drive.size()) {

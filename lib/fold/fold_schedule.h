@@ -13,9 +13,9 @@
 
 namespace cf::fold {
 
-/// Per line: does it drive, from FoldOptions::drive. With why, drive "free"
-/// also fills it per line with the reason it drives or not (free_drive.h);
-/// the other choices leave it empty. Throws cf::Error (naming the mesh) for
+/// Per line: does it drive, from FoldOptions::drive. With why, drive "auto"
+/// and "free" also fill it per line with the reason it drives or not
+/// (free_drive.h); the other choices leave it empty. Throws cf::Error (naming the mesh) for
 /// unknown ids or a list that names no line.
 std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
                                 const std::string& drive, std::vector<std::string>* why = nullptr);

@@ -19,7 +19,7 @@ std::string place(const FoldMesh& mesh, const DrawnVertex& d) {
 }  // namespace
 
 DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
-                       const std::vector<bool>& candidates) {
+                       const std::vector<bool>& candidates, const std::vector<int>& set_of) {
   const std::vector<DrawnVertex> vertices = drawn_vertices(mesh, lines);
   // Per line: (index into vertices, its edges there).
   std::vector<std::vector<std::pair<size_t, int>>> meets(lines.size());
@@ -33,8 +33,9 @@ DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& line
 
   DriveChoice c{std::vector<bool>(lines.size(), false),
                 std::vector<std::string>(lines.size(),
-                                         "spring: not a candidate (only curved lines and the longest "
-                                         "straight one drive, as with auto)")};
+                                         "spring: not a candidate (auto drives only curved lines, the "
+                                         "longest straight one and the longest line of each linked set "
+                                         "without those)")};
   std::vector<int> driving_at(vertices.size(), 0);
   const auto drive = [&](size_t l) {
     c.driving[l] = true;
@@ -47,14 +48,24 @@ DriveChoice free_drive(const FoldMesh& mesh, const std::vector<CreaseLine>& line
       if (driving_at[m.first] + m.second > vertices[m.first].free_creases()) return &m;
     return nullptr;
   };
-  if (!order.empty() &&
-      std::all_of(order.begin(), order.end(), [&](size_t l) { return blocked_at(l) != nullptr; })) {
-    const size_t l = order.front();
+  // Per linked set, its candidates longest first; a set whose every
+  // candidate is blocked alone gets its longest. Sets share no drawn vertex,
+  // so one set's choice does not block another's.
+  std::vector<std::vector<size_t>> by_set;
+  for (const size_t l : order) {
+    const size_t s = static_cast<size_t>(set_of[l]);
+    if (by_set.size() <= s) by_set.resize(s + 1);
+    by_set[s].push_back(l);
+  }
+  for (const std::vector<size_t>& set : by_set) {
+    if (set.empty() || !std::all_of(set.begin(), set.end(), [&](size_t l) { return blocked_at(l) != nullptr; }))
+      continue;
+    const size_t l = set.front();
     const DrawnVertex& d = vertices[blocked_at(l)->first];
     drive(l);
     c.why[l] = "driving although it over-constrains the drawn vertex " + place(mesh, d) + ", of degree " +
                std::to_string(d.degree) +
-               ": every candidate over-constrains some drawn vertex alone, and it is the "
+               ": every candidate of its linked set over-constrains some drawn vertex alone, and it is the "
                "longest";
   }
   for (const size_t l : order) {

@@ -9,6 +9,7 @@ cf_add_module_test(fold
   fold_hold_test.cpp
   fold_branch_test.cpp
   fold_drive_free_test.cpp
+  fold_drive_sets_test.cpp
   fold_outcome_test.cpp
   fold_edge_chain_drive_test.cpp
   compound_path_lines_test.cpp)
