@@ -153,6 +153,36 @@ TEST(DriveFree, WhenEveryLineOverConstrainsAVertexAloneTheLongestDrivesAndSaysSo
       << by_id["short"]["drive_reason"];
 }
 
+// Two such crosses apart from each other, in two linked sets: no driver of
+// one reaches the other, so in each the longest line drives although it
+// over-constrains its crossing (before, only the longer cross got a driver
+// and the other was left to springs).
+const char* kTwoCrosses = R"(<?xml version="1.0" encoding="UTF-8"?>
+<svg xmlns="http://www.w3.org/2000/svg" width="200mm" height="100mm" viewBox="0 0 200 100">
+  <g fill="none" stroke-width="0.5">
+    <rect x="0" y="0" width="200" height="100" stroke="#000000"/>
+    <line id="a-long" x1="0" y1="30" x2="90" y2="30" stroke="#0000ff"/>
+    <line id="a-short" x1="45" y1="0" x2="45" y2="60" stroke="#ff0000"/>
+    <line id="b-long" x1="120" y1="70" x2="200" y2="70" stroke="#0000ff"/>
+    <line id="b-short" x1="160" y1="40" x2="160" y2="100" stroke="#ff0000"/>
+  </g>
+</svg>
+)";
+
+TEST(DriveFree, EveryLinkedSetGetsItsLongestLineWhenEachOverConstrainsAlone) {
+  if (!tools_built()) GTEST_SKIP() << "curvefold-mesh or curvefold-fold is not built";
+  const Chosen c = choose_drawn("two-crosses", kTwoCrosses);
+  std::map<std::string, nlohmann::json> by_id;
+  for (const auto& l : c.report["model"]["lines"]) by_id[l["id"].get<std::string>()] = l;
+  ASSERT_EQ(by_id.size(), 4u);
+  for (const char* id : {"a-long", "b-long"}) {
+    EXPECT_TRUE(by_id[id]["driving"].get<bool>()) << id;
+    EXPECT_NE(by_id[id]["drive_reason"].get<std::string>().find("although it over-constrains"), std::string::npos)
+        << by_id[id]["drive_reason"];
+  }
+  for (const char* id : {"a-short", "b-short"}) EXPECT_FALSE(by_id[id]["driving"].get<bool>()) << id;
+}
+
 class FreePattern : public ::testing::TestWithParam<const char*> {};
 
 // No drawn vertex gets more driving creases than its degree minus 3, except
