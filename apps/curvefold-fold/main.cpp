@@ -33,7 +33,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI::Option* drive_opt =
       app.add_option("--drive", o.drive,
-                     "crease lines that drive: auto (every curved line and the longest straight one), all, "
+                     "crease lines that drive: auto (every curved line, the longest straight one, and the "
+                     "longest line of every set of lines linked through vertices inside the sheet that has "
+                     "neither), all, "
                      "longest, free (auto's lines, longest first, each unless it would give a drawn vertex "
                      "inside the sheet more driving creases than a rigid fold of it leaves free, its degree "
                      "minus 3; report.json says why per line), or source ids separated by commas")

@@ -47,6 +47,18 @@ Chosen choose_drawn(const std::string& name, const char* svg_text) {
   return choose_free(dir / (name + ".svg"), dir);
 }
 
+std::map<std::string, nlohmann::json> lines_by_id(const Chosen& c) {
+  std::map<std::string, nlohmann::json> by_id;
+  for (const auto& l : c.report["model"]["lines"]) by_id[l["id"].get<std::string>()] = l;
+  return by_id;
+}
+
+// Does the report name the line as driving although it over-constrains a vertex?
+bool forced(const nlohmann::json& line) {
+  return line["driving"].get<bool>() &&
+         line["drive_reason"].get<std::string>().find("although it over-constrains") != std::string::npos;
+}
+
 struct VertexCount {
   int degree = 0, driving = 0, forced = 0;  // forced: driving creases of a line chosen although over-constraining
   bool outline = false;
@@ -138,48 +150,36 @@ const char* kCross = R"(<?xml version="1.0" encoding="UTF-8"?>
 </svg>
 )";
 
-TEST(DriveFree, WhenEveryLineOverConstrainsAVertexAloneTheLongestDrivesAndSaysSo) {
-  if (!tools_built()) GTEST_SKIP() << "curvefold-mesh or curvefold-fold is not built";
-  const Chosen c = choose_drawn("cross", kCross);
-  std::map<std::string, nlohmann::json> by_id;
-  for (const auto& l : c.report["model"]["lines"]) by_id[l["id"].get<std::string>()] = l;
-  ASSERT_EQ(by_id.size(), 2u);
-  EXPECT_TRUE(by_id["long"]["driving"].get<bool>());
-  EXPECT_NE(by_id["long"]["drive_reason"].get<std::string>().find("although it over-constrains"),
-            std::string::npos)
-      << by_id["long"]["drive_reason"];
-  EXPECT_FALSE(by_id["short"]["driving"].get<bool>());
-  EXPECT_NE(by_id["short"]["drive_reason"].get<std::string>().find("spring: not a candidate"), std::string::npos)
-      << by_id["short"]["drive_reason"];
-}
-
-// Two such crosses apart from each other, in two linked sets: no driver of
+// And two such crosses apart from each other, in two linked sets: no driver of
 // one reaches the other, so in each the longest line drives although it
 // over-constrains its crossing (before, only the longer cross got a driver
 // and the other was left to springs).
 const char* kTwoCrosses = R"(<?xml version="1.0" encoding="UTF-8"?>
 <svg xmlns="http://www.w3.org/2000/svg" width="200mm" height="100mm" viewBox="0 0 200 100">
   <g fill="none" stroke-width="0.5">
-    <rect x="0" y="0" width="200" height="100" stroke="#000000"/>
     <line id="a-long" x1="0" y1="30" x2="90" y2="30" stroke="#0000ff"/>
     <line id="a-short" x1="45" y1="0" x2="45" y2="60" stroke="#ff0000"/>
     <line id="b-long" x1="120" y1="70" x2="200" y2="70" stroke="#0000ff"/>
     <line id="b-short" x1="160" y1="40" x2="160" y2="100" stroke="#ff0000"/>
+    <rect x="0" y="0" width="200" height="100" stroke="#000000"/>
   </g>
 </svg>
 )";
 
-TEST(DriveFree, EveryLinkedSetGetsItsLongestLineWhenEachOverConstrainsAlone) {
+TEST(DriveFree, WhenEveryLineOverConstrainsAVertexAloneTheLongestOfEachLinkedSetDrivesAndSaysSo) {
   if (!tools_built()) GTEST_SKIP() << "curvefold-mesh or curvefold-fold is not built";
-  const Chosen c = choose_drawn("two-crosses", kTwoCrosses);
-  std::map<std::string, nlohmann::json> by_id;
-  for (const auto& l : c.report["model"]["lines"]) by_id[l["id"].get<std::string>()] = l;
+  const Chosen c = choose_drawn("cross", kCross);
+  std::map<std::string, nlohmann::json> by_id = lines_by_id(c);
+  ASSERT_EQ(by_id.size(), 2u);
+  EXPECT_TRUE(forced(by_id["long"])) << by_id["long"]["drive_reason"];
+  EXPECT_FALSE(by_id["short"]["driving"].get<bool>());
+  EXPECT_NE(by_id["short"]["drive_reason"].get<std::string>().find("spring: not a candidate"), std::string::npos)
+      << by_id["short"]["drive_reason"];
+  const Chosen two = choose_drawn("two-crosses", kTwoCrosses);
+  by_id = lines_by_id(two);
   ASSERT_EQ(by_id.size(), 4u);
-  for (const char* id : {"a-long", "b-long"}) {
-    EXPECT_TRUE(by_id[id]["driving"].get<bool>()) << id;
-    EXPECT_NE(by_id[id]["drive_reason"].get<std::string>().find("although it over-constrains"), std::string::npos)
-        << by_id[id]["drive_reason"];
-  }
+  for (const char* id : {"a-long", "b-long"})
+    EXPECT_TRUE(forced(by_id[id])) << id << ": " << by_id[id]["drive_reason"];
   for (const char* id : {"a-short", "b-short"}) EXPECT_FALSE(by_id[id]["driving"].get<bool>()) << id;
 }
 
