@@ -5,9 +5,12 @@
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <optional>
+#include <utility>
 
 #include "io/json.h"
 #include "util/error.h"
+#include "util/text.h"
 
 namespace cf::fold {
 namespace {
@@ -114,11 +117,90 @@ std::vector<CreaseLine> chain_lines(const FoldMesh& mesh) {
   return lines;
 }
 
+// "<line> #12" → ("<line> #", 12); any other id → none.
+std::optional<std::pair<std::string, int>> numbered(const std::string& id) {
+  const size_t hash = id.find("> #");
+  if (id.empty() || id.front() != '<' || hash == std::string::npos) return std::nullopt;
+  const std::string digits = id.substr(hash + 3);
+  if (digits.empty() || digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return std::nullopt;
+  return std::pair{id.substr(0, hash + 3), std::stoi(digits)};
+}
+
+// The name of lines joined end to end: "<line> #201-300" when all are
+// unnamed elements of one tag, else "first to last (k joined)".
+std::string joined_name(const std::vector<const CreaseLine*>& parts) {
+  std::optional<std::string> tag;
+  std::vector<int> numbers;
+  for (const CreaseLine* l : parts) {
+    const auto n = numbered(l->id);
+    if (!n || (tag && *tag != n->first)) break;
+    tag = n->first, numbers.push_back(n->second);
+  }
+  if (numbers.size() == parts.size()) return *tag + index_ranges(numbers, ",");
+  return parts.front()->id + " to " + parts.back()->id + " (" + std::to_string(parts.size()) + " joined)";
+}
+
+// Lines drawn in pieces end to end (drawing programs export a polyline as
+// one <line> per segment: Illustrator's CircularPleat rings, 100 each) are
+// one line: where exactly two crease edges (M, V or U) meet at a vertex,
+// from two lines of the same target, turning there by at most 90° (a
+// square's corner; a sharper meeting is a corner or a cusp of two lines).
+// Read piece by piece each curve was many short straight lines, of which
+// --drive auto drove the longest alone. The mesh is as drawn.
+std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLine> lines) {
+  std::vector<int> line_of_edge(static_cast<size_t>(mesh.E.rows()), -1);
+  for (size_t l = 0; l < lines.size(); ++l)
+    for (int e : lines[l].edges) line_of_edge[static_cast<size_t>(e)] = static_cast<int>(l);
+  std::vector<std::vector<int>> at(static_cast<size_t>(mesh.V.rows()));
+  for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
+    const EdgeRole r = mesh.role[static_cast<size_t>(e)];
+    if (r != EdgeRole::kDriven && r != EdgeRole::kFreeHinge) continue;
+    for (int k = 0; k < 2; ++k) at[static_cast<size_t>(mesh.E(e, k))].push_back(static_cast<int>(e));
+  }
+  std::vector<int> parent(lines.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  bool any = false;
+  for (size_t v = 0; v < at.size(); ++v) {
+    if (at[v].size() != 2) continue;
+    const int e0 = at[v][0], e1 = at[v][1];
+    const int l0 = line_of_edge[static_cast<size_t>(e0)], l1 = line_of_edge[static_cast<size_t>(e1)];
+    if (l0 < 0 || l1 < 0 || l0 == l1 || mesh.target_deg(e0) != mesh.target_deg(e1)) continue;
+    auto away = [&](int e) {
+      const int o = mesh.E(e, 0) == static_cast<int>(v) ? mesh.E(e, 1) : mesh.E(e, 0);
+      return Eigen::Vector2d((mesh.flat.row(o) - mesh.flat.row(static_cast<Eigen::Index>(v))).transpose())
+          .normalized();
+    };
+    if (away(e0).dot(away(e1)) > 1e-9) continue;
+    const int a = find_root(parent, l0), b = find_root(parent, l1);
+    if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b), any = true;
+  }
+  if (!any) return lines;
+  std::map<int, std::vector<const CreaseLine*>> parts;
+  for (size_t l = 0; l < lines.size(); ++l) parts[find_root(parent, static_cast<int>(l))].push_back(&lines[l]);
+  std::vector<CreaseLine> out;
+  for (size_t l = 0; l < lines.size(); ++l) {
+    if (find_root(parent, static_cast<int>(l)) != static_cast<int>(l)) continue;
+    const std::vector<const CreaseLine*>& group = parts[static_cast<int>(l)];
+    if (group.size() == 1) {
+      out.push_back(lines[l]);
+      continue;
+    }
+    CreaseLine joined;
+    joined.id = joined.element = joined_name(group);
+    for (const CreaseLine* p : group) joined.edges.insert(joined.edges.end(), p->edges.begin(), p->edges.end());
+    std::sort(joined.edges.begin(), joined.edges.end());
+    out.push_back(std::move(joined));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<CreaseLine> crease_lines(const FoldMesh& mesh) {
   std::vector<CreaseLine> lines = source_lines(mesh);
-  if (lines.empty()) lines = chain_lines(mesh);
+  lines = lines.empty() ? chain_lines(mesh) : joined_pieces(mesh, std::move(lines));
   for (CreaseLine& l : lines) {
     double longest = -1;
     // Per vertex of the line, the unit directions of its edges away from it.

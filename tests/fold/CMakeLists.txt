@@ -12,7 +12,8 @@ cf_add_module_test(fold
   fold_drive_sets_test.cpp
   fold_outcome_test.cpp
   fold_edge_chain_drive_test.cpp
-  compound_path_lines_test.cpp)
+  compound_path_lines_test.cpp
+  joined_pieces_test.cpp)
 # fold_run_test runs curvefold-fold and reads its report.json; fold_corpus_test
 # meshes drawn patterns with curvefold-mesh first.
 target_link_libraries(fold_tests PRIVATE nlohmann_json::nlohmann_json)
