@@ -56,11 +56,21 @@ bool EdgeCaps::wrong_way(size_t i, double angle_deg) const {
 bool EdgeCaps::add(const std::vector<double>& angles) {
   bool added = false;
   for (size_t i = 0; i < m_units.creases.size(); ++i) {
-    if (!m_capped[i] && !m_units.creases[i].rigid && std::abs(angles[i]) > m_edge_limit_deg + kCapTolerance)
-      m_capped[i] = added = true;
+    if (!m_capped[i] && past_limit(i, angles[i])) m_capped[i] = added = true;
     if (!m_flat_held[i] && wrong_way(i, angles[i])) m_flat_held[i] = added = true;
   }
   return added;
+}
+
+bool EdgeCaps::settled(const std::vector<double>& angles) const {
+  for (size_t i = 0; i < m_units.creases.size(); ++i)
+    if ((!m_capped[i] && past_limit(i, angles[i])) || (!m_flat_held[i] && wrong_way(i, angles[i]))) return false;
+  return true;
+}
+
+// Whether units.creases[i], a hinge or spring, is more than kCapTolerance past the edge limit at `angle_deg`.
+bool EdgeCaps::past_limit(size_t i, double angle_deg) const {
+  return !m_units.creases[i].rigid && std::abs(angle_deg) > m_edge_limit_deg + kCapTolerance;
 }
 
 }  // namespace cf::fold

@@ -25,6 +25,8 @@ class EdgeCaps {
   void start(const std::vector<double>& angles);
   /// Adds the holds `angles` (after a solve) call for; returns whether any was added.
   bool add(const std::vector<double>& angles);
+  /// Whether `angles` call for no hold beyond those held (add would add none).
+  bool settled(const std::vector<double>& angles) const;
 
   /// units.creases[i] is held at ±edge limit by a hinge as stiff as stretch.
   bool capped(size_t i) const { return m_capped[i]; }
@@ -33,6 +35,7 @@ class EdgeCaps {
 
  private:
   bool wrong_way(size_t i, double angle_deg) const;
+  bool past_limit(size_t i, double angle_deg) const;
 
   const CreaseUnits& m_units;
   double m_edge_limit_deg;

@@ -207,10 +207,21 @@ struct FoldSequence::Impl {
       hold_budget -= std::max(1, solves.iterations() - before_round);
       ++r.hold_rounds;
     }
+    // Converged means the whole step: its last solve stopped on its rule and
+    // a further round would change nothing (every tracked line's mean within
+    // 0.01°, no edge to cap or hold). A step whose rounds ran out of budget
+    // or rounds first is not converged, whatever its last solve did.
+    const std::vector<double> angles = measured_angles();
+    const std::vector<LineFigures> figures = line_figures(mesh, units, lines, angles, scheduled);
+    const bool caps_settled = caps.settled(angles), hold_settled = hold.settled(figures);
+    if (options.trace && r.converged && !(caps_settled && hold_settled))
+      options.trace("step " + std::to_string(step) + ": the last solve converged, but " +
+                    (hold_settled ? "an edge passed its cap or flat" : "a driving line's mean is off its schedule") +
+                    " when the hold rounds ran out: not converged");
+    r.converged = r.converged && caps_settled && hold_settled;
     // The last round's raises are judged too: a line backed off here starts the next step where it started this
     // one.
-    hold.end_rounds(solver, r.hold_rounds > 0 ? line_figures(mesh, units, lines, measured_angles(), scheduled)
-                                              : std::vector<LineFigures>());
+    hold.end_rounds(solver, r.hold_rounds > 0 ? figures : std::vector<LineFigures>());
   }
 };
 

@@ -202,7 +202,10 @@ bool MeanHold::over_trigger(double peak, size_t l, double sched) const {
 // The offsets a line's hinges can aim at: |schedule| + offset within [0,
 // m_aim_limit] (see m_aim_limit).
 double MeanHold::bounded_offset(double offset, double scheduled_deg, size_t l) const {
-  return std::clamp(offset, -std::abs(scheduled_deg), std::max(0.0, m_aim_limit[l] - std::abs(scheduled_deg)));
+  return bounded_offset(offset, scheduled_deg, m_aim_limit[l]);
+}
+double MeanHold::bounded_offset(double offset, double scheduled_deg, double aim_limit) {
+  return std::clamp(offset, -std::abs(scheduled_deg), std::max(0.0, aim_limit - std::abs(scheduled_deg)));
 }
 
 // Per driving line: the largest aim, kAimReach past its measured mean in
@@ -216,11 +219,46 @@ double MeanHold::bounded_offset(double offset, double scheduled_deg, size_t l) c
 // alone, its mountain half went over to a valley).
 void MeanHold::set_aim_limits(const std::vector<LineFigures>& figures) {
   m_aim_limit.assign(m_lines.size(), 180.0);
+  for (size_t l = 0; l < m_lines.size(); ++l) m_aim_limit[l] = aim_limit(figures[l]);
+}
+
+// The largest aim of a line measured at `f` (set_aim_limits).
+double MeanHold::aim_limit(const LineFigures& f) {
+  const double s = f.scheduled_deg;
+  const double reached = s == 0 ? 0 : std::max(0.0, (s < 0 ? -1 : 1) * f.mean_deg);
+  return std::min(180.0, reached + kAimReach);
+}
+
+// The offset a hold round gives driving line l, measured at `f`, under aim
+// limit `limit`: its offset moved by the shortfall over the gain the last
+// round measured (1 at the first, kept in [0.2, 1]), within the bounds.
+double MeanHold::raised_offset(size_t l, const LineFigures& f, double limit) const {
+  const double s = f.scheduled_deg, m = f.mean_deg;
+  const double sign = s < 0 ? -1 : 1, short_by = sign * (s - m);
+  double gain = 1;
+  const double d_offset = m_offset[l] - m_prev_offset[l];
+  if (std::isfinite(m_prev_mean[l]) && std::abs(d_offset) > 1e-9)
+    gain = std::clamp(sign * (m - m_prev_mean[l]) / d_offset, 0.2, 1.0);
+  const double raised = m_offset[l] + short_by / gain;
+  return std::min(bounded_offset(raised, s, limit), m_catch_limit[l]);
+}
+
+// Whether a hold round at `figures` would move no offset: every driving
+// line the hold tracks and has not backed off is within kMeanTolerance of
+// its schedule, or its offset sits at its bound.
+bool MeanHold::settled(const std::vector<LineFigures>& figures) const {
+  if (!tracks_mean()) return true;
   for (size_t l = 0; l < m_lines.size(); ++l) {
+    if (!m_line_driving[l] || m_backed_off[l]) continue;
     const double s = figures[l].scheduled_deg;
-    const double reached = s == 0 ? 0 : std::max(0.0, (s < 0 ? -1 : 1) * figures[l].mean_deg);
-    m_aim_limit[l] = std::min(180.0, reached + kAimReach);
+    if (s == 0) {
+      if (m_offset[l] != 0) return false;
+      continue;
+    }
+    if (std::abs(s - figures[l].mean_deg) <= kMeanTolerance) continue;
+    if (raised_offset(l, figures[l], aim_limit(figures[l])) != m_offset[l]) return false;
   }
+  return true;
 }
 
 // Mean hold, one round: every driving line whose length-weighted mean is
@@ -252,13 +290,9 @@ bool MeanHold::hold_means(const primo::PrimoSolver& solver, const std::vector<Li
     }
     const double sign = s < 0 ? -1 : 1, short_by = sign * (s - m);
     if (std::abs(short_by) <= kMeanTolerance) continue;
-    double gain = 1;
-    const double d_offset = m_offset[l] - m_prev_offset[l];
-    if (std::isfinite(m_prev_mean[l]) && std::abs(d_offset) > 1e-9)
-      gain = std::clamp(sign * (m - m_prev_mean[l]) / d_offset, 0.2, 1.0);
+    const double next = raised_offset(l, figures[l], m_aim_limit[l]);
     m_prev_offset[l] = m_offset[l];
     m_prev_mean[l] = m;
-    const double next = std::min(bounded_offset(m_offset[l] + short_by / gain, s, l), m_catch_limit[l]);
     // Judged after the round: only a raise (a pull beyond the last aim) can be backed off.
     if (std::abs(next) > std::abs(m_offset[l]) && backs_off()) m_prev_stretch[l] = hold_stretch(X, l).first;
     moved = moved || next != m_offset[l];

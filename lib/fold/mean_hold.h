@@ -55,6 +55,11 @@ class MeanHold {
   /// of lines off their schedule. Returns whether an offset moved (the step
   /// is then re-posed and re-solved).
   bool round(int round, const primo::PrimoSolver& solver, const std::vector<LineFigures>& figures);
+  /// Whether a round at `figures` (the lines in the state the step's last
+  /// solve left) would move no offset: every driving line the hold tracks and
+  /// has not backed off is within 0.01° of its schedule or at its bound. A
+  /// step is converged only if this holds.
+  bool settled(const std::vector<LineFigures>& figures) const;
   /// After the rounds: keeps the offsets the step was last solved with, then
   /// judges the last round's raises against `figures` (empty when no round
   /// was solved: nothing to judge).
@@ -74,6 +79,9 @@ class MeanHold {
   bool strained(double peak, size_t l, double sched, double fraction) const;
   bool over_trigger(double peak, size_t l, double sched) const;
   double bounded_offset(double offset, double scheduled_deg, size_t l) const;
+  static double bounded_offset(double offset, double scheduled_deg, double aim_limit);
+  static double aim_limit(const LineFigures& f);
+  double raised_offset(size_t l, const LineFigures& f, double limit) const;
   void set_aim_limits(const std::vector<LineFigures>& figures);
   bool hold_means(const primo::PrimoSolver& solver, const std::vector<LineFigures>& figures);
   bool back_off(const primo::PrimoSolver& solver, const std::vector<LineFigures>& figures);

@@ -11,6 +11,7 @@ cf_add_module_test(fold
   fold_drive_free_test.cpp
   fold_outcome_test.cpp
   fold_edge_chain_drive_test.cpp
+  fold_converged_test.cpp
   compound_path_lines_test.cpp)
 # fold_run_test runs curvefold-fold and reads its report.json; fold_corpus_test
 # meshes drawn patterns with curvefold-mesh first.

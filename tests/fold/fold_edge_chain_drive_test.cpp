@@ -5,12 +5,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "drawn_fold.h"
+#include "quarter_circle_fold.h"
 #include "test_dir.h"
 #include "util/atomic_file.h"
 
@@ -19,27 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A 60 mm square whose quarter circle valley (R 40 mm about the corner (0, 0),
-// `n` edges, 150°) runs from the bottom edge to the left edge.
-std::string quarter_circle_fold(int n) {
-  std::ostringstream v;
-  v << std::setprecision(17) << "[0,0],[40,0],[60,0],[60,60],[0,60],[0,40]";
-  for (int k = 1; k < n; ++k) {
-    const double t = std::numbers::pi / 2 * k / n;
-    v << ",[" << 40 * std::cos(t) << "," << 40 * std::sin(t) << "]";
-  }
-  std::string e = "[0,1],[1,2],[2,3],[3,4],[4,5],[5,0]", a = "\"B\",\"B\",\"B\",\"B\",\"B\",\"B\"",
-              f = "0,0,0,0,0,0";
-  for (int k = 0; k < n; ++k) {
-    const int p = k == 0 ? 1 : 5 + k, q = k == n - 1 ? 5 : 6 + k;
-    e += ",[" + std::to_string(p) + "," + std::to_string(q) + "]";
-    a += ",\"V\"";
-    f += ",150";
-  }
-  return "{\"file_spec\":1.1,\"frame_classes\":[\"creasePattern\"],\"frame_unit\":\"mm\",\"vertices_coords\":[" +
-         v.str() + "],\"edges_vertices\":[" + e + "],\"edges_assignment\":[" + a + "],\"edges_foldAngle\":[" + f +
-         "]}";
-}
+using cf::test::quarter_circle_fold;
 
 TEST(FoldEdgeChainDrive, ACurveSavedAsFoldEdgesDrivesAsOneCurvedLine) {
   for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
@@ -57,9 +36,10 @@ TEST(FoldEdgeChainDrive, ACurveSavedAsFoldEdgesDrivesAsOneCurvedLine) {
   EXPECT_EQ(lines[0]["edges"].get<int>() >= 20, true);
   EXPECT_TRUE(lines[0]["driving"].get<bool>());
   EXPECT_NEAR(lines[0]["length_mm"].get<double>(), 2 * 20 * 40 * std::sin(std::numbers::pi / 80), 1e-6);
-  // Driven, its mean follows the schedule (measured 6.014° of 6°; the README
-  // promises 0.01° on a converged step, this one is 0.014° off), and every
-  // edge of it folds the valley way. As springs its edges lagged.
+  // Driven, its mean follows the schedule (measured 6.014° of 6°: the step's
+  // hold rounds ran out of budget, so it is reported unconverged,
+  // FoldConverged), and every edge of it folds the valley way. As springs its
+  // edges lagged.
   const nlohmann::json& last = r["steps"].back();
   ASSERT_EQ(last["angle_deg"], 6);
   EXPECT_NEAR(last["lines"][0]["mean_deg"].get<double>(), last["lines"][0]["scheduled_deg"].get<double>(), 0.05);

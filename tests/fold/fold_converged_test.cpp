@@ -1,0 +1,54 @@
+// A step reported converged is converged as a whole: its driving lines'
+// means are within 0.01° of the schedule (the top README's promise for
+// --drive-hold mean). Before, report.json's `converged` was only the last
+// solver call's flag: on the FOLD quarter circle below, step 2 (6°) used 50 of
+// its 60 iterations on the predicted solve, its one hold round converged on
+// the rest, and the step was reported converged with its mean at 6.0142°.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "drawn_fold.h"
+#include "quarter_circle_fold.h"
+#include "test_dir.h"
+#include "util/atomic_file.h"
+
+namespace cf::fold {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(FoldConverged, EveryStepReportedConvergedHasItsDrivingMeanWithinAHundredthOfADegree) {
+  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
+    if (!fs::exists(fs::path(CF_BIN_DIR) / tool)) GTEST_SKIP() << tool << " is not built";
+  const fs::path dir = cf::test::test_dir();
+  write_file_atomic(dir / "quarter.fold", cf::test::quarter_circle_fold(20));
+  const cf::test::DrawnFold run =
+      cf::test::mesh_and_fold(dir / "quarter.fold", dir, "", " --max-angle 12 --step 3");
+  ASSERT_EQ(run.mesh.status, 0) << run.mesh.err;
+  ASSERT_EQ(run.fold.status, 0) << run.fold.err;
+  const nlohmann::json r = nlohmann::json::parse(read_file(dir / "out" / "report.json"));
+  const nlohmann::json& lines = r["model"]["lines"];
+  ASSERT_EQ(lines.size(), 1u) << lines.dump();
+  ASSERT_TRUE(lines[0]["driving"].get<bool>());
+  int converged = 0;
+  for (const nlohmann::json& s : r["steps"]) {
+    const nlohmann::json& l = s["lines"][0];
+    const double off = std::abs(l["mean_deg"].get<double>() - l["scheduled_deg"].get<double>());
+    std::printf("step %d: %s, %d iterations, mean %.4f° of %.4f°\n", s["step"].get<int>(),
+                s["converged"].get<bool>() ? "converged" : "not converged", s["iterations"].get<int>(),
+                l["mean_deg"].get<double>(), l["scheduled_deg"].get<double>());
+    if (!s["converged"].get<bool>()) continue;
+    ++converged;
+    EXPECT_FALSE(l["hold_backed_off"].get<bool>()) << "step " << s["step"];
+    EXPECT_LE(off, 0.01) << "step " << s["step"];
+  }
+  // Not vacuous: besides the flat step 0, steps 3 and 4 converge (measured).
+  EXPECT_GE(converged, 3);
+}
+
+}  // namespace
+}  // namespace cf::fold
