@@ -215,9 +215,10 @@ struct FoldSequence::Impl {
     const std::vector<LineFigures> figures = line_figures(mesh, units, lines, angles, scheduled);
     const bool caps_settled = caps.settled(angles), hold_settled = hold.settled(figures);
     if (options.trace && r.converged && !(caps_settled && hold_settled))
-      options.trace("step " + std::to_string(step) + ": the last solve converged, but " +
-                    (hold_settled ? "an edge passed its cap or flat" : "a driving line's mean is off its schedule") +
-                    " when the hold rounds ran out: not converged");
+      options.trace(
+          "step " + std::to_string(step) + ": the last solve converged, but " +
+          (hold_settled ? "an edge passed its cap or flat" : "a driving line's mean is off its schedule") +
+          " when the hold rounds ran out: not converged");
     r.converged = r.converged && caps_settled && hold_settled;
     // The last round's raises are judged too: a line backed off here starts the next step where it started this
     // one.

@@ -174,8 +174,9 @@ struct StepResult {
   primo::PrimoEnergy energy;
   int iterations = 0, factorizations = 0;
   double factorization_seconds = 0;  ///< time spent in numeric factorisations
-  bool converged = false;            ///< the whole step: its last solve stopped on its tolerance, not its iteration cap, and the hold and caps had nothing left to move (MeanHold::settled, EdgeCaps::settled)
-  int hold_rounds = 0;               ///< re-solves for the mean hold and the max-angle caps
+  bool converged = false;  ///< the whole step: its last solve stopped on its tolerance, not its iteration cap, and
+                           ///< the hold and caps had nothing left to move (MeanHold::settled, EdgeCaps::settled)
+  int hold_rounds = 0;     ///< re-solves for the mean hold and the max-angle caps
   bool predicted = false;  ///< the solve started from the predicted state (kept after its first corrector round)
   double seconds = 0;      ///< solve and figures, wall clock
   Eigen::MatrixX3d X;      ///< #V by 3 vertex positions of this step, mm
