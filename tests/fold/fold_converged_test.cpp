@@ -8,29 +8,18 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "drawn_fold.h"
 #include "quarter_circle_fold.h"
-#include "test_dir.h"
-#include "util/atomic_file.h"
 
 namespace cf::fold {
 namespace {
 
-namespace fs = std::filesystem;
-
 TEST(FoldConverged, EveryStepReportedConvergedHasItsDrivingMeanWithinAHundredthOfADegree) {
-  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
-    if (!fs::exists(fs::path(CF_BIN_DIR) / tool)) GTEST_SKIP() << tool << " is not built";
-  const fs::path dir = cf::test::test_dir();
-  write_file_atomic(dir / "quarter.fold", cf::test::quarter_circle_fold(20));
-  const cf::test::DrawnFold run =
-      cf::test::mesh_and_fold(dir / "quarter.fold", dir, "", " --max-angle 12 --step 3");
-  ASSERT_EQ(run.mesh.status, 0) << run.mesh.err;
-  ASSERT_EQ(run.fold.status, 0) << run.fold.err;
-  const nlohmann::json r = nlohmann::json::parse(read_file(dir / "out" / "report.json"));
+  const cf::test::QuarterCircleRun run = cf::test::fold_quarter_circle(" --max-angle 12 --step 3");
+  if (!run.skip.empty()) GTEST_SKIP() << run.skip;
+  ASSERT_TRUE(run.failure.empty()) << run.failure;
+  const nlohmann::json& r = run.report;
   const nlohmann::json& lines = r["model"]["lines"];
   ASSERT_EQ(lines.size(), 1u) << lines.dump();
   ASSERT_TRUE(lines[0]["driving"].get<bool>());

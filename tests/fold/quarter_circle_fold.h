@@ -2,13 +2,19 @@
 // A small curved crease pattern saved as FOLD, for the end-to-end fold
 // tests: a 60 mm square whose quarter circle valley (R 40 mm about the
 // corner (0, 0), `n` straight edges, 150°) runs from the bottom edge to the
-// left edge.
+// left edge; and the pattern meshed and folded in a fresh folder.
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
+
+#include "drawn_fold.h"
+#include "test_dir.h"
+#include "util/atomic_file.h"
 
 namespace cf::test {
 
@@ -30,6 +36,32 @@ inline std::string quarter_circle_fold(int n) {
   return "{\"file_spec\":1.1,\"frame_classes\":[\"creasePattern\"],\"frame_unit\":\"mm\",\"vertices_coords\":[" +
          v.str() + "],\"edges_vertices\":[" + e + "],\"edges_assignment\":[" + a + "],\"edges_foldAngle\":[" + f +
          "]}";
+}
+
+/// The quarter circle with 20 edges meshed by curvefold-mesh and folded by
+/// curvefold-fold with fold_args in a fresh folder: its report.json, or why
+/// there is none (skip: a tool is not built; failure: a run failed).
+struct QuarterCircleRun {
+  nlohmann::json report;
+  std::string skip, failure;
+};
+inline QuarterCircleRun fold_quarter_circle(const std::string& fold_args) {
+  namespace fs = std::filesystem;
+  QuarterCircleRun out;
+  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
+    if (!fs::exists(fs::path(CF_BIN_DIR) / tool)) {
+      out.skip = std::string(tool) + " is not built";
+      return out;
+    }
+  const fs::path dir = test_dir();
+  write_file_atomic(dir / "quarter.fold", quarter_circle_fold(20));
+  const DrawnFold run = mesh_and_fold(dir / "quarter.fold", dir, "", fold_args);
+  if (run.mesh.status != 0 || run.fold.status != 0) {
+    out.failure = run.mesh.status != 0 ? "curvefold-mesh: " + run.mesh.err : "curvefold-fold: " + run.fold.err;
+    return out;
+  }
+  out.report = nlohmann::json::parse(read_file(dir / "out" / "report.json"));
+  return out;
 }
 
 }  // namespace cf::test
