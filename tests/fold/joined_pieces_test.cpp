@@ -35,7 +35,8 @@ std::string drawing() {
   for (int i = 0; i < 12; ++i) {
     const double a = t0 + (t1 - t0) * (i + 1) / 12, b = t0 + (t1 - t0) * i / 12;
     char line[256];
-    std::snprintf(line, sizeof line, "<line x1=\"%.17g\" y1=\"%.17g\" x2=\"%.17g\" y2=\"%.17g\" stroke=\"#00f\"/>\n",
+    std::snprintf(line, sizeof line,
+                  "<line x1=\"%.17g\" y1=\"%.17g\" x2=\"%.17g\" y2=\"%.17g\" stroke=\"#00f\"/>\n",
                   40 + 90 * std::cos(a), 130 - 90 * std::sin(a), 40 + 90 * std::cos(b), 130 - 90 * std::sin(b));
     svg += line;
   }
