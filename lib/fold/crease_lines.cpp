@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -139,6 +140,20 @@ std::string joined_name(const std::vector<const CreaseLine*>& parts) {
     tag = n->first, numbers.push_back(n->second);
   }
   if (numbers.size() == parts.size()) return *tag + index_ranges(numbers, ",");
+  // Subpaths of one element (a compound path): "<path> #3 (parts 1,10,19 of 238)".
+  const std::string& element = parts.front()->element;
+  const std::string prefix = element + " (part ";
+  std::vector<int> part_numbers;
+  std::string of;
+  for (const CreaseLine* l : parts) {
+    const size_t at_of = l->id.find(" of ", prefix.size());
+    if (l->element != element || l->id.rfind(prefix, 0) != 0 || at_of == std::string::npos ||
+        (!of.empty() && l->id.substr(at_of) != of))
+      break;
+    of = l->id.substr(at_of);
+    part_numbers.push_back(std::atoi(l->id.c_str() + prefix.size()));
+  }
+  if (part_numbers.size() == parts.size()) return element + " (parts " + index_ranges(part_numbers, ",") + of;
   return parts.front()->id + " to " + parts.back()->id + " (" + std::to_string(parts.size()) + " joined)";
 }
 
@@ -188,7 +203,11 @@ std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLi
       continue;
     }
     CreaseLine joined;
-    joined.id = joined.element = joined_name(group);
+    joined.id = joined_name(group);
+    // One element's parts joined keep its id for --drive; pieces of several are named by the join.
+    const bool one_element = std::all_of(
+        group.begin(), group.end(), [&](const CreaseLine* p) { return p->element == group.front()->element; });
+    joined.element = one_element ? group.front()->element : joined.id;
     for (const CreaseLine* p : group) joined.edges.insert(joined.edges.end(), p->edges.begin(), p->edges.end());
     std::sort(joined.edges.begin(), joined.edges.end());
     out.push_back(std::move(joined));

@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 // An 80 mm sheet: a valley arc (centre (40, 130), radius 90, edge to edge)
 // as 12 unnamed <line>s, each drawn from its far end back (as Illustrator
 // writes them); mountains m1 m2 meeting where m3 ends; valleys v1 v2 meeting
-// at a corner 27° apart; mountains m4 m5 meeting end to end.
+// at a corner 27° apart; mountains m4 m5 meeting end to end, and the two
+// subpaths of mountain w.
 std::string drawing() {
   std::string svg =
       R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="80mm" height="80mm" viewBox="0 0 80 80">
@@ -47,6 +48,7 @@ std::string drawing() {
 <line id="v2" x1="20" y1="75" x2="12" y2="78" stroke="#00f"/>
 <line id="m4" x1="55" y1="20" x2="65" y2="22" stroke="#f00"/>
 <line id="m5" x1="65" y1="22" x2="75" y2="20" stroke="#f00"/>
+<path id="w" d="M 55,60 L 65,62 M 65,62 L 75,60" stroke="#f00" fill="none"/>
 </svg>
 )svg";
 }
@@ -64,7 +66,7 @@ TEST(JoinedPieces, ACurveDrawnAsSeparateLinesIsOneCurvedDrivingLine) {
   for (const auto& l : r["model"]["lines"]) by_id[l["id"].get<std::string>()] = l;
   std::string ids;
   for (const auto& [id, l] : by_id) ids += id + "; ";
-  EXPECT_EQ(by_id.size(), 7u) << ids;
+  EXPECT_EQ(by_id.size(), 8u) << ids;
   ASSERT_TRUE(by_id.count("<line> #1-12")) << ids;
   const nlohmann::json& arc = by_id["<line> #1-12"];
   EXPECT_TRUE(arc["driving"].get<bool>());
@@ -74,6 +76,7 @@ TEST(JoinedPieces, ACurveDrawnAsSeparateLinesIsOneCurvedDrivingLine) {
   EXPECT_NEAR(arc["length_mm"].get<double>(), 12 * 180 * std::sin(std::abs(dt) / 2), 1e-6);
   for (const char* apart : {"m1", "m2", "m3", "v1", "v2"}) EXPECT_TRUE(by_id.count(apart)) << apart << ": " << ids;
   EXPECT_TRUE(by_id.count("m4 to m5 (2 joined)")) << ids;
+  EXPECT_TRUE(by_id.count("w (parts 1-2 of 2)")) << ids;
 }
 
 }  // namespace
