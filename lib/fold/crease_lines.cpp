@@ -118,6 +118,31 @@ std::vector<CreaseLine> chain_lines(const FoldMesh& mesh) {
   return lines;
 }
 
+// A line's length, target (its longest edge's) and whether it is curved.
+void measure(const FoldMesh& mesh, CreaseLine& l) {
+  l.length_mm = 0, l.curved = false;
+  double longest = -1;
+  // Per vertex of the line, the unit directions of its edges away from it.
+  std::map<int, std::vector<Eigen::Vector2d>> away;
+  for (int e : l.edges) {
+    const double len = edge_length(mesh, e);
+    l.length_mm += len;
+    if (len > longest) {
+      longest = len;
+      l.target_deg = mesh.target_deg(e);
+    }
+    const int p = mesh.E(e, 0), q = mesh.E(e, 1);
+    const Eigen::Vector2d d = (mesh.flat.row(q) - mesh.flat.row(p)).transpose().normalized();
+    away[p].push_back(d);
+    away[q].push_back(-d);
+  }
+  for (const auto& [v, dirs] : away) {
+    if (dirs.size() != 2) continue;
+    const double turn = 180 - std::acos(std::clamp(dirs[0].dot(dirs[1]), -1.0, 1.0)) * 180 / std::numbers::pi;
+    if (turn > kCurvedTurnMinDeg && turn < kCurvedTurnMaxDeg) l.curved = true;
+  }
+}
+
 // "<line> #12" → ("<line> #", 12); any other id → none.
 std::optional<std::pair<std::string, int>> numbered(const std::string& id) {
   const size_t hash = id.find("> #");
@@ -160,10 +185,13 @@ std::string joined_name(const std::vector<const CreaseLine*>& parts) {
 // Lines drawn in pieces end to end (drawing programs export a polyline as
 // one <line> per segment: Illustrator's CircularPleat rings, 100 each) are
 // one line: where exactly two crease edges (M, V or U) meet at a vertex,
-// from two lines of the same target, turning there by at most 90° (a
-// square's corner; a sharper meeting is a corner or a cusp of two lines).
+// from two straight lines of the same target, turning there by less than
+// kCurvedTurnMaxDeg (continuing one curve; a sharper turn is a corner).
 // Read piece by piece each curve was many short straight lines, of which
-// --drive auto drove the longest alone. The mesh is as drawn.
+// --drive auto drove the longest alone. Lines already curved keep their own
+// means: joined, scale's chains of drawn arcs (its <path>s end to end) held
+// one mean each and passed 1% at 50° instead of 80° (3× edge, 5° steps).
+// The mesh is as drawn.
 std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLine> lines) {
   std::vector<int> line_of_edge(static_cast<size_t>(mesh.E.rows()), -1);
   for (size_t l = 0; l < lines.size(); ++l)
@@ -182,12 +210,13 @@ std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLi
     const int e0 = at[v][0], e1 = at[v][1];
     const int l0 = line_of_edge[static_cast<size_t>(e0)], l1 = line_of_edge[static_cast<size_t>(e1)];
     if (l0 < 0 || l1 < 0 || l0 == l1 || mesh.target_deg(e0) != mesh.target_deg(e1)) continue;
+    if (lines[static_cast<size_t>(l0)].curved || lines[static_cast<size_t>(l1)].curved) continue;
     auto away = [&](int e) {
       const int o = mesh.E(e, 0) == static_cast<int>(v) ? mesh.E(e, 1) : mesh.E(e, 0);
       return Eigen::Vector2d((mesh.flat.row(o) - mesh.flat.row(static_cast<Eigen::Index>(v))).transpose())
           .normalized();
     };
-    if (away(e0).dot(away(e1)) > 1e-9) continue;
+    if (away(e0).dot(away(e1)) > -std::cos(kCurvedTurnMaxDeg * std::numbers::pi / 180)) continue;
     const int a = find_root(parent, l0), b = find_root(parent, l1);
     if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b), any = true;
   }
@@ -219,29 +248,13 @@ std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLi
 
 std::vector<CreaseLine> crease_lines(const FoldMesh& mesh) {
   std::vector<CreaseLine> lines = source_lines(mesh);
-  lines = lines.empty() ? chain_lines(mesh) : joined_pieces(mesh, std::move(lines));
-  for (CreaseLine& l : lines) {
-    double longest = -1;
-    // Per vertex of the line, the unit directions of its edges away from it.
-    std::map<int, std::vector<Eigen::Vector2d>> away;
-    for (int e : l.edges) {
-      const double len = edge_length(mesh, e);
-      l.length_mm += len;
-      if (len > longest) {
-        longest = len;
-        l.target_deg = mesh.target_deg(e);
-      }
-      const int p = mesh.E(e, 0), q = mesh.E(e, 1);
-      const Eigen::Vector2d d = (mesh.flat.row(q) - mesh.flat.row(p)).transpose().normalized();
-      away[p].push_back(d);
-      away[q].push_back(-d);
-    }
-    for (const auto& [v, dirs] : away) {
-      if (dirs.size() != 2) continue;
-      const double turn = 180 - std::acos(std::clamp(dirs[0].dot(dirs[1]), -1.0, 1.0)) * 180 / std::numbers::pi;
-      if (turn > kCurvedTurnMinDeg && turn < kCurvedTurnMaxDeg) l.curved = true;
-    }
+  if (lines.empty()) {
+    lines = chain_lines(mesh);
+  } else {
+    for (CreaseLine& l : lines) measure(mesh, l);
+    lines = joined_pieces(mesh, std::move(lines));
   }
+  for (CreaseLine& l : lines) measure(mesh, l);
   return lines;
 }
 
