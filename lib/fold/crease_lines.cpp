@@ -5,11 +5,11 @@
 #include <cstdlib>
 #include <map>
 #include <numbers>
-#include <numeric>
 #include <optional>
 #include <utility>
 
 #include "io/json.h"
+#include "util/disjoint_sets.h"
 #include "util/error.h"
 #include "util/text.h"
 
@@ -73,19 +73,12 @@ std::vector<CreaseLine> source_lines(const FoldMesh& mesh) {
   return lines;
 }
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[static_cast<size_t>(x)] != x)
-    x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-  return x;
-}
-
 // Chains of driven edges joined at vertices where exactly two of them meet.
 std::vector<CreaseLine> chain_lines(const FoldMesh& mesh) {
   const Eigen::Index ne = mesh.E.rows();
   std::vector<int> degree(static_cast<size_t>(mesh.V.rows()), 0);
   std::vector<int> first_at(static_cast<size_t>(mesh.V.rows()), -1);
-  std::vector<int> parent(static_cast<size_t>(ne));
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets chains(static_cast<size_t>(ne));
   for (Eigen::Index e = 0; e < ne; ++e)
     if (mesh.role[static_cast<size_t>(e)] == EdgeRole::kDriven)
       for (int k = 0; k < 2; ++k) ++degree[static_cast<size_t>(mesh.E(e, k))];
@@ -97,8 +90,7 @@ std::vector<CreaseLine> chain_lines(const FoldMesh& mesh) {
       if (first_at[v] < 0) {
         first_at[v] = static_cast<int>(e);
       } else {
-        const int a = find_root(parent, first_at[v]), b = find_root(parent, static_cast<int>(e));
-        if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+        chains.unite(first_at[v], static_cast<int>(e));
       }
     }
   }
@@ -106,7 +98,7 @@ std::vector<CreaseLine> chain_lines(const FoldMesh& mesh) {
   std::vector<CreaseLine> lines;
   for (Eigen::Index e = 0; e < ne; ++e) {
     if (mesh.role[static_cast<size_t>(e)] != EdgeRole::kDriven) continue;
-    const int r = find_root(parent, static_cast<int>(e));
+    const int r = chains.find(static_cast<int>(e));
     auto it = line_of_root.find(r);
     if (it == line_of_root.end()) {
       it = line_of_root.emplace(r, lines.size()).first;
@@ -193,17 +185,14 @@ std::string joined_name(const std::vector<const CreaseLine*>& parts) {
 // one mean each and passed 1% at 50° instead of 80° (3× edge, 5° steps).
 // The mesh is as drawn.
 std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLine> lines) {
-  std::vector<int> line_of_edge(static_cast<size_t>(mesh.E.rows()), -1);
-  for (size_t l = 0; l < lines.size(); ++l)
-    for (int e : lines[l].edges) line_of_edge[static_cast<size_t>(e)] = static_cast<int>(l);
+  const std::vector<int> line_of_edge = line_of_edges(mesh, lines);
   std::vector<std::vector<int>> at(static_cast<size_t>(mesh.V.rows()));
   for (Eigen::Index e = 0; e < mesh.E.rows(); ++e) {
     const EdgeRole r = mesh.role[static_cast<size_t>(e)];
     if (r != EdgeRole::kDriven && r != EdgeRole::kFreeHinge) continue;
     for (int k = 0; k < 2; ++k) at[static_cast<size_t>(mesh.E(e, k))].push_back(static_cast<int>(e));
   }
-  std::vector<int> parent(lines.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets joins(lines.size());
   bool any = false;
   for (size_t v = 0; v < at.size(); ++v) {
     if (at[v].size() != 2) continue;
@@ -217,15 +206,14 @@ std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLi
           .normalized();
     };
     if (away(e0).dot(away(e1)) > -std::cos(kCurvedTurnMaxDeg * std::numbers::pi / 180)) continue;
-    const int a = find_root(parent, l0), b = find_root(parent, l1);
-    if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b), any = true;
+    any = joins.unite(l0, l1) || any;
   }
   if (!any) return lines;
   std::map<int, std::vector<const CreaseLine*>> parts;
-  for (size_t l = 0; l < lines.size(); ++l) parts[find_root(parent, static_cast<int>(l))].push_back(&lines[l]);
+  for (size_t l = 0; l < lines.size(); ++l) parts[joins.find(static_cast<int>(l))].push_back(&lines[l]);
   std::vector<CreaseLine> out;
   for (size_t l = 0; l < lines.size(); ++l) {
-    if (find_root(parent, static_cast<int>(l)) != static_cast<int>(l)) continue;
+    if (joins.find(static_cast<int>(l)) != static_cast<int>(l)) continue;  // a set is its smallest line
     const std::vector<const CreaseLine*>& group = parts[static_cast<int>(l)];
     if (group.size() == 1) {
       out.push_back(lines[l]);
@@ -239,6 +227,7 @@ std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLi
     joined.element = one_element ? group.front()->element : joined.id;
     for (const CreaseLine* p : group) joined.edges.insert(joined.edges.end(), p->edges.begin(), p->edges.end());
     std::sort(joined.edges.begin(), joined.edges.end());
+    measure(mesh, joined);
     out.push_back(std::move(joined));
   }
   return out;
@@ -248,14 +237,17 @@ std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLi
 
 std::vector<CreaseLine> crease_lines(const FoldMesh& mesh) {
   std::vector<CreaseLine> lines = source_lines(mesh);
-  if (lines.empty()) {
-    lines = chain_lines(mesh);
-  } else {
-    for (CreaseLine& l : lines) measure(mesh, l);
-    lines = joined_pieces(mesh, std::move(lines));
-  }
+  const bool drawn = !lines.empty();
+  if (!drawn) lines = chain_lines(mesh);
   for (CreaseLine& l : lines) measure(mesh, l);
-  return lines;
+  return drawn ? joined_pieces(mesh, std::move(lines)) : lines;
+}
+
+std::vector<int> line_of_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines) {
+  std::vector<int> l(static_cast<size_t>(mesh.E.rows()), -1);
+  for (size_t i = 0; i < lines.size(); ++i)
+    for (int e : lines[i].edges) l[static_cast<size_t>(e)] = static_cast<int>(i);
+  return l;
 }
 
 }  // namespace cf::fold

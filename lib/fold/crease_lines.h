@@ -33,4 +33,7 @@ inline constexpr double kCurvedTurnMinDeg = 0.05, kCurvedTurnMaxDeg = 30;
 /// source extras are malformed.
 std::vector<CreaseLine> crease_lines(const FoldMesh& mesh);
 
+/// Per mesh edge (#E): the index of its crease line, -1 elsewhere.
+std::vector<int> line_of_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines);
+
 }  // namespace cf::fold

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <map>
 
-#include "fold/fold_schedule.h"
-
 namespace cf::fold {
 
 std::vector<DrawnVertex> drawn_vertices(const FoldMesh& mesh, const std::vector<CreaseLine>& lines) {

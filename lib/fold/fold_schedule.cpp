@@ -153,13 +153,6 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
   return d;
 }
 
-std::vector<int> line_of_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines) {
-  std::vector<int> l(static_cast<size_t>(mesh.E.rows()), -1);
-  for (size_t i = 0; i < lines.size(); ++i)
-    for (int e : lines[i].edges) l[static_cast<size_t>(e)] = static_cast<int>(i);
-  return l;
-}
-
 std::vector<bool> driving_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
                                 const std::vector<bool>& line_driving, CreaseModel model) {
   std::vector<bool> d(static_cast<size_t>(mesh.E.rows()), model == CreaseModel::kRigid);

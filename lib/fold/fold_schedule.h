@@ -20,9 +20,6 @@ namespace cf::fold {
 std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
                                 const std::string& drive, std::vector<std::string>* why = nullptr);
 
-/// Per mesh edge (#E): the index of its crease line, -1 elsewhere.
-std::vector<int> line_of_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines);
-
 /// Per mesh edge (#E): is it a driving crease (every M/V edge in the rigid model).
 std::vector<bool> driving_edges(const FoldMesh& mesh, const std::vector<CreaseLine>& lines,
                                 const std::vector<bool>& line_driving, CreaseModel model);
