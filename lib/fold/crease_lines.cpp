@@ -225,7 +225,12 @@ std::vector<CreaseLine> joined_pieces(const FoldMesh& mesh, std::vector<CreaseLi
     const bool one_element = std::all_of(
         group.begin(), group.end(), [&](const CreaseLine* p) { return p->element == group.front()->element; });
     joined.element = one_element ? group.front()->element : joined.id;
-    for (const CreaseLine* p : group) joined.edges.insert(joined.edges.end(), p->edges.begin(), p->edges.end());
+    for (const CreaseLine* p : group) {
+      joined.edges.insert(joined.edges.end(), p->edges.begin(), p->edges.end());
+      for (const std::string* name : {&p->id, &p->element})
+        if (std::find(joined.pieces.begin(), joined.pieces.end(), *name) == joined.pieces.end())
+          joined.pieces.push_back(*name);
+    }
     std::sort(joined.edges.begin(), joined.edges.end());
     measure(mesh, joined);
     out.push_back(std::move(joined));

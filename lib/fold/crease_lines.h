@@ -23,6 +23,9 @@ struct CreaseLine {
   /// kCurvedTurnMinDeg and less than kCurvedTurnMaxDeg (a polyline of straight
   /// pieces, such as a Miura zigzag, turns by more at its corners).
   bool curved = false;
+  /// A line joined from pieces drawn end to end: the pieces' ids and elements
+  /// ("<line> #7", "m4"), so `--drive` given one piece drives the line it is now part of; empty otherwise.
+  std::vector<std::string> pieces;
 };
 
 /// Degrees: the turn between consecutive edges of a line that makes it curved (see CreaseLine::curved).

@@ -136,8 +136,12 @@ std::vector<bool> driving_lines(const FoldMesh& mesh, const std::vector<CreaseLi
       start = end + 1;
       if (id.empty()) continue;
       bool found = false;
-      for (size_t i = 0; i < lines.size(); ++i)
-        if (lines[i].id == id || lines[i].element == id) d[i] = found = true;
+      for (size_t i = 0; i < lines.size(); ++i) {
+        const std::vector<std::string>& pieces = lines[i].pieces;
+        if (lines[i].id == id || lines[i].element == id ||
+            std::find(pieces.begin(), pieces.end(), id) != pieces.end())
+          d[i] = found = true;
+      }
       if (!found) {
         std::string known;
         for (size_t i = 0; i < lines.size() && i < 8; ++i) known += (i ? ", " : "") + lines[i].id;

@@ -86,5 +86,23 @@ TEST(JoinedPieces, ACurveDrawnAsSeparateLinesIsOneCurvedDrivingLine) {
   EXPECT_TRUE(by_id.count("w (parts 1-2 of 2)")) << ids;
 }
 
+// --drive given one piece of a joined line (its id as drawn) drives the whole
+// line it became, and nothing else: the arc's fifth piece, and m4 of "m4 to m5".
+TEST(JoinedPieces, DrivingOnePieceDrivesTheLineItJoined) {
+  for (const char* tool : {"curvefold-mesh", "curvefold-fold"})
+    if (!fs::exists(fs::path(CF_BIN_DIR) / tool)) GTEST_SKIP() << tool << " is not built";
+  const fs::path dir = cf::test::test_dir();
+  write_file_atomic(dir / "pieces.svg", drawing());
+  const cf::test::DrawnFold run =
+      cf::test::mesh_and_fold(dir / "pieces.svg", dir, "", " --stop-after 0 --drive '<line> #5, m4'");
+  ASSERT_EQ(run.mesh.status, 0) << run.mesh.err;
+  ASSERT_EQ(run.fold.status, 0) << run.fold.err;
+  const nlohmann::json r = nlohmann::json::parse(read_file(dir / "out" / "report.json"));
+  std::string driving;
+  for (const auto& l : r["model"]["lines"])
+    if (l["driving"].get<bool>()) driving += l["id"].get<std::string>() + "; ";
+  EXPECT_EQ(driving, "<line> #1-12; m4 to m5 (2 joined); ");
+}
+
 }  // namespace
 }  // namespace cf::fold
