@@ -24,6 +24,12 @@ std::string trimmed(const std::string& s) {
   return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
 }
 
+// One of the longest lines, given the longest length: within kLongestTie of
+// it, and never a line with a 0° target.
+bool ties_longest(const CreaseLine& l, double longest) {
+  return l.target_deg != 0 && l.length_mm >= longest * (1 - kLongestTie);
+}
+
 // drive "longest", or with by_curve "auto": every curved line, and the
 // longest straight one. Straight creases meeting at vertices fold as a
 // mechanism, so one driver sets them all; a curved crease's angle is not tied
@@ -39,8 +45,7 @@ std::vector<bool> longest_lines(const std::vector<CreaseLine>& lines, bool by_cu
     if (!(by_curve && l.curved) && l.target_deg != 0) longest = std::max(longest, l.length_mm);
   std::vector<bool> d(lines.size(), false);
   for (size_t i = 0; i < lines.size(); ++i)
-    d[i] = (by_curve && lines[i].curved) ||
-           (lines[i].target_deg != 0 && lines[i].length_mm >= longest * (1 - kLongestTie));
+    d[i] = (by_curve && lines[i].curved) || ties_longest(lines[i], longest);
   return d;
 }
 
@@ -67,8 +72,7 @@ std::vector<bool> auto_lines(const std::vector<CreaseLine>& lines, const std::ve
   std::vector<bool> by_set(lines.size(), false);
   for (size_t i = 0; i < lines.size(); ++i) {
     const size_t s = static_cast<size_t>(set_of[i]);
-    by_set[i] = driver[s] < 0 && longest[s] > 0 && lines[i].target_deg != 0 &&
-                lines[i].length_mm >= longest[s] * (1 - kLongestTie);
+    by_set[i] = driver[s] < 0 && longest[s] > 0 && ties_longest(lines[i], longest[s]);
   }
   for (size_t i = 0; i < lines.size(); ++i)
     if (by_set[i]) {
