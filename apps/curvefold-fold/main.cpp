@@ -82,6 +82,13 @@ int main(int argc, char** argv) {
   app.add_option("--step", o.step_deg, "crease angle added per step, degrees")
       ->capture_default_str()
       ->check(number_in_open_closed(0, 180, "degrees"));
+  o.sub_step_deg = 1;
+  app.add_option("--sub-step", o.sub_step_deg,
+                 "each step is solved as sub-steps of at most this much driving angle, each a whole step "
+                 "(predictor, hold, caps), and only the step is written; --step 5 then writes every fifth "
+                 "step of --step 1, bit for bit (a value of --step or more: each step solved whole), degrees")
+      ->capture_default_str()
+      ->check(number_in_open_closed(0, 180, "degrees"));
   app.add_option("--max-angle", o.max_angle_deg, "no crease's schedule goes beyond this (the last step), degrees")
       ->capture_default_str()
       ->check(number_in_open_closed(0, 180, "degrees"));

@@ -87,6 +87,7 @@ StepRecord step_record(const StepResult& r, const std::vector<CreaseLine>& lines
   s.gap_max = r.figures.gap_max;
   s.energy_edge = r.energy.edge;
   s.energy_face = r.energy.face;
+  s.sub_steps = r.sub_steps;
   s.iterations = r.iterations;
   s.factorizations = r.factorizations;
   s.converged = r.converged;
@@ -102,8 +103,8 @@ const char* schedule_name(Schedule s) { return s == Schedule::kSame ? "same" : "
 }  // namespace
 
 std::string options_json(const FoldOptions& o) {
-  return Object()
-      .str("creases", crease_model_name(o.creases))
+  Object j;
+  j.str("creases", crease_model_name(o.creases))
       .str("drive", o.drive)
       .str("schedule", schedule_name(o.schedule))
       .num("crease_weight", o.crease_weight)
@@ -112,8 +113,10 @@ std::string options_json(const FoldOptions& o) {
       .num("hold_strain", o.hold_strain)
       .boolean("hold_lag", o.hold_lag)
       .num("strain_bar", o.strain_bar)
-      .num("step_deg", o.step_deg)
-      .num("max_angle_deg", o.max_angle_deg)
+      .num("step_deg", o.step_deg);
+  // Only a sub-step that splits steps: any other solves each step whole, as before sub-steps existed.
+  if (splits_steps(o)) j.num("sub_step_deg", o.sub_step_deg);
+  return j.num("max_angle_deg", o.max_angle_deg)
       .num("edge_limit_deg", o.edge_limit_deg)
       .num("prism_half_height", o.prism_half_height)
       .num("stretch_weight", o.stretch_weight)
@@ -306,16 +309,18 @@ std::string report_text(const FoldReport& r) {
   if (!r.message.empty()) w.key("message").string(r.message);
   w.key("steps").begin_array();
   for (const StepRecord& s : r.steps) {
-    w.raw(Object()
-              .integer("step", s.step)
-              .num("angle_deg", s.angle_deg)
-              .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
-              .raw("strain", min_max(s.strain_max, s.strain_mean))
-              .num("gap_max", s.gap_max)
-              .num("average_vertex_error_percent", s.vertex_error_percent)
-              .raw("lines", lines_json(s))
-              .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text())
-              .integer("iterations", s.iterations)
+    Object step;
+    step.integer("step", s.step)
+        .num("angle_deg", s.angle_deg)
+        .raw("crease_angle_error_deg", min_max(s.crease_error_max_deg, s.crease_error_mean_deg))
+        .raw("strain", min_max(s.strain_max, s.strain_mean))
+        .num("gap_max", s.gap_max)
+        .num("average_vertex_error_percent", s.vertex_error_percent)
+        .raw("lines", lines_json(s))
+        .raw("energy", Object().num("edge", s.energy_edge).num("face", s.energy_face).text());
+    // Solved as sub-steps: how many (iterations, factorizations and converged are over all of them).
+    if (s.sub_steps > 1) step.integer("sub_steps", s.sub_steps);
+    w.raw(step.integer("iterations", s.iterations)
               .integer("factorizations", s.factorizations)
               .boolean("converged", s.converged)
               .num("seconds", s.seconds)
@@ -358,6 +363,7 @@ FoldReport parse_report(const std::string& text, const std::string& name) {
     }
     t.energy_edge = s.at("energy").at("edge").number();
     t.energy_face = s.at("energy").at("face").number();
+    if (const auto x = s.find("sub_steps")) t.sub_steps = static_cast<int>(x->integer(1, kMaxCount));
     t.iterations = static_cast<int>(s.at("iterations").integer(0, kMaxCount));
     t.factorizations = static_cast<int>(s.at("factorizations").integer(0, kMaxCount));
     t.converged = s.at("converged").boolean();

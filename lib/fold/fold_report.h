@@ -22,6 +22,7 @@ struct StepRecord {
   std::vector<LineFigures> lines;
   std::vector<std::string> line_ids;  ///< the id of each lines entry
   double energy_edge = 0, energy_face = 0;
+  int sub_steps = 1;  ///< StepResult::sub_steps
   int iterations = 0, factorizations = 0;
   bool converged = false;
   double seconds = 0;

@@ -11,6 +11,7 @@
 #include "io/json.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/number_format.h"
 #include "util/progress.h"
 #include "util/timer.h"
 
@@ -132,7 +133,13 @@ FoldRunResult fold_to_directory(const FoldRunOptions& o) {
     const Timer wall;
     StepResult r;
     try {
-      r = seq.solve_step(k);
+      // A step solved as sub-steps shows each finished one.
+      const int subs = seq.sub_steps(k);
+      r = seq.solve_step(k, [&](int sub, double angle) {
+        if (progress)
+          progress->update(k, step_title(k, seq.angle_deg(k)) + ", sub-step " + std::to_string(sub) + "/" +
+                                  std::to_string(subs) + " (" + format_number(angle) + "°) done");
+      });
     } catch (const StepDiverged& e) {
       report.status = "failed";
       report.stopped_at = k;

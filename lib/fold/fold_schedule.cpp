@@ -172,21 +172,41 @@ FoldSchedule::FoldSchedule(const CreaseUnits& units, const std::vector<bool>& li
       m_drive_target = std::max(m_drive_target, std::abs(c.target_deg));
   }
   m_final_angle = std::min(m_drive_target, options.max_angle_deg);
-  check_resource(
-      kMaxSteps, m_final_angle / options.step_deg, "steps",
-      "folding to " + format_number(m_final_angle) + "° by " + format_number(options.step_deg) + "° a step");
+  const double sub = splits_steps(options) ? options.sub_step_deg : options.step_deg;
+  check_resource(kMaxSteps, m_final_angle / sub, "steps",
+                 "folding to " + format_number(m_final_angle) + "° by " + format_number(sub) + "° a " +
+                     (splits_steps(options) ? "sub-step" : "step"));
   // The smallest k with k · step >= final angle; the tiny slack keeps
   // 90 / 0.1 from becoming 901 steps through rounding.
   m_last_step = static_cast<int>(std::ceil(m_final_angle / options.step_deg - 1e-9));
   if (m_last_step < 0) m_last_step = 0;
+  // Sub-steps: the multiples j · sub strictly between two steps' angles (by
+  // more than the slack), then the step's own angle, which a multiple
+  // within the slack of it gives way to.
+  m_sub_angles = {0.0};
+  m_step_ends = {0};
+  for (int k = 1; k <= m_last_step; ++k) {
+    const double from = angle(k - 1), to = angle(k);
+    if (splits_steps(options))
+      for (auto j = static_cast<long long>(std::floor(from / sub + 1e-9)) + 1;
+           static_cast<double>(j) * sub < to - 1e-9 * sub; ++j)
+        m_sub_angles.push_back(static_cast<double>(j) * sub);
+    m_sub_angles.push_back(to);
+    m_step_ends.push_back(static_cast<int>(m_sub_angles.size()) - 1);
+  }
 }
 
 double FoldSchedule::angle(int step) const { return std::min(step * m_step_deg, m_final_angle); }
 
-std::vector<double> FoldSchedule::crease_angles(int step) const {
+std::vector<double> FoldSchedule::crease_angles(int step) const { return crease_angles_at(angle(step)); }
+
+std::vector<double> FoldSchedule::sub_crease_angles(int sub_step) const {
+  return crease_angles_at(sub_angle(sub_step));
+}
+
+std::vector<double> FoldSchedule::crease_angles_at(double drive) const {
   std::vector<double> a;
   a.reserve(m_targets_deg.size());
-  const double drive = std::min(step * m_step_deg, m_final_angle);
   for (const double target : m_targets_deg) {
     const double mag = m_schedule == Schedule::kSame
                            ? std::min({drive, std::abs(target), m_max_angle_deg})

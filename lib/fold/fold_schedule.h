@@ -25,9 +25,14 @@ std::vector<bool> driving_edges(const FoldMesh& mesh, const std::vector<CreaseLi
                                 const std::vector<bool>& line_driving, CreaseModel model);
 
 /// The angle schedule of one fold: built once per mesh, then asked per step.
+/// The steps are the reported ones (one OBJ each); the solver solves
+/// sub-steps (FoldOptions::sub_step_deg): the multiples of the sub-step
+/// and every step's angle, so a step ends on a sub-step and a fold by
+/// steps of a multiple of the sub-step solves the same sub-steps as one by
+/// the sub-step itself. Without sub-steps each step is one sub-step.
 class FoldSchedule {
  public:
-  /// Throws cf::Error when the fold would take more steps than CF_MAX_FOLD_STEPS.
+  /// Throws cf::Error when the fold would take more sub-steps than CF_MAX_FOLD_STEPS.
   FoldSchedule(const CreaseUnits& units, const std::vector<bool>& line_driving, const FoldOptions& options);
 
   /// Index of the last step: every crease has reached min(|target|, max angle).
@@ -37,13 +42,26 @@ class FoldSchedule {
   /// Signed scheduled angle of each units.creases entry at step k, degrees.
   std::vector<double> crease_angles(int step) const;
 
+  /// Index of the last sub-step (the one ending the last step).
+  int last_sub_step() const { return static_cast<int>(m_sub_angles.size()) - 1; }
+  /// The sub-step that ends step k (0 for step 0).
+  int step_end(int step) const { return m_step_ends[static_cast<size_t>(step)]; }
+  /// The driving angle of sub-step i, degrees.
+  double sub_angle(int sub_step) const { return m_sub_angles[static_cast<size_t>(sub_step)]; }
+  /// Signed scheduled angle of each units.creases entry at sub-step i, degrees.
+  std::vector<double> sub_crease_angles(int sub_step) const;
+
  private:
+  std::vector<double> crease_angles_at(double drive) const;
+
   std::vector<double> m_targets_deg;  // per units.creases entry, signed
   Schedule m_schedule;
   double m_step_deg, m_max_angle_deg;
   double m_drive_target = 0;  // the largest |target| of a driving crease
   double m_final_angle = 0;   // the last driving angle: m_drive_target capped at max angle
   int m_last_step = 0;
+  std::vector<double> m_sub_angles;  // per sub-step, the driving angle (0 first)
+  std::vector<int> m_step_ends;      // per step, the sub-step that ends it
 };
 
 }  // namespace cf::fold

@@ -53,6 +53,8 @@ struct FoldSequence::Impl {
   // for the predictor; `before` is empty until two steps exist.
   std::vector<primo::RigidMotion> last, before;
 
+  StepResult solve_sub_step(int step, int reported, const std::string& name);
+
   Impl(const FoldMesh& mesh_, const FoldOptions& o)
       : mesh(mesh_),
         options(o),
@@ -99,7 +101,7 @@ struct FoldSequence::Impl {
 
   // seed: springs as stiff as driving creases (see solve_step).
   void pose(int step, bool seed = false) {
-    const std::vector<double> angles = schedule.crease_angles(step);
+    const std::vector<double> angles = schedule.sub_crease_angles(step);
     const double drive_hinge = options.drive_weight > 0 && options.creases == CreaseModel::kHinged
                                    ? options.drive_weight
                                    : options.stretch_weight;
@@ -242,72 +244,112 @@ const std::vector<std::string>& FoldSequence::line_drive_reasons() const { retur
 const primo::PrimoSolver& FoldSequence::solver() const { return m->solver; }
 double FoldSequence::prism_half_height() const { return m->solver.prism_half_height(); }
 
-StepResult FoldSequence::solve_step(int step) {
+// Sub-step `step` (FoldSchedule's sub-steps; a step when steps are not
+// split), named `name` in errors, as a whole step: its counts, figures and
+// positions. Throws StepDiverged naming `reported`.
+StepResult FoldSequence::Impl::solve_sub_step(int step, int reported, const std::string& name) {
   const Timer timer;
   StepResult r;
   r.step = step;
-  r.angle_deg = m->schedule.angle(step);
-  const std::string name = step_name(step, r.angle_deg);
+  r.angle_deg = schedule.sub_angle(step);
   // Leaving the flat sheet is a bifurcation: many rigid modes (a Miura
   // column staying flat, a vertex folding the other way) start there, and
   // springs far weaker than bending cannot pick one. The first step is
   // therefore solved twice: with the springs as stiff as the driving creases
   // (so every crease starts on its drawn mountain/valley branch), then with
   // their own weight from that state.
-  const bool seed = step == 1 && m->options.creases == CreaseModel::kHinged && m->units.springs > 0;
-  const std::vector<double> start_angles = m->measured_angles();
-  m->caps.start(start_angles);
-  const std::vector<double> scheduled = m->schedule.crease_angles(step);
-  m->hold.start_step(step, seed, m->solver, m->last, m->before, start_angles, scheduled);
-  m->pose(step, seed);
+  const bool seed = step == 1 && options.creases == CreaseModel::kHinged && units.springs > 0;
+  const std::vector<double> start_angles = measured_angles();
+  caps.start(start_angles);
+  const std::vector<double> scheduled = schedule.sub_crease_angles(step);
+  hold.start_step(step, seed, solver, last, before, start_angles, scheduled);
+  pose(step, seed);
   // Each step starts with a fresh factorisation. The predicted state is a
   // real change, which a factor lagged from the last step handles poorly
   // (measured: 2.9 factorisations and 9 iterations per step instead of 1.1
   // and 4.7), and the step's result then depends only on the unit motions and
   // poses that state.json stores, so --resume is exact.
-  m->solver.drop_factorization();
+  solver.drop_factorization();
   // The stop rule's scale: what posing this step's angles on the last
   // solution disturbed, before the predictor removes most of it.
-  const double E0 = m->solver.energy().total();
-  StepIterations solves(step, m->options);
+  const double E0 = solver.energy().total();
+  StepIterations solves(step, options);
   try {
-    m->solve_first(step, seed, E0, solves, r);
-    const int phase_start = seed ? m->solve_springs(step, solves, r) : 0;
-    m->hold_rounds(step, scheduled, phase_start, solves, r);
+    solve_first(step, seed, E0, solves, r);
+    const int phase_start = seed ? solve_springs(step, solves, r) : 0;
+    hold_rounds(step, scheduled, phase_start, solves, r);
   } catch (const Error& e) {
-    throw StepDiverged(step, name + " diverged: " + e.what());
+    throw StepDiverged(reported, name + " diverged: " + e.what());
   }
   r.iterations = solves.iterations();
   r.factorizations = solves.factorizations();
   r.factorization_seconds = solves.factorization_seconds();
-  r.energy = m->solver.energy();
+  r.energy = solver.energy();
   if (!std::isfinite(r.energy.face) || !std::isfinite(r.energy.edge))
-    throw StepDiverged(step, name + " diverged: energy is not finite (edge " + format_number(r.energy.edge) +
+    throw StepDiverged(reported, name + " diverged: energy is not finite (edge " + format_number(r.energy.edge) +
                                  ", face " + format_number(r.energy.face) + ")");
-  r.X = m->solver.vertices();
-  if (!r.X.allFinite()) throw StepDiverged(step, name + " diverged: vertex positions are not finite");
-  r.figures = step_figures(m->mesh, m->units, r.X, m->solver.face_corners(), scheduled);
-  r.lines = line_figures(m->mesh, m->units, m->lines, r.figures.crease_angle_deg, scheduled);
+  r.X = solver.vertices();
+  if (!r.X.allFinite()) throw StepDiverged(reported, name + " diverged: vertex positions are not finite");
+  r.figures = step_figures(mesh, units, r.X, solver.face_corners(), scheduled);
+  r.lines = line_figures(mesh, units, lines, r.figures.crease_angle_deg, scheduled);
   for (size_t l = 0; l < r.lines.size(); ++l) {
-    r.lines[l].hold_offset_deg = m->hold.solved_offsets()[l];
-    r.lines[l].hold_backed_off = m->hold.backed_off()[l];
+    r.lines[l].hold_offset_deg = hold.solved_offsets()[l];
+    r.lines[l].hold_backed_off = hold.backed_off()[l];
   }
-  if (!(r.figures.guard_strain_max <= m->options.max_strain)) {
+  if (!(r.figures.guard_strain_max <= options.max_strain)) {
     const int e = r.figures.guard_strain_max_edge;
-    throw StepDiverged(step, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +
-                                 std::to_string(m->mesh.E(e, 0)) + "-" + std::to_string(m->mesh.E(e, 1)) +
+    throw StepDiverged(reported, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +
+                                 std::to_string(mesh.E(e, 0)) + "-" + std::to_string(mesh.E(e, 1)) +
                                  ") has strain " + format_number(r.figures.guard_strain_max) + " > limit " +
-                                 format_number(m->options.max_strain));
+                                 format_number(options.max_strain));
   }
-  if (m->options.trace)
-    m->options.trace("step " + std::to_string(step) + " done: " + std::to_string(r.iterations) + " iterations, " +
+  if (options.trace)
+    options.trace("step " + std::to_string(step) + " done: " + std::to_string(r.iterations) + " iterations, " +
                      std::to_string(r.factorizations) + " factorisations, " + std::to_string(r.hold_rounds) +
                      " hold rounds, " + (r.predicted ? "predicted" : "not predicted") + ", " +
                      (r.converged ? "converged" : "not converged") + ", strain max " +
                      format_number(r.figures.strain_max) + ", E " + format_number(r.energy.total()));
-  m->before = std::move(m->last);
-  m->last = motions_of(m->solver);
-  m->hold.end_step();
+  before = std::move(last);
+  last = motions_of(solver);
+  hold.end_step();
+  r.seconds = timer.seconds();
+  return r;
+}
+
+int FoldSequence::sub_steps(int step) const {
+  return step == 0 ? 1 : m->schedule.step_end(step) - m->schedule.step_end(step - 1);
+}
+
+StepResult FoldSequence::solve_step(int step, const std::function<void(int sub_step, double angle_deg)>& on_sub_step) {
+  const Timer timer;
+  const int end = m->schedule.step_end(step), first = step == 0 ? 0 : m->schedule.step_end(step - 1) + 1;
+  const std::string name = step_name(step, m->schedule.angle(step));
+  StepResult r;
+  r.converged = r.predicted = true;
+  r.sub_steps = end - first + 1;
+  std::vector<bool> backed_off(m->lines.size(), false);
+  for (int i = first; i <= end; ++i) {
+    StepResult s = m->solve_sub_step(
+        i, step, r.sub_steps > 1 ? name + " at sub-step " + format_number(m->schedule.sub_angle(i)) + "°" : name);
+    r.iterations += s.iterations;
+    r.factorizations += s.factorizations;
+    r.factorization_seconds += s.factorization_seconds;
+    r.hold_rounds += s.hold_rounds;
+    r.converged = r.converged && s.converged;
+    r.predicted = r.predicted && s.predicted;
+    for (size_t l = 0; l < s.lines.size(); ++l) backed_off[l] = backed_off[l] || s.lines[l].hold_backed_off;
+    if (i < end && on_sub_step) on_sub_step(i - first + 1, s.angle_deg);
+    if (i == end) {
+      r.figures = std::move(s.figures);
+      r.lines = std::move(s.lines);
+      r.energy = s.energy;
+      r.X = std::move(s.X);
+    }
+  }
+  // A line backed off in any sub-step backed off in the step.
+  for (size_t l = 0; l < r.lines.size(); ++l) r.lines[l].hold_backed_off = backed_off[l];
+  r.step = step;
+  r.angle_deg = m->schedule.angle(step);
   r.seconds = timer.seconds();
   return r;
 }
@@ -327,7 +369,7 @@ void FoldSequence::restore(int step, const std::vector<primo::RigidMotion>& moti
   CHECK(previous_offsets.empty() || previous_offsets.size() == m->lines.size());
   m->hold.restore(offsets, previous_offsets);
   set_unit_motions(m->solver, motions);
-  m->pose(step);
+  m->pose(m->schedule.step_end(step));
   m->last = motions;
   m->before = previous;
 }

@@ -121,6 +121,18 @@ struct FoldOptions {
   double continuation_stretch = 1000;
   /// Crease angle added per step, degrees (> 0).
   double step_deg = 1;
+  /// > 0 and below step_deg: each step is solved as sub-steps of at most
+  /// this much driving angle (the multiples of it between the last step's
+  /// angle and this one's, then this one's), each a whole step of its own
+  /// (predictor, hold, caps; the state between them is what state.json
+  /// stores), and only the step itself is reported. With step_deg a
+  /// multiple of it, step k is sub-step k · step_deg / sub_step_deg of a fold
+  /// by sub_step_deg, bit for bit. Why: from a 5° step's prediction the
+  /// exact Hessian is indefinite and clamped Newton steps slide linearly to
+  /// the iteration cap (curved-pleat.svg to 15°: no 5° step converged, every
+  /// 1° step did). 0 (or ≥ step_deg): each step solved whole; curvefold-fold
+  /// passes 1 unless told otherwise.
+  double sub_step_deg = 0;
   /// No crease's schedule goes beyond this, degrees (0, 180]: the fold's
   /// last step. Single edges of a curved line may pass it (the angle varies
   /// along the line while its mean follows the schedule).
@@ -155,6 +167,9 @@ struct FoldOptions {
   std::function<void(const std::string&)> trace;
 };
 
+/// Does FoldOptions::sub_step_deg split each step into sub-steps?
+inline bool splits_steps(const FoldOptions& o) { return o.sub_step_deg > 0 && o.sub_step_deg < o.step_deg; }
+
 /// A step that could not be solved: the message names the step, its angle and
 /// what diverged. The sequence keeps the state of the last good step.
 class StepDiverged : public std::runtime_error {
@@ -172,12 +187,14 @@ struct StepResult {
   StepFigures figures;
   std::vector<LineFigures> lines;  ///< per lines() entry
   primo::PrimoEnergy energy;
+  int sub_steps = 1;  ///< solved as this many sub-steps (FoldOptions::sub_step_deg); the counts below sum them
   int iterations = 0, factorizations = 0;
   double factorization_seconds = 0;  ///< time spent in numeric factorisations
-  bool converged = false;  ///< the whole step: its last solve stopped on its tolerance, not its iteration cap, and
+  bool converged = false;  ///< every sub-step of the step: its last solve stopped on its tolerance, not its iteration cap, and
                            ///< the hold and caps had nothing left to move (MeanHold::settled, EdgeCaps::settled)
   int hold_rounds = 0;     ///< re-solves for the mean hold and the max-angle caps
-  bool predicted = false;  ///< the solve started from the predicted state (kept after its first corrector round)
+  bool predicted = false;  ///< every sub-step's solve started from the predicted state (kept after its first
+                           ///< corrector round)
   double seconds = 0;      ///< solve and figures, wall clock
   Eigen::MatrixX3d X;      ///< #V by 3 vertex positions of this step, mm
 };
@@ -206,11 +223,17 @@ class FoldSequence {
   /// corrector rounds end below the unpredicted start's energy, else solved
   /// from that start) and solves. Throws StepDiverged when the
   /// energy or positions become non-finite or strain exceeds options.max_strain (the state is then
-  /// unusable).
-  StepResult solve_step(int step);
+  /// unusable). With sub-steps (FoldOptions::sub_step_deg) each of them is
+  /// such a step and `on_sub_step` (if set) is called after each but the
+  /// last with its number (1 first) and driving angle.
+  StepResult solve_step(int step, const std::function<void(int sub_step, double angle_deg)>& on_sub_step = {});
+  /// How many sub-steps step k is solved as (1 without sub-steps; 0 for step 0).
+  int sub_steps(int step) const;
 
   /// Rigid motion of every unit after the last finished step (the solver
-  /// state between steps; the flat sheet before the first).
+  /// state between steps; the flat sheet before the first). This and the
+  /// three below are in sub-steps: "the step before" is the sub-step
+  /// before the last one.
   std::vector<primo::RigidMotion> unit_motions() const;
   /// The same for the step before it (empty before two steps exist): the
   /// predictor extrapolates from both.

@@ -78,7 +78,7 @@ void MeanHold::start_step(int step, bool seed, primo::PrimoSolver& solver,
   m_behind.assign(n, false);
   std::vector<LineFigures> was;
   if (tracks_mean() && step > 0) {
-    was = line_figures(m_mesh, m_units, m_lines, start_angles, m_schedule.crease_angles(step - 1));
+    was = line_figures(m_mesh, m_units, m_lines, start_angles, m_schedule.sub_crease_angles(step - 1));
     for (size_t l = 0; l < n; ++l) {
       const double s = start_lines[l].scheduled_deg, sign = s < 0 ? -1 : 1;
       m_step_advance[l] = std::abs(s) - std::abs(was[l].scheduled_deg);
@@ -133,10 +133,10 @@ void MeanHold::set_bar_basis(primo::PrimoSolver& solver, int step, const std::ve
   m_bar_sched_before.assign(n, 0.0);
   m_bar_sched_final.assign(n, 0.0);
   const auto schedule_of = [&](int k) {
-    const std::vector<double> a = m_schedule.crease_angles(k);
+    const std::vector<double> a = m_schedule.sub_crease_angles(k);
     return line_figures(m_mesh, m_units, m_lines, a, a);
   };
-  const std::vector<LineFigures> final_lines = schedule_of(m_schedule.last_step());
+  const std::vector<LineFigures> final_lines = schedule_of(m_schedule.last_sub_step());
   for (size_t l = 0; l < n; ++l) m_bar_sched_final[l] = std::abs(final_lines[l].scheduled_deg);
   if (before.empty() || step < 2) return;
   const std::vector<LineFigures> before_lines = schedule_of(step - 2);

@@ -4,6 +4,9 @@
 // it. Within a step: the offsets extrapolated from the last two steps, the
 // secant rounds, the aim limits, the stretch back-off (hold_strain), the lag
 // (hold_lag) and the opt-in strain bar (strain_bar). Private to lib/fold.
+// Its steps are the solver's: FoldSchedule's sub-steps (FoldOptions::
+// sub_step_deg), so "the last step", "a step's advance" and the bar's rate
+// over the last two steps are in sub-steps, as in a fold by the sub-step.
 
 #include <Eigen/Core>
 #include <cstddef>

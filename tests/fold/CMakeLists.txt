@@ -13,6 +13,7 @@ cf_add_module_test(fold
   fold_outcome_test.cpp
   fold_edge_chain_drive_test.cpp
   fold_converged_test.cpp
+  fold_sub_step_test.cpp
   compound_path_lines_test.cpp
   joined_pieces_test.cpp)
 # fold_run_test runs curvefold-fold and reads its report.json; fold_corpus_test
