@@ -287,7 +287,7 @@ StepResult FoldSequence::Impl::solve_sub_step(int step, int reported, const std:
   r.energy = solver.energy();
   if (!std::isfinite(r.energy.face) || !std::isfinite(r.energy.edge))
     throw StepDiverged(reported, name + " diverged: energy is not finite (edge " + format_number(r.energy.edge) +
-                                 ", face " + format_number(r.energy.face) + ")");
+                                     ", face " + format_number(r.energy.face) + ")");
   r.X = solver.vertices();
   if (!r.X.allFinite()) throw StepDiverged(reported, name + " diverged: vertex positions are not finite");
   r.figures = step_figures(mesh, units, r.X, solver.face_corners(), scheduled);
@@ -299,16 +299,16 @@ StepResult FoldSequence::Impl::solve_sub_step(int step, int reported, const std:
   if (!(r.figures.guard_strain_max <= options.max_strain)) {
     const int e = r.figures.guard_strain_max_edge;
     throw StepDiverged(reported, name + " diverged: strain exploded, edge " + std::to_string(e) + " (vertices " +
-                                 std::to_string(mesh.E(e, 0)) + "-" + std::to_string(mesh.E(e, 1)) +
-                                 ") has strain " + format_number(r.figures.guard_strain_max) + " > limit " +
-                                 format_number(options.max_strain));
+                                     std::to_string(mesh.E(e, 0)) + "-" + std::to_string(mesh.E(e, 1)) +
+                                     ") has strain " + format_number(r.figures.guard_strain_max) + " > limit " +
+                                     format_number(options.max_strain));
   }
   if (options.trace)
     options.trace("step " + std::to_string(step) + " done: " + std::to_string(r.iterations) + " iterations, " +
-                     std::to_string(r.factorizations) + " factorisations, " + std::to_string(r.hold_rounds) +
-                     " hold rounds, " + (r.predicted ? "predicted" : "not predicted") + ", " +
-                     (r.converged ? "converged" : "not converged") + ", strain max " +
-                     format_number(r.figures.strain_max) + ", E " + format_number(r.energy.total()));
+                  std::to_string(r.factorizations) + " factorisations, " + std::to_string(r.hold_rounds) +
+                  " hold rounds, " + (r.predicted ? "predicted" : "not predicted") + ", " +
+                  (r.converged ? "converged" : "not converged") + ", strain max " +
+                  format_number(r.figures.strain_max) + ", E " + format_number(r.energy.total()));
   before = std::move(last);
   last = motions_of(solver);
   hold.end_step();
@@ -320,7 +320,8 @@ int FoldSequence::sub_steps(int step) const {
   return step == 0 ? 1 : m->schedule.step_end(step) - m->schedule.step_end(step - 1);
 }
 
-StepResult FoldSequence::solve_step(int step, const std::function<void(int sub_step, double angle_deg)>& on_sub_step) {
+StepResult FoldSequence::solve_step(int step,
+                                    const std::function<void(int sub_step, double angle_deg)>& on_sub_step) {
   const Timer timer;
   const int end = m->schedule.step_end(step), first = step == 0 ? 0 : m->schedule.step_end(step - 1) + 1;
   const std::string name = step_name(step, m->schedule.angle(step));

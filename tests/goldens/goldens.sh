@@ -10,10 +10,13 @@
 # change of rounding moves. Measured: the same binary with another
 # fill-reducing ordering of the factor moved unconverged 30° steps by up to
 # 1.7 mm, and these converged ones by 3e-6 mm. The budget leaves room over
-# the 45 iterations the pleat's first step takes.
+# the 45 iterations the pleat's first step takes. --sub-step 2 solves each
+# step whole, as curvefold-fold did before it split steps into 1° sub-steps
+# (its default): these goldens pin that whole-step path (report.json without
+# sub_step_deg), and FoldSubStep checks the split path against 1° steps.
 golden_patterns=(curved-crease curved-pleat)
 golden_mesh_args=(--max-edge 20)
-golden_fold_args=(--step 2 --max-angle 6 --iterations 200 --threads 1)
+golden_fold_args=(--step 2 --sub-step 2 --max-angle 6 --iterations 200 --threads 1)
 
 # unconverged_steps REPORT: the numbers of the steps of report.json that did
 # not converge, one line; empty when every step did.
