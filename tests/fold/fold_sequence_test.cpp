@@ -107,6 +107,32 @@ TEST(FoldSequence, ALineWithAZeroTargetNeverLeadsTheFold) {
   EXPECT_NE(error.find(lines[zero].id), std::string::npos) << error;
 }
 
+// Sub-steps are the multiples of the sub-step between two steps' angles,
+// then the step's own angle: 7° steps to 45° by 1° are 7 sub-steps each and
+// the last, 42° to 45°, 3; 2.5° steps are 1°, 2°, 2.5° then 3°, 4°, 5°.
+TEST(FoldSequence, StepsSplitIntoSubStepsOfAtMostTheSubStep) {
+  const FoldMesh m = straight('V', 60);
+  FoldOptions o;
+  o.max_angle_deg = 45;
+  o.step_deg = 7;
+  o.sub_step_deg = 1;
+  const FoldSequence coarse(m, o);
+  ASSERT_EQ(coarse.last_step(), 7);
+  EXPECT_EQ(coarse.sub_steps(0), 1);
+  for (int k = 1; k < 7; ++k) EXPECT_EQ(coarse.sub_steps(k), 7) << "step " << k;
+  EXPECT_EQ(coarse.sub_steps(7), 3);
+  EXPECT_EQ(coarse.angle_deg(7), 45);
+  o.step_deg = 2.5;
+  const FoldSequence halves(m, o);
+  ASSERT_EQ(halves.last_step(), 18);
+  for (int k = 1; k <= 18; ++k) EXPECT_EQ(halves.sub_steps(k), 3) << "step " << k;
+  // A sub-step of the step or more: each step whole.
+  o.sub_step_deg = 2.5;
+  EXPECT_EQ(FoldSequence(m, o).sub_steps(5), 1);
+  o.sub_step_deg = 0;
+  EXPECT_EQ(FoldSequence(m, o).sub_steps(5), 1);
+}
+
 TEST(FoldSequence, StepsRunToTheCappedTargetOneDegreeAtATime) {
   const FoldMesh m = straight('V', 60);
   FoldOptions o;
