@@ -389,7 +389,9 @@ struct Renderer::Impl {
     const size_t g = static_cast<size_t>(h.geometry);
     const Triangle& t = tris[g][static_cast<size_t>(h.primitive)];
     sf.material = geometry_material[g];
-    if (geometry[g].kind == GeometryInfo::Kind::kMesh) {
+    // Texture coordinates only where a texture reads them: a fixed BSDF does
+    // not, and the per-corner UV columns cost two cache misses a hit.
+    if (geometry[g].kind == GeometryInfo::Kind::kMesh && !fixed_bsdf[static_cast<size_t>(sf.material)]) {
       const auto& m = scene.meshes[static_cast<size_t>(geometry[g].index)];
       if (m.UV.rows() > 0) {
         const Eigen::Index c = static_cast<Eigen::Index>(h.primitive) * 3;
