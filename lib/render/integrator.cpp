@@ -462,6 +462,17 @@ struct Renderer::Impl {
   // One path between its ray queries: where it goes next, what it carries.
   struct Path {
     explicit Path(const PixelSampler& r) : rng(r) {}
+    // The path as its camera ray leaves: what Path(r) holds, with o and d.
+    void start(const PixelSampler& r, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) {
+      rng = r;
+      o = origin;
+      d = dir;
+      L = Color::Zero();
+      beta = Color::Ones();
+      prev_pdf = 0;
+      bounce = 0;
+      aov = Aov{};
+    }
     PixelSampler rng;
     Eigen::Vector3d o, d;  // the next ray
     Color L = Color::Zero(), beta = Color::Ones();
@@ -641,21 +652,24 @@ struct Renderer::Impl {
     int* const camera_active = w.active.data();
     Ray* const camera_rays = w.rays.data();  // the first batch, filled here
     for (int s = 0; s < spp; ++s) {
-      // Set up whole, then stored: its ray is drawn before it is copied.
-      Path p(PixelSampler(pixel_key, s));
-      const Eigen::Vector2d jitter = p.rng.next2();
+      // Drawn in locals, then stored field by field: built whole on the
+      // stack and copied, the path cost 26 more moves per sample.
+      PixelSampler rng(pixel_key, s);
+      const Eigen::Vector2d jitter = rng.next2();
       // A pinhole ignores the lens numbers: passed over, not computed, so
       // every later number of the path is the one drawing them would give.
       Eigen::Vector2d lens(0, 0);
       if (camera.has_lens())
-        lens = p.rng.next2();
+        lens = rng.next2();
       else
-        p.rng.skip(2);
-      camera.ray(x + jitter.x(), y + jitter.y(), lens, p.o, p.d);
+        rng.skip(2);
+      Eigen::Vector3d o, d;
+      camera.ray(x + jitter.x(), y + jitter.y(), lens, o, d);
       camera_active[s] = s;
-      camera_rays[s] = {p.o, p.d, 0, INFINITY};
+      camera_rays[s] = {o, d, 0, INFINITY};
+      Path& p = camera_paths[s];
+      p.start(rng, o, d);
       if (record) record_ray(p, *record);
-      camera_paths[s] = p;
     }
     if (misses) {
       // Every camera ray escapes, as Embree would have answered: nothing is
