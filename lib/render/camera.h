@@ -17,10 +17,7 @@ class Camera {
   /// Inline: one call per camera sample; a thin lens goes on out of line.
   void ray(double x, double y, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
            Eigen::Vector3d& direction) const {
-    // Precomputed scales: no division per ray.
-    const double sx = x * m_sx - m_tan_half * m_aspect;
-    const double sy = m_tan_half - y * m_sy;
-    const Eigen::Vector3d d = m_forward + sx * m_right + sy * m_up;  // at unit forward distance
+    const Eigen::Vector3d d = film_direction(x, y);
     if (m_lens_radius <= 0) {
       origin = m_eye;
       direction = d.normalized();
@@ -28,6 +25,12 @@ class Camera {
     }
     lens_ray(d, u, origin, direction);
   }
+  /// A pinhole's ray() by value (has_lens() false): from eye(), along this
+  /// unit direction; the same bits. Returned, not written through
+  /// references, its numbers stay in registers (a thin lens's out-of-line
+  /// call kept them on the stack).
+  Eigen::Vector3d pinhole_direction(double x, double y) const { return film_direction(x, y).normalized(); }
+  const Eigen::Vector3d& eye() const { return m_eye; }
   /// Where the pinhole's ray towards point p crosses the film, in pixels (as
   /// ray() takes x, y); false when p is not in front of the eye.
   bool film_position(const Eigen::Vector3d& p, double& x, double& y) const {
@@ -44,6 +47,13 @@ class Camera {
   const Eigen::Vector3d& forward() const { return m_forward; }
 
  private:
+  // The pinhole's direction through film position (x, y), at unit forward
+  // distance (precomputed scales: no division per ray).
+  Eigen::Vector3d film_direction(double x, double y) const {
+    const double sx = x * m_sx - m_tan_half * m_aspect;
+    const double sy = m_tan_half - y * m_sy;
+    return m_forward + sx * m_right + sy * m_up;
+  }
   // ray() through a thin lens, for d the pinhole's direction at unit forward distance.
   void lens_ray(const Eigen::Vector3d& d, const Eigen::Vector2d& u, Eigen::Vector3d& origin,
                 Eigen::Vector3d& direction) const;

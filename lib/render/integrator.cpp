@@ -658,13 +658,14 @@ struct Renderer::Impl {
       const Eigen::Vector2d jitter = rng.next2();
       // A pinhole ignores the lens numbers: passed over, not computed, so
       // every later number of the path is the one drawing them would give.
-      Eigen::Vector2d lens(0, 0);
-      if (camera.has_lens())
-        lens = rng.next2();
-      else
-        rng.skip(2);
       Eigen::Vector3d o, d;
-      camera.ray(x + jitter.x(), y + jitter.y(), lens, o, d);
+      if (camera.has_lens()) {
+        camera.ray(x + jitter.x(), y + jitter.y(), rng.next2(), o, d);
+      } else {
+        rng.skip(2);
+        o = camera.eye();
+        d = camera.pinhole_direction(x + jitter.x(), y + jitter.y());
+      }
       camera_active[s] = s;
       camera_rays[s] = {o, d, 0, INFINITY};
       Path& p = camera_paths[s];
