@@ -190,9 +190,9 @@ struct StepResult {
   int sub_steps = 1;  ///< solved as this many sub-steps (FoldOptions::sub_step_deg); the counts below sum them
   int iterations = 0, factorizations = 0;
   double factorization_seconds = 0;  ///< time spent in numeric factorisations
-  bool converged =
-      false;  ///< every sub-step of the step: its last solve stopped on its tolerance, not its iteration cap, and
-              ///< the hold and caps had nothing left to move (MeanHold::settled, EdgeCaps::settled)
+  /// Every sub-step of the step: its last solve stopped on its tolerance, not its iteration cap, and the
+  /// hold and caps had nothing left to move (MeanHold::settled, EdgeCaps::settled).
+  bool converged = false;
   int hold_rounds = 0;     ///< re-solves for the mean hold and the max-angle caps
   bool predicted = false;  ///< every sub-step's solve started from the predicted state (kept after its first
                            ///< corrector round)
