@@ -31,6 +31,7 @@ add_library(cf_primo STATIC
   primo_system.cpp
   primo_truncated_newton.cpp
   secant_history.cpp
+  serial_openmp.cpp
   truncated_newton.cpp)
 target_include_directories(cf_primo PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(cf_primo SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})

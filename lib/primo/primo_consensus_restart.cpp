@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include "primo/horn_fit.h"
+#include "primo/serial_openmp.h"
 #include "util/check.h"
 
 namespace cf::primo {
@@ -88,7 +89,10 @@ void PrimoSolver::Impl::consensus_restart(std::vector<RigidMotion>& out) {
     if (hp && !hq) rhs.row(b.q) += pair_weight[bi] * rhs.row(b.p);
     if (hq && !hp) rhs.row(b.p) += pair_weight[bi] * rhs.row(b.q);
   }
-  L_chol.factorize(L);
+  {
+    const SerialOpenMp serial;
+    L_chol.factorize(L);
+  }
   if (L_chol.info() != Eigen::Success) {
     out = motion;
     return;

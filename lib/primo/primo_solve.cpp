@@ -58,6 +58,7 @@
 #include <string>
 
 #include "primo/primo_solver_impl.h"
+#include "primo/serial_openmp.h"
 #include "util/error.h"
 #include "util/timer.h"
 
@@ -133,6 +134,7 @@ bool PrimoSolver::Impl::global_step(int it, double E, IterationStats& is, SolveS
     is.assembly_s += t.seconds();
     if (!lagged) {
       t.reset();
+      const SerialOpenMp serial;
       if (!analysed) analyse();
       chol.factorize(A);
       // Away from a minimum the exact Hessian can be indefinite (the
