@@ -27,6 +27,10 @@ constexpr int kMaxHoldRounds = 6;
 // step converged and 6 of its 30 valleys went to -57..-72° at 30°; with
 // this budget every valley follows its schedule, strain 1.3e-7.
 constexpr int kSeedBudget = 3;
+// Step 1 is solved through the continuation twin only where its stretch
+// weight is at least this many times the driving hinges' (the defaults:
+// 1000 against 1).
+constexpr double kTwinSoftness = 1000;
 
 std::string step_name(int step, double angle_deg) {
   return "step " + std::to_string(step) + " (" + format_number(angle_deg) + "°)";
@@ -171,7 +175,17 @@ struct FoldSequence::Impl {
         budget = std::max(1, budget - (solves.iterations() - before_round));
       }
     }
-    if (!corrected) r.converged = solves.iterate(solver, soft.get(), E0, budget);
+    if (!corrected) {
+      // Step 1 leaves the flat sheet (no motion to predict from). Through
+      // the twin only where its stretch is far softer than the driving
+      // hinges are stiff (kTwinSoftness): with hinges of weight 100 against
+      // its 1000 the twin lets them stretch the sheet and the stiff solve
+      // ends on a branch that strains more (the stiff valley hub of
+      // FoldHold pulled to 60 degrees: 0.687% against 0.52% from the plain
+      // solve).
+      const bool twin = step != 1 || options.drive_weight * kTwinSoftness <= options.continuation_stretch;
+      r.converged = solves.iterate(solver, twin ? soft.get() : nullptr, E0, budget);
+    }
   }
 
   // The seed's second solve: the springs at their own weight, from the seeded

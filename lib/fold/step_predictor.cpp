@@ -53,6 +53,21 @@ bool StepPredictor::predict(primo::PrimoSolver& solver, const std::vector<primo:
                             const std::vector<primo::RigidMotion>& before, int step,
                             const std::function<void(const std::string&)>& trace) const {
   if (before.empty()) return false;
+  // A last step that moved nothing (step 0, the flat sheet, before step 1)
+  // predicts the unpredicted start itself, which any corrector round lowers
+  // and so keeps; kept, it skipped the continuation twin that a step without
+  // a prediction is solved through. Measured (3x edge, --step 5, step 1 =
+  // 1-degree sub-steps 1-5): shell6's sub-step 1 ended at the cap (50
+  // iterations, E 0.00152) and converges in 24 (E 0.00131), the step in 78
+  // iterations against 132, 17.9 against 34.8 CPU s; Treble_Clef's in 30
+  // against 60 (the step 66 against 114, 3.5 against 6.0 s).
+  bool moved = false;
+  for (int u = 0; u < solver.num_units() && !moved; ++u) {
+    const primo::RigidMotion& a = before[static_cast<size_t>(u)];
+    const primo::RigidMotion& b = last[static_cast<size_t>(u)];
+    moved = !solver.is_fixed(u) && (a.R != b.R || a.t != b.t);
+  }
+  if (!moved) return false;
   set_free_motions(solver, before);
   const Eigen::MatrixX3d X_before = solver.vertices();
   set_free_motions(solver, last);

@@ -23,7 +23,8 @@ class StepPredictor {
   /// Poses the free units of `solver` at the lower-energy one of the two
   /// predictions from `last` and `before` (the unit motions of the last two
   /// finished steps); returns false, and changes nothing, when `before` is
-  /// empty. `trace` (if set) gets both predictions' energies.
+  /// empty or no free unit moved between them (step 1 after the flat step 0:
+  /// no motion to repeat). `trace` (if set) gets both predictions' energies.
   bool predict(primo::PrimoSolver& solver, const std::vector<primo::RigidMotion>& last,
                const std::vector<primo::RigidMotion>& before, int step,
                const std::function<void(const std::string&)>& trace) const;

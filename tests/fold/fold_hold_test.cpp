@@ -172,10 +172,14 @@ FoldOptions all_driving_to_60() {
 }
 
 // A sheet that only bends never trips the back-off: the fold is the one the
-// hold gives whatever the stretch (and without hold_lag), bit for bit, and the valley half is at
-// its schedule. (The mountain half lags, at 39.7° of 60° on this mesh: its
+// hold gives whatever the stretch (and without hold_lag), bit for bit, and one half is at
+// its schedule. (The other lags, at 39.7° of 60° on this mesh: its
 // hinges pull hardest at the aim limit, kAimReach past its mean; the same
-// with the limit at 180°, where it went over to the valley side.)
+// with the limit at 180°, where it went over to the other side.) Which half
+// lags is the branch step 1 takes from the flat sheet, and the halves are
+// mirror images: solved plainly the mountain half lagged (-39.729°, the
+// valley 59.995°), through the continuation twin the valley half lags
+// (39.729°, the mountain -59.996°).
 TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
   const FoldMesh m = mountain_valley_line();
   FoldOptions o = all_driving_to_60();
@@ -201,7 +205,10 @@ TEST(FoldHold, ALineTheSheetFoldsByBendingIsNotBackedOff) {
     EXPECT_TRUE((held.X[k].array() == no_lag.X[k].array()).all()) << k;
     EXPECT_TRUE((held.X[k].array() == other.X[k].array()).all()) << k;
   }
-  EXPECT_NEAR(held.last[1].mean_deg, 60, 0.01);
+  const double reached = std::max(std::abs(held.last[0].mean_deg), std::abs(held.last[1].mean_deg));
+  const double lagging = std::min(std::abs(held.last[0].mean_deg), std::abs(held.last[1].mean_deg));
+  EXPECT_NEAR(reached, 60, 0.01);
+  EXPECT_LT(lagging, 50);
   for (const Folded& f : {held, pulled}) {
     EXPECT_GE(f.least_aim, 0);
     EXPECT_LE(f.worst_aim, 180);

@@ -386,8 +386,9 @@ TEST(FoldSequence, TracingNamesEverySolverCallAndDoesNotChangeABit) {
         ++iterations;
     }
     EXPECT_EQ(iterations, r2.iterations) << "step " << k;
-    // From step 1 on (no springs to seed: one driving line) every step is predicted.
-    EXPECT_EQ(predictions, k >= 1 ? 1 : 0) << "step " << k;
+    // From step 2 on (no springs to seed: one driving line) every step is
+    // predicted; step 1 has no motion to repeat (step 0 is the flat sheet).
+    EXPECT_EQ(predictions, k >= 2 ? 1 : 0) << "step " << k;
     EXPECT_NE(lines.back().find(name + "done: "), std::string::npos) << lines.back();
   }
 }

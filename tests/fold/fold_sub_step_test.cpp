@@ -98,13 +98,14 @@ TEST_F(FoldSubStep, AThreeDegreeFoldIsEveryThirdStepOfAOneDegreeFoldBitForBit) {
   EXPECT_NE(geometry("whole", 1), geometry("three", 1));
 }
 
-// Why sub-steps: solved whole, a 5° step starts from its prediction where
-// the exact Hessian is indefinite and clamped Newton steps slide to the
-// iteration cap. Measured on this quarter circle to 15°: whole, steps 1-3
-// each stop at 60 iterations unconverged (energy 0.0131 at 15°, strain
-// 4.1e-5); in 1° sub-steps every step converges in 135 iterations in all
-// (energy 0.0061, strain 7.9e-6).
-TEST_F(FoldSubStep, FiveDegreeStepsInOneDegreeSubStepsConvergeWhereWholeStepsStopAtTheCap) {
+// Solved whole from step 1's continuation twin (step 1 leaves the flat
+// sheet, with no motion to predict from), 5° steps converge on this quarter
+// circle to 15°, as 1° sub-steps do, at the same rest. Measured: whole 44,
+// 16, 14 iterations, energy 0.000653 / 0.002653 / 0.006047; in sub-steps
+// 53, 32, 37, energy 0.000651 / 0.002654 / 0.006059. (Before, step 1 was
+// "predicted" from the flat step 0, the start itself, without the twin:
+// whole steps stopped at 60 iterations unconverged, energy 0.0131 at 15°.)
+TEST_F(FoldSubStep, FiveDegreeStepsConvergeWholeAndInOneDegreeSubStepsAtTheSameRest) {
   ASSERT_EQ(fold("whole", " --step 5 --max-angle 15 --sub-step 5"), 0) << m_err;
   ASSERT_EQ(fold("sub", " --step 5 --max-angle 15"), 0) << m_err;
   const nlohmann::json whole = report("whole"), sub = report("sub");
@@ -118,14 +119,15 @@ TEST_F(FoldSubStep, FiveDegreeStepsInOneDegreeSubStepsConvergeWhereWholeStepsSto
     std::printf("step %zu: whole %s, %d iterations, E %.4g; sub-steps %s, %d iterations, E %.4g\n", k,
                 w["converged"].get<bool>() ? "converged" : "not converged", w["iterations"].get<int>(), energy(w),
                 s["converged"].get<bool>() ? "converged" : "not converged", s["iterations"].get<int>(), energy(s));
-    // Not vacuous: solved whole, the step does not converge.
-    EXPECT_FALSE(w["converged"].get<bool>()) << "step " << k;
+    EXPECT_TRUE(w["converged"].get<bool>()) << "step " << k;
     EXPECT_TRUE(s["converged"].get<bool>()) << "step " << k;
     EXPECT_EQ(s["sub_steps"].get<int>(), 5) << "step " << k;
-    const nlohmann::json& l = s["lines"][0];
-    EXPECT_LE(std::abs(l["mean_deg"].get<double>() - l["scheduled_deg"].get<double>()), 0.01) << "step " << k;
-    // Converged, the sheet is nearer its rest than where the whole step stopped.
-    EXPECT_LT(energy(s), energy(w)) << "step " << k;
+    for (const nlohmann::json* f : {&w, &s}) {
+      const nlohmann::json& l = (*f)["lines"][0];
+      EXPECT_LE(std::abs(l["mean_deg"].get<double>() - l["scheduled_deg"].get<double>()), 0.01) << "step " << k;
+    }
+    // Both at rest: the same energy within 1%.
+    EXPECT_NEAR(energy(s), energy(w), 0.01 * energy(w)) << "step " << k;
   }
 }
 
