@@ -23,4 +23,4 @@ add_dependencies(fold_tests curvefold-fold curvefold-mesh)
 # Under the sanitizers: every fold test but the long folds (each > 1 s in a
 # release build).
 cf_add_sanitize_subset(fold
-  "Patterns/DrawnPattern.*:Fidelity.MiuraOriPatchFollowsItsKinematicsAtEveryStep:Fidelity.DegreeFourVertexFollowsItsClosedFormAtEveryStep:FoldSequence.ConcentricPleatsFoldWithinATenthOfAPercentStrain:FoldSequence.ACurvedCreaseFoldsTo90DegreesWithSmallStrain:Fidelity.RigidCreasesHoldEveryCreaseAtTheDrivingAngle:FoldRun.ResumeAfterAStopOrAKillGivesTheSameBytes")
+  "Patterns/DrawnPattern.*:Fidelity.MiuraOriPatchFollowsItsKinematicsAtEveryStep:Fidelity.DegreeFourVertexFollowsItsClosedFormAtEveryStep:FoldSequence.ConcentricPleatsFoldWithinATenthOfAPercentStrain:FoldSequence.ACurvedCreaseFoldsTo90DegreesWithSmallStrain:Fidelity.RigidCreasesHoldEveryCreaseAtTheDrivingAngle:FoldRun.ResumeAfterAStopOrAKillGivesTheSameBytes:FoldSubStep.*:FoldConverged.*")
