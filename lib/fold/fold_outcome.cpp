@@ -126,12 +126,17 @@ std::vector<std::string> fold_outcome_lines(const FoldReport& report, const std:
       out.push_back(std::to_string(capped.size()) + " crease line(s)' " + beyond + ": " +
                     short_list(capped, bars.named));
   }
+  // Of the steps solved: step 0 is the flat sheet.
   std::vector<int> unconverged;
-  for (const auto& r : report.steps)
+  size_t solved = 0;
+  for (const auto& r : report.steps) {
+    if (r.step == 0) continue;
+    ++solved;
     if (!r.converged) unconverged.push_back(r.step);
+  }
   out.push_back(unconverged.empty()
                     ? "every step converged"
-                    : std::to_string(unconverged.size()) + " of " + std::to_string(report.steps.size()) +
+                    : std::to_string(unconverged.size()) + " of " + std::to_string(solved) +
                           " steps stopped at the iteration cap unconverged (" + index_ranges(unconverged) +
                           "): their figures are where the solve stopped");
   return out;

@@ -88,7 +88,7 @@ TEST(FoldOutcome, NamesTheStrainBarTheLaggingAndTheWrongWayLines) {
   EXPECT_NE(out[3].find("1 crease line(s) folded the wrong way"), std::string::npos) << out[3];
   EXPECT_NE(out[3].find("flip (-6.0° of 45.0°)"), std::string::npos) << out[3];
   EXPECT_EQ(out[4],
-            "2 of 4 steps stopped at the iteration cap unconverged (1-2): their figures are where the "
+            "2 of 3 steps stopped at the iteration cap unconverged (1-2): their figures are where the "
             "solve stopped");
 }
 
