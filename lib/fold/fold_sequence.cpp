@@ -337,11 +337,11 @@ int FoldSequence::sub_steps(int step) const {
 StepResult FoldSequence::solve_step(int step,
                                     const std::function<void(int sub_step, double angle_deg)>& on_sub_step) {
   const Timer timer;
-  const int end = m->schedule.step_end(step), first = step == 0 ? 0 : m->schedule.step_end(step - 1) + 1;
-  const std::string name = step_name(step, m->schedule.angle(step));
   StepResult r;
   r.converged = r.predicted = true;
-  r.sub_steps = end - first + 1;
+  r.sub_steps = sub_steps(step);
+  const int end = m->schedule.step_end(step), first = end - r.sub_steps + 1;
+  const std::string name = step_name(step, m->schedule.angle(step));
   std::vector<bool> backed_off(m->lines.size(), false);
   for (int i = first; i <= end; ++i) {
     StepResult s = m->solve_sub_step(
